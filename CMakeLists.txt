@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(Headway VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Pedestrian dead reckoning studio: Kalman-filter heading compensation (KHD)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
+
+option(HEADWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEADWAY_BUILD_TESTS "Build the tests" ON)
+option(HEADWAY_BUILD_BENCH "Build the benchmarks" ON)
+
+include(HeadwayWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(GeographicLib REQUIRED)
+
+# Where the shared real recordings live: ../shared/data beside the checkout.
+set(HEADWAY_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the shared third-party recordings used by the real-data tests")
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(HEADWAY_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(HEADWAY_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

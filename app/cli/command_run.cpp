@@ -1,0 +1,99 @@
+// headway-cli run LOG --out DIR: the PDR chain on one recording.
+#include <filesystem>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "headway/file_output.hpp"
+#include "headway/pdr.hpp"
+#include "headway/read_recording.hpp"
+#include "output_files.hpp"
+
+namespace headway::cli {
+namespace {
+
+constexpr const char* kRunUsage =
+    "usage: headway-cli run LOG --out DIR [options]\n"
+    "  --format F            ipin | msilc | phyphox | sensor-logger | csv (default: detected)\n"
+    "  --heading-source S    device | compass | fused (default: device where the log has it, else fused)\n"
+    "  --declination DEG     magnetic declination added to headings, degrees east (default 0)\n"
+    "  --fusion-weight W     eq. 6 weight of the compass per IMU sample (default 0.02)\n"
+    "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.45)\n"
+    "  --start X,Y           start position, metres (default: the first truth point)\n"
+    "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n";
+
+PdrOptions pdr_options(const Arguments& a) {
+  PdrOptions o;
+  if (auto v = a.number("step-k")) {
+    if (*v <= 0) throw UsageError("--step-k must be positive");
+    o.step_k = *v;
+  }
+  if (auto v = a.get("heading-source")) {
+    o.heading_source = parse_heading_source(*v);
+    if (!o.heading_source) throw UsageError("--heading-source must be device, compass or fused, not '" + *v + "'");
+  }
+  if (auto v = a.number("declination")) o.declination_deg = *v;
+  if (auto v = a.number("fusion-weight")) {
+    if (*v < 0 || *v > 1) throw UsageError("--fusion-weight must be in [0, 1]");
+    o.fusion_weight = *v;
+  }
+  if (auto v = a.pair("start")) {
+    o.start_x_m = v->first;
+    o.start_y_m = v->second;
+  }
+  if (auto v = a.number("start-time")) o.start_time_s = *v;
+  return o;
+}
+
+std::string steps_csv(const PdrResult& pdr, const Track& track) {
+  std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m\n";
+  out.reserve(pdr.steps.size() * 64);
+  for (std::size_t i = 0; i < pdr.steps.size(); ++i) {
+    const Step& s = pdr.steps[i];
+    out += std::to_string(i) + ',' + format_fixed(s.t_s, 4) + ',' + format_fixed(s.length_m, 4) + ',' +
+           format_fixed(s.heading_raw_deg, 4) + ',' + format_fixed(s.gyro_z_sum_deg, 4) + ',' +
+           format_fixed(track.x_m[i], 4) + ',' + format_fixed(track.y_m[i], 4) + '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
+int command_run(const std::vector<std::string>& args) {
+  const Arguments a(args,
+                    {"out", "format", "heading-source", "declination", "fusion-weight", "step-k", "start", "start-time"},
+                    {"help"});
+  if (a.has("help")) {
+    std::cout << kRunUsage;
+    return 0;
+  }
+  if (a.positional().size() != 1) throw UsageError(std::string("run needs one LOG\n") + kRunUsage);
+  const auto out_dir = a.get("out");
+  if (!out_dir) throw UsageError(std::string("run needs --out DIR\n") + kRunUsage);
+  std::optional<RecordingFormat> format;
+  if (auto f = a.get("format")) {
+    format = parse_recording_format(*f);
+    if (!format) throw UsageError("--format must be ipin, msilc, phyphox, sensor-logger or csv, not '" + *f + "'");
+  }
+  const PdrOptions options = pdr_options(a);
+
+  const Recording rec = read_recording(a.positional()[0], format);
+  const PdrResult pdr = run_pdr(rec, options);
+  std::vector<double> raw(pdr.steps.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) raw[i] = pdr.steps[i].heading_raw_deg;
+  const Track track = dead_reckon(pdr.steps, raw, pdr.start_x_m, pdr.start_y_m);
+
+  std::filesystem::create_directories(*out_dir);
+  write_file_atomically(*out_dir + "/steps.csv", steps_csv(pdr, track));
+  nlohmann::json summary;
+  summary["recording"] = describe_recording(rec);
+  summary["pdr"] = describe_pdr(pdr);
+  summary["warnings"] = describe_warnings(rec, pdr);
+  write_file_atomically(*out_dir + "/summary.json", summary.dump(2) + "\n");
+  for (const auto& w : summary["warnings"]) std::cerr << w.get<std::string>() << '\n';
+  std::cerr << pdr.steps.size() << " steps, " << summary["pdr"]["distance_m"].get<double>() << " m -> " << *out_dir
+            << '\n';
+  return 0;
+}
+
+}  // namespace headway::cli

@@ -1,0 +1,10 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace headway::cli {
+
+/// Each command returns the process exit status: 0 success, 2 bad input or usage.
+int command_run(const std::vector<std::string>& args);
+
+}  // namespace headway::cli

@@ -1,0 +1,39 @@
+// headway-cli: Headway's command line. Thin: it parses, calls core, writes files.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "headway/diagnostics.hpp"
+
+namespace {
+constexpr const char* kUsage =
+    "usage: headway-cli COMMAND [options]   (headway-cli COMMAND --help for its options)\n"
+    "commands:\n"
+    "  run LOG --out DIR       PDR and the heading methods on a recording\n";
+}
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return headway::cli::command_run(args);
+    std::cerr << "headway-cli: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  } catch (const headway::cli::UsageError& e) {
+    std::cerr << "headway-cli " << command << ": " << e.what() << '\n';
+    return 2;
+  } catch (const headway::InputError& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "headway-cli " << command << ": error: " << e.what() << '\n';
+    return 2;
+  }
+}

@@ -1,0 +1,35 @@
+#pragma once
+// Step detection as in the paper (section 3): the dynamic acceleration magnitude is low-passed
+// with an FIR filter, then each step is one peak between two valleys (a step's end valley is the
+// next step's start valley). A minimum amplitude and a period window keep standing still and
+// handling the phone from making steps.
+#include <span>
+#include <vector>
+
+namespace headway {
+
+struct StepDetectionOptions {
+  double lowpass_cutoff_hz = 3.0;       ///< FIR low-pass cut-off, Hz
+  double lowpass_length_s = 1.0;        ///< FIR length, s (taps = length · rate, odd)
+  double min_amplitude_mps2 = 1.0;      ///< least peak − valley of a step, m/s²
+  double min_period_s = 0.25;           ///< least time from a step's first valley to its last, s
+  double max_period_s = 2.0;            ///< most time from a step's first valley to its last, s
+};
+
+struct DetectedStep {
+  std::size_t i_start = 0;  ///< grid index of the first valley
+  std::size_t i_peak = 0;   ///< grid index of the peak
+  std::size_t i_end = 0;    ///< grid index of the closing valley
+  double a_max_mps2 = 0.0;  ///< filtered acceleration at the peak
+  double a_min_mps2 = 0.0;  ///< the lower of the two valleys
+};
+
+struct StepDetection {
+  std::vector<double> filtered_mps2;  ///< the low-passed signal the extremes were found on
+  std::vector<DetectedStep> steps;
+};
+
+/// `signal` is sampled uniformly at `rate_hz`.
+StepDetection detect_steps(std::span<const double> signal, double rate_hz, const StepDetectionOptions& options = {});
+
+}  // namespace headway

@@ -1,0 +1,56 @@
+#pragma once
+// Allocation-free scanning of text logs: lines, separated fields and numbers (std::from_chars).
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace headway {
+
+/// Reads a whole file into memory. Throws InputError naming the file if it cannot be read.
+std::string read_text_file(const std::string& path);
+
+/// Iterates the lines of a buffer; handles \n and \r\n; counts 1-based line numbers.
+class LineCursor {
+ public:
+  explicit LineCursor(std::string_view text) : text_(text) {}
+  /// Next line without its terminator; false at the end.
+  bool next(std::string_view& line);
+  std::size_t line_number() const { return line_number_; }
+  /// True when the line last returned was the final one and had no line terminator.
+  bool last_line_unterminated() const { return unterminated_; }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  std::size_t line_number_ = 0;
+  bool unterminated_ = false;
+};
+
+/// Splits a line into fields at a separator character, without copying.
+class FieldCursor {
+ public:
+  FieldCursor(std::string_view line, char separator) : rest_(line), sep_(separator) {}
+  /// Next field; false when no field is left.
+  bool next(std::string_view& field);
+  bool done() const { return done_; }
+
+ private:
+  std::string_view rest_;
+  char sep_;
+  bool done_ = false;
+};
+
+enum class NumberStatus { ok, empty, invalid, not_finite };
+
+/// Parses a decimal number (surrounding blanks and double quotes ignored). With decimal_comma,
+/// a ',' is read as the decimal point. NaN and infinities are reported as not_finite.
+NumberStatus parse_number(std::string_view text, double& out, bool decimal_comma = false);
+
+/// A short human description of a bad number status for error messages ("not a number: 'abc'").
+std::string describe_number_problem(NumberStatus status, std::string_view text);
+
+std::string_view trim(std::string_view s);
+/// Lower-case ASCII copy.
+std::string to_lower(std::string_view s);
+
+}  // namespace headway
