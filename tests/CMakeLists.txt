@@ -1,1 +1,26 @@
+# One small test executable per area. Real-data tests read ../shared/data (HEADWAY_SHARED_DATA_DIR).
+add_library(headway_test_support INTERFACE)
+target_include_directories(headway_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(headway_test_support INTERFACE
+  HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}"
+  HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+function(headway_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE headway_core headway_test_support headway_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+headway_test(headway_numerics_tests
+  core/test_angles.cpp
+  core/test_text_scan.cpp
+  core/test_signal.cpp
+  core/test_step_detection.cpp
+  core/test_heading_sources.cpp
+)
+headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
+headway_test(headway_real_data_tests core/test_real_recordings.cpp)
+
+headway_test(headway_cli_tests cli/test_cli_run.cpp)
+target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
+add_dependencies(headway_cli_tests headway-cli)

@@ -45,17 +45,33 @@ StepDetection detect_steps(std::span<const double> signal, double rate_hz, const
   d.filtered_mps2 = filter_centred(signal, taps);
   const auto& s = d.filtered_mps2;
   const auto extremes = find_extremes(s, 0.5 * o.min_amplitude_mps2);
-  for (std::size_t k = 0; k + 2 < extremes.size(); ++k) {
-    const Extreme& v0 = extremes[k];
-    const Extreme& p = extremes[k + 1];
-    const Extreme& v1 = extremes[k + 2];
-    if (v0.is_peak || !p.is_peak || v1.is_peak) continue;
-    const double period_s = static_cast<double>(v1.i - v0.i) / rate_hz;
-    const double a_min = std::min(s[v0.i], s[v1.i]);
-    const double a_max = s[p.i];
-    if (period_s < o.min_period_s || period_s > o.max_period_s) continue;
-    if (a_max - a_min < o.min_amplitude_mps2) continue;
-    d.steps.push_back({v0.i, p.i, v1.i, a_max, a_min});
+  // Valleys in order; a step runs from one valley to the first later valley at least
+  // min_period_s away, its peak the highest peak between (ripples inside a step merge into it).
+  std::vector<std::size_t> valleys;
+  for (const Extreme& e : extremes) {
+    if (!e.is_peak) valleys.push_back(e.i);
+  }
+  const auto min_gap = static_cast<std::size_t>(std::ceil(o.min_period_s * rate_hz));
+  const auto max_gap = static_cast<std::size_t>(std::floor(o.max_period_s * rate_hz));
+  std::size_t k = 0;
+  while (k + 1 < valleys.size()) {
+    const std::size_t v0 = valleys[k];
+    std::size_t m = k + 1;
+    while (m < valleys.size() && valleys[m] - v0 < min_gap) ++m;
+    if (m >= valleys.size()) break;
+    const std::size_t v1 = valleys[m];
+    if (v1 - v0 > max_gap) {  // too slow to be a step: the walker paused; restart at the next valley
+      k = k + 1;
+      continue;
+    }
+    std::size_t peak = v0;
+    for (std::size_t i = v0; i <= v1; ++i) {
+      if (s[i] > s[peak]) peak = i;
+    }
+    const double a_min = std::min(s[v0], s[v1]);
+    const double a_max = s[peak];
+    if (a_max - a_min >= o.min_amplitude_mps2) d.steps.push_back({v0, peak, v1, a_max, a_min});
+    k = m;
   }
   return d;
 }

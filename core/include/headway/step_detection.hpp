@@ -9,10 +9,10 @@
 namespace headway {
 
 struct StepDetectionOptions {
-  double lowpass_cutoff_hz = 3.0;       ///< FIR low-pass cut-off, Hz
-  double lowpass_length_s = 1.0;        ///< FIR length, s (taps = length · rate, odd)
+  double lowpass_cutoff_hz = 3.5;       ///< FIR low-pass cut-off, Hz
+  double lowpass_length_s = 1.5;        ///< FIR length, s (taps = length · rate, odd)
   double min_amplitude_mps2 = 1.0;      ///< least peak − valley of a step, m/s²
-  double min_period_s = 0.25;           ///< least time from a step's first valley to its last, s
+  double min_period_s = 0.35;           ///< least time from a step's first valley to its last, s
   double max_period_s = 2.0;            ///< most time from a step's first valley to its last, s
 };
 

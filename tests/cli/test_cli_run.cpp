@@ -1,0 +1,90 @@
+// headway-cli end to end: run the real binary, check its files and exit status.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using headway::test::read_file;
+using headway::test::TempDir;
+using headway::test::write_file;
+
+namespace {
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run_cli(const std::string& args) {
+  const std::string cmd = std::string(HEADWAY_CLI_PATH) + " " + args + " 2>&1";
+  Result r;
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+}  // namespace
+
+TEST(CliRun, WritesStepsAndSummaryForARealRecording) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir out;
+  const Result r = run_cli("run " + data + "/phyphox-hallway-loop --out " + out.str());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto lines = lines_of(read_file(out.file("steps.csv")));
+  ASSERT_GT(lines.size(), 100u);
+  EXPECT_EQ(lines[0].rfind("step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m", 0), 0u) << lines[0];
+  const auto summary = nlohmann::json::parse(read_file(out.file("summary.json")));
+  EXPECT_EQ(summary["recording"]["format"], "phyphox");
+  EXPECT_EQ(summary["pdr"]["steps"].get<std::size_t>(), lines.size() - 1);
+  EXPECT_GT(summary["pdr"]["distance_m"].get<double>(), 100.0);
+  EXPECT_TRUE(summary["warnings"].is_array());
+}
+
+TEST(CliRun, OptionsChangeTheResult) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir out;
+  const std::string log = data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt";
+  ASSERT_EQ(run_cli("run " + log + " --out " + out.file("a")).status, 0);
+  ASSERT_EQ(run_cli("run " + log + " --out " + out.file("b") + " --step-k 0.9 --heading-source compass "
+                    "--declination 4 --start 1,2 --start-time 100")
+                .status,
+            0);
+  const auto a = nlohmann::json::parse(read_file(out.file("a/summary.json")));
+  const auto b = nlohmann::json::parse(read_file(out.file("b/summary.json")));
+  EXPECT_EQ(b["pdr"]["heading_source"], "compass");
+  EXPECT_DOUBLE_EQ(b["pdr"]["start"]["x_m"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(b["pdr"]["start"]["t_s"].get<double>(), 100.0);
+  EXPECT_LT(b["pdr"]["steps_after_start"].get<int>(), a["pdr"]["steps_after_start"].get<int>());
+}
+
+TEST(CliRun, BadInputExitsWithStatus2AndAMessage) {
+  TempDir dir;
+  const auto bad = write_file(dir.file("bad.txt"), "ACCE;0.01;100;0;0;9.8;3\nACCE;0.02;100.02;x;0;9.8;3\n");
+  const Result r = run_cli("run " + bad + " --out " + dir.file("out"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("bad.txt:2: error: ACCE field 3: not a number: 'x'"), std::string::npos) << r.output;
+}
+
+TEST(CliRun, UsageErrorsExitWith2) {
+  EXPECT_EQ(run_cli("run").status, 2);
+  EXPECT_EQ(run_cli("run x.txt").status, 2);  // no --out
+  EXPECT_EQ(run_cli("frobnicate").status, 2);
+  const Result r = run_cli("run x.txt --out /tmp/x --step-k abc");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--step-k: not a number"), std::string::npos) << r.output;
+  EXPECT_EQ(run_cli("run x.txt --out /tmp/x --bogus 1").status, 2);
+}

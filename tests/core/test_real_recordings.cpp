@@ -1,0 +1,98 @@
+// The shared third-party recordings (../shared/data): they load, and the PDR chain agrees with
+// their ground truth. Skipped with a message in a clone without them; failing under CI=true.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "headway/pdr.hpp"
+#include "headway/read_recording.hpp"
+#include "test_support.hpp"
+
+using namespace headway;
+
+namespace {
+double truth_path_length_m(const Recording& r) {
+  double d = 0.0;
+  for (std::size_t i = 1; i < r.truth.size(); ++i) {
+    d += std::hypot(r.truth[i].x_m - r.truth[i - 1].x_m, r.truth[i].y_m - r.truth[i - 1].y_m);
+  }
+  return d;
+}
+double walked_m(const PdrResult& p, double t_end_s) {
+  double d = 0.0;
+  for (const auto& s : p.steps) {
+    if (s.integrated && s.t_s <= t_end_s) d += s.length_m;
+  }
+  return d;
+}
+}  // namespace
+
+TEST(RealRecordings, PhyphoxHallwayLoopStepsAndDistance) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  const Recording r = read_recording(data + "/phyphox-hallway-loop");
+  EXPECT_EQ(r.format, RecordingFormat::phyphox);
+  EXPECT_GT(r.accel.size(), 10000u);
+  const PdrResult p = run_pdr(r);
+  EXPECT_EQ(p.heading_source, HeadingSource::fused);
+  // The author's statement: one closed loop, 116 m, 168 steps.
+  EXPECT_NEAR(static_cast<double>(p.steps.size()), 168.0, 5.0);
+  EXPECT_NEAR(walked_m(p, 1e300), 116.0, 0.10 * 116.0);
+}
+
+TEST(RealRecordings, Ipin2023Trial22LoadsAndMatchesTruth) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  const Recording r = read_recording(data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt");
+  EXPECT_EQ(r.format, RecordingFormat::ipin);
+  EXPECT_EQ(r.accel.size(), 7976u);
+  EXPECT_EQ(r.gyro.size(), 15956u);
+  EXPECT_EQ(r.mag.size(), 7976u);
+  EXPECT_EQ(r.orientation.size(), 7976u);
+  ASSERT_EQ(r.truth.size(), 12u);
+  EXPECT_EQ(r.truth_frame, TruthFrame::geodetic);
+  // The walk returns to its first reference point.
+  EXPECT_NEAR(r.truth.back().x_m, 0.0, 1e-6);
+  const PdrResult p = run_pdr(r);
+  EXPECT_EQ(p.heading_source, HeadingSource::device);
+  EXPECT_DOUBLE_EQ(p.start_time_s, r.truth.front().t_s);
+  const double truth_m = truth_path_length_m(r);  // about 65 m between the marks
+  EXPECT_NEAR(truth_m, 64.6, 0.5);
+  EXPECT_NEAR(walked_m(p, r.truth.back().t_s), truth_m, 0.15 * truth_m);
+}
+
+TEST(RealRecordings, MsilcSite1F1LoadsAndMatchesTruth) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  const Recording r = read_recording(data + "/msilc2020-site1-f1/5dda0214c5b77e0006b17406.txt");
+  EXPECT_EQ(r.format, RecordingFormat::msilc);
+  EXPECT_EQ(r.accel.size(), 4437u);
+  EXPECT_EQ(r.orientation.size(), 4437u);
+  ASSERT_EQ(r.truth.size(), 15u);
+  EXPECT_EQ(r.truth_frame, TruthFrame::planar_map);
+  EXPECT_DOUBLE_EQ(r.truth.front().x_m, 0.0);
+  const PdrResult p = run_pdr(r);
+  const double truth_m = truth_path_length_m(r);  // about 100 m between the waypoints
+  EXPECT_NEAR(truth_m, 100.3, 0.5);
+  // This walker's steps are longer for their acceleration than the default K assumes (+22 %).
+  EXPECT_NEAR(walked_m(p, r.truth.back().t_s), truth_m, 0.25 * truth_m);
+}
+
+TEST(RealRecordings, HeadingSourcesAgreeOnTheIpinWalk) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  const Recording r = read_recording(data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt");
+  PdrOptions o;
+  const PdrResult device = run_pdr(r, o);
+  o.heading_source = HeadingSource::fused;
+  const PdrResult fused = run_pdr(r, o);
+  ASSERT_EQ(device.steps.size(), fused.steps.size());
+  // Same turning direction: the device azimuth and the fused compass+gyro heading change together
+  // over every stretch of ten steps of the walk (both clockwise-positive).
+  int agree = 0, total = 0;
+  for (std::size_t i = 10; i < device.steps.size(); i += 10) {
+    const double dd = std::remainder(device.steps[i].heading_raw_deg - device.steps[i - 10].heading_raw_deg, 360.0);
+    const double df = std::remainder(fused.steps[i].heading_raw_deg - fused.steps[i - 10].heading_raw_deg, 360.0);
+    if (std::abs(dd) < 30.0) continue;
+    ++total;
+    agree += (dd > 0) == (df > 0);
+  }
+  EXPECT_GE(total, 3);
+  EXPECT_EQ(agree, total);
+}

@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "headway/pdr.hpp"
+#include "headway/step_detection.hpp"
+
+using namespace headway;
+
+namespace {
+// Standing, then `steps` gait cycles at `cadence_hz`, then standing; with white noise.
+std::vector<double> gait(int steps, double cadence_hz, double amplitude, double rate_hz, double noise, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, noise);
+  std::vector<double> x;
+  const auto stand = static_cast<std::size_t>(3 * rate_hz);
+  for (std::size_t i = 0; i < stand; ++i) x.push_back(n(rng));
+  const auto walk = static_cast<std::size_t>(steps / cadence_hz * rate_hz);
+  for (std::size_t i = 0; i < walk; ++i) {
+    const double t = static_cast<double>(i) / rate_hz;
+    // a valley at the start of each step, a peak in its middle
+    x.push_back(-amplitude * std::cos(2 * std::numbers::pi * cadence_hz * t) + n(rng));
+  }
+  for (std::size_t i = 0; i < stand; ++i) x.push_back(n(rng));
+  return x;
+}
+}  // namespace
+
+TEST(StepDetection, CountsEveryStepOfAWalk) {
+  for (double cadence : {1.4, 1.8, 2.2}) {
+    const auto x = gait(40, cadence, 2.0, 100.0, 0.2, 7);
+    const auto d = detect_steps(x, 100.0);
+    EXPECT_NEAR(static_cast<double>(d.steps.size()), 40.0, 1.0) << "cadence " << cadence;
+    for (const auto& s : d.steps) {
+      EXPECT_LT(s.i_start, s.i_peak);
+      EXPECT_LT(s.i_peak, s.i_end);
+      EXPECT_NEAR(s.a_max_mps2 - s.a_min_mps2, 4.0, 0.6);
+    }
+  }
+}
+
+TEST(StepDetection, StandingMakesNoSteps) {
+  const auto x = gait(0, 2.0, 0.0, 100.0, 0.1, 3);
+  EXPECT_TRUE(detect_steps(x, 100.0).steps.empty());
+}
+
+TEST(StepDetection, ConsecutiveStepsShareValleys) {
+  const auto d = detect_steps(gait(10, 2.0, 2.0, 50.0, 0.05, 1), 50.0);
+  ASSERT_GE(d.steps.size(), 2u);
+  for (std::size_t k = 1; k < d.steps.size(); ++k) EXPECT_EQ(d.steps[k].i_start, d.steps[k - 1].i_end);
+}
+
+TEST(StepLength, Weinberg) {
+  EXPECT_DOUBLE_EQ(weinberg_length_m(3.0, -13.0, 0.5), 1.0);  // 0.5 * 16^(1/4)
+  EXPECT_DOUBLE_EQ(weinberg_length_m(1.0, 2.0, 0.5), 0.0);
+}
+
+TEST(DeadReckoning, Eq5NorthAndEast) {
+  std::vector<Step> steps(3);
+  for (auto& s : steps) {
+    s.length_m = 1.0;
+    s.integrated = true;
+  }
+  steps[0].integrated = false;
+  const auto t = dead_reckon(steps, {90.0, 0.0, 90.0}, 10.0, 20.0);
+  EXPECT_DOUBLE_EQ(t.x_m[0], 10.0);
+  EXPECT_NEAR(t.y_m[1], 21.0, 1e-12);
+  EXPECT_NEAR(t.x_m[2], 11.0, 1e-12);
+}

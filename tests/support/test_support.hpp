@@ -1,0 +1,67 @@
+#pragma once
+// Helpers shared by Headway's tests: the shared real recordings, temporary files, running the CLI.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+
+namespace headway::test {
+
+/// ../shared/data beside the checkout, or nullopt when it is missing.
+inline std::optional<std::string> shared_data_dir() {
+  const std::filesystem::path p(HEADWAY_SHARED_DATA_DIR);
+  if (std::filesystem::exists(p / "README.md")) return std::filesystem::canonical(p).string();
+  return std::nullopt;
+}
+
+inline bool running_in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
+/// A unique, empty temporary folder removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string("headway-") + (info ? info->test_suite_name() : "t") + "-" +
+                       (info ? info->name() : "x") + "-" + std::to_string(std::rand());
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
+    path_ = std::filesystem::temp_directory_path() / name;
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string str() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline std::string write_file(const std::string& path, const std::string& content) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace headway::test
+
+/// Skips the test in a user's clone without ../shared/data; fails under CI=true.
+#define HEADWAY_REQUIRE_SHARED_DATA(var)                                                            \
+  const auto var##_opt = ::headway::test::shared_data_dir();                                        \
+  if (!var##_opt) {                                                                                 \
+    if (::headway::test::running_in_ci()) FAIL() << "CI=true but shared data is missing at " HEADWAY_SHARED_DATA_DIR; \
+    GTEST_SKIP() << "shared recordings not found at " HEADWAY_SHARED_DATA_DIR " (see README, Tests)"; \
+  }                                                                                                 \
+  const std::string var = *var##_opt
