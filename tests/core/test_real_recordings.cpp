@@ -83,13 +83,14 @@ TEST(RealRecordings, HeadingSourcesAgreeOnTheIpinWalk) {
   o.heading_source = HeadingSource::fused;
   const PdrResult fused = run_pdr(r, o);
   ASSERT_EQ(device.steps.size(), fused.steps.size());
-  // Same turning direction: the device azimuth and the fused compass+gyro heading change together
-  // over every stretch of ten steps of the walk (both clockwise-positive).
+  // Same turning direction: over every stretch of ten steps of the walk (after the start, turns
+  // of 30° to 150° so that the sense is unambiguous), the device azimuth and the fused
+  // compass+gyro heading turn the same way (both clockwise-positive).
   int agree = 0, total = 0;
   for (std::size_t i = 10; i < device.steps.size(); i += 10) {
     const double dd = std::remainder(device.steps[i].heading_raw_deg - device.steps[i - 10].heading_raw_deg, 360.0);
     const double df = std::remainder(fused.steps[i].heading_raw_deg - fused.steps[i - 10].heading_raw_deg, 360.0);
-    if (std::abs(dd) < 30.0) continue;
+    if (!device.steps[i - 10].integrated || std::abs(dd) < 30.0 || std::abs(dd) > 150.0) continue;
     ++total;
     agree += (dd > 0) == (df > 0);
   }
