@@ -17,6 +17,12 @@ add_library(headway_core STATIC
   src/step_detection.cpp
   src/pdr.cpp
   src/file_output.cpp
+  src/heading_error_model.cpp
+  src/heading_kalman.cpp
+  src/heading_methods.cpp
+  src/metrics.cpp
+  src/plan.cpp
+  src/plan_frame.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

@@ -2,6 +2,8 @@ add_executable(headway-cli
   main.cpp
   arguments.cpp
   command_run.cpp
+  command_headings.cpp
+  method_options.cpp
   output_files.cpp
 )
 target_link_libraries(headway-cli PRIVATE headway_core headway_warnings)

@@ -6,7 +6,10 @@
 #include "commands.hpp"
 #include "headway/file_output.hpp"
 #include "headway/pdr.hpp"
+#include "headway/plan.hpp"
+#include "headway/plan_frame.hpp"
 #include "headway/read_recording.hpp"
+#include "method_options.hpp"
 #include "output_files.hpp"
 
 namespace headway::cli {
@@ -20,7 +23,8 @@ constexpr const char* kRunUsage =
     "  --fusion-weight W     eq. 6 weight of the compass per IMU sample (default 0.02)\n"
     "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.45)\n"
     "  --start X,Y           start position, metres (default: the first truth point)\n"
-    "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n";
+    "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n"
+    "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n";
 
 PdrOptions pdr_options(const Arguments& a) {
   PdrOptions o;
@@ -45,14 +49,19 @@ PdrOptions pdr_options(const Arguments& a) {
   return o;
 }
 
-std::string steps_csv(const PdrResult& pdr, const Track& track) {
-  std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m\n";
-  out.reserve(pdr.steps.size() * 64);
+std::string steps_csv(const PdrResult& pdr, const Track& raw_track, const HeadingMethodsResult* methods,
+                      const MethodTracks* tracks) {
+  std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m";
+  if (methods) out += ',' + method_heading_header() + ',' + method_position_header();
+  out += '\n';
+  out.reserve(pdr.steps.size() * (methods ? 220 : 64));
   for (std::size_t i = 0; i < pdr.steps.size(); ++i) {
     const Step& s = pdr.steps[i];
     out += std::to_string(i) + ',' + format_fixed(s.t_s, 4) + ',' + format_fixed(s.length_m, 4) + ',' +
            format_fixed(s.heading_raw_deg, 4) + ',' + format_fixed(s.gyro_z_sum_deg, 4) + ',' +
-           format_fixed(track.x_m[i], 4) + ',' + format_fixed(track.y_m[i], 4) + '\n';
+           format_fixed(raw_track.x_m[i], 4) + ',' + format_fixed(raw_track.y_m[i], 4);
+    if (methods) out += ',' + method_heading_cells(*methods, i) + ',' + method_position_cells(*tracks, i);
+    out += '\n';
   }
   return out;
 }
@@ -60,11 +69,12 @@ std::string steps_csv(const PdrResult& pdr, const Track& track) {
 }  // namespace
 
 int command_run(const std::vector<std::string>& args) {
-  const Arguments a(args,
-                    {"out", "format", "heading-source", "declination", "fusion-weight", "step-k", "start", "start-time"},
-                    {"help"});
+  std::set<std::string> value_options = {"out",   "format", "heading-source", "declination", "fusion-weight",
+                                         "step-k", "start", "start-time",     "plan"};
+  value_options.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
+  const Arguments a(args, value_options, {"help"});
   if (a.has("help")) {
-    std::cout << kRunUsage;
+    std::cout << kRunUsage << kMethodOptionsHelp;
     return 0;
   }
   if (a.positional().size() != 1) throw UsageError(std::string("run needs one LOG\n") + kRunUsage);
@@ -76,23 +86,57 @@ int command_run(const std::vector<std::string>& args) {
     if (!format) throw UsageError("--format must be ipin, msilc, phyphox, sensor-logger or csv, not '" + *f + "'");
   }
   const PdrOptions options = pdr_options(a);
+  const HeadingMethodOptions method_opts = method_options(a);
+  std::optional<std::vector<double>> directions = directions_option(a);
+  std::optional<Plan> plan;
+  if (auto p = a.get("plan")) {
+    plan = read_plan(*p);
+    if (!directions) directions = plan_directions_deg(*plan);
+  }
 
-  const Recording rec = read_recording(a.positional()[0], format);
-  const PdrResult pdr = run_pdr(rec, options);
-  std::vector<double> raw(pdr.steps.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) raw[i] = pdr.steps[i].heading_raw_deg;
-  const Track track = dead_reckon(pdr.steps, raw, pdr.start_x_m, pdr.start_y_m);
+  Recording rec = read_recording(a.positional()[0], format);
+  PdrResult pdr = run_pdr(rec, options);
+  if (plan) move_to_plan_frame(plan->up_azimuth_deg, rec, pdr);
+  std::vector<double> raw(pdr.steps.size()), sgyr(pdr.steps.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    raw[i] = pdr.steps[i].heading_raw_deg;
+    sgyr[i] = pdr.steps[i].gyro_z_sum_deg;
+  }
+  const Track raw_track = dead_reckon(pdr.steps, raw, pdr.start_x_m, pdr.start_y_m);
 
-  std::filesystem::create_directories(*out_dir);
-  write_file_atomically(*out_dir + "/steps.csv", steps_csv(pdr, track));
   nlohmann::json summary;
   summary["recording"] = describe_recording(rec);
   summary["pdr"] = describe_pdr(pdr);
-  summary["warnings"] = describe_warnings(rec, pdr);
+  if (plan) summary["plan"] = {{"path", *a.get("plan")}, {"name", plan->name}, {"up_azimuth_deg", plan->up_azimuth_deg}};
+  std::optional<HeadingMethodsResult> methods;
+  std::optional<MethodTracks> tracks;
+  nlohmann::json warnings = describe_warnings(rec, pdr);
+  if (directions) {
+    methods = run_heading_methods(raw, sgyr, *directions, method_opts);
+    tracks = method_tracks(pdr.steps, *methods, pdr.start_x_m, pdr.start_y_m);
+    summary["options"] = describe_options(method_opts, *directions);
+    summary["methods"] = describe_methods(*methods, pdr, *tracks, rec.truth);
+    summary["segments"] = describe_segments(*methods);
+  } else {
+    warnings.push_back("no corridor directions (--directions or --plan): the heading methods did not run");
+  }
+  summary["warnings"] = warnings;
+
+  std::filesystem::create_directories(*out_dir);
+  write_file_atomically(*out_dir + "/steps.csv",
+                        steps_csv(pdr, raw_track, methods ? &*methods : nullptr, tracks ? &*tracks : nullptr));
+  if (methods) write_file_atomically(*out_dir + "/kf_trace.csv", kf_trace_csv(*methods));
   write_file_atomically(*out_dir + "/summary.json", summary.dump(2) + "\n");
-  for (const auto& w : summary["warnings"]) std::cerr << w.get<std::string>() << '\n';
-  std::cerr << pdr.steps.size() << " steps, " << summary["pdr"]["distance_m"].get<double>() << " m -> " << *out_dir
-            << '\n';
+  for (const auto& w : warnings) std::cerr << w.get<std::string>() << '\n';
+  std::cerr << pdr.steps.size() << " steps, " << summary["pdr"]["distance_m"].get<double>() << " m";
+  if (methods && !rec.truth.empty()) {
+    std::cerr << "; mean position error";
+    for (const char* m : {"ohd", "ghd", "lhd", "khd"}) {
+      std::cerr << ' ' << m << ' ' << format_fixed(summary["methods"][m]["position_error_m"]["mean"].get<double>(), 2);
+    }
+    std::cerr << " m";
+  }
+  std::cerr << " -> " << *out_dir << '\n';
   return 0;
 }
 

@@ -11,7 +11,9 @@ namespace {
 constexpr const char* kUsage =
     "usage: headway-cli COMMAND [options]   (headway-cli COMMAND --help for its options)\n"
     "commands:\n"
-    "  run LOG --out DIR       PDR and the heading methods on a recording\n";
+    "  run LOG --out DIR       PDR and the heading methods on a recording\n"
+    "  headings STEPS.csv --directions LIST --out OUT.csv\n"
+    "                          the four heading methods on per-step headings and gyro sums\n";
 }
 
 int main(int argc, char** argv) {
@@ -24,6 +26,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (command == "run") return headway::cli::command_run(args);
+    if (command == "headings") return headway::cli::command_headings(args);
     std::cerr << "headway-cli: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const headway::cli::UsageError& e) {
@@ -31,6 +34,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const headway::InputError& e) {
     std::cerr << e.what() << '\n';
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "headway-cli " << command << ": error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "headway-cli " << command << ": error: " << e.what() << '\n';

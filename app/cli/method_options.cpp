@@ -1,0 +1,166 @@
+#include "method_options.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "headway/file_output.hpp"
+
+namespace headway::cli {
+
+const char* const kMethodOptionsHelp =
+    "  --directions LIST     corridor directions, degrees in [0, 360), e.g. 125,90,0,270\n"
+    "  --turn-threshold T    eq. 7 turn threshold, degrees of z-gyro per step (default 10)\n"
+    "  --train-steps N       training steps per straight segment (default 10)\n"
+    "  --gate G              largest |corridor - mean heading| for a fit, degrees (default 15)\n"
+    "  --kf-p0 P0            initial Kalman covariance diagonal, deg^2 (default 1000)\n"
+    "  --kf-q Q              Kalman process noise, deg^2 (default 1e-4)\n"
+    "  --kf-r R              Kalman measurement noise, deg^2 (default 1e-4)\n";
+
+HeadingMethodOptions method_options(const Arguments& a) {
+  HeadingMethodOptions o;
+  if (auto v = a.number("turn-threshold")) o.turn_threshold_deg = *v;
+  if (auto v = a.number("train-steps")) {
+    if (*v < 1 || *v != std::floor(*v)) throw UsageError("--train-steps must be a whole number of at least 1");
+    o.train_steps = static_cast<std::size_t>(*v);
+  }
+  if (auto v = a.number("gate")) o.gate_deg = *v;
+  if (auto v = a.number("kf-p0")) o.kf_p0 = *v;
+  if (auto v = a.number("kf-q")) o.kf_q = *v;
+  if (auto v = a.number("kf-r")) o.kf_r = *v;
+  try {
+    validate(o);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  return o;
+}
+
+std::optional<std::vector<double>> directions_option(const Arguments& a) {
+  auto d = a.list("directions");
+  if (!d) return std::nullopt;
+  try {
+    validate_directions(*d);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--directions: ") + e.what());
+  }
+  return d;
+}
+
+MethodTracks method_tracks(const std::vector<Step>& steps, const HeadingMethodsResult& r, double x0, double y0) {
+  return {dead_reckon(steps, r.ohd_deg, x0, y0), dead_reckon(steps, r.ghd_deg, x0, y0),
+          dead_reckon(steps, r.lhd_deg, x0, y0), dead_reckon(steps, r.khd_deg, x0, y0)};
+}
+
+std::string method_heading_header() { return "turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,lhd_delta_deg,khd_delta_deg"; }
+
+std::string method_heading_cells(const HeadingMethodsResult& r, std::size_t i) {
+  auto opt = [](const std::optional<double>& v) { return v ? format_fixed(*v, 4) : std::string(); };
+  return std::string(r.turning[i] ? "1" : "0") + ',' + format_fixed(r.ohd_deg[i], 4) + ',' +
+         format_fixed(r.ghd_deg[i], 4) + ',' + format_fixed(r.lhd_deg[i], 4) + ',' + format_fixed(r.khd_deg[i], 4) +
+         ',' + opt(r.lhd_delta_deg[i]) + ',' + opt(r.khd_delta_deg[i]);
+}
+
+std::string method_position_header() { return "x_ohd_m,y_ohd_m,x_ghd_m,y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m"; }
+
+std::string method_position_cells(const MethodTracks& t, std::size_t i) {
+  std::string out;
+  for (const Track* tr : {&t.ohd, &t.ghd, &t.lhd, &t.khd}) {
+    if (!out.empty()) out += ',';
+    out += format_fixed(tr->x_m[i], 4) + ',' + format_fixed(tr->y_m[i], 4);
+  }
+  return out;
+}
+
+std::string kf_trace_csv(const HeadingMethodsResult& r) {
+  std::string out =
+      "segment,step,update,p_a,p_b,p_c,p_d,p_e,innovation_deg,innovation_variance,a_deg,b_deg,c_deg,d_deg,e_deg\n";
+  char buf[64];
+  auto num = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return std::string(buf);
+  };
+  for (const KalmanTraceRow& k : r.kf_trace) {
+    out += std::to_string(k.segment) + ',' + std::to_string(k.step) + ',' + std::to_string(k.update);
+    for (int j = 0; j < 5; ++j) out += ',' + num(k.p_diagonal(j));
+    out += ',' + num(k.innovation_deg) + ',' + num(k.innovation_variance);
+    for (int j = 0; j < 5; ++j) out += ',' + num(k.x.x(j));
+    out += '\n';
+  }
+  return out;
+}
+
+namespace {
+nlohmann::json stats_json(const ErrorStats& s) {
+  return {{"count", s.count}, {"min", s.min}, {"mean", s.mean}, {"max", s.max},
+          {"std", s.std},     {"rmse", s.rmse}, {"p75", s.p75}};
+}
+}  // namespace
+
+nlohmann::json describe_methods(const HeadingMethodsResult& r, const PdrResult& pdr, const MethodTracks& tracks,
+                                std::span<const TruthPoint> truth) {
+  nlohmann::json out;
+  const std::map<std::string, std::pair<const std::vector<double>*, const Track*>> methods = {
+      {"ohd", {&r.ohd_deg, &tracks.ohd}},
+      {"ghd", {&r.ghd_deg, &tracks.ghd}},
+      {"lhd", {&r.lhd_deg, &tracks.lhd}},
+      {"khd", {&r.khd_deg, &tracks.khd}}};
+  for (const auto& [name, data] : methods) {
+    nlohmann::json m;
+    if (!truth.empty()) {
+      m["position_error_m"] = stats_json(error_stats(position_errors_m(timed_track(pdr, *data.second), truth)));
+    } else {
+      m["position_error_m"] = nullptr;
+    }
+    nlohmann::json segs = nlohmann::json::array();
+    std::map<double, std::vector<double>> per_direction;
+    for (const SegmentHeadingError& e : segment_heading_errors(r, *data.first)) {
+      segs.push_back({{"segment", e.segment}, {"direction_deg", e.direction_deg}, {"steps", e.steps},
+                      {"mean_abs_deg", e.mean_abs_deg}, {"max_abs_deg", e.max_abs_deg},
+                      {"min_abs_deg", e.min_abs_deg}});
+      const StraightSegment& seg = r.segments[e.segment];
+      for (std::size_t i = seg.first_step; i <= seg.last_step; ++i) {
+        per_direction[e.direction_deg].push_back(std::abs(std::remainder((*data.first)[i] - e.direction_deg, 360.0)));
+      }
+    }
+    m["heading_error_per_segment"] = segs;
+    nlohmann::json dirs = nlohmann::json::array();
+    for (const auto& [d, errs] : per_direction) {
+      const ErrorStats s = error_stats(errs);
+      dirs.push_back({{"direction_deg", d}, {"steps", s.count}, {"mean_abs_deg", s.mean}, {"max_abs_deg", s.max},
+                      {"min_abs_deg", s.min}});
+    }
+    m["heading_error_per_direction"] = dirs;
+    out[name] = m;
+  }
+  return out;
+}
+
+nlohmann::json describe_segments(const HeadingMethodsResult& r) {
+  nlohmann::json segs = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    const StraightSegment& s = r.segments[k];
+    nlohmann::json j = {{"segment", k}, {"first_step", s.first_step}, {"last_step", s.last_step},
+                        {"training_steps", s.training_steps.size()}, {"fitted", s.fitted}};
+    j["mean_heading_deg"] = s.mean_heading_deg ? nlohmann::json(*s.mean_heading_deg) : nlohmann::json();
+    j["direction_deg"] = s.direction_deg ? nlohmann::json(*s.direction_deg) : nlohmann::json();
+    if (s.fitted) {
+      j["lhd_coefficients_deg"] = {s.lhd.a(), s.lhd.b(), s.lhd.c(), s.lhd.d(), s.lhd.e()};
+      j["khd_coefficients_deg"] = {s.khd.a(), s.khd.b(), s.khd.c(), s.khd.d(), s.khd.e()};
+    }
+    segs.push_back(j);
+  }
+  return segs;
+}
+
+nlohmann::json describe_options(const HeadingMethodOptions& o, std::span<const double> directions) {
+  return {{"directions_deg", std::vector<double>(directions.begin(), directions.end())},
+          {"turn_threshold_deg", o.turn_threshold_deg},
+          {"train_steps", o.train_steps},
+          {"gate_deg", o.gate_deg},
+          {"kf_p0", o.kf_p0},
+          {"kf_q", o.kf_q},
+          {"kf_r", o.kf_r}};
+}
+
+}  // namespace headway::cli

@@ -1,0 +1,48 @@
+#pragma once
+// The heading-method options shared by `run` and `headings`, and the columns both write.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "headway/heading_methods.hpp"
+#include "headway/metrics.hpp"
+#include "headway/pdr.hpp"
+
+namespace headway::cli {
+
+inline const std::set<std::string> kMethodOptionNames = {"directions", "turn-threshold", "train-steps", "gate",
+                                                         "kf-p0", "kf-q", "kf-r"};
+
+extern const char* const kMethodOptionsHelp;
+
+HeadingMethodOptions method_options(const Arguments& a);
+
+/// --directions as a validated list, or nullopt when not given.
+std::optional<std::vector<double>> directions_option(const Arguments& a);
+
+/// The per-method positions of eq. 5 for the four methods, in the order ohd, ghd, lhd, khd.
+struct MethodTracks {
+  Track ohd, ghd, lhd, khd;
+};
+MethodTracks method_tracks(const std::vector<Step>& steps, const HeadingMethodsResult& r, double x0, double y0);
+
+/// "turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,lhd_delta_deg,khd_delta_deg"
+std::string method_heading_header();
+std::string method_heading_cells(const HeadingMethodsResult& r, std::size_t i);
+/// "x_ohd_m,y_ohd_m,...,x_khd_m,y_khd_m"
+std::string method_position_header();
+std::string method_position_cells(const MethodTracks& t, std::size_t i);
+
+/// kf_trace.csv: one row per Kalman update.
+std::string kf_trace_csv(const HeadingMethodsResult& r);
+
+/// summary.json's "methods" (position errors against the truth, heading errors per segment) and
+/// "segments".
+nlohmann::json describe_methods(const HeadingMethodsResult& r, const PdrResult& pdr, const MethodTracks& tracks,
+                                std::span<const TruthPoint> truth);
+nlohmann::json describe_segments(const HeadingMethodsResult& r);
+nlohmann::json describe_options(const HeadingMethodOptions& o, std::span<const double> directions);
+
+}  // namespace headway::cli
