@@ -17,6 +17,9 @@ headway_test(headway_numerics_tests
   core/test_signal.cpp
   core/test_step_detection.cpp
   core/test_heading_sources.cpp
+  core/test_heading_methods.cpp
+  core/test_metrics.cpp
+  core/test_plan.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)

@@ -14,8 +14,8 @@ KalmanUpdate HeadingKalman::update(double xi_deg, double z_deg) {
   u.innovation_deg = z_deg - h.dot(coeffs_.x.transpose());
   coeffs_.x += u.gain * u.innovation_deg;
   const Matrix5 i_kh = Matrix5::Identity() - u.gain * h;
-  p_ = i_kh * p_ * i_kh.transpose() + r_ * u.gain * u.gain.transpose();
-  p_ = 0.5 * (p_ + p_.transpose());  // remove rounding asymmetry
+  const Matrix5 joseph = i_kh * p_ * i_kh.transpose() + r_ * u.gain * u.gain.transpose();
+  p_ = 0.5 * (joseph + joseph.transpose());  // exactly symmetric (no aliasing: joseph is a copy)
   return u;
 }
 

@@ -88,3 +88,70 @@ TEST(CliRun, UsageErrorsExitWith2) {
   EXPECT_NE(r.output.find("--step-k: not a number"), std::string::npos) << r.output;
   EXPECT_EQ(run_cli("run x.txt --out /tmp/x --bogus 1").status, 2);
 }
+
+TEST(CliRun, HeadingMethodsOnARealRecording) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir out;
+  const Result r = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " +
+                           out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto lines = lines_of(read_file(out.file("steps.csv")));
+  EXPECT_EQ(lines[0],
+            "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m,turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,"
+            "lhd_delta_deg,khd_delta_deg,x_ohd_m,y_ohd_m,x_ghd_m,y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m");
+  const auto trace = lines_of(read_file(out.file("kf_trace.csv")));
+  ASSERT_GT(trace.size(), 10u);
+  EXPECT_EQ(trace[0].rfind("segment,step,update,p_a,p_b,p_c,p_d,p_e,innovation_deg", 0), 0u);
+  const auto s = nlohmann::json::parse(read_file(out.file("summary.json")));
+  for (const char* m : {"ohd", "ghd", "lhd", "khd"}) {
+    const auto& e = s["methods"][m]["position_error_m"];
+    EXPECT_EQ(e["count"].get<int>(), 12) << m;
+    EXPECT_LE(e["min"].get<double>(), e["mean"].get<double>());
+    EXPECT_LE(e["mean"].get<double>(), e["max"].get<double>());
+    EXPECT_LE(e["p75"].get<double>(), e["max"].get<double>());
+    EXPECT_TRUE(s["methods"][m]["heading_error_per_segment"].is_array());
+  }
+  EXPECT_EQ(s["options"]["train_steps"], 10);
+}
+
+TEST(CliHeadings, WritesTheSpecifiedColumns) {
+  TempDir dir;
+  std::string csv = "step,heading_deg,gyro_z_sum_deg,length_m,extra\n";
+  for (int i = 0; i < 14; ++i) {
+    csv += std::to_string(i) + ',' + (i % 2 ? "358" : "3") + ',' + (i == 12 ? "40" : "0.5") + ",0.7,x\n";
+  }
+  write_file(dir.file("steps.csv"), csv);
+  const Result r = run_cli("headings " + dir.file("steps.csv") + " --directions 0,90,180,270 --out " +
+                           dir.file("out.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto lines = lines_of(read_file(dir.file("out.csv")));
+  ASSERT_EQ(lines.size(), 15u);
+  EXPECT_EQ(lines[0],
+            "step,turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,lhd_delta_deg,khd_delta_deg,x_ohd_m,y_ohd_m,x_ghd_m,"
+            "y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m");
+  EXPECT_EQ(lines[1].rfind("0,0,3.0000,0.0000,3.0000,3.0000,,,", 0), 0u) << lines[1];  // no correction yet
+  EXPECT_EQ(lines[13].rfind("12,1,3.0000,3.0000,3.0000,3.0000,,,", 0), 0u) << lines[13];  // turning
+  // step 9 is the 10th training step: corrected
+  EXPECT_EQ(lines[10].find(",,"), std::string::npos) << lines[10];
+}
+
+TEST(CliHeadings, BadInputExitsWith2) {
+  TempDir dir;
+  write_file(dir.file("nohead.csv"), "step,gyro_z_sum_deg\n0,1\n");
+  write_file(dir.file("nan.csv"), "heading_deg,gyro_z_sum_deg\n10,1\nabc,2\n");
+  write_file(dir.file("ok.csv"), "heading_deg,gyro_z_sum_deg\n10,1\n");
+  Result r = run_cli("headings " + dir.file("nohead.csv") + " --directions 0 --out " + dir.file("o.csv"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("no 'heading_deg' column"), std::string::npos) << r.output;
+  r = run_cli("headings " + dir.file("nan.csv") + " --directions 0 --out " + dir.file("o.csv"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("nan.csv:3"), std::string::npos) << r.output;
+  r = run_cli("headings " + dir.file("ok.csv") + " --directions , --out " + dir.file("o.csv"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("empty"), std::string::npos) << r.output;
+  r = run_cli("headings " + dir.file("ok.csv") + " --directions 0,360 --out " + dir.file("o.csv"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("outside [0, 360)"), std::string::npos) << r.output;
+  r = run_cli("headings " + dir.file("ok.csv") + " --directions 0,x --out " + dir.file("o.csv"));
+  EXPECT_EQ(r.status, 2);
+}
