@@ -1,6 +1,7 @@
 #include "headway/text_scan.hpp"
 
 #include <array>
+#include <cstdint>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -74,9 +75,46 @@ std::string to_lower(std::string_view s) {
   return out;
 }
 
+namespace {
+
+// Clinger's fast path: "[-]digits[.digits]" with at most 15 significant digits is an exact integer
+// divided by an exact power of ten, so one correctly rounded division gives the correctly rounded
+// result, the same as from_chars. Anything else (exponents, long mantissas) takes from_chars.
+bool parse_simple_decimal(std::string_view s, char point, double& out) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) negative = s[i++] == '-';
+  std::uint64_t mantissa = 0;
+  int digits = 0, fraction_digits = 0;
+  bool any = false, seen_point = false;
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c >= '0' && c <= '9') {
+      any = true;
+      if (mantissa == 0 && c == '0' && !seen_point) continue;  // leading zeros
+      if (++digits > 15) return false;
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+      if (seen_point) ++fraction_digits;
+    } else if (c == point && !seen_point) {
+      seen_point = true;
+    } else {
+      return false;
+    }
+  }
+  if (!any) return false;
+  const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];
+  out = negative ? -v : v;
+  return true;
+}
+
+}  // namespace
+
 NumberStatus parse_number(std::string_view text, double& out, bool decimal_comma) {
   std::string_view s = trim(text);
   if (s.empty()) return NumberStatus::empty;
+  if (parse_simple_decimal(s, '.', out)) return NumberStatus::ok;
+  if (decimal_comma && parse_simple_decimal(s, ',', out)) return NumberStatus::ok;
   std::array<char, 64> buf{};
   if (decimal_comma && s.find(',') != std::string_view::npos) {
     if (s.size() >= buf.size()) return NumberStatus::invalid;
