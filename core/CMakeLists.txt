@@ -23,6 +23,8 @@ add_library(headway_core STATIC
   src/metrics.cpp
   src/plan.cpp
   src/plan_frame.cpp
+  src/simulator.cpp
+  src/analysis.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

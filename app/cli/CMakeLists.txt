@@ -3,6 +3,7 @@ add_executable(headway-cli
   arguments.cpp
   command_run.cpp
   command_headings.cpp
+  command_simulate.cpp
   method_options.cpp
   output_files.cpp
 )

@@ -63,15 +63,17 @@ int command_headings(const std::vector<std::string>& args) {
 
   const HeadingMethodsResult r = run_heading_methods(xi, sgyr, *directions, options);
   std::string csv = "step," + method_heading_header();
-  std::optional<MethodTracks> tracks;
+  std::array<Track, 4> positions;
+  const MethodTracks tracks{&positions[0], &positions[1], &positions[2], &positions[3]};
   if (length_col) {
-    tracks = method_tracks(steps, r, 0.0, 0.0);
+    positions = {dead_reckon(steps, r.ohd_deg, 0, 0), dead_reckon(steps, r.ghd_deg, 0, 0),
+                 dead_reckon(steps, r.lhd_deg, 0, 0), dead_reckon(steps, r.khd_deg, 0, 0)};
     csv += ',' + method_position_header();
   }
   csv += '\n';
   for (std::size_t i = 0; i < xi.size(); ++i) {
     csv += std::to_string(i) + ',' + method_heading_cells(r, i);
-    if (tracks) csv += ',' + method_position_cells(*tracks, i);
+    if (length_col) csv += ',' + method_position_cells(tracks, i);
     csv += '\n';
   }
   const auto parent = std::filesystem::path(*out).parent_path();

@@ -4,10 +4,10 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "headway/analysis.hpp"
 #include "headway/file_output.hpp"
 #include "headway/pdr.hpp"
 #include "headway/plan.hpp"
-#include "headway/plan_frame.hpp"
 #include "headway/read_recording.hpp"
 #include "method_options.hpp"
 #include "output_files.hpp"
@@ -85,51 +85,41 @@ int command_run(const std::vector<std::string>& args) {
     format = parse_recording_format(*f);
     if (!format) throw UsageError("--format must be ipin, msilc, phyphox, sensor-logger or csv, not '" + *f + "'");
   }
-  const PdrOptions options = pdr_options(a);
-  const HeadingMethodOptions method_opts = method_options(a);
-  std::optional<std::vector<double>> directions = directions_option(a);
-  std::optional<Plan> plan;
-  if (auto p = a.get("plan")) {
-    plan = read_plan(*p);
-    if (!directions) directions = plan_directions_deg(*plan);
-  }
+  AnalysisOptions options;
+  options.pdr = pdr_options(a);
+  options.methods = method_options(a);
+  options.directions_deg = directions_option(a);
+  if (auto p = a.get("plan")) options.plan = read_plan(*p);
 
-  Recording rec = read_recording(a.positional()[0], format);
-  PdrResult pdr = run_pdr(rec, options);
-  if (plan) move_to_plan_frame(plan->up_azimuth_deg, rec, pdr);
-  std::vector<double> raw(pdr.steps.size()), sgyr(pdr.steps.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    raw[i] = pdr.steps[i].heading_raw_deg;
-    sgyr[i] = pdr.steps[i].gyro_z_sum_deg;
-  }
-  const Track raw_track = dead_reckon(pdr.steps, raw, pdr.start_x_m, pdr.start_y_m);
+  const Analysis an = analyse(read_recording(a.positional()[0], format), options);
+  const PdrResult& pdr = an.pdr;
 
   nlohmann::json summary;
-  summary["recording"] = describe_recording(rec);
+  summary["recording"] = describe_recording(an.recording);
   summary["pdr"] = describe_pdr(pdr);
-  if (plan) summary["plan"] = {{"path", *a.get("plan")}, {"name", plan->name}, {"up_azimuth_deg", plan->up_azimuth_deg}};
-  std::optional<HeadingMethodsResult> methods;
-  std::optional<MethodTracks> tracks;
-  nlohmann::json warnings = describe_warnings(rec, pdr);
-  if (directions) {
-    methods = run_heading_methods(raw, sgyr, *directions, method_opts);
-    tracks = method_tracks(pdr.steps, *methods, pdr.start_x_m, pdr.start_y_m);
-    summary["options"] = describe_options(method_opts, *directions);
-    summary["methods"] = describe_methods(*methods, pdr, *tracks, rec.truth);
-    summary["segments"] = describe_segments(*methods);
+  if (options.plan) {
+    summary["plan"] = {{"path", *a.get("plan")}, {"name", options.plan->name},
+                       {"up_azimuth_deg", options.plan->up_azimuth_deg}};
+  }
+  nlohmann::json warnings = describe_warnings(an.recording, pdr);
+  const MethodTracks tracks{&an.ohd.track, &an.ghd.track, &an.lhd.track, &an.khd.track};
+  if (an.methods) {
+    summary["options"] = describe_options(options.methods, an.directions_deg);
+    summary["methods"] = describe_methods(an);
+    summary["segments"] = describe_segments(*an.methods);
   } else {
     warnings.push_back("no corridor directions (--directions or --plan): the heading methods did not run");
   }
   summary["warnings"] = warnings;
 
   std::filesystem::create_directories(*out_dir);
-  write_file_atomically(*out_dir + "/steps.csv",
-                        steps_csv(pdr, raw_track, methods ? &*methods : nullptr, tracks ? &*tracks : nullptr));
-  if (methods) write_file_atomically(*out_dir + "/kf_trace.csv", kf_trace_csv(*methods));
+  write_file_atomically(*out_dir + "/steps.csv", steps_csv(pdr, an.raw_track, an.methods ? &*an.methods : nullptr,
+                                                           an.methods ? &tracks : nullptr));
+  if (an.methods) write_file_atomically(*out_dir + "/kf_trace.csv", kf_trace_csv(*an.methods));
   write_file_atomically(*out_dir + "/summary.json", summary.dump(2) + "\n");
   for (const auto& w : warnings) std::cerr << w.get<std::string>() << '\n';
   std::cerr << pdr.steps.size() << " steps, " << summary["pdr"]["distance_m"].get<double>() << " m";
-  if (methods && !rec.truth.empty()) {
+  if (an.methods && !an.recording.truth.empty()) {
     std::cerr << "; mean position error";
     for (const char* m : {"ohd", "ghd", "lhd", "khd"}) {
       std::cerr << ' ' << m << ' ' << format_fixed(summary["methods"][m]["position_error_m"]["mean"].get<double>(), 2);

@@ -7,5 +7,6 @@ namespace headway::cli {
 /// Each command returns the process exit status: 0 success, 2 bad input or usage.
 int command_run(const std::vector<std::string>& args);
 int command_headings(const std::vector<std::string>& args);
+int command_simulate(const std::vector<std::string>& args);
 
 }  // namespace headway::cli

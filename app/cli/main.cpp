@@ -13,7 +13,9 @@ constexpr const char* kUsage =
     "commands:\n"
     "  run LOG --out DIR       PDR and the heading methods on a recording\n"
     "  headings STEPS.csv --directions LIST --out OUT.csv\n"
-    "                          the four heading methods on per-step headings and gyro sums\n";
+    "                          the four heading methods on per-step headings and gyro sums\n"
+    "  simulate --scenario NAME --out DIR\n"
+    "                          a simulated walk (IPIN logfile, plan, truth) with known truth\n";
 }
 
 int main(int argc, char** argv) {
@@ -27,6 +29,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return headway::cli::command_run(args);
     if (command == "headings") return headway::cli::command_headings(args);
+    if (command == "simulate") return headway::cli::command_simulate(args);
     std::cerr << "headway-cli: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const headway::cli::UsageError& e) {

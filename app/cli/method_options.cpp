@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "headway/angles.hpp"
 #include "headway/file_output.hpp"
 
 namespace headway::cli {
@@ -47,11 +48,6 @@ std::optional<std::vector<double>> directions_option(const Arguments& a) {
   return d;
 }
 
-MethodTracks method_tracks(const std::vector<Step>& steps, const HeadingMethodsResult& r, double x0, double y0) {
-  return {dead_reckon(steps, r.ohd_deg, x0, y0), dead_reckon(steps, r.ghd_deg, x0, y0),
-          dead_reckon(steps, r.lhd_deg, x0, y0), dead_reckon(steps, r.khd_deg, x0, y0)};
-}
-
 std::string method_heading_header() { return "turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,lhd_delta_deg,khd_delta_deg"; }
 
 std::string method_heading_cells(const HeadingMethodsResult& r, std::size_t i) {
@@ -65,7 +61,7 @@ std::string method_position_header() { return "x_ohd_m,y_ohd_m,x_ghd_m,y_ghd_m,x
 
 std::string method_position_cells(const MethodTracks& t, std::size_t i) {
   std::string out;
-  for (const Track* tr : {&t.ohd, &t.ghd, &t.lhd, &t.khd}) {
+  for (const Track* tr : t) {
     if (!out.empty()) out += ',';
     out += format_fixed(tr->x_m[i], 4) + ',' + format_fixed(tr->y_m[i], 4);
   }
@@ -97,30 +93,21 @@ nlohmann::json stats_json(const ErrorStats& s) {
 }
 }  // namespace
 
-nlohmann::json describe_methods(const HeadingMethodsResult& r, const PdrResult& pdr, const MethodTracks& tracks,
-                                std::span<const TruthPoint> truth) {
+nlohmann::json describe_methods(const Analysis& a) {
   nlohmann::json out;
-  const std::map<std::string, std::pair<const std::vector<double>*, const Track*>> methods = {
-      {"ohd", {&r.ohd_deg, &tracks.ohd}},
-      {"ghd", {&r.ghd_deg, &tracks.ghd}},
-      {"lhd", {&r.lhd_deg, &tracks.lhd}},
-      {"khd", {&r.khd_deg, &tracks.khd}}};
-  for (const auto& [name, data] : methods) {
+  for (Method method : kMethods) {
+    const MethodResult& r = a.result(method);
     nlohmann::json m;
-    if (!truth.empty()) {
-      m["position_error_m"] = stats_json(error_stats(position_errors_m(timed_track(pdr, *data.second), truth)));
-    } else {
-      m["position_error_m"] = nullptr;
-    }
+    m["position_error_m"] = r.position_error_m ? stats_json(*r.position_error_m) : nlohmann::json();
     nlohmann::json segs = nlohmann::json::array();
     std::map<double, std::vector<double>> per_direction;
-    for (const SegmentHeadingError& e : segment_heading_errors(r, *data.first)) {
+    for (const SegmentHeadingError& e : r.segment_heading_errors) {
       segs.push_back({{"segment", e.segment}, {"direction_deg", e.direction_deg}, {"steps", e.steps},
                       {"mean_abs_deg", e.mean_abs_deg}, {"max_abs_deg", e.max_abs_deg},
                       {"min_abs_deg", e.min_abs_deg}});
-      const StraightSegment& seg = r.segments[e.segment];
+      const StraightSegment& seg = a.methods->segments[e.segment];
       for (std::size_t i = seg.first_step; i <= seg.last_step; ++i) {
-        per_direction[e.direction_deg].push_back(std::abs(std::remainder((*data.first)[i] - e.direction_deg, 360.0)));
+        per_direction[e.direction_deg].push_back(std::abs(angle_diff(r.heading_deg[i], e.direction_deg)));
       }
     }
     m["heading_error_per_segment"] = segs;
@@ -131,7 +118,7 @@ nlohmann::json describe_methods(const HeadingMethodsResult& r, const PdrResult& 
                       {"min_abs_deg", s.min}});
     }
     m["heading_error_per_direction"] = dirs;
-    out[name] = m;
+    out[to_string(method)] = m;
   }
   return out;
 }

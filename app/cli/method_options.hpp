@@ -1,13 +1,14 @@
 #pragma once
 // The heading-method options shared by `run` and `headings`, and the columns both write.
 #include <nlohmann/json.hpp>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "arguments.hpp"
+#include "headway/analysis.hpp"
 #include "headway/heading_methods.hpp"
-#include "headway/metrics.hpp"
 #include "headway/pdr.hpp"
 
 namespace headway::cli {
@@ -22,11 +23,8 @@ HeadingMethodOptions method_options(const Arguments& a);
 /// --directions as a validated list, or nullopt when not given.
 std::optional<std::vector<double>> directions_option(const Arguments& a);
 
-/// The per-method positions of eq. 5 for the four methods, in the order ohd, ghd, lhd, khd.
-struct MethodTracks {
-  Track ohd, ghd, lhd, khd;
-};
-MethodTracks method_tracks(const std::vector<Step>& steps, const HeadingMethodsResult& r, double x0, double y0);
+/// The positions of the four methods, in the order ohd, ghd, lhd, khd.
+using MethodTracks = std::array<const Track*, 4>;
 
 /// "turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,lhd_delta_deg,khd_delta_deg"
 std::string method_heading_header();
@@ -38,10 +36,9 @@ std::string method_position_cells(const MethodTracks& t, std::size_t i);
 /// kf_trace.csv: one row per Kalman update.
 std::string kf_trace_csv(const HeadingMethodsResult& r);
 
-/// summary.json's "methods" (position errors against the truth, heading errors per segment) and
-/// "segments".
-nlohmann::json describe_methods(const HeadingMethodsResult& r, const PdrResult& pdr, const MethodTracks& tracks,
-                                std::span<const TruthPoint> truth);
+/// summary.json's "methods" (position errors against the truth, heading errors per segment and
+/// per direction) and "segments".
+nlohmann::json describe_methods(const Analysis& a);
 nlohmann::json describe_segments(const HeadingMethodsResult& r);
 nlohmann::json describe_options(const HeadingMethodOptions& o, std::span<const double> directions);
 

@@ -12,7 +12,11 @@
 namespace headway {
 using nlohmann::json;
 
-double Corridor::direction_deg() const { return wrap360(rad_to_deg(std::atan2(x1_m - x0_m, y1_m - y0_m))); }
+double Corridor::direction_deg() const {
+  // Rounded to 1e-9° so that a corridor drawn at 125° reads 125, not 125.00000000000001.
+  const double d = wrap360(rad_to_deg(std::atan2(x1_m - x0_m, y1_m - y0_m)));
+  return wrap360(std::round(d * 1e9) / 1e9);
+}
 
 std::vector<double> plan_directions_deg(const Plan& plan) {
   std::vector<double> d;

@@ -1,0 +1,45 @@
+// headway-cli simulate --scenario NAME --out DIR [--seed N]: a simulated walk with known truth.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "headway/file_output.hpp"
+#include "headway/simulator.hpp"
+
+namespace headway::cli {
+
+int command_simulate(const std::vector<std::string>& args) {
+  const Arguments a(args, {"scenario", "out", "seed"}, {"help"});
+  std::string names;
+  for (const auto& n : paper_scenario_names()) names += (names.empty() ? "" : ", ") + n;
+  const std::string usage = "usage: headway-cli simulate --scenario NAME --out DIR [--seed N]\n  scenarios: " + names + "\n";
+  if (a.has("help")) {
+    std::cout << usage;
+    return 0;
+  }
+  const auto name = a.get("scenario");
+  const auto out = a.get("out");
+  if (!name || !out) throw UsageError("simulate needs --scenario and --out\n" + usage);
+  SimScenario s;
+  try {
+    s = paper_scenario(*name);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string(e.what()) + "\n" + usage);
+  }
+  if (auto seed = a.number("seed")) {
+    if (*seed < 0 || *seed != std::floor(*seed)) throw UsageError("--seed must be a whole number >= 0");
+    s.seed = static_cast<std::uint64_t>(*seed);
+  }
+  const SimResult r = simulate_walk(s);
+  std::filesystem::create_directories(*out);
+  write_file_atomically(*out + "/walk.txt", r.ipin_log);
+  write_plan(*out + "/plan.json", r.plan);
+  write_file_atomically(*out + "/truth.csv", r.truth_csv);
+  std::cerr << "scenario " << *name << ": " << r.steps << " steps, " << r.reference_points.size()
+            << " reference points -> " << *out << '\n';
+  return 0;
+}
+
+}  // namespace headway::cli

@@ -1,0 +1,49 @@
+#pragma once
+// One analysis of a recording: the PDR chain, the four heading methods, their trajectories and
+// their accuracy against the truth. What `headway-cli run`, the paper reproduction and the GUI
+// compute; they differ only in what they show.
+#include <optional>
+#include <vector>
+
+#include "headway/heading_methods.hpp"
+#include "headway/metrics.hpp"
+#include "headway/pdr.hpp"
+#include "headway/plan.hpp"
+#include "headway/recording.hpp"
+
+namespace headway {
+
+enum class Method { ohd, ghd, lhd, khd };
+inline constexpr Method kMethods[] = {Method::ohd, Method::ghd, Method::lhd, Method::khd};
+const char* to_string(Method m);
+
+struct AnalysisOptions {
+  PdrOptions pdr;
+  HeadingMethodOptions methods;
+  std::optional<std::vector<double>> directions_deg;  ///< overrides the plan's
+  std::optional<Plan> plan;
+};
+
+struct MethodResult {
+  std::vector<double> heading_deg;
+  Track track;
+  std::optional<ErrorStats> position_error_m;  ///< when the recording has truth
+  std::vector<double> position_errors_m;       ///< at each truth point from the start on
+  std::vector<SegmentHeadingError> segment_heading_errors;
+};
+
+struct Analysis {
+  Recording recording;  ///< moved into the plan frame when a plan is given
+  PdrResult pdr;
+  Track raw_track;      ///< positions with the raw heading
+  std::vector<double> directions_deg;            ///< empty when none were given
+  std::optional<HeadingMethodsResult> methods;   ///< when directions were given
+  MethodResult ohd, ghd, lhd, khd;               ///< empty when no directions
+
+  const MethodResult& result(Method m) const;
+};
+
+/// Throws InputError (the recording lacks what the options need) or std::invalid_argument.
+Analysis analyse(Recording recording, const AnalysisOptions& options);
+
+}  // namespace headway
