@@ -23,6 +23,7 @@ set(HEADWAY_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE P
     "Folder of the shared third-party recordings used by the real-data tests")
 
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(HEADWAY_BUILD_TESTS)

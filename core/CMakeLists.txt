@@ -25,6 +25,7 @@ add_library(headway_core STATIC
   src/plan_frame.cpp
   src/simulator.cpp
   src/analysis.cpp
+  src/paper_reproduction.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

@@ -20,10 +20,11 @@ headway_test(headway_numerics_tests
   core/test_heading_methods.cpp
   core/test_metrics.cpp
   core/test_plan.cpp
+  core/test_simulator.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
-headway_test(headway_cli_tests cli/test_cli_run.cpp)
+headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_sample_data.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
 add_dependencies(headway_cli_tests headway-cli)

@@ -4,7 +4,9 @@ add_executable(headway-cli
   command_run.cpp
   command_headings.cpp
   command_simulate.cpp
+  command_reproduce.cpp
+  command_plan_image.cpp
   method_options.cpp
   output_files.cpp
 )
-target_link_libraries(headway-cli PRIVATE headway_core headway_warnings)
+target_link_libraries(headway-cli PRIVATE headway_core headway_widgets headway_warnings)

@@ -11,12 +11,16 @@
 namespace headway::cli {
 
 int command_simulate(const std::vector<std::string>& args) {
-  const Arguments a(args, {"scenario", "out", "seed"}, {"help"});
+  const Arguments a(args, {"scenario", "out", "seed"}, {"help", "list"});
   std::string names;
   for (const auto& n : paper_scenario_names()) names += (names.empty() ? "" : ", ") + n;
-  const std::string usage = "usage: headway-cli simulate --scenario NAME --out DIR [--seed N]\n  scenarios: " + names + "\n";
+  const std::string usage = "usage: headway-cli simulate --scenario NAME --out DIR [--seed N] | --list\n  scenarios: " + names + "\n";
   if (a.has("help")) {
     std::cout << usage;
+    return 0;
+  }
+  if (a.has("list")) {
+    for (const auto& n : paper_scenario_names()) std::cout << n << '\n';
     return 0;
   }
   const auto name = a.get("scenario");

@@ -8,5 +8,7 @@ namespace headway::cli {
 int command_run(const std::vector<std::string>& args);
 int command_headings(const std::vector<std::string>& args);
 int command_simulate(const std::vector<std::string>& args);
+int command_reproduce(const std::vector<std::string>& args);
+int command_plan_image(const std::vector<std::string>& args);
 
 }  // namespace headway::cli

@@ -1,4 +1,5 @@
 // headway-cli: Headway's command line. Thin: it parses, calls core, writes files.
+#include <QGuiApplication>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,7 +16,10 @@ constexpr const char* kUsage =
     "  headings STEPS.csv --directions LIST --out OUT.csv\n"
     "                          the four heading methods on per-step headings and gyro sums\n"
     "  simulate --scenario NAME --out DIR\n"
-    "                          a simulated walk (IPIN logfile, plan, truth) with known truth\n";
+    "                          a simulated walk (IPIN logfile, plan, truth) with known truth\n"
+    "  reproduce --out FILE.md the paper's Tables 1-5 on the simulated scenarios\n"
+    "  plan-image PLAN.json --out IMAGE.png\n"
+    "                          draws the plan's corridors and places the image in the plan\n";
 }
 
 int main(int argc, char** argv) {
@@ -30,6 +34,13 @@ int main(int argc, char** argv) {
     if (command == "run") return headway::cli::command_run(args);
     if (command == "headings") return headway::cli::command_headings(args);
     if (command == "simulate") return headway::cli::command_simulate(args);
+    if (command == "reproduce") return headway::cli::command_reproduce(args);
+    if (command == "plan-image") {
+      // Qt draws offscreen: no display is needed.
+      if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+      QGuiApplication app(argc, argv);
+      return headway::cli::command_plan_image(args);
+    }
     std::cerr << "headway-cli: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const headway::cli::UsageError& e) {

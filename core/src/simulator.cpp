@@ -17,7 +17,47 @@ struct SimStep {
   double t0_s, period_s, length_m;
   double heading0_deg, turn_deg;  ///< walking direction at the step's start, and its change over the step
   bool starts_turn = false;       ///< the first step of a turn: the walker is at a corner
+  std::size_t leg = 0;
 };
+
+// The corridors of the walk: for each leg the line at the leg's nominal direction through the
+// walker's mean position on its straight steps; corners where consecutive lines meet.
+std::vector<Corridor> corridors_along(const SimScenario& s, const std::vector<Eigen::Vector2d>& leg_mean,
+                                      Eigen::Vector2d start, Eigen::Vector2d end) {
+  const std::size_t n = s.legs.size();
+  std::vector<Eigen::Vector2d> dir(n);
+  for (std::size_t l = 0; l < n; ++l) {
+    dir[l] = {std::sin(deg_to_rad(s.legs[l].heading_deg)), std::cos(deg_to_rad(s.legs[l].heading_deg))};
+  }
+  auto project = [&](std::size_t l, const Eigen::Vector2d& p) { return leg_mean[l] + dir[l] * dir[l].dot(p - leg_mean[l]); };
+  std::vector<Eigen::Vector2d> corner(n + 1);
+  corner[0] = project(0, start);
+  corner[n] = project(n - 1, end);
+  for (std::size_t l = 1; l < n; ++l) {
+    Eigen::Matrix2d m;
+    m << dir[l - 1], -dir[l];
+    if (std::abs(m.determinant()) < 1e-6) {  // parallel legs (a U-turn): meet half-way
+      corner[l] = 0.5 * (project(l - 1, leg_mean[l]) + leg_mean[l]);
+    } else {
+      const Eigen::Vector2d ts = m.colPivHouseholderQr().solve(leg_mean[l] - leg_mean[l - 1]);
+      corner[l] = leg_mean[l - 1] + ts(0) * dir[l - 1];
+    }
+  }
+  std::vector<Corridor> out;
+  for (std::size_t l = 0; l < n; ++l) {
+    Corridor c;
+    c.name = "leg " + std::to_string(l + 1);
+    c.x0_m = corner[l].x();
+    c.y0_m = corner[l].y();
+    // The end point is placed along the nominal direction so the corridor's direction is exact.
+    const double len = std::max(1.0, dir[l].dot(corner[l + 1] - corner[l]));
+    c.x1_m = c.x0_m + len * dir[l].x();
+    c.y1_m = c.y0_m + len * dir[l].y();
+    c.both_ways = false;  // the paper's D holds the walked directions
+    out.push_back(c);
+  }
+  return out;
+}
 
 // Level frame (x right, y forward, z up) -> device frame, phone flat with the top of the screen
 // forward, pitched about x and rolled about y.
@@ -48,7 +88,7 @@ std::vector<SimStep> plan_steps(const SimScenario& s, std::mt19937_64& rng) {
       const int n = std::clamp(wanted, 1, std::max(1, straight - 1));
       for (int k = 0; k < n; ++k) {
         const double p = period();
-        steps.push_back({t, p, 0.85 * length(), wrap360(heading + delta * k / n), delta / n, k == 0});
+        steps.push_back({t, p, 0.85 * length(), wrap360(heading + delta * k / n), delta / n, k == 0, l});
         t += p;
       }
       straight -= n;
@@ -56,7 +96,7 @@ std::vector<SimStep> plan_steps(const SimScenario& s, std::mt19937_64& rng) {
     }
     for (int k = 0; k < straight; ++k) {
       const double p = period();
-      steps.push_back({t, p, length(), heading, 0.0, false});
+      steps.push_back({t, p, length(), heading, 0.0, false, l});
       t += p;
     }
   }
@@ -94,8 +134,10 @@ SimResult simulate_walk(const SimScenario& s) {
   double x = 0.0, y = 0.0, fused = 0.0, walked_m = 0.0, next_ref_m = s.reference_spacing_m;
   double prev_phone_heading = steps.front().heading0_deg;
   std::size_t k = 0, last_corner = 0;
+  std::vector<Eigen::Vector2d> leg_sum(s.legs.size(), Eigen::Vector2d::Zero());
+  std::vector<double> leg_count(s.legs.size(), 0.0);
   auto add_reference = [&](double t) {
-    r.reference_points.push_back({t, x, y});
+    r.reference_points.push_back({t, x, y, 0.0});
     double lat = 0, lon = 0, h = 0;
     enu.Reverse(x, y, 0.0, lat, lon, h);
     std::snprintf(line, sizeof line, "POSI;%.4f;%zu;%.12f;%.12f;4;1\n", t, r.reference_points.size(), lat, lon);
@@ -110,30 +152,35 @@ SimResult simulate_walk(const SimScenario& s) {
     double heading = st.heading0_deg;  // standing before the first step, or during a pause
     if (walking) heading = wrap360(st.heading0_deg + st.turn_deg * phase);
     else if (t >= st.t0_s + st.period_s) heading = wrap360(st.heading0_deg + st.turn_deg);
-    if (i == 0) add_reference(t);
-    if (walking && st.starts_turn && k != last_corner) {  // at a corner: surveyed
-      last_corner = k;
-      add_reference(t);
-    }
     if (walking) {
       const double v = st.length_m / st.period_s;
       x += v * dt * std::sin(deg_to_rad(heading));
       y += v * dt * std::cos(deg_to_rad(heading));
       walked_m += v * dt;
-      if (walked_m >= next_ref_m) {
-        next_ref_m += s.reference_spacing_m;
-        add_reference(t);
-      }
     }
-    r.trajectory.push_back({t, x, y});
+    if (walking && st.turn_deg == 0.0) {
+      leg_sum[st.leg] += Eigen::Vector2d(x, y);
+      leg_count[st.leg] += 1.0;
+    }
+    // Reference points, as a surveyor marks them: the start, every corner, and every
+    // reference_spacing_m of walking.
+    if (i == 0) {
+      add_reference(t);
+    } else if (walking && st.starts_turn && k != last_corner) {
+      last_corner = k;
+      add_reference(t);
+    } else if (walking && walked_m >= next_ref_m) {
+      next_ref_m += s.reference_spacing_m;
+      add_reference(t);
+    }
+    // The phone yaws with the stride (a left and a right step: one sway period per two steps).
+    const double stride_phase = walking ? (static_cast<double>(k % 2) + phase) / 2.0 : 0.0;
+    const double phone_heading = wrap360(heading + (walking ? s.sway_deg * std::sin(2 * std::numbers::pi * stride_phase) : 0.0));
+    r.trajectory.push_back({t, x, y, phone_heading});
     if (i % static_cast<std::size_t>(std::max(1.0, std::round(s.rate_hz / 10.0))) == 0) {
       std::snprintf(line, sizeof line, "%.2f,%.4f,%.4f,%.3f\n", t, x, y, heading);
       r.truth_csv += line;
     }
-
-    // The phone yaws with the stride (a left and a right step: one sway period per two steps).
-    const double stride_phase = walking ? (static_cast<double>(k % 2) + phase) / 2.0 : 0.0;
-    const double phone_heading = wrap360(heading + (walking ? s.sway_deg * std::sin(2 * std::numbers::pi * stride_phase) : 0.0));
     const double yaw_rate_dps = angle_diff(phone_heading, prev_phone_heading) / dt;  // clockwise
     prev_phone_heading = phone_heading;
 
@@ -187,22 +234,12 @@ SimResult simulate_walk(const SimScenario& s) {
   }
   add_reference(static_cast<double>(n - 1) * dt);
 
-  // The plan: one corridor along each leg's true centre line, walked both ways.
   r.plan.name = s.name;
-  double cx = 0.0, cy = 0.0;
+  std::vector<Eigen::Vector2d> leg_mean(s.legs.size());
   for (std::size_t l = 0; l < s.legs.size(); ++l) {
-    Corridor c;
-    c.name = "leg " + std::to_string(l + 1);
-    const double len_m = s.legs[l].steps * s.step_length_m;
-    c.x0_m = cx;
-    c.y0_m = cy;
-    cx += len_m * std::sin(deg_to_rad(s.legs[l].heading_deg));
-    cy += len_m * std::cos(deg_to_rad(s.legs[l].heading_deg));
-    c.x1_m = cx;
-    c.y1_m = cy;
-    c.both_ways = false;  // the paper's D holds the walked directions
-    r.plan.corridors.push_back(c);
+    leg_mean[l] = leg_count[l] > 0 ? Eigen::Vector2d(leg_sum[l] / leg_count[l]) : Eigen::Vector2d(x, y);
   }
+  r.plan.corridors = corridors_along(s, leg_mean, {0.0, 0.0}, {x, y});
   return r;
 }
 

@@ -63,7 +63,8 @@ std::vector<SimWalker> paper_walkers();
 SimScenario with_walker(SimScenario s, const SimWalker& w);
 
 struct SimTruthPoint {
-  double t_s, x_m, y_m;
+  double t_s = 0.0, x_m = 0.0, y_m = 0.0;
+  double heading_deg = 0.0;  ///< the phone's true azimuth (the walking direction plus the stride's sway)
 };
 
 struct SimResult {

@@ -1,0 +1,97 @@
+// The simulator's invariants (issue 4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "headway/angles.hpp"
+#include "headway/heading_methods.hpp"
+#include "headway/heading_sources.hpp"
+#include "headway/pdr.hpp"
+#include "headway/read_recording.hpp"
+#include "headway/simulator.hpp"
+
+using namespace headway;
+
+TEST(Simulator, DetectedStepsEqualSimulatedSteps) {
+  for (const std::string& name : paper_scenario_names()) {
+    const SimResult sim = simulate_walk(paper_scenario(name));
+    const Recording rec = read_ipin_log(sim.ipin_log, name);
+    const PdrResult pdr = run_pdr(rec);
+    EXPECT_NEAR(static_cast<double>(pdr.steps.size()), sim.steps, 0.01 * sim.steps) << name;
+  }
+}
+
+TEST(Simulator, StepLengthsFollowTheWalkersK) {
+  SimScenario s = paper_scenario("rectangle-3rd-floor");
+  const SimResult sim = simulate_walk(s);
+  const PdrResult pdr = run_pdr(read_ipin_log(sim.ipin_log, "sim"));
+  double detected = 0.0;
+  for (const auto& st : pdr.steps) detected += st.length_m;
+  double truth = 0.0;
+  for (std::size_t i = 1; i < sim.trajectory.size(); ++i) {
+    truth += std::hypot(sim.trajectory[i].x_m - sim.trajectory[i - 1].x_m, sim.trajectory[i].y_m - sim.trajectory[i - 1].y_m);
+  }
+  EXPECT_NEAR(detected, truth, 0.03 * truth);  // the walker's K equals the default: lengths agree
+}
+
+TEST(Simulator, SameSeedSameBytesOtherSeedOtherBytes) {
+  SimScenario s = paper_scenario("b-to-c-5th-floor");
+  const SimResult a = simulate_walk(s);
+  const SimResult b = simulate_walk(s);
+  EXPECT_EQ(a.ipin_log, b.ipin_log);
+  EXPECT_EQ(a.truth_csv, b.truth_csv);
+  s.seed += 1;
+  EXPECT_NE(simulate_walk(s).ipin_log, a.ipin_log);
+}
+
+TEST(Simulator, ReferencePointsLieOnTheTruePath) {
+  const SimResult sim = simulate_walk(paper_scenario("sessi-4th-floor"));
+  const Recording rec = read_ipin_log(sim.ipin_log, "sim");
+  ASSERT_EQ(rec.truth.size(), sim.reference_points.size());
+  ASSERT_GE(rec.truth.size(), 20u);
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < rec.truth.size(); ++k) {
+    const SimTruthPoint& ref = sim.reference_points[k];
+    while (j + 1 < sim.trajectory.size() && sim.trajectory[j].t_s < ref.t_s - 1e-9) ++j;
+    EXPECT_NEAR(sim.trajectory[j].x_m, ref.x_m, 1e-9);
+    EXPECT_NEAR(sim.trajectory[j].y_m, ref.y_m, 1e-9);
+    // through the logfile: latitude/longitude back to metres
+    EXPECT_NEAR(rec.truth[k].x_m, ref.x_m, 0.01);
+    EXPECT_NEAR(rec.truth[k].y_m, ref.y_m, 0.01);
+    EXPECT_NEAR(rec.truth[k].t_s, ref.t_s, 1e-4);
+  }
+}
+
+TEST(Simulator, CompassErrorWithoutAnomaliesFitsTheFiveTermModel) {
+  // The circle at a corner shows the compass every heading.
+  SimScenario s = paper_scenario("circle-at-corner");
+  s.anomalies.clear();
+  s.mag_noise_ut = 0.0;
+  s.accel_noise_mps2 = 0.0;
+  s.tilt_jitter_deg = 0.0;
+  const SimResult sim = simulate_walk(s);
+  const Recording rec = read_ipin_log(sim.ipin_log, "sim");
+  DiagnosticSink sink;
+  const ImuGrid grid = make_imu_grid(rec, sink);
+  const Attitude att = estimate_attitude(grid);
+  const std::vector<double> compass = compass_heading_deg(grid, att);
+  std::vector<double> xi, err;
+  for (std::size_t i = 0; i < grid.t_s.size(); i += 5) {
+    const auto idx = static_cast<std::size_t>(std::llround(grid.t_s[i] * s.rate_hz));
+    if (idx >= sim.trajectory.size()) break;
+    xi.push_back(compass[i]);
+    err.push_back(angle_diff(sim.trajectory[idx].heading_deg, compass[i]));
+  }
+  const HeadingErrorCoefficients fit = fit_least_squares(xi, err);
+  double raw_sq = 0.0, res_sq = 0.0;
+  for (std::size_t k = 0; k < xi.size(); ++k) {
+    raw_sq += err[k] * err[k];
+    const double res = err[k] - heading_correction_deg(fit, xi[k]);
+    res_sq += res * res;
+  }
+  const double raw_rms = std::sqrt(raw_sq / static_cast<double>(xi.size()));
+  const double res_rms = std::sqrt(res_sq / static_cast<double>(xi.size()));
+  EXPECT_GT(raw_rms, 3.0);   // the compass is wrong by degrees (hard and soft iron, tilt)
+  EXPECT_LT(res_rms, 1.0);   // and the five-term model explains it
+  EXPECT_LT(res_rms, 0.15 * raw_rms);
+}
