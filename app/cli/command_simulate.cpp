@@ -11,10 +11,10 @@
 namespace headway::cli {
 
 int command_simulate(const std::vector<std::string>& args) {
-  const Arguments a(args, {"scenario", "out", "seed"}, {"help", "list"});
+  const Arguments a(args, {"scenario", "out", "seed", "rate-hz"}, {"help", "list"});
   std::string names;
   for (const auto& n : paper_scenario_names()) names += (names.empty() ? "" : ", ") + n;
-  const std::string usage = "usage: headway-cli simulate --scenario NAME --out DIR [--seed N] | --list\n  scenarios: " + names + "\n";
+  const std::string usage = "usage: headway-cli simulate --scenario NAME --out DIR [--seed N] [--rate-hz HZ] | --list\n  scenarios: " + names + "\n";
   if (a.has("help")) {
     std::cout << usage;
     return 0;
@@ -35,6 +35,10 @@ int command_simulate(const std::vector<std::string>& args) {
   if (auto seed = a.number("seed")) {
     if (*seed < 0 || *seed != std::floor(*seed)) throw UsageError("--seed must be a whole number >= 0");
     s.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (auto rate = a.number("rate-hz")) {
+    if (*rate < 10 || *rate > 1000) throw UsageError("--rate-hz must be in [10, 1000]");
+    s.rate_hz = *rate;
   }
   const SimResult r = simulate_walk(s);
   std::filesystem::create_directories(*out);

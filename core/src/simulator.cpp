@@ -264,8 +264,8 @@ SimScenario paper_scenario(const std::string& name) {
     s.legs = {{90.0, 45}, {180.0, 33, 360.0, 11}, {270.0, 45}, {0.0, 25}};
     s.seed = 14;
   } else if (name == "b-to-c-5th-floor") {
-    // Section 4.3: B → C, three obvious right turns.
-    s.legs = {{0.0, 40}, {90.0, 30}, {180.0, 20}, {270.0, 40}};
+    // Section 4.3: B → C, three obvious right turns; the walker stops for 4 s before the third leg.
+    s.legs = {{0.0, 40}, {90.0, 30}, {180.0, 20, 0.0, -1, 4.0}, {270.0, 40}};
     s.anomalies.push_back({10.0, 20.0, 2.0, {-5.0, 6.0, 2.0}});
     s.seed = 5;
   } else if (name == "c-to-b-5th-floor") {

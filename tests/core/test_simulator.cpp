@@ -95,3 +95,23 @@ TEST(Simulator, CompassErrorWithoutAnomaliesFitsTheFiveTermModel) {
   EXPECT_LT(res_rms, 1.0);   // and the five-term model explains it
   EXPECT_LT(res_rms, 0.15 * raw_rms);
 }
+
+TEST(Simulator, UTurnCircleAndStopsAtOtherRates) {
+  SimScenario s;
+  s.name = "u-turn";
+  s.legs = {{90.0, 20}, {270.0, 20, 0.0, 4, 6.0}, {0.0, 20, -360.0, 10}};  // U-turn, stop 6 s, left circle
+  s.rate_hz = 50.0;
+  s.leg_offset_sd_deg = 0.0;  // the U-turn is then exactly +180° (wrap180 keeps +180)
+  const SimResult sim = simulate_walk(s);
+  const PdrResult pdr = run_pdr(read_ipin_log(sim.ipin_log, "u"));
+  EXPECT_NEAR(static_cast<double>(pdr.steps.size()), sim.steps, 0.01 * sim.steps + 0.5);
+  // No step is detected during the stop: the longest gap between steps is about the pause.
+  double longest = 0.0;
+  for (std::size_t i = 1; i < pdr.steps.size(); ++i) longest = std::max(longest, pdr.steps[i].t_start_s - pdr.steps[i - 1].t_s);
+  EXPECT_NEAR(longest, 6.0, 0.6);
+  // The turns show in the accumulated gyro: +180° (the U-turn), then +90° − 360° (a right angle
+  // turned the long way round, with a full circle): −90° in all, give or take the gyro bias.
+  double turn = 0.0;
+  for (const auto& st : pdr.steps) turn += st.gyro_z_sum_deg;
+  EXPECT_NEAR(turn, 180.0 + 90.0 - 360.0, 15.0);
+}
