@@ -26,6 +26,8 @@ add_library(headway_core STATIC
   src/simulator.cpp
   src/analysis.cpp
   src/paper_reproduction.cpp
+  src/project.cpp
+  src/trajectory_io.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

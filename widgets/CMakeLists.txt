@@ -1,7 +1,15 @@
-# headway_widgets: Qt drawing of what core computes (plan images now; the plots and the map later).
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui)
+# headway_widgets: Qt drawing of what core computes: the plan image, the analysis plots
+# (QCustomPlot), their export and the HTML report. The GUI and `headway-cli export` share them.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg)
+find_package(QCustomPlotQt6 REQUIRED)
 add_library(headway_widgets STATIC
   src/plan_painter.cpp
+  src/method_style.cpp
+  src/analysis_plots.cpp
+  src/figure_export.cpp
+  src/html_report.cpp
 )
 target_include_directories(headway_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(headway_widgets PUBLIC headway_core Qt6::Core Qt6::Gui PRIVATE headway_warnings)
+target_link_libraries(headway_widgets
+  PUBLIC headway_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE headway_warnings)

@@ -8,5 +8,7 @@ add_executable(headway-cli
   command_plan_image.cpp
   method_options.cpp
   output_files.cpp
+  run_request.cpp
+  run_outputs.cpp
 )
 target_link_libraries(headway-cli PRIVATE headway_core headway_widgets headway_warnings)

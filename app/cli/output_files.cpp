@@ -44,7 +44,7 @@ nlohmann::json describe_pdr(const PdrResult& pdr) {
     ++integrated;
   }
   return {{"heading_source", to_string(pdr.heading_source)},
-          {"imu_grid_rate_hz", pdr.signals.rate_hz},
+          {"imu_grid_rate_hz", pdr.series.rate_hz},
           {"steps", pdr.steps.size()},
           {"steps_after_start", integrated},
           {"distance_m", distance},

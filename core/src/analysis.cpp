@@ -40,7 +40,10 @@ Analysis analyse(Recording recording, const AnalysisOptions& o) {
   Analysis a;
   a.recording = std::move(recording);
   a.pdr = run_pdr(a.recording, o.pdr);
-  if (o.plan) move_to_plan_frame(o.plan->up_azimuth_deg, a.recording, a.pdr);
+  if (o.plan) {
+    move_to_plan_frame(o.plan->up_azimuth_deg, a.recording, a.pdr);
+    a.up_azimuth_deg = o.plan->up_azimuth_deg;
+  }
   std::vector<double> raw(a.pdr.steps.size()), sgyr(a.pdr.steps.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
     raw[i] = a.pdr.steps[i].heading_raw_deg;

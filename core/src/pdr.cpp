@@ -85,12 +85,12 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   }
   if (r.steps.empty()) sink.warn(rec.source_path, 0, "no steps detected");
 
-  r.signals.rate_hz = grid.rate_hz;
-  r.signals.t_s = grid.t_s;
-  r.signals.acc_dynamic_mps2 = att.acc_dynamic_mps2;
-  r.signals.acc_filtered_mps2 = std::move(det.filtered_mps2);
-  r.signals.heading_deg = std::move(heading);
-  r.signals.yaw_rate_cw_dps = att.yaw_rate_cw_dps;
+  r.series.rate_hz = grid.rate_hz;
+  r.series.t_s = grid.t_s;
+  r.series.acc_dynamic_mps2 = att.acc_dynamic_mps2;
+  r.series.acc_filtered_mps2 = std::move(det.filtered_mps2);
+  r.series.heading_deg = std::move(heading);
+  r.series.yaw_rate_cw_dps = att.yaw_rate_cw_dps;
   r.warnings = sink.take();
   return r;
 }

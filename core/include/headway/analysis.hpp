@@ -37,6 +37,7 @@ struct Analysis {
   PdrResult pdr;
   Track raw_track;      ///< positions with the raw heading
   std::vector<double> directions_deg;            ///< empty when none were given
+  double up_azimuth_deg = 0.0;                   ///< the plan's up, clockwise from north (0 without a plan)
   std::optional<HeadingMethodsResult> methods;   ///< when directions were given
   MethodResult ohd, ghd, lhd, khd;               ///< empty when no directions
 

@@ -46,7 +46,7 @@ struct PdrResult {
   HeadingSource heading_source = HeadingSource::device;
   double start_x_m = 0.0, start_y_m = 0.0, start_time_s = 0.0;
   std::vector<Step> steps;
-  PdrSignals signals;
+  PdrSignals series;  ///< the per-sample signals behind the steps (named series: Qt reserves "signals")
   std::vector<Diagnostic> warnings;
 };
 

@@ -1,0 +1,64 @@
+#include "run_request.hpp"
+
+#include "headway/plan.hpp"
+#include "method_options.hpp"
+
+namespace headway::cli {
+
+std::set<std::string> run_value_options() {
+  std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k",
+                             "start",  "start-time",     "plan",        "trajectory-format"};
+  s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
+  return s;
+}
+
+const char* const kRunOptionsHelp =
+    "  --format F            ipin | msilc | phyphox | sensor-logger | csv (default: detected)\n"
+    "  --heading-source S    device | compass | fused (default: device where the log has it, else fused)\n"
+    "  --declination DEG     magnetic declination added to headings, degrees east (default 0)\n"
+    "  --fusion-weight W     eq. 6 weight of the compass per IMU sample (default 0.02)\n"
+    "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.45)\n"
+    "  --start X,Y           start position, metres (default: the first truth point)\n"
+    "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n"
+    "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n"
+    "  --trajectory-format tum  also write each method's trajectory in the TUM format\n";
+
+RunRequest run_request(const Arguments& a) {
+  RunRequest r;
+  if (auto f = a.get("format")) {
+    r.format = parse_recording_format(*f);
+    if (!r.format) throw UsageError("--format must be ipin, msilc, phyphox, sensor-logger or csv, not '" + *f + "'");
+  }
+  PdrOptions& o = r.options.pdr;
+  if (auto v = a.number("step-k")) {
+    if (*v <= 0) throw UsageError("--step-k must be positive");
+    o.step_k = *v;
+  }
+  if (auto v = a.get("heading-source")) {
+    o.heading_source = parse_heading_source(*v);
+    if (!o.heading_source) throw UsageError("--heading-source must be device, compass or fused, not '" + *v + "'");
+  }
+  if (auto v = a.number("declination")) o.declination_deg = *v;
+  if (auto v = a.number("fusion-weight")) {
+    if (*v < 0 || *v > 1) throw UsageError("--fusion-weight must be in [0, 1]");
+    o.fusion_weight = *v;
+  }
+  if (auto v = a.pair("start")) {
+    o.start_x_m = v->first;
+    o.start_y_m = v->second;
+  }
+  if (auto v = a.number("start-time")) o.start_time_s = *v;
+  r.options.methods = method_options(a);
+  r.options.directions_deg = directions_option(a);
+  if (auto p = a.get("plan")) {
+    r.plan_path = *p;
+    r.options.plan = read_plan(*p);
+  }
+  if (auto t = a.get("trajectory-format")) {
+    if (*t != "tum") throw UsageError("--trajectory-format must be tum, not '" + *t + "'");
+    r.tum = true;
+  }
+  return r;
+}
+
+}  // namespace headway::cli

@@ -1,0 +1,34 @@
+#pragma once
+// A Headway project (.headway, JSON): the recording, the plan with its corridors, the options and
+// the GUI's view state. Paths are stored relative to the project file's folder when they can be.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "headway/analysis.hpp"
+#include "headway/recording.hpp"
+
+namespace headway {
+
+struct Project {
+  std::string recording_path;                  ///< as stored: relative to the project folder, or absolute
+  std::optional<RecordingFormat> format;       ///< forced format, else detected
+  std::optional<Plan> plan;                    ///< embedded; its image path relative to the project folder
+  std::optional<std::vector<double>> directions_deg;  ///< typed directions, used instead of the plan's
+  PdrOptions pdr;
+  HeadingMethodOptions methods;
+  nlohmann::json view = nlohmann::json::object();  ///< the GUI's state, kept as it is
+};
+
+std::string project_to_json(const Project& p);
+/// Throws InputError naming `path` and what is wrong.
+Project project_from_json(const std::string& text, const std::string& path);
+Project read_project(const std::string& path);
+void write_project(const std::string& path, const Project& p);  ///< atomically
+
+/// The recording's path resolved against the project file's folder.
+std::string resolve_project_path(const std::string& project_file, const std::string& stored);
+
+AnalysisOptions analysis_options(const Project& p);
+
+}  // namespace headway

@@ -1,0 +1,107 @@
+#pragma once
+// The plots of an analysis, each a QCustomPlot: the GUI embeds them, `headway-cli export` renders
+// the very same widgets offscreen. They draw what core computed; they compute nothing.
+#include <QImage>
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <qcustomplot.h>
+
+#include "headway/analysis.hpp"
+
+namespace headway::widgets {
+
+/// What a plot needs besides the analysis.
+struct PlotContext {
+  QString title;                 ///< names the recording
+  std::optional<Plan> plan;      ///< corridors (and the floor image's placement)
+  QImage floor_image;            ///< the plan's image, null when none
+  std::array<bool, 4> visible{true, true, true, true};  ///< per method, in kMethods order
+  bool visible_method(Method m) const { return visible[static_cast<std::size_t>(m)]; }
+};
+
+class AnalysisPlot : public QCustomPlot {
+ public:
+  explicit AnalysisPlot(QWidget* parent = nullptr);
+  /// Clears and draws the analysis.
+  virtual void show_analysis(const Analysis& a, const PlotContext& ctx) = 0;
+  /// File name stem of the exported figure ("trajectories", "headings", ...).
+  virtual QString figure_name() const = 0;
+  /// Called before rendering at a given size (the map keeps metres square).
+  virtual void prepare_for_size(int /*width*/, int /*height*/) {}
+
+ protected:
+  void reset(const QString& title);
+  void set_axis_titles(const QString& x, const QString& y);
+
+ private:
+  QCPTextElement* title_ = nullptr;
+};
+
+/// Trajectories over the floor plan: the floor image, corridors, truth and its reference points,
+/// each method, the start point. Metres, x right, y up, equal scale.
+class TrajectoryPlot : public AnalysisPlot {
+ public:
+  using AnalysisPlot::AnalysisPlot;
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  QString figure_name() const override { return QStringLiteral("trajectories"); }
+  void prepare_for_size(int width, int height) override;
+};
+
+/// Headings over step: raw, the four methods, the corridor directions, turning steps, training windows.
+class HeadingPlot : public AnalysisPlot {
+ public:
+  using AnalysisPlot::AnalysisPlot;
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  QString figure_name() const override { return QStringLiteral("headings"); }
+};
+
+/// The Kalman covariance convergence: the five diagonal entries of P over the updates, log scale (Figure 6).
+class CovariancePlot : public AnalysisPlot {
+ public:
+  using AnalysisPlot::AnalysisPlot;
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  QString figure_name() const override { return QStringLiteral("kalman_covariance"); }
+};
+
+/// The coefficients A…E over the updates (Figure 7).
+class CoefficientPlot : public AnalysisPlot {
+ public:
+  using AnalysisPlot::AnalysisPlot;
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  QString figure_name() const override { return QStringLiteral("kalman_coefficients"); }
+};
+
+/// The correction δ per step of LHD and KHD.
+class CorrectionPlot : public AnalysisPlot {
+ public:
+  using AnalysisPlot::AnalysisPlot;
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  QString figure_name() const override { return QStringLiteral("corrections"); }
+};
+
+/// The position error against the truth over time, per method.
+class PositionErrorPlot : public AnalysisPlot {
+ public:
+  using AnalysisPlot::AnalysisPlot;
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  QString figure_name() const override { return QStringLiteral("position_error"); }
+};
+
+/// The raw signals: acceleration with the detected peaks and valleys, the yaw rate, the heading.
+class SignalsPlot : public AnalysisPlot {
+ public:
+  using AnalysisPlot::AnalysisPlot;
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  QString figure_name() const override { return QStringLiteral("signals"); }
+
+ private:
+  QCPAxisRect* gyro_rect_ = nullptr;
+  QCPAxisRect* heading_rect_ = nullptr;
+};
+
+/// One of each plot, in the order they are exported.
+std::vector<std::unique_ptr<AnalysisPlot>> make_all_plots();
+
+}  // namespace headway::widgets

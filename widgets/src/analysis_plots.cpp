@@ -1,0 +1,425 @@
+#include "headway/widgets/analysis_plots.hpp"
+
+#include <cmath>
+
+#include "headway/angles.hpp"
+#include "headway/widgets/method_style.hpp"
+
+namespace headway::widgets {
+namespace {
+
+QVector<double> qvec(const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); }
+
+// Azimuths plotted in [0, 360) with a gap (NaN) where the series wraps across north.
+void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                       const QString& name, QCPAxis* key = nullptr, QCPAxis* value = nullptr) {
+  QVector<double> xs, ys;
+  xs.reserve(x.size() * 2);
+  ys.reserve(y.size() * 2);
+  for (qsizetype i = 0; i < x.size(); ++i) {
+    if (i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
+      xs.push_back(0.5 * (x[i] + x[i - 1]));
+      ys.push_back(std::nan(""));
+    }
+    xs.push_back(x[i]);
+    ys.push_back(y[i]);
+  }
+  QCPGraph* g = plot->addGraph(key, value);
+  g->setData(xs, ys, true);
+  g->setPen(pen);
+  g->setName(name);
+}
+
+QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                    const QString& name) {
+  auto* c = new QCPCurve(plot->xAxis, plot->yAxis);
+  QVector<double> t(x.size());
+  for (qsizetype i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i);
+  c->setData(t, x, y, true);
+  c->setPen(pen);
+  c->setName(name);
+  return c;
+}
+
+void style_axis_rect(QCPAxisRect* r) {
+  for (QCPAxis* ax : r->axes()) {
+    ax->grid()->setSubGridVisible(false);
+    ax->grid()->setPen(QPen(QColor(220, 220, 220), 0, Qt::DotLine));
+  }
+}
+
+// Step indices to x values of a per-step series.
+QVector<double> step_axis(std::size_t n) {
+  QVector<double> x(static_cast<qsizetype>(n));
+  for (qsizetype i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i);
+  return x;
+}
+
+}  // namespace
+
+AnalysisPlot::AnalysisPlot(QWidget* parent) : QCustomPlot(parent) {
+  plotLayout()->insertRow(0);
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() + 1.5);
+  f.setBold(true);
+  title_ = new QCPTextElement(this, QString(), f);
+  plotLayout()->addElement(0, 0, title_);
+  QFont lf = font();
+  lf.setPointSizeF(std::max(6.0, lf.pointSizeF() - 1.0));
+  legend->setFont(lf);
+  legend->setBrush(QColor(255, 255, 255, 220));
+  legend->setVisible(true);
+  setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  setNoAntialiasingOnDrag(true);
+  style_axis_rect(axisRect());
+}
+
+void AnalysisPlot::reset(const QString& title) {
+  clearPlottables();
+  clearItems();
+  title_->setText(title);
+  yAxis->setScaleType(QCPAxis::stLinear);
+  yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+}
+
+void AnalysisPlot::set_axis_titles(const QString& x, const QString& y) {
+  xAxis->setLabel(x);
+  yAxis->setLabel(y);
+}
+
+// --- trajectories --------------------------------------------------------------------------
+void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": trajectories"));
+  set_axis_titles(QStringLiteral("x (m, east or plan right)"), QStringLiteral("y (m, north or plan up)"));
+  if (ctx.plan && ctx.plan->image && !ctx.floor_image.isNull()) {
+    const FloorImage& im = *ctx.plan->image;
+    auto* pix = new QCPItemPixmap(this);
+    pix->setPixmap(QPixmap::fromImage(ctx.floor_image));
+    pix->setScaled(true, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+    pix->topLeft->setCoords(-im.origin_x_px * im.metres_per_pixel, im.origin_y_px * im.metres_per_pixel);
+    pix->bottomRight->setCoords((ctx.floor_image.width() - im.origin_x_px) * im.metres_per_pixel,
+                                (im.origin_y_px - ctx.floor_image.height()) * im.metres_per_pixel);
+    pix->setLayer(QStringLiteral("background"));
+    pix->setClipToAxisRect(true);
+  }
+  if (ctx.plan) {
+    bool first = true;
+    for (const Corridor& c : ctx.plan->corridors) {
+      QCPCurve* cc = add_curve(this, {c.x0_m, c.x1_m}, {c.y0_m, c.y1_m}, QPen(kCorridorColor, 1.2, Qt::DashLine),
+                               QStringLiteral("corridor centre lines"));
+      if (!first) cc->removeFromLegend();
+      first = false;
+    }
+  }
+  if (!a.recording.truth.empty()) {
+    QVector<double> x, y;
+    for (const TruthPoint& p : a.recording.truth) {
+      x.push_back(p.x_m);
+      y.push_back(p.y_m);
+    }
+    QCPCurve* t = add_curve(this, x, y, QPen(kTruthColor, 1.5), QStringLiteral("truth (reference points)"));
+    t->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, kTruthColor, Qt::white, 6));
+  }
+  auto track_curve = [&](const Track& tr, const QPen& pen, const QString& name) {
+    QVector<double> x{a.pdr.start_x_m}, y{a.pdr.start_y_m};
+    for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) {
+      if (!a.pdr.steps[i].integrated) continue;
+      x.push_back(tr.x_m[i]);
+      y.push_back(tr.y_m[i]);
+    }
+    add_curve(this, x, y, pen, name);
+  };
+  if (a.methods) {
+    for (Method m : kMethods) {
+      if (ctx.visible_method(m)) track_curve(a.result(m).track, QPen(method_color(m), 1.8), method_label(m));
+    }
+  } else {
+    track_curve(a.raw_track, QPen(method_color(Method::ohd), 1.8), QStringLiteral("raw heading"));
+  }
+  QCPCurve* start = add_curve(this, {a.pdr.start_x_m}, {a.pdr.start_y_m}, QPen(Qt::black), QStringLiteral("start"));
+  start->setLineStyle(QCPCurve::lsNone);
+  start->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssStar, QPen(Qt::black, 2), QBrush(Qt::yellow), 14));
+  legend->setVisible(true);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  prepare_for_size(width(), height());
+}
+
+void TrajectoryPlot::prepare_for_size(int width, int height) {
+  rescaleAxes();
+  // A margin, then metres square: widen whichever axis is too short for the plot's shape.
+  const double pad_x = 0.05 * xAxis->range().size() + 1.0, pad_y = 0.05 * yAxis->range().size() + 1.0;
+  xAxis->setRange(xAxis->range().lower - pad_x, xAxis->range().upper + pad_x);
+  yAxis->setRange(yAxis->range().lower - pad_y, yAxis->range().upper + pad_y);
+  if (width > 0 && height > 0) {
+    setViewport(QRect(0, 0, width, height));
+    plotLayout()->setOuterRect(QRect(0, 0, width, height));
+    plotLayout()->update(QCPLayoutElement::upPreparation);
+    plotLayout()->update(QCPLayoutElement::upMargins);
+    plotLayout()->update(QCPLayoutElement::upLayout);
+  }
+  const QRect r = axisRect()->rect();
+  if (r.width() <= 0 || r.height() <= 0) return;
+  const double mx = xAxis->range().size() / r.width(), my = yAxis->range().size() / r.height();
+  if (mx > my) yAxis->setRange(yAxis->range().center(), mx * r.height());
+  else xAxis->setRange(xAxis->range().center(), my * r.width());
+}
+
+// --- headings --------------------------------------------------------------------------------
+void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": headings"));
+  set_axis_titles(QStringLiteral("step"), QStringLiteral("heading (°, clockwise from north or plan up)"));
+  const QVector<double> x = step_axis(a.pdr.steps.size());
+  if (a.methods) {
+    for (const StraightSegment& seg : a.methods->segments) {
+      if (!seg.mean_heading_deg) continue;
+      auto* r = new QCPItemRect(this);
+      r->topLeft->setCoords(static_cast<double>(seg.training_steps.front()) - 0.5, 360.0);
+      r->bottomRight->setCoords(static_cast<double>(seg.training_steps.back()) + 0.5, 0.0);
+      r->setPen(Qt::NoPen);
+      r->setBrush(seg.fitted ? QColor(255, 200, 60, 60) : QColor(160, 160, 160, 40));
+      r->setLayer(QStringLiteral("background"));
+    }
+    for (double d : a.directions_deg) {
+      auto* l = new QCPItemStraightLine(this);
+      l->point1->setCoords(0.0, d);
+      l->point2->setCoords(1.0, d);
+      l->setPen(QPen(kCorridorColor, 1.0, Qt::DashLine));
+    }
+  }
+  QVector<double> raw;
+  for (const Step& s : a.pdr.steps) raw.push_back(s.heading_raw_deg);
+  add_azimuth_graph(this, x, raw, QPen(kRawColor, 2.5), QStringLiteral("raw ξ"));
+  if (a.methods) {
+    for (Method m : kMethods) {
+      if (m == Method::ohd || !ctx.visible_method(m)) continue;
+      add_azimuth_graph(this, x, qvec(a.result(m).heading_deg), QPen(method_color(m), 1.3), method_label(m));
+    }
+    QVector<double> tx, ty;
+    for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) {
+      if (!a.methods->turning[i]) continue;
+      tx.push_back(static_cast<double>(i));
+      ty.push_back(raw[static_cast<qsizetype>(i)]);
+    }
+    QCPGraph* t = addGraph();
+    t->setData(tx, ty, true);
+    t->setLineStyle(QCPGraph::lsNone);
+    t->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QPen(Qt::black), QBrush(Qt::white), 7));
+    t->setName(QStringLiteral("turning step (eq. 7)"));
+  }
+  xAxis->setRange(-1.0, std::max<double>(1.0, static_cast<double>(a.pdr.steps.size())));
+  yAxis->setRange(0.0, 360.0);
+  QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+  ticker->setTickStep(45.0);
+  yAxis->setTicker(ticker);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+}
+
+// --- Kalman covariance and coefficients ---------------------------------------------------------
+namespace {
+void mark_segments(QCustomPlot* plot, const HeadingMethodsResult& r) {
+  for (std::size_t k = 1; k < r.kf_trace.size(); ++k) {
+    if (r.kf_trace[k].segment == r.kf_trace[k - 1].segment) continue;
+    auto* l = new QCPItemStraightLine(plot);
+    l->point1->setCoords(static_cast<double>(k) + 0.5, 0.0);
+    l->point2->setCoords(static_cast<double>(k) + 0.5, 1.0);
+    l->setPen(QPen(QColor(150, 150, 150), 1.0, Qt::DotLine));
+  }
+}
+const QColor kCoefficientColors[5] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189}};
+const char* const kCoefficientNames[5] = {"A", "B", "C", "D", "E"};
+}  // namespace
+
+void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": Kalman covariance (paper Fig. 6)"));
+  set_axis_titles(QStringLiteral("Kalman update (training steps of the fitted segments in order)"),
+                  QStringLiteral("diagonal of P (deg²), log scale"));
+  yAxis->setScaleType(QCPAxis::stLogarithmic);
+  yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+  yAxis->setNumberFormat(QStringLiteral("eb"));
+  yAxis->setNumberPrecision(0);
+  if (!a.methods || a.methods->kf_trace.empty()) return;
+  const auto& tr = a.methods->kf_trace;
+  for (int j = 0; j < 5; ++j) {
+    QVector<double> x, y;
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      x.push_back(static_cast<double>(k + 1));
+      y.push_back(std::max(1e-12, tr[k].p_diagonal(j)));
+    }
+    QCPGraph* g = addGraph();
+    g->setData(x, y, true);
+    g->setPen(QPen(kCoefficientColors[j], 1.5));
+    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
+    g->setName(QStringLiteral("P[%1,%1]").arg(QString::fromLatin1(kCoefficientNames[j])));
+  }
+  mark_segments(this, *a.methods);
+  rescaleAxes();
+  xAxis->setRange(0.5, static_cast<double>(tr.size()) + 0.5);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+}
+
+void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": Kalman state A…E (paper Fig. 7)"));
+  set_axis_titles(QStringLiteral("Kalman update (training steps of the fitted segments in order)"),
+                  QStringLiteral("coefficient (°)"));
+  if (!a.methods || a.methods->kf_trace.empty()) return;
+  const auto& tr = a.methods->kf_trace;
+  for (int j = 0; j < 5; ++j) {
+    QVector<double> x, y;
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      x.push_back(static_cast<double>(k + 1));
+      y.push_back(tr[k].x.x(j));
+    }
+    QCPGraph* g = addGraph();
+    g->setData(x, y, true);
+    g->setPen(QPen(kCoefficientColors[j], 1.5));
+    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
+    g->setName(QString::fromLatin1(kCoefficientNames[j]));
+  }
+  mark_segments(this, *a.methods);
+  rescaleAxes();
+  xAxis->setRange(0.5, static_cast<double>(tr.size()) + 0.5);
+}
+
+// --- corrections -------------------------------------------------------------------------------
+void CorrectionPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": heading corrections δ"));
+  set_axis_titles(QStringLiteral("step"), QStringLiteral("correction δ (°)"));
+  if (!a.methods) return;
+  for (Method m : {Method::lhd, Method::khd}) {
+    if (!ctx.visible_method(m)) continue;
+    const auto& d = m == Method::lhd ? a.methods->lhd_delta_deg : a.methods->khd_delta_deg;
+    QVector<double> x, y;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      x.push_back(static_cast<double>(i));
+      y.push_back(d[i] ? *d[i] : std::nan(""));
+    }
+    QCPGraph* g = addGraph();
+    g->setData(x, y, true);
+    g->setPen(QPen(method_color(m), 1.3));
+    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 3));
+    g->setName(method_label(m));
+  }
+  rescaleAxes();
+  xAxis->setRange(-1.0, std::max<double>(1.0, static_cast<double>(a.pdr.steps.size())));
+  if (yAxis->range().size() < 2.0) yAxis->setRange(yAxis->range().center(), 2.0);
+}
+
+// --- position error ----------------------------------------------------------------------------
+void PositionErrorPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": position error at the reference points"));
+  set_axis_titles(QStringLiteral("time since the start (s)"), QStringLiteral("position error (m)"));
+  if (!a.methods || a.recording.truth.empty()) return;
+  QVector<double> t;
+  for (const TruthPoint& p : a.recording.truth) {
+    if (p.t_s >= a.pdr.start_time_s) t.push_back(p.t_s - a.pdr.start_time_s);
+  }
+  for (Method m : kMethods) {
+    if (!ctx.visible_method(m)) continue;
+    const auto& e = a.result(m).position_errors_m;
+    QCPGraph* g = addGraph();
+    g->setData(t.mid(0, static_cast<qsizetype>(e.size())), qvec(e), true);
+    g->setPen(QPen(method_color(m), 1.6));
+    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 5));
+    g->setName(method_label(m));
+  }
+  rescaleAxes();
+  yAxis->setRangeLower(0.0);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+}
+
+// --- raw signals -------------------------------------------------------------------------------
+void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  if (!gyro_rect_) {
+    gyro_rect_ = new QCPAxisRect(this);
+    heading_rect_ = new QCPAxisRect(this);
+    plotLayout()->addElement(2, 0, gyro_rect_);
+    plotLayout()->addElement(3, 0, heading_rect_);
+    auto* group = new QCPMarginGroup(this);
+    for (QCPAxisRect* r : {axisRect(), gyro_rect_, heading_rect_}) {
+      r->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+      style_axis_rect(r);
+    }
+    // One time axis: zooming or panning the acceleration moves the other two.
+    for (QCPAxisRect* r : {gyro_rect_, heading_rect_}) {
+      connect(xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), r->axis(QCPAxis::atBottom),
+              qOverload<const QCPRange&>(&QCPAxis::setRange));
+    }
+  }
+  reset(ctx.title + QStringLiteral(": signals and detected steps"));
+  const PdrSignals& s = a.pdr.series;
+  const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
+  QVector<double> t;
+  for (double v : s.t_s) t.push_back(v - t0);
+  xAxis->setLabel(QString());
+  yAxis->setLabel(QStringLiteral("|a| − g (m/s²)"));
+  QCPGraph* raw = addGraph();
+  raw->setData(t, qvec(s.acc_dynamic_mps2), true);
+  raw->setPen(QPen(QColor(190, 190, 190), 0.8));
+  raw->setName(QStringLiteral("|a| − g"));
+  QCPGraph* filt = addGraph();
+  filt->setData(t, qvec(s.acc_filtered_mps2), true);
+  filt->setPen(QPen(QColor(31, 119, 180), 1.3));
+  filt->setName(QStringLiteral("FIR low-pass"));
+  QVector<double> vx, vy, px, py;
+  auto value_at = [&](double time) {
+    const auto i = static_cast<qsizetype>(std::llround((time - t0) * s.rate_hz));
+    return s.acc_filtered_mps2[static_cast<std::size_t>(std::clamp<qsizetype>(i, 0, t.size() - 1))];
+  };
+  for (const Step& st : a.pdr.steps) {
+    vx.push_back(st.t_start_s - t0);
+    vy.push_back(value_at(st.t_start_s));
+    px.push_back(st.t_peak_s - t0);
+    py.push_back(value_at(st.t_peak_s));
+  }
+  if (!a.pdr.steps.empty()) {
+    vx.push_back(a.pdr.steps.back().t_s - t0);
+    vy.push_back(value_at(a.pdr.steps.back().t_s));
+  }
+  QCPGraph* valleys = addGraph();
+  valleys->setData(vx, vy, true);
+  valleys->setLineStyle(QCPGraph::lsNone);
+  valleys->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangleInverted, QColor(214, 39, 40), 6));
+  valleys->setName(QStringLiteral("valleys"));
+  QCPGraph* peaks = addGraph();
+  peaks->setData(px, py, true);
+  peaks->setLineStyle(QCPGraph::lsNone);
+  peaks->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QColor(44, 160, 44), 6));
+  peaks->setName(QStringLiteral("peaks (%1 steps)").arg(a.pdr.steps.size()));
+  rescaleAxes();
+
+  QCPAxis* gx = gyro_rect_->axis(QCPAxis::atBottom);
+  QCPAxis* gy = gyro_rect_->axis(QCPAxis::atLeft);
+  gy->setLabel(QStringLiteral("yaw rate (°/s, clockwise)"));
+  QCPGraph* gyro = addGraph(gx, gy);
+  gyro->setData(t, qvec(s.yaw_rate_cw_dps), true);
+  gyro->setPen(QPen(QColor(255, 127, 14), 1.0));
+  gyro->removeFromLegend();
+  gyro->rescaleAxes();
+
+  QCPAxis* hx = heading_rect_->axis(QCPAxis::atBottom);
+  QCPAxis* hy = heading_rect_->axis(QCPAxis::atLeft);
+  hx->setLabel(QStringLiteral("time since the log's first sample (s)"));
+  hy->setLabel(QStringLiteral("heading (°) [%1]").arg(QString::fromLatin1(to_string(a.pdr.heading_source))));
+  add_azimuth_graph(this, t, qvec(s.heading_deg), QPen(QColor(148, 103, 189), 1.0), QString(), hx, hy);
+  graph(graphCount() - 1)->removeFromLegend();
+  hx->setRange(xAxis->range());
+  gx->setRange(xAxis->range());
+  hy->setRange(0.0, 360.0);
+  QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+  ticker->setTickStep(90.0);
+  hy->setTicker(ticker);
+}
+
+std::vector<std::unique_ptr<AnalysisPlot>> make_all_plots() {
+  std::vector<std::unique_ptr<AnalysisPlot>> plots;
+  plots.push_back(std::make_unique<TrajectoryPlot>());
+  plots.push_back(std::make_unique<HeadingPlot>());
+  plots.push_back(std::make_unique<CovariancePlot>());
+  plots.push_back(std::make_unique<CoefficientPlot>());
+  plots.push_back(std::make_unique<CorrectionPlot>());
+  plots.push_back(std::make_unique<PositionErrorPlot>());
+  plots.push_back(std::make_unique<SignalsPlot>());
+  return plots;
+}
+
+}  // namespace headway::widgets

@@ -1,0 +1,111 @@
+#include "headway/widgets/html_report.hpp"
+
+#include <map>
+
+#include "headway/angles.hpp"
+#include "headway/widgets/method_style.hpp"
+
+namespace headway::widgets {
+namespace {
+QString num(double v, int decimals = 2) { return QString::number(v, 'f', decimals); }
+QString esc(const QString& s) { return s.toHtmlEscaped(); }
+}  // namespace
+
+QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& title,
+                    const std::vector<ExportedFigure>& figures) {
+  QString h;
+  h += QStringLiteral("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Headway report: ") +
+       esc(title) + QStringLiteral("</title>\n<style>body{font-family:sans-serif;max-width:1250px;margin:2em auto;"
+                                   "color:#222}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;"
+                                   "padding:4px 10px;text-align:right}th{background:#eee}td:first-child,th:first-child"
+                                   "{text-align:left}img{max-width:100%;border:1px solid #ddd;margin:.5em 0}"
+                                   ".warn{color:#8a5a00}</style></head><body>\n");
+  h += QStringLiteral("<h1>Headway report: ") + esc(title) + QStringLiteral("</h1>\n");
+  h += QStringLiteral("<p>Recording <code>") + esc(QString::fromStdString(a.recording.source_path)) +
+       QStringLiteral("</code> (") + QString::fromLatin1(to_string(a.recording.format)) + QStringLiteral("), ") +
+       QString::number(a.pdr.steps.size()) + QStringLiteral(" steps, heading source ") +
+       QString::fromLatin1(to_string(a.pdr.heading_source)) + QStringLiteral(".</p>\n");
+
+  if (a.methods) {
+    h += QStringLiteral("<h2>Position error at the reference points (m)</h2>\n<table><tr><th></th>");
+    for (Method m : kMethods) h += QStringLiteral("<th style=\"color:") + method_color(m).name() + "\">" + esc(method_label(m)) + "</th>";
+    h += QStringLiteral("</tr>\n");
+    const char* rows[] = {"min", "mean", "max", "std", "rmse", "p75"};
+    for (const char* row : rows) {
+      h += QStringLiteral("<tr><td>") + QString::fromLatin1(row) + "</td>";
+      for (Method m : kMethods) {
+        const auto& e = a.result(m).position_error_m;
+        double v = 0.0;
+        if (e) {
+          const std::string r(row);
+          v = r == "min" ? e->min : r == "mean" ? e->mean : r == "max" ? e->max : r == "std" ? e->std : r == "rmse" ? e->rmse : e->p75;
+        }
+        h += QStringLiteral("<td>") + (e ? num(v) : QStringLiteral("–")) + "</td>";
+      }
+      h += QStringLiteral("</tr>\n");
+    }
+    h += QStringLiteral("</table>\n<h2>Heading error per corridor direction (°, |error| over the fitted segments)</h2>\n");
+    h += QStringLiteral("<table><tr><th>direction</th><th>steps</th>");
+    for (Method m : kMethods) h += QStringLiteral("<th>mean ") + QString::fromLatin1(to_string(m)).toUpper() + "</th><th>max</th>";
+    h += QStringLiteral("</tr>\n");
+    std::map<double, std::array<std::vector<double>, 4>> per_dir;
+    for (Method m : kMethods) {
+      const MethodResult& r = a.result(m);
+      for (const SegmentHeadingError& e : r.segment_heading_errors) {
+        const StraightSegment& seg = a.methods->segments[e.segment];
+        for (std::size_t i = seg.first_step; i <= seg.last_step; ++i) {
+          per_dir[e.direction_deg][static_cast<std::size_t>(m)].push_back(std::abs(angle_diff(r.heading_deg[i], e.direction_deg)));
+        }
+      }
+    }
+    for (const auto& [d, errs] : per_dir) {
+      h += QStringLiteral("<tr><td>") + num(d, 1) + "°</td><td>" + QString::number(errs[0].size()) + "</td>";
+      for (const auto& e : errs) {
+        const ErrorStats s = error_stats(e);
+        h += QStringLiteral("<td>") + num(s.mean) + "</td><td>" + num(s.max) + "</td>";
+      }
+      h += QStringLiteral("</tr>\n");
+    }
+    h += QStringLiteral("</table>\n");
+  } else {
+    h += QStringLiteral("<p class=\"warn\">No corridor directions were given: the heading methods did not run.</p>\n");
+  }
+
+  h += QStringLiteral("<h2>Parameters</h2>\n<table>");
+  auto param = [&](const QString& name, const QString& value) {
+    h += QStringLiteral("<tr><td>") + esc(name) + "</td><td>" + esc(value) + "</td></tr>\n";
+  };
+  QStringList dirs;
+  for (double d : a.directions_deg) dirs << num(d, 3);
+  param(QStringLiteral("corridor directions (°)"), dirs.isEmpty() ? QStringLiteral("none") : dirs.join(", "));
+  param(QStringLiteral("turn threshold T (°)"), num(o.methods.turn_threshold_deg, 1));
+  param(QStringLiteral("training steps N"), QString::number(o.methods.train_steps));
+  param(QStringLiteral("gate G (°)"), num(o.methods.gate_deg, 1));
+  param(QStringLiteral("Kalman p0, q, r (deg²)"),
+        QString::number(o.methods.kf_p0) + ", " + QString::number(o.methods.kf_q) + ", " + QString::number(o.methods.kf_r));
+  param(QStringLiteral("Weinberg K"), num(o.pdr.step_k, 3));
+  param(QStringLiteral("declination (°)"), num(o.pdr.declination_deg, 2));
+  param(QStringLiteral("start (m, s)"), num(a.pdr.start_x_m) + ", " + num(a.pdr.start_y_m) + " at " + num(a.pdr.start_time_s, 3));
+  h += QStringLiteral("</table>\n");
+
+  h += QStringLiteral("<h2>Warnings</h2>\n");
+  std::vector<Diagnostic> warnings = a.recording.warnings;
+  warnings.insert(warnings.end(), a.pdr.warnings.begin(), a.pdr.warnings.end());
+  if (warnings.empty()) h += QStringLiteral("<p>None.</p>\n");
+  else {
+    h += QStringLiteral("<ul>");
+    for (const Diagnostic& d : warnings) h += QStringLiteral("<li class=\"warn\">") + esc(QString::fromStdString(d.to_string())) + "</li>";
+    h += QStringLiteral("</ul>\n");
+  }
+
+  h += QStringLiteral("<h2>Figures</h2>\n");
+  for (const ExportedFigure& f : figures) {
+    h += QStringLiteral("<h3>") + esc(f.name) + QStringLiteral("</h3>\n<img alt=\"") + esc(f.name) +
+         QStringLiteral("\" src=\"data:image/png;base64,") + QString::fromLatin1(f.png_bytes.toBase64()) + "\">\n";
+  }
+  h += QStringLiteral("<p><small>Made by Headway. Methods: OHD, GHD, LHD and KHD of Kalman-filter heading "
+                      "compensation (ISPRS Int. J. Geo-Inf. 2016, 5, 98).</small></p>\n</body></html>\n");
+  return h;
+}
+
+}  // namespace headway::widgets
