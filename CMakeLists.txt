@@ -17,6 +17,8 @@ include(HeadwayWarnings)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GeographicLib REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test Concurrent)
+find_package(QCustomPlotQt6 REQUIRED)
 
 # Where the shared real recordings live: ../shared/data beside the checkout.
 set(HEADWAY_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH

@@ -1,7 +1,5 @@
 # headway_widgets: Qt drawing of what core computes: the plan image, the analysis plots
 # (QCustomPlot), their export and the HTML report. The GUI and `headway-cli export` share them.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg)
-find_package(QCustomPlotQt6 REQUIRED)
 add_library(headway_widgets STATIC
   src/plan_painter.cpp
   src/method_style.cpp

@@ -6,6 +6,8 @@ add_executable(headway-cli
   command_simulate.cpp
   command_reproduce.cpp
   command_plan_image.cpp
+  command_export.cpp
+  command_batch.cpp
   method_options.cpp
   output_files.cpp
   run_request.cpp

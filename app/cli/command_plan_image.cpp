@@ -1,6 +1,5 @@
 // headway-cli plan-image PLAN.json --out IMAGE.png [--px-per-m N]: draws the plan's corridors and
 // places the image in the plan (the plan file gains its "image" entry).
-#include <QGuiApplication>
 #include <filesystem>
 #include <iostream>
 

@@ -10,5 +10,7 @@ int command_headings(const std::vector<std::string>& args);
 int command_simulate(const std::vector<std::string>& args);
 int command_reproduce(const std::vector<std::string>& args);
 int command_plan_image(const std::vector<std::string>& args);
+int command_export(const std::vector<std::string>& args);
+int command_batch(const std::vector<std::string>& args);
 
 }  // namespace headway::cli

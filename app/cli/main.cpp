@@ -1,5 +1,5 @@
 // headway-cli: Headway's command line. Thin: it parses, calls core, writes files.
-#include <QGuiApplication>
+#include <QApplication>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -19,7 +19,11 @@ constexpr const char* kUsage =
     "                          a simulated walk (IPIN logfile, plan, truth) with known truth\n"
     "  reproduce --out FILE.md the paper's Tables 1-5 on the simulated scenarios\n"
     "  plan-image PLAN.json --out IMAGE.png\n"
-    "                          draws the plan's corridors and places the image in the plan\n";
+    "                          draws the plan's corridors and places the image in the plan\n"
+    "  export (--project FILE | LOG [run options]) --out DIR [--formats png,pdf,svg] [--size WxH] [--dpi N]\n"
+    "                          every figure (offscreen), an HTML report, and what run writes\n"
+    "  batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]\n"
+    "                          many recordings: per-recording outputs and one table of metrics\n";
 }
 
 int main(int argc, char** argv) {
@@ -35,11 +39,15 @@ int main(int argc, char** argv) {
     if (command == "headings") return headway::cli::command_headings(args);
     if (command == "simulate") return headway::cli::command_simulate(args);
     if (command == "reproduce") return headway::cli::command_reproduce(args);
-    if (command == "plan-image") {
-      // Qt draws offscreen: no display is needed.
-      if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-      QGuiApplication app(argc, argv);
-      return headway::cli::command_plan_image(args);
+    if (command == "batch") return headway::cli::command_batch(args);
+    if (command == "plan-image" || command == "export") {
+      // Qt draws offscreen when there is no display: no X server or Xvfb is needed.
+      if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM") && !qEnvironmentVariableIsSet("DISPLAY") &&
+          !qEnvironmentVariableIsSet("WAYLAND_DISPLAY")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+      }
+      QApplication app(argc, argv);
+      return command == "export" ? headway::cli::command_export(args) : headway::cli::command_plan_image(args);
     }
     std::cerr << "headway-cli: unknown command '" << command << "'\n" << kUsage;
     return 2;

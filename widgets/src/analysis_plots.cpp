@@ -48,6 +48,27 @@ void style_axis_rect(QCPAxisRect* r) {
   }
 }
 
+// Tick labels of an unwrapped heading axis, folded back into [0, 360).
+class AzimuthTicker : public QCPAxisTickerFixed {
+ protected:
+  QString getTickLabel(double tick, const QLocale&, QChar, int) override {
+    return QString::number(wrap360(std::round(tick)), 'f', 0);
+  }
+};
+
+// The raw heading made continuous (no jump at north), and another series placed on the same
+// unwrapped scale, each value the turn nearest to the raw heading of its step.
+QVector<double> unwrap(const QVector<double>& azimuth) {
+  QVector<double> u(azimuth.size());
+  for (qsizetype i = 0; i < u.size(); ++i) u[i] = i == 0 ? azimuth[0] : u[i - 1] + angle_diff(azimuth[i], azimuth[i - 1]);
+  return u;
+}
+QVector<double> unwrap_near(const QVector<double>& azimuth, const QVector<double>& raw, const QVector<double>& raw_unwrapped) {
+  QVector<double> u(azimuth.size());
+  for (qsizetype i = 0; i < u.size(); ++i) u[i] = raw_unwrapped[i] + angle_diff(azimuth[i], raw[i]);
+  return u;
+}
+
 // Step indices to x values of a per-step series.
 QVector<double> step_axis(std::size_t n) {
   QVector<double> x(static_cast<qsizetype>(n));
@@ -160,8 +181,8 @@ void TrajectoryPlot::prepare_for_size(int width, int height) {
   const QRect r = axisRect()->rect();
   if (r.width() <= 0 || r.height() <= 0) return;
   const double mx = xAxis->range().size() / r.width(), my = yAxis->range().size() / r.height();
-  if (mx > my) yAxis->setRange(yAxis->range().center(), mx * r.height());
-  else xAxis->setRange(xAxis->range().center(), my * r.width());
+  if (mx > my) yAxis->setRange(yAxis->range().center(), mx * r.height(), Qt::AlignCenter);
+  else xAxis->setRange(xAxis->range().center(), my * r.width(), Qt::AlignCenter);
 }
 
 // --- headings --------------------------------------------------------------------------------
@@ -179,26 +200,28 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
       r->setBrush(seg.fitted ? QColor(255, 200, 60, 60) : QColor(160, 160, 160, 40));
       r->setLayer(QStringLiteral("background"));
     }
-    for (double d : a.directions_deg) {
-      auto* l = new QCPItemStraightLine(this);
-      l->point1->setCoords(0.0, d);
-      l->point2->setCoords(1.0, d);
-      l->setPen(QPen(kCorridorColor, 1.0, Qt::DashLine));
-    }
   }
+  // Headings are drawn unwrapped (continuous through north); the labels read as azimuths.
   QVector<double> raw;
   for (const Step& s : a.pdr.steps) raw.push_back(s.heading_raw_deg);
-  add_azimuth_graph(this, x, raw, QPen(kRawColor, 2.5), QStringLiteral("raw ξ"));
+  const QVector<double> raw_u = unwrap(raw);
+  QCPGraph* rg = addGraph();
+  rg->setData(x, raw_u, true);
+  rg->setPen(QPen(kRawColor, 2.5));
+  rg->setName(QStringLiteral("raw ξ (= OHD)"));
   if (a.methods) {
     for (Method m : kMethods) {
       if (m == Method::ohd || !ctx.visible_method(m)) continue;
-      add_azimuth_graph(this, x, qvec(a.result(m).heading_deg), QPen(method_color(m), 1.3), method_label(m));
+      QCPGraph* g = addGraph();
+      g->setData(x, unwrap_near(qvec(a.result(m).heading_deg), raw, raw_u), true);
+      g->setPen(QPen(method_color(m), 1.3));
+      g->setName(method_label(m));
     }
     QVector<double> tx, ty;
     for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) {
       if (!a.methods->turning[i]) continue;
       tx.push_back(static_cast<double>(i));
-      ty.push_back(raw[static_cast<qsizetype>(i)]);
+      ty.push_back(raw_u[static_cast<qsizetype>(i)]);
     }
     QCPGraph* t = addGraph();
     t->setData(tx, ty, true);
@@ -207,9 +230,29 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     t->setName(QStringLiteral("turning step (eq. 7)"));
   }
   xAxis->setRange(-1.0, std::max<double>(1.0, static_cast<double>(a.pdr.steps.size())));
-  yAxis->setRange(0.0, 360.0);
-  QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
-  ticker->setTickStep(45.0);
+  double lo = 0.0, hi = 360.0;
+  if (!raw_u.isEmpty()) {
+    lo = *std::min_element(raw_u.begin(), raw_u.end()) - 30.0;
+    hi = *std::max_element(raw_u.begin(), raw_u.end()) + 30.0;
+  }
+  yAxis->setRange(lo, hi);
+  for (double d : a.directions_deg) {  // every turn of each corridor direction in view
+    for (double v = d + 360.0 * std::floor((lo - d) / 360.0); v <= hi; v += 360.0) {
+      if (v < lo) continue;
+      auto* l = new QCPItemStraightLine(this);
+      l->point1->setCoords(0.0, v);
+      l->point2->setCoords(1.0, v);
+      l->setPen(QPen(kCorridorColor, 1.0, Qt::DashLine));
+    }
+  }
+  for (int k = 0; k < itemCount(); ++k) {
+    if (auto* r = qobject_cast<QCPItemRect*>(item(k))) {  // training windows span the view
+      r->topLeft->setCoords(r->topLeft->coords().x(), hi);
+      r->bottomRight->setCoords(r->bottomRight->coords().x(), lo);
+    }
+  }
+  QSharedPointer<AzimuthTicker> ticker(new AzimuthTicker);
+  ticker->setTickStep(hi - lo > 600.0 ? 90.0 : 45.0);
   yAxis->setTicker(ticker);
   axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
 }
@@ -253,8 +296,9 @@ void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   }
   mark_segments(this, *a.methods);
   rescaleAxes();
+  yAxis->setRange(yAxis->range().lower / 2.0, yAxis->range().upper * 2.0);  // a margin in log scale
   xAxis->setRange(0.5, static_cast<double>(tr.size()) + 0.5);
-  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
 }
 
 void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {

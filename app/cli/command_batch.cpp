@@ -1,0 +1,223 @@
+// headway-cli batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]: many recordings with one
+// set of options. Each recording's outputs go to DIR/NAME/; DIR/batch.csv and DIR/batch.md hold
+// every method's metrics per recording and their mean. A failing recording is reported and
+// skipped; the exit status is 0 when all succeeded, 1 when some failed.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "headway/file_output.hpp"
+#include "headway/plan.hpp"
+#include "headway/read_recording.hpp"
+#include "method_options.hpp"
+#include "run_outputs.hpp"
+#include "run_request.hpp"
+
+namespace headway::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct Job {
+  std::string path, name;
+  bool ok = false;
+  std::string error;
+  std::size_t steps = 0;
+  double distance_m = 0.0;
+  std::array<std::optional<ErrorStats>, 4> errors;
+};
+
+bool is_recording(const fs::path& p) {
+  try {
+    detect_recording_format(p.string());
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+// Recordings in a folder, depth first, sorted: a recording folder (phyphox, Sensor Logger) is taken
+// whole; other files are taken when their format is recognised.
+void collect(const fs::path& dir, int depth, std::vector<std::string>& out) {
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().starts_with(".")) continue;
+    entries.push_back(e.path());
+  }
+  std::sort(entries.begin(), entries.end());
+  for (const fs::path& e : entries) {
+    if (fs::is_directory(e)) {
+      if (is_recording(e)) out.push_back(e.string());
+      else if (depth < 3) collect(e, depth + 1, out);
+    } else {
+      const std::string ext = e.extension().string();
+      if (ext == ".json" || ext == ".png" || ext == ".md" || ext == ".geojson" || ext == ".tum") continue;
+      if (is_recording(e)) out.push_back(e.string());
+    }
+  }
+}
+
+std::string job_name(const std::string& path, const fs::path& base) {
+  std::string rel = base.empty() ? fs::path(path).filename().string() : fs::relative(path, base).string();
+  if (fs::path(rel).has_extension() && !fs::is_directory(path)) rel = fs::path(rel).replace_extension().string();
+  for (char& c : rel) {
+    if (c == '/' || c == '\\' || c == ' ') c = '_';
+  }
+  return rel.empty() ? std::string("recording") : rel;
+}
+
+std::string md_cell(const std::optional<ErrorStats>& e, double ErrorStats::*field) {
+  return e ? format_fixed((*e).*field, 2) : std::string("–");
+}
+
+}  // namespace
+
+int command_batch(const std::vector<std::string>& args) {
+  std::set<std::string> value_options = run_value_options();
+  value_options.insert({"out", "jobs"});
+  const Arguments a(args, value_options, {"help"});
+  const std::string usage = std::string("usage: headway-cli batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]\n"
+                                        "  a plan.json beside a recording is used when neither --plan nor --directions is given\n") +
+                            kRunOptionsHelp;
+  if (a.has("help")) {
+    std::cout << usage << kMethodOptionsHelp;
+    return 0;
+  }
+  const auto out = a.get("out");
+  if (!out || a.positional().empty()) throw UsageError("batch needs recordings and --out DIR\n" + usage);
+  const RunRequest req = run_request(a);
+  unsigned jobs_n = std::max(1u, std::thread::hardware_concurrency());
+  if (auto j = a.number("jobs")) {
+    if (*j < 1 || *j != std::floor(*j)) throw UsageError("--jobs must be a whole number >= 1");
+    jobs_n = static_cast<unsigned>(*j);
+  }
+
+  // Each argument is a recording, or a folder searched for recordings.
+  std::vector<Job> jobs;
+  for (const std::string& arg : a.positional()) {
+    std::vector<std::pair<std::string, std::string>> found;  // path, name
+    if (fs::is_directory(arg) && !is_recording(arg)) {
+      std::vector<std::string> paths;
+      collect(arg, 0, paths);
+      if (paths.empty()) throw InputError(arg, 0, "no recordings found in this folder");
+      for (const auto& p : paths) found.emplace_back(p, job_name(p, fs::path(arg)));
+    } else {
+      found.emplace_back(arg, job_name(arg, {}));
+    }
+    for (const auto& [path, name] : found) {
+      Job j;
+      j.path = path;
+      j.name = name;
+      jobs.push_back(j);
+    }
+  }
+  for (std::size_t i = 0; i < jobs.size(); ++i) {  // unique output folders
+    for (std::size_t k = 0; k < i; ++k) {
+      if (jobs[k].name == jobs[i].name) jobs[i].name += "_" + std::to_string(i);
+    }
+  }
+
+  const bool terminal = ::isatty(STDERR_FILENO);
+  std::mutex io;
+  std::atomic<std::size_t> next{0}, done{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      Job& job = jobs[i];
+      try {
+        AnalysisOptions o = req.options;
+        std::string plan_path = req.plan_path.value_or("");
+        const fs::path beside = fs::path(job.path).parent_path() / "plan.json";
+        if (!o.plan && !o.directions_deg && fs::exists(beside)) {
+          o.plan = read_plan(beside.string());
+          plan_path = beside.string();
+        }
+        const Analysis an = analyse(read_recording(job.path, req.format), o);
+        const auto summary = write_run_outputs(an, o, *out + "/" + job.name, {req.tum, plan_path});
+        job.steps = an.pdr.steps.size();
+        job.distance_m = summary["pdr"]["distance_m"].get<double>();
+        if (an.methods) {
+          for (Method m : kMethods) job.errors[static_cast<std::size_t>(m)] = an.result(m).position_error_m;
+        }
+        job.ok = true;
+      } catch (const std::exception& e) {
+        job.error = e.what();
+      }
+      const std::lock_guard lock(io);
+      ++done;
+      if (!job.ok) std::cerr << (terminal ? "\r\033[K" : "") << "failed: " << job.error << '\n';
+      if (terminal) std::cerr << "\r\033[K[" << done << "/" << jobs.size() << "] " << job.name << std::flush;
+      else std::cerr << "[" << done << "/" << jobs.size() << "] " << job.name << (job.ok ? "" : " (failed)") << '\n';
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < std::min<std::size_t>(jobs_n, jobs.size()); ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (terminal) std::cerr << '\n';
+
+  // The tables: per recording, then the mean over the recordings that have metrics.
+  fs::create_directories(*out);
+  std::string csv = "recording,status,steps,distance_m";
+  for (Method m : kMethods) {
+    for (const char* f : {"mean", "p75", "max", "rmse", "std"}) csv += std::string(",") + to_string(m) + "_" + f + "_m";
+  }
+  csv += ",error\n";
+  std::string md = "| recording | steps | distance (m) |";
+  for (Method m : kMethods) md += std::string(" ") + to_string(m) + " mean | " + to_string(m) + " RMSE |";
+  md += "\n| --- | --- | --- |";
+  for (std::size_t k = 0; k < 4; ++k) md += " --- | --- |";
+  md += "\n";
+  std::array<double, 4> sum_mean{}, sum_rmse{};
+  std::size_t with_metrics = 0, failed = 0;
+  for (const Job& j : jobs) {
+    std::string err = j.error;
+    std::replace(err.begin(), err.end(), '"', '\'');
+    csv += j.name + ',' + (j.ok ? "ok" : "failed") + ',' + std::to_string(j.steps) + ',' + format_fixed(j.distance_m, 2);
+    for (const auto& e : j.errors) {
+      for (double ErrorStats::*f : {&ErrorStats::mean, &ErrorStats::p75, &ErrorStats::max, &ErrorStats::rmse, &ErrorStats::std}) {
+        csv += ',' + (e ? format_fixed((*e).*f, 3) : std::string());
+      }
+    }
+    csv += ",\"" + err + "\"\n";
+    if (!j.ok) {
+      ++failed;
+      md += "| " + j.name + " | failed |";
+      for (int k = 0; k < 9; ++k) md += " |";
+      md += "\n";
+      continue;
+    }
+    md += "| " + j.name + " | " + std::to_string(j.steps) + " | " + format_fixed(j.distance_m, 1) + " |";
+    for (const auto& e : j.errors) md += " " + md_cell(e, &ErrorStats::mean) + " | " + md_cell(e, &ErrorStats::rmse) + " |";
+    md += "\n";
+    if (j.errors[0]) {
+      ++with_metrics;
+      for (std::size_t k = 0; k < 4; ++k) {
+        sum_mean[k] += j.errors[k]->mean;
+        sum_rmse[k] += j.errors[k]->rmse;
+      }
+    }
+  }
+  if (with_metrics > 0) {
+    const auto n = static_cast<double>(with_metrics);
+    md += "| **mean of " + std::to_string(with_metrics) + "** | | |";
+    csv += "mean,,,";
+    for (std::size_t k = 0; k < 4; ++k) {
+      md += " " + format_fixed(sum_mean[k] / n, 2) + " | " + format_fixed(sum_rmse[k] / n, 2) + " |";
+      csv += ',' + format_fixed(sum_mean[k] / n, 3) + ",,," + format_fixed(sum_rmse[k] / n, 3) + ',';
+    }
+    md += "\n";
+    csv += ",\n";
+  }
+  write_file_atomically(*out + "/batch.csv", csv);
+  write_file_atomically(*out + "/batch.md", md);
+  std::cerr << jobs.size() - failed << " of " << jobs.size() << " recordings succeeded -> " << *out
+            << "/batch.csv, batch.md\n";
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace headway::cli
