@@ -28,7 +28,7 @@ int command_simulate(const std::vector<std::string>& args) {
   if (!name || !out) throw UsageError("simulate needs --scenario and --out\n" + usage);
   SimScenario s;
   try {
-    s = paper_scenario(*name);
+    s = scenario_by_name(*name);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string(e.what()) + "\n" + usage);
   }

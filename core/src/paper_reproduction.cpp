@@ -83,7 +83,7 @@ ReproductionReport reproduce_paper() {
 
   // --- SESSI 4th floor: Tables 1 and 2 -------------------------------------------------------
   // The paper's start was set about 2 m off the true start (from WiFi): 1.6 m east, 1.2 m south.
-  const Analysis sessi = run_scenario(paper_scenario("sessi-4th-floor"), std::make_pair(1.6, -1.2));
+  const Analysis sessi = run_scenario(scenario_by_name("sessi-4th-floor"), std::make_pair(1.6, -1.2));
   md += "### Table 1: heading error per corridor, SESSI 4th floor (degrees)\n\n";
   md += "| corridor | mean OHD | mean LHD | mean KHD | max OHD | max LHD | max KHD | min OHD | min LHD | min KHD |\n";
   md += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -162,7 +162,7 @@ ReproductionReport reproduce_paper() {
     for (std::size_t w = 0; w < walkers.size(); ++w) {
       std::array<std::vector<double>, 4> pooled;
       for (int walk = 0; walk < 2; ++walk) {
-        SimScenario s = with_walker(paper_scenario(area), walkers[w]);
+        SimScenario s = with_walker(scenario_by_name(area), walkers[w]);
         s.seed = s.seed * 1000 + w * 10 + static_cast<std::uint64_t>(walk);
         const Analysis a = run_scenario(s);
         for (std::size_t k = 0; k < 4; ++k) {
@@ -185,7 +185,7 @@ ReproductionReport reproduce_paper() {
   }
 
   // --- Figure 14: a circle at a corner ----------------------------------------------------------
-  const Analysis circle = run_scenario(paper_scenario("circle-at-corner"));
+  const Analysis circle = run_scenario(scenario_by_name("circle-at-corner"));
   md += "\n### Figure 14: a full circle at a corner of the rectangle (mean position error, metres)\n\n";
   md += "| OHD | GHD | LHD | KHD |\n| --- | --- | --- | --- |\n|";
   for (Method m : order) md += " " + fmt(circle.result(m).position_error_m->mean) + " |";

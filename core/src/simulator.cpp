@@ -247,7 +247,7 @@ std::vector<std::string> paper_scenario_names() {
   return {"sessi-4th-floor", "rectangle-3rd-floor", "circle-at-corner", "b-to-c-5th-floor", "c-to-b-5th-floor"};
 }
 
-SimScenario paper_scenario(const std::string& name) {
+SimScenario scenario_by_name(const std::string& name) {
   SimScenario s;
   s.name = name;
   if (name == "sessi-4th-floor") {
@@ -273,6 +273,11 @@ SimScenario paper_scenario(const std::string& name) {
     s.legs = {{90.0, 40}, {0.0, 20}, {270.0, 30}, {180.0, 40}};
     s.anomalies.push_back({-10.0, 20.0, 2.0, {-5.0, 6.0, 2.0}});
     s.seed = 6;
+  } else if (name == "one-hour-loop") {
+    for (int lap = 0; lap < 47; ++lap) {
+      for (SimLeg leg : std::vector<SimLeg>{{90.0, 45}, {180.0, 25}, {270.0, 45}, {0.0, 25}}) s.legs.push_back(leg);
+    }
+    s.seed = 60;
   } else {
     throw std::invalid_argument("unknown scenario '" + name + "'");
   }

@@ -14,7 +14,7 @@ using namespace headway;
 
 TEST(Simulator, DetectedStepsEqualSimulatedSteps) {
   for (const std::string& name : paper_scenario_names()) {
-    const SimResult sim = simulate_walk(paper_scenario(name));
+    const SimResult sim = simulate_walk(scenario_by_name(name));
     const Recording rec = read_ipin_log(sim.ipin_log, name);
     const PdrResult pdr = run_pdr(rec);
     EXPECT_NEAR(static_cast<double>(pdr.steps.size()), sim.steps, 0.01 * sim.steps) << name;
@@ -22,7 +22,7 @@ TEST(Simulator, DetectedStepsEqualSimulatedSteps) {
 }
 
 TEST(Simulator, StepLengthsFollowTheWalkersK) {
-  SimScenario s = paper_scenario("rectangle-3rd-floor");
+  SimScenario s = scenario_by_name("rectangle-3rd-floor");
   const SimResult sim = simulate_walk(s);
   const PdrResult pdr = run_pdr(read_ipin_log(sim.ipin_log, "sim"));
   double detected = 0.0;
@@ -35,7 +35,7 @@ TEST(Simulator, StepLengthsFollowTheWalkersK) {
 }
 
 TEST(Simulator, SameSeedSameBytesOtherSeedOtherBytes) {
-  SimScenario s = paper_scenario("b-to-c-5th-floor");
+  SimScenario s = scenario_by_name("b-to-c-5th-floor");
   const SimResult a = simulate_walk(s);
   const SimResult b = simulate_walk(s);
   EXPECT_EQ(a.ipin_log, b.ipin_log);
@@ -45,7 +45,7 @@ TEST(Simulator, SameSeedSameBytesOtherSeedOtherBytes) {
 }
 
 TEST(Simulator, ReferencePointsLieOnTheTruePath) {
-  const SimResult sim = simulate_walk(paper_scenario("sessi-4th-floor"));
+  const SimResult sim = simulate_walk(scenario_by_name("sessi-4th-floor"));
   const Recording rec = read_ipin_log(sim.ipin_log, "sim");
   ASSERT_EQ(rec.truth.size(), sim.reference_points.size());
   ASSERT_GE(rec.truth.size(), 20u);
@@ -64,7 +64,7 @@ TEST(Simulator, ReferencePointsLieOnTheTruePath) {
 
 TEST(Simulator, CompassErrorWithoutAnomaliesFitsTheFiveTermModel) {
   // The circle at a corner shows the compass every heading.
-  SimScenario s = paper_scenario("circle-at-corner");
+  SimScenario s = scenario_by_name("circle-at-corner");
   s.anomalies.clear();
   s.mag_noise_ut = 0.0;
   s.accel_noise_mps2 = 0.0;

@@ -10,6 +10,46 @@ namespace {
 
 QVector<double> qvec(const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); }
 
+// A long, uniformly sampled series reduced to its min/max envelope in `buckets` buckets (each keeps
+// its extremes in time order), so that a one-hour recording draws as fast as a minute and looks
+// the same at any screen resolution. Short series pass unchanged; NaN gaps are kept.
+void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double>& xo, QVector<double>& yo,
+              qsizetype buckets = 4000) {
+  if (x.size() <= 2 * buckets) {
+    xo = x;
+    yo = y;
+    return;
+  }
+  xo.clear();
+  yo.clear();
+  const qsizetype per = (x.size() + buckets - 1) / buckets;
+  for (qsizetype b = 0; b < x.size(); b += per) {
+    const qsizetype e = std::min(x.size(), b + per);
+    qsizetype lo = b, hi = b;
+    bool gap = false;
+    for (qsizetype i = b; i < e; ++i) {
+      if (std::isnan(y[i])) {
+        gap = true;
+        continue;
+      }
+      if (std::isnan(y[lo]) || y[i] < y[lo]) lo = i;
+      if (std::isnan(y[hi]) || y[i] > y[hi]) hi = i;
+    }
+    const qsizetype first = std::min(lo, hi), second = std::max(lo, hi);
+    xo.push_back(x[first]);
+    yo.push_back(y[first]);
+    if (gap) {
+      xo.push_back(x[first]);
+      yo.push_back(std::nan(""));
+    }
+    if (second != first) {
+      xo.push_back(x[second]);
+      yo.push_back(y[second]);
+    }
+  }
+}
+
+
 // Azimuths plotted in [0, 360) with a gap (NaN) where the series wraps across north.
 void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
                        const QString& name, QCPAxis* key = nullptr, QCPAxis* value = nullptr) {
@@ -24,8 +64,10 @@ void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVecto
     xs.push_back(x[i]);
     ys.push_back(y[i]);
   }
+  QVector<double> xd, yd;
+  decimate(xs, ys, xd, yd);
   QCPGraph* g = plot->addGraph(key, value);
-  g->setData(xs, ys, true);
+  g->setData(xd, yd, true);
   g->setPen(pen);
   g->setName(name);
 }
@@ -69,6 +111,10 @@ QVector<double> unwrap_near(const QVector<double>& azimuth, const QVector<double
   return u;
 }
 
+// Pens wider than 1 px go through Qt's general stroker, which is slow on thousands of spiky
+// segments; at 1 px Qt uses its fast cosmetic stroker. Long series get the thin pen.
+QPen line_pen(const QColor& c, double width, qsizetype points) { return QPen(c, points > 1500 ? 1.0 : width); }
+
 // Step indices to x values of a per-step series.
 QVector<double> step_axis(std::size_t n) {
   QVector<double> x(static_cast<qsizetype>(n));
@@ -92,6 +138,8 @@ AnalysisPlot::AnalysisPlot(QWidget* parent) : QCustomPlot(parent) {
   legend->setVisible(true);
   setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   setNoAntialiasingOnDrag(true);
+  // Spiky polylines of thousands of points (signals, filter traces) stroke slowly as one path.
+  setPlottingHint(QCP::phFastPolylines, true);
   style_axis_rect(axisRect());
 }
 
@@ -148,7 +196,7 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
       x.push_back(tr.x_m[i]);
       y.push_back(tr.y_m[i]);
     }
-    add_curve(this, x, y, pen, name);
+    add_curve(this, x, y, line_pen(pen.color(), pen.widthF(), x.size()), name);
   };
   if (a.methods) {
     for (Method m : kMethods) {
@@ -207,14 +255,14 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   const QVector<double> raw_u = unwrap(raw);
   QCPGraph* rg = addGraph();
   rg->setData(x, raw_u, true);
-  rg->setPen(QPen(kRawColor, 2.5));
+  rg->setPen(line_pen(kRawColor, 2.5, x.size()));
   rg->setName(QStringLiteral("raw ξ (= OHD)"));
   if (a.methods) {
     for (Method m : kMethods) {
       if (m == Method::ohd || !ctx.visible_method(m)) continue;
       QCPGraph* g = addGraph();
       g->setData(x, unwrap_near(qvec(a.result(m).heading_deg), raw, raw_u), true);
-      g->setPen(QPen(method_color(m), 1.3));
+      g->setPen(line_pen(method_color(m), 1.3, x.size()));
       g->setName(method_label(m));
     }
     QVector<double> tx, ty;
@@ -259,7 +307,10 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
 
 // --- Kalman covariance and coefficients ---------------------------------------------------------
 namespace {
+constexpr std::size_t kMaxMarkedUpdates = 300;  // beyond this, markers and segment lines are clutter
+
 void mark_segments(QCustomPlot* plot, const HeadingMethodsResult& r) {
+  if (r.kf_trace.size() > kMaxMarkedUpdates) return;
   for (std::size_t k = 1; k < r.kf_trace.size(); ++k) {
     if (r.kf_trace[k].segment == r.kf_trace[k - 1].segment) continue;
     auto* l = new QCPItemStraightLine(plot);
@@ -290,8 +341,8 @@ void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     }
     QCPGraph* g = addGraph();
     g->setData(x, y, true);
-    g->setPen(QPen(kCoefficientColors[j], 1.5));
-    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
+    g->setPen(line_pen(kCoefficientColors[j], 1.5, tr.size() > kMaxMarkedUpdates ? 100000 : 0));
+    if (tr.size() <= kMaxMarkedUpdates) g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
     g->setName(QStringLiteral("P[%1,%1]").arg(QString::fromLatin1(kCoefficientNames[j])));
   }
   mark_segments(this, *a.methods);
@@ -315,8 +366,8 @@ void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     }
     QCPGraph* g = addGraph();
     g->setData(x, y, true);
-    g->setPen(QPen(kCoefficientColors[j], 1.5));
-    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
+    g->setPen(line_pen(kCoefficientColors[j], 1.5, tr.size() > kMaxMarkedUpdates ? 100000 : 0));
+    if (tr.size() <= kMaxMarkedUpdates) g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
     g->setName(QString::fromLatin1(kCoefficientNames[j]));
   }
   mark_segments(this, *a.methods);
@@ -339,8 +390,8 @@ void CorrectionPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     }
     QCPGraph* g = addGraph();
     g->setData(x, y, true);
-    g->setPen(QPen(method_color(m), 1.3));
-    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 3));
+    g->setPen(line_pen(method_color(m), 1.3, x.size()));
+    if (x.size() <= 1500) g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 3));
     g->setName(method_label(m));
   }
   rescaleAxes();
@@ -396,13 +447,16 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   for (double v : s.t_s) t.push_back(v - t0);
   xAxis->setLabel(QString());
   yAxis->setLabel(QStringLiteral("|a| − g (m/s²)"));
+  QVector<double> dx, dy;
+  decimate(t, qvec(s.acc_dynamic_mps2), dx, dy);
   QCPGraph* raw = addGraph();
-  raw->setData(t, qvec(s.acc_dynamic_mps2), true);
+  raw->setData(dx, dy, true);
   raw->setPen(QPen(QColor(190, 190, 190), 0.8));
   raw->setName(QStringLiteral("|a| − g"));
+  decimate(t, qvec(s.acc_filtered_mps2), dx, dy);
   QCPGraph* filt = addGraph();
-  filt->setData(t, qvec(s.acc_filtered_mps2), true);
-  filt->setPen(QPen(QColor(31, 119, 180), 1.3));
+  filt->setData(dx, dy, true);
+  filt->setPen(line_pen(QColor(31, 119, 180), 1.3, dx.size()));
   filt->setName(QStringLiteral("FIR low-pass"));
   QVector<double> vx, vy, px, py;
   auto value_at = [&](double time) {
@@ -419,6 +473,12 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     vx.push_back(a.pdr.steps.back().t_s - t0);
     vy.push_back(value_at(a.pdr.steps.back().t_s));
   }
+  if (a.pdr.steps.size() > 2000) {  // markers of thousands of steps are a smear: the count stays in the legend
+    vx.clear();
+    vy.clear();
+    px.clear();
+    py.clear();
+  }
   QCPGraph* valleys = addGraph();
   valleys->setData(vx, vy, true);
   valleys->setLineStyle(QCPGraph::lsNone);
@@ -434,8 +494,9 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   QCPAxis* gx = gyro_rect_->axis(QCPAxis::atBottom);
   QCPAxis* gy = gyro_rect_->axis(QCPAxis::atLeft);
   gy->setLabel(QStringLiteral("yaw rate (°/s, clockwise)"));
+  decimate(t, qvec(s.yaw_rate_cw_dps), dx, dy);
   QCPGraph* gyro = addGraph(gx, gy);
-  gyro->setData(t, qvec(s.yaw_rate_cw_dps), true);
+  gyro->setData(dx, dy, true);
   gyro->setPen(QPen(QColor(255, 127, 14), 1.0));
   gyro->removeFromLegend();
   gyro->rescaleAxes();
