@@ -6,7 +6,16 @@ add_library(headway_widgets STATIC
   src/analysis_plots.cpp
   src/figure_export.cpp
   src/html_report.cpp
+  src/map_view.cpp
+  src/corridor_table.cpp
+  src/parameter_panel.cpp
+  src/metrics_table.cpp
+  include/headway/widgets/analysis_plots.hpp
+  include/headway/widgets/map_view.hpp
+  include/headway/widgets/corridor_table.hpp
+  include/headway/widgets/parameter_panel.hpp
 )
+set_target_properties(headway_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(headway_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(headway_widgets
   PUBLIC headway_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6

@@ -8,6 +8,7 @@ add_executable(headway-cli
   command_plan_image.cpp
   command_export.cpp
   command_batch.cpp
+  command_new_project.cpp
   method_options.cpp
   output_files.cpp
   run_request.cpp

@@ -23,7 +23,9 @@ constexpr const char* kUsage =
     "  export (--project FILE | LOG [run options]) --out DIR [--formats png,pdf,svg] [--size WxH] [--dpi N]\n"
     "                          every figure (offscreen), an HTML report, and what run writes\n"
     "  batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]\n"
-    "                          many recordings: per-recording outputs and one table of metrics\n";
+    "                          many recordings: per-recording outputs and one table of metrics\n"
+    "  new-project LOG [--plan PLAN.json] --out FILE.headway\n"
+    "                          a project file for the desktop application\n";
 }
 
 int main(int argc, char** argv) {
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "simulate") return headway::cli::command_simulate(args);
     if (command == "reproduce") return headway::cli::command_reproduce(args);
     if (command == "batch") return headway::cli::command_batch(args);
+    if (command == "new-project") return headway::cli::command_new_project(args);
     if (command == "plan-image" || command == "export") {
       // Qt draws offscreen when there is no display: no X server or Xvfb is needed.
       if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM") && !qEnvironmentVariableIsSet("DISPLAY") &&

@@ -35,7 +35,11 @@ TEST(SampleData, EveryScenarioIsWhatTheGeneratorProduces) {
     TempDir dir;
     ASSERT_EQ(run("simulate --scenario " + name + " --out " + dir.str()), 0) << name;
     ASSERT_EQ(run("plan-image " + dir.file("plan.json") + " --out " + dir.file("floor.png")), 0) << name;
-    for (const char* file : {"walk.txt", "truth.csv", "plan.json", "floor.png"}) {
+    ASSERT_EQ(run("new-project " + dir.file("walk.txt") + " --plan " + dir.file("plan.json") + " --out " +
+                  dir.file("project.headway")),
+              0)
+        << name;
+    for (const char* file : {"walk.txt", "truth.csv", "plan.json", "floor.png", "project.headway"}) {
       const std::string committed = read_file(kSamples + "/" + name + "/" + file);
       ASSERT_FALSE(committed.empty()) << "sample_data/" << name << "/" << file << " is missing";
       EXPECT_TRUE(committed == read_file(dir.file(file)))

@@ -1,5 +1,7 @@
 #include "headway/widgets/analysis_plots.hpp"
 
+#include <QMouseEvent>
+#include <algorithm>
 #include <cmath>
 
 #include "headway/angles.hpp"
@@ -146,9 +148,41 @@ AnalysisPlot::AnalysisPlot(QWidget* parent) : QCustomPlot(parent) {
 void AnalysisPlot::reset(const QString& title) {
   clearPlottables();
   clearItems();
+  cursor_line_ = nullptr;
+  x_to_step_.clear();
   title_->setText(title);
   yAxis->setScaleType(QCPAxis::stLinear);
   yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+}
+
+void AnalysisPlot::set_cursor_step(int step) {
+  cursor_step_ = step;
+  if (!step_axis_) return;
+  double x = static_cast<double>(step);
+  if (!x_to_step_.empty()) {  // the first x (update) of that step
+    const auto it = std::find(x_to_step_.begin(), x_to_step_.end(), step);
+    x = it == x_to_step_.end() ? std::nan("") : static_cast<double>(it - x_to_step_.begin() + 1);
+  }
+  if (!cursor_line_) {
+    cursor_line_ = new QCPItemStraightLine(this);
+    cursor_line_->setPen(QPen(QColor(0, 0, 0, 140), 1.0));
+  }
+  cursor_line_->setVisible(step >= 0 && !std::isnan(x));
+  cursor_line_->point1->setCoords(x, 0.0);
+  cursor_line_->point2->setCoords(x, 1.0);
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+void AnalysisPlot::mouseMoveEvent(QMouseEvent* e) {
+  QCustomPlot::mouseMoveEvent(e);
+  if (!step_axis_ || e->buttons() != Qt::NoButton) return;
+  const double x = xAxis->pixelToCoord(e->position().x());
+  int step = static_cast<int>(std::lround(x));
+  if (!x_to_step_.empty()) {
+    const long k = std::lround(x) - 1;
+    step = k >= 0 && k < static_cast<long>(x_to_step_.size()) ? x_to_step_[static_cast<std::size_t>(k)] : -1;
+  }
+  if (step != cursor_step_) Q_EMIT stepHovered(step);
 }
 
 void AnalysisPlot::set_axis_titles(const QString& x, const QString& y) {
@@ -236,6 +270,7 @@ void TrajectoryPlot::prepare_for_size(int width, int height) {
 // --- headings --------------------------------------------------------------------------------
 void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   reset(ctx.title + QStringLiteral(": headings"));
+  step_axis_ = true;
   set_axis_titles(QStringLiteral("step"), QStringLiteral("heading (°, clockwise from north or plan up)"));
   const QVector<double> x = step_axis(a.pdr.steps.size());
   if (a.methods) {
@@ -333,6 +368,8 @@ void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   yAxis->setNumberPrecision(0);
   if (!a.methods || a.methods->kf_trace.empty()) return;
   const auto& tr = a.methods->kf_trace;
+  step_axis_ = true;
+  for (const KalmanTraceRow& row : tr) x_to_step_.push_back(static_cast<int>(row.step));
   for (int j = 0; j < 5; ++j) {
     QVector<double> x, y;
     for (std::size_t k = 0; k < tr.size(); ++k) {
@@ -358,6 +395,8 @@ void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
                   QStringLiteral("coefficient (°)"));
   if (!a.methods || a.methods->kf_trace.empty()) return;
   const auto& tr = a.methods->kf_trace;
+  step_axis_ = true;
+  for (const KalmanTraceRow& row : tr) x_to_step_.push_back(static_cast<int>(row.step));
   for (int j = 0; j < 5; ++j) {
     QVector<double> x, y;
     for (std::size_t k = 0; k < tr.size(); ++k) {
@@ -378,6 +417,7 @@ void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
 // --- corrections -------------------------------------------------------------------------------
 void CorrectionPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   reset(ctx.title + QStringLiteral(": heading corrections δ"));
+  step_axis_ = true;
   set_axis_titles(QStringLiteral("step"), QStringLiteral("correction δ (°)"));
   if (!a.methods) return;
   for (Method m : {Method::lhd, Method::khd}) {

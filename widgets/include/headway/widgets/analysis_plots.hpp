@@ -22,6 +22,7 @@ struct PlotContext {
 };
 
 class AnalysisPlot : public QCustomPlot {
+  Q_OBJECT
  public:
   explicit AnalysisPlot(QWidget* parent = nullptr);
   /// Clears and draws the analysis.
@@ -30,13 +31,26 @@ class AnalysisPlot : public QCustomPlot {
   virtual QString figure_name() const = 0;
   /// Called before rendering at a given size (the map keeps metres square).
   virtual void prepare_for_size(int /*width*/, int /*height*/) {}
+  /// The shared cursor: marks a step (−1: none). Plots over steps draw a vertical line.
+  virtual void set_cursor_step(int step);
+  int cursor_step() const { return cursor_step_; }
+
+ Q_SIGNALS:
+  /// The mouse is over a step (plots whose x axis is the step, or maps to one).
+  void stepHovered(int step);
 
  protected:
   void reset(const QString& title);
   void set_axis_titles(const QString& x, const QString& y);
+  void mouseMoveEvent(QMouseEvent* e) override;
+  /// The step under an x coordinate, for plots whose x is (or maps to) a step; −1 if none.
+  std::vector<int> x_to_step_;  ///< empty: x is the step itself when step_axis_ is set
+  bool step_axis_ = false;
 
  private:
   QCPTextElement* title_ = nullptr;
+  QCPItemStraightLine* cursor_line_ = nullptr;
+  int cursor_step_ = -1;
 };
 
 /// Trajectories over the floor plan: the floor image, corridors, truth and its reference points,

@@ -1,0 +1,44 @@
+// headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] --out FILE.headway: a project
+// the GUI opens, with the plan embedded and paths relative to the project file.
+#include <filesystem>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "headway/plan.hpp"
+#include "headway/project.hpp"
+#include "method_options.hpp"
+
+namespace headway::cli {
+namespace fs = std::filesystem;
+
+int command_new_project(const std::vector<std::string>& args) {
+  std::set<std::string> value_options = {"out", "plan"};
+  value_options.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
+  const Arguments a(args, value_options, {"help"});
+  constexpr const char* usage = "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] --out FILE.headway\n";
+  if (a.has("help")) {
+    std::cout << usage;
+    return 0;
+  }
+  const auto out = a.get("out");
+  if (a.positional().size() != 1 || !out) throw UsageError(usage);
+  const fs::path project_dir = fs::absolute(*out).parent_path();
+  Project p;
+  p.recording_path = fs::relative(fs::absolute(a.positional()[0]), project_dir).string();
+  p.methods = method_options(a);
+  p.directions_deg = directions_option(a);
+  if (auto plan_path = a.get("plan")) {
+    p.plan = read_plan(*plan_path);
+    if (p.plan->image && !p.plan->image->path.empty()) {
+      const fs::path img = resolve_project_path(*plan_path, p.plan->image->path);
+      p.plan->image->path = fs::relative(img, project_dir).string();
+    }
+  }
+  fs::create_directories(project_dir);
+  write_project(*out, p);
+  std::cerr << "project -> " << *out << '\n';
+  return 0;
+}
+
+}  // namespace headway::cli

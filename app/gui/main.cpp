@@ -1,0 +1,52 @@
+// headway: the desktop application. Thin: it parses the command line and opens the main window.
+//   headway [LOG | PROJECT.headway] [--project FILE] [--screenshot OUT.png]
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+#include <iostream>
+
+#include "main_window.hpp"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("Headway"));
+  QApplication::setOrganizationName(QStringLiteral("Headway"));
+  QApplication::setApplicationVersion(QStringLiteral(HEADWAY_VERSION));
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("Headway: pedestrian dead reckoning studio"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("a recording or a .headway project"));
+  const QCommandLineOption project({QStringLiteral("p"), QStringLiteral("project")}, QStringLiteral("Open a project."),
+                                   QStringLiteral("FILE"));
+  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                      QStringLiteral("Open, run, save a picture of the window to OUT.png, and exit."),
+                                      QStringLiteral("OUT.png"));
+  parser.addOption(project);
+  parser.addOption(screenshot);
+  parser.process(app);
+
+  const bool shooting = parser.isSet(screenshot);
+  headway::gui::MainWindow window(/*interactive=*/!shooting);
+  QString file = parser.value(project);
+  if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
+  if (!file.isEmpty()) window.open_path(file);
+  window.show();
+  if (!shooting) return QApplication::exec();
+
+  // Screenshot: wait for the analysis (or an error), let the plots paint, grab, leave.
+  int status = 1;
+  auto shoot = [&window, &status, out = parser.value(screenshot)] {
+    QApplication::processEvents();
+    const bool ok = window.grab().save(out);
+    std::cerr << (ok ? "screenshot: " : "screenshot failed: ") << out.toStdString() << '\n';
+    status = ok ? 0 : 1;
+    QApplication::quit();
+  };
+  QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window,
+                   [&] { QTimer::singleShot(300, &window, shoot); });
+  if (file.isEmpty()) QTimer::singleShot(300, &window, shoot);
+  QTimer::singleShot(30000, &window, shoot);  // a safety net: never hang
+  QApplication::exec();
+  return status;
+}

@@ -1,0 +1,88 @@
+#pragma once
+// The main window: it only wires the session to the panels (the map, the plots, the corridors,
+// the parameters, the metrics, the log) and the actions.
+#include <QMainWindow>
+#include <QTimer>
+#include <array>
+#include <vector>
+
+#include "session.hpp"
+
+class QAction;
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QTabWidget;
+class QToolButton;
+
+namespace headway::widgets {
+class AnalysisPlot;
+struct PlotContext;
+class CorridorTable;
+class MapView;
+class MetricsTable;
+class ParameterPanel;
+}  // namespace headway::widgets
+
+namespace headway::gui {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  /// `interactive` false: no dialogs (tests, --screenshot); questions take their safe default.
+  explicit MainWindow(bool interactive = true, QWidget* parent = nullptr);
+
+  Session& session() { return session_; }
+  widgets::MapView* map() const { return map_; }
+  widgets::CorridorTable* corridor_table() const { return corridors_; }
+  widgets::ParameterPanel* parameters() const { return parameters_; }
+  QPlainTextEdit* log_panel() const { return log_; }
+  const std::vector<widgets::AnalysisPlot*>& plots() const { return plots_; }
+  QAction* undo_action() const { return undo_; }
+  QAction* redo_action() const { return redo_; }
+  QAction* draw_action() const { return draw_; }
+  QAction* delete_action() const { return delete_; }
+
+  void open_path(const QString& path);  ///< a recording, or a project (.headway)
+  bool save_to(const QString& path);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void build_menus();
+  void build_docks();
+  void refresh_views();
+  void refresh_title();
+  void log(const QString& text, bool error);
+  void add_recent(const QString& path);
+  void rebuild_recent_menu();
+  void export_plot(widgets::AnalysisPlot* plot);
+  void export_all();
+  void open_plan();
+  void load_floor_image_dialog();
+  bool maybe_save();
+  void share_cursor(int step);
+  widgets::PlotContext plot_context() const;
+
+  bool interactive_;
+  Session session_;
+  widgets::MapView* map_ = nullptr;
+  widgets::CorridorTable* corridors_ = nullptr;
+  widgets::ParameterPanel* parameters_ = nullptr;
+  widgets::MetricsTable* metrics_ = nullptr;
+  QPlainTextEdit* log_ = nullptr;
+  QTabWidget* plot_tabs_ = nullptr;
+  std::vector<widgets::AnalysisPlot*> plots_;
+  QAction *undo_ = nullptr, *redo_ = nullptr, *draw_ = nullptr, *delete_ = nullptr;
+  std::array<QAction*, 4> method_visible_{};
+  QMenu* recent_menu_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QToolButton* cancel_ = nullptr;
+  QLabel* status_ = nullptr;
+  QTimer autosave_timer_;
+};
+
+}  // namespace headway::gui

@@ -1,0 +1,301 @@
+#include "session.hpp"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QSaveFile>
+#include <QStandardPaths>
+#include <QtConcurrent/QtConcurrent>
+#include <cmath>
+#include <filesystem>
+
+#include "edit_commands.hpp"
+#include "headway/angles.hpp"
+#include "headway/read_recording.hpp"
+
+namespace headway::gui {
+namespace {
+
+struct LoadResult {
+  int generation = 0;
+  std::shared_ptr<const Recording> recording;
+  QString error;
+};
+struct ComputeResult {
+  int generation = 0;
+  std::shared_ptr<const Analysis> analysis;
+  QString error;
+};
+
+}  // namespace
+
+Session::Session(QObject* parent) : QObject(parent) {
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(120);
+  connect(&debounce_, &QTimer::timeout, this, &Session::start_recompute);
+  connect(&undo_, &QUndoStack::cleanChanged, this, &Session::projectChanged);
+}
+
+Session::~Session() { QThreadPool::globalInstance()->waitForDone(); }
+
+QString Session::recording_path() const {
+  if (project_.recording_path.empty()) return {};
+  if (project_path_.isEmpty()) return QString::fromStdString(project_.recording_path);
+  return QString::fromStdString(resolve_project_path(project_path_.toStdString(), project_.recording_path));
+}
+
+void Session::open_recording(const QString& path) {
+  Project p;
+  p.recording_path = QFileInfo(path).absoluteFilePath().toStdString();
+  const QString beside = QFileInfo(path).absoluteDir().filePath(QStringLiteral("plan.json"));
+  if (QFileInfo::exists(beside) && !QFileInfo(path).isDir()) {
+    try {
+      p.plan = read_plan(beside.toStdString());
+      Q_EMIT message(tr("Using the plan beside the recording: %1").arg(beside), false);
+    } catch (const std::exception& e) {
+      Q_EMIT message(QString::fromStdString(e.what()), true);
+    }
+  }
+  undo_.clear();
+  project_ = p;
+  project_path_.clear();
+  unsaved_new_ = true;
+  if (project_.plan && project_.plan->image) {  // the plan's image is relative to the plan file
+    project_.plan->image->path = QDir(QFileInfo(beside).absolutePath()).filePath(QString::fromStdString(project_.plan->image->path)).toStdString();
+  }
+  load_floor_image();
+  Q_EMIT projectChanged();
+  start_load();
+}
+
+bool Session::open_project(const QString& path) {
+  try {
+    project_ = read_project(path.toStdString());
+  } catch (const std::exception& e) {
+    Q_EMIT message(QString::fromStdString(e.what()), true);
+    return false;
+  }
+  undo_.clear();
+  project_path_ = QFileInfo(path).absoluteFilePath();
+  unsaved_new_ = false;
+  load_floor_image();
+  Q_EMIT projectChanged();
+  Q_EMIT message(tr("Opened project %1").arg(project_path_), false);
+  start_load();
+  return true;
+}
+
+void Session::set_plan(const Plan& plan, const QString& label) {
+  Project after = project_;
+  after.plan = plan;
+  undo_.push(new ProjectEditCommand(this, project_, after, label));
+}
+
+void Session::load_floor_image() {
+  QString path;
+  if (project_.plan && project_.plan->image && !project_.plan->image->path.empty()) {
+    const std::string base = project_path_.isEmpty() ? recording_path().toStdString() : project_path_.toStdString();
+    path = QString::fromStdString(resolve_project_path(base, project_.plan->image->path));
+  }
+  if (path == floor_image_path_) return;  // read once, not at every edit
+  floor_image_path_ = path;
+  floor_image_ = QImage();
+  if (!path.isEmpty() && !floor_image_.load(path)) Q_EMIT message(tr("%1: cannot read the floor image").arg(path), true);
+}
+
+bool Session::save(const QString& path) {
+  // Paths are stored relative to the project file when they can be.
+  Project p = project_;
+  const QDir dir = QFileInfo(path).absoluteDir();
+  const QString rec = recording_path();
+  if (!rec.isEmpty()) p.recording_path = dir.relativeFilePath(QFileInfo(rec).absoluteFilePath()).toStdString();
+  if (p.plan && p.plan->image && !p.plan->image->path.empty()) {
+    const std::string base = project_path_.isEmpty() ? recording_path().toStdString() : project_path_.toStdString();
+    const QString img = QString::fromStdString(resolve_project_path(base, p.plan->image->path));
+    p.plan->image->path = dir.relativeFilePath(img).toStdString();
+  }
+  QSaveFile f(path);
+  const QByteArray bytes = QByteArray::fromStdString(project_to_json(p));
+  if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+    Q_EMIT message(tr("%1: cannot save: %2").arg(path, f.errorString()), true);
+    return false;
+  }
+  project_ = p;
+  project_path_ = QFileInfo(path).absoluteFilePath();
+  unsaved_new_ = false;
+  undo_.setClean();
+  QFile::remove(autosave_path());
+  Q_EMIT projectChanged();
+  Q_EMIT message(tr("Saved %1").arg(project_path_), false);
+  return true;
+}
+
+QString Session::autosave_path() const {
+  if (!project_path_.isEmpty()) return project_path_ + QStringLiteral(".autosave");
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  return QDir(dir).filePath(QStringLiteral("untitled.headway.autosave"));
+}
+
+void Session::autosave() {
+  if (!modified() || project_.recording_path.empty()) return;
+  QDir().mkpath(QFileInfo(autosave_path()).absolutePath());
+  Project p = project_;
+  p.recording_path = recording_path().toStdString();  // absolute: the autosave may live elsewhere
+  QSaveFile f(autosave_path());
+  const QByteArray bytes = QByteArray::fromStdString(project_to_json(p));
+  if (f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size()) f.commit();
+}
+
+void Session::cancel() {
+  ++load_generation_;
+  ++compute_generation_;
+  recompute_pending_ = false;
+  debounce_.stop();
+  const bool was = busy();
+  loading_ = computing_ = false;
+  if (was) {
+    Q_EMIT busyChanged(false);
+    Q_EMIT message(tr("Cancelled"), false);
+  }
+}
+
+void Session::start_load() {
+  const int generation = ++load_generation_;
+  const QString path = recording_path();
+  loading_ = true;
+  Q_EMIT busyChanged(true);
+  Q_EMIT message(tr("Loading %1 …").arg(path), false);
+  const std::optional<RecordingFormat> format = project_.format;
+  auto* watcher = new QFutureWatcher<LoadResult>(this);
+  connect(watcher, &QFutureWatcher<LoadResult>::finished, this, [this, watcher] {
+    const LoadResult r = watcher->result();
+    watcher->deleteLater();
+    if (r.generation != load_generation_) return;  // superseded or cancelled
+    loading_ = false;
+    if (!r.recording) {
+      recording_.reset();
+      analysis_.reset();
+      Q_EMIT message(r.error, true);
+      Q_EMIT busyChanged(busy());
+      Q_EMIT analysisReady();
+      return;
+    }
+    recording_ = r.recording;
+    for (const Diagnostic& d : recording_->warnings) Q_EMIT message(QString::fromStdString(d.to_string()), false);
+    Q_EMIT message(tr("Loaded %1: %2 accelerometer samples, %3 truth points")
+                       .arg(QString::fromStdString(recording_->source_path))
+                       .arg(recording_->accel.size())
+                       .arg(recording_->truth.size()),
+                   false);
+    start_recompute();
+  });
+  watcher->setFuture(QtConcurrent::run([generation, path, format] {
+    LoadResult r;
+    r.generation = generation;
+    try {
+      r.recording = std::make_shared<const Recording>(read_recording(path.toStdString(), format));
+    } catch (const std::exception& e) {
+      r.error = QString::fromStdString(e.what());
+    }
+    return r;
+  }));
+}
+
+void Session::project_edited() {
+  load_floor_image();
+  Q_EMIT projectChanged();
+  schedule_recompute();
+}
+
+void Session::schedule_recompute() {
+  if (recording_) debounce_.start();
+}
+
+void Session::start_recompute() {
+  if (!recording_) return;
+  if (computing_) {  // one at a time: run again when this one ends
+    recompute_pending_ = true;
+    return;
+  }
+  const int generation = ++compute_generation_;
+  computing_ = true;
+  Q_EMIT busyChanged(true);
+  const std::shared_ptr<const Recording> rec = recording_;
+  const AnalysisOptions options = analysis_options(project_);
+  auto* watcher = new QFutureWatcher<ComputeResult>(this);
+  connect(watcher, &QFutureWatcher<ComputeResult>::finished, this, [this, watcher] {
+    const ComputeResult r = watcher->result();
+    watcher->deleteLater();
+    if (r.generation != compute_generation_) return;
+    computing_ = false;
+    if (r.analysis) analysis_ = r.analysis;
+    else Q_EMIT message(r.error, true);
+    if (recompute_pending_) {
+      recompute_pending_ = false;
+      start_recompute();
+    } else {
+      Q_EMIT busyChanged(busy());
+    }
+    if (r.analysis) Q_EMIT analysisReady();
+  });
+  watcher->setFuture(QtConcurrent::run([generation, rec, options] {
+    ComputeResult r;
+    r.generation = generation;
+    try {
+      r.analysis = std::make_shared<const Analysis>(analyse(*rec, options));
+    } catch (const std::exception& e) {
+      r.error = QString::fromStdString(e.what());
+    }
+    return r;
+  }));
+}
+
+void Session::add_corridor(const Corridor& c) {
+  Project after = project_;
+  if (!after.plan) after.plan = Plan{};
+  after.plan->corridors.push_back(c);
+  undo_.push(new ProjectEditCommand(this, project_, after, tr("Add corridor")));
+}
+
+void Session::delete_corridor(int index) {
+  if (!project_.plan || index < 0 || index >= static_cast<int>(project_.plan->corridors.size())) return;
+  Project after = project_;
+  after.plan->corridors.erase(after.plan->corridors.begin() + index);
+  undo_.push(new ProjectEditCommand(this, project_, after, tr("Delete corridor")));
+}
+
+void Session::move_corridor_end(int index, int end, double x_m, double y_m, int drag_id) {
+  if (!project_.plan || index < 0 || index >= static_cast<int>(project_.plan->corridors.size())) return;
+  Project after = project_;
+  Corridor& c = after.plan->corridors[static_cast<std::size_t>(index)];
+  (end == 0 ? c.x0_m : c.x1_m) = x_m;
+  (end == 0 ? c.y0_m : c.y1_m) = y_m;
+  if (c.x0_m == c.x1_m && c.y0_m == c.y1_m) return;  // a corridor keeps a length
+  undo_.push(new MoveCorridorEndCommand(this, project_, after, drag_id));
+}
+
+void Session::set_corridor_direction(int index, double direction_deg) {
+  if (!project_.plan || index < 0 || index >= static_cast<int>(project_.plan->corridors.size())) return;
+  Project after = project_;
+  Corridor& c = after.plan->corridors[static_cast<std::size_t>(index)];
+  const double len = std::hypot(c.x1_m - c.x0_m, c.y1_m - c.y0_m);
+  const double d = deg_to_rad(wrap360(direction_deg));
+  c.x1_m = c.x0_m + len * std::sin(d);
+  c.y1_m = c.y0_m + len * std::cos(d);
+  undo_.push(new ProjectEditCommand(this, project_, after, tr("Set corridor direction")));
+}
+
+void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods,
+                          const std::optional<std::vector<double>>& typed_directions) {
+  Project after = project_;
+  const auto keep_start = project_.pdr;
+  after.pdr = pdr;
+  after.pdr.start_x_m = keep_start.start_x_m;
+  after.pdr.start_y_m = keep_start.start_y_m;
+  after.pdr.start_time_s = keep_start.start_time_s;
+  after.methods = methods;
+  after.directions_deg = typed_directions;
+  if (project_to_json(after) == project_to_json(project_)) return;
+  undo_.push(new ProjectEditCommand(this, project_, after, tr("Change parameters")));
+}
+
+}  // namespace headway::gui

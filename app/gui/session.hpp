@@ -1,0 +1,84 @@
+#pragma once
+// The open document: the project, its undo stack, the loaded recording and the latest analysis.
+// Loading and recomputation run off the GUI thread; every edit schedules a recomputation
+// (debounced) and results of superseded runs are dropped.
+#include <QFutureWatcher>
+#include <QImage>
+#include <QObject>
+#include <QTimer>
+#include <QUndoStack>
+#include <memory>
+
+#include "headway/analysis.hpp"
+#include "headway/project.hpp"
+
+namespace headway::gui {
+
+class Session : public QObject {
+  Q_OBJECT
+ public:
+  explicit Session(QObject* parent = nullptr);
+  ~Session() override;
+
+  const Project& project() const { return project_; }
+  QString project_path() const { return project_path_; }
+  QString recording_path() const;  ///< resolved
+  bool modified() const { return !undo_.isClean() || unsaved_new_; }
+  QUndoStack* undo_stack() { return &undo_; }
+  std::shared_ptr<const Analysis> analysis() const { return analysis_; }
+  std::shared_ptr<const Recording> recording() const { return recording_; }
+  const QImage& floor_image() const { return floor_image_; }
+  bool busy() const { return loading_ || computing_; }
+
+  /// A new project on a recording (a plan.json beside it is taken). Loads in the background.
+  void open_recording(const QString& path);
+  /// Opens a project file; false (and a message) when it cannot be read.
+  bool open_project(const QString& path);
+  /// Replaces the plan (undoable).
+  void set_plan(const Plan& plan, const QString& label);
+  /// Atomically (QSaveFile); false and a message on failure.
+  bool save(const QString& path);
+  /// Writes the autosave file beside the project (or in the app data folder when untitled).
+  void autosave();
+  QString autosave_path() const;
+  /// Abandons the load or computation under way (its result is dropped).
+  void cancel();
+
+  // Edits, each an undo command.
+  void add_corridor(const Corridor& c);
+  void delete_corridor(int index);
+  void move_corridor_end(int index, int end, double x_m, double y_m, int drag_id);
+  void set_corridor_direction(int index, double direction_deg);
+  void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods,
+                   const std::optional<std::vector<double>>& typed_directions);
+
+  // Used by the undo commands.
+  Project& project_for_edit() { return project_; }
+  void project_edited();
+
+ Q_SIGNALS:
+  void projectChanged();               ///< the project's content changed (plan, options, path)
+  void analysisReady();                ///< a new analysis() is there
+  void busyChanged(bool busy);
+  void message(const QString& text, bool error);  ///< for the log panel
+
+ private:
+  void start_load();
+  void schedule_recompute();
+  void start_recompute();
+  void load_floor_image();
+
+  Project project_;
+  QString project_path_;
+  bool unsaved_new_ = false;
+  QUndoStack undo_;
+  std::shared_ptr<const Recording> recording_;
+  std::shared_ptr<const Analysis> analysis_;
+  QImage floor_image_;
+  QString floor_image_path_;  ///< the path floor_image_ was read from
+  QTimer debounce_;
+  bool loading_ = false, computing_ = false, recompute_pending_ = false;
+  int load_generation_ = 0, compute_generation_ = 0;
+};
+
+}  // namespace headway::gui

@@ -1,0 +1,192 @@
+// The desktop application, driven as a user drives it (QTest, offscreen platform).
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QPlainTextEdit>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "headway/widgets/corridor_table.hpp"
+#include "headway/widgets/map_view.hpp"
+#include "headway/widgets/parameter_panel.hpp"
+#include "main_window.hpp"
+
+using headway::gui::MainWindow;
+
+namespace {
+const QString kProject = QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/sessi-4th-floor/project.headway");
+
+std::size_t corridor_count(MainWindow& w) {
+  return w.session().project().plan ? w.session().project().plan->corridors.size() : 0;
+}
+double khd_mean(MainWindow& w) { return w.session().analysis()->khd.position_error_m->mean; }
+double ghd_mean(MainWindow& w) { return w.session().analysis()->ghd.position_error_m->mean; }
+
+// Waits for the analysis that follows an edit (debounced, computed off the GUI thread).
+bool wait_for_analysis(MainWindow& w, int timeout_ms = 15000) {
+  QSignalSpy spy(&w.session(), &headway::gui::Session::analysisReady);
+  return spy.wait(timeout_ms);
+}
+
+QPoint pixel(headway::widgets::MapView* map, double x, double y) {
+  return QPoint(static_cast<int>(std::lround(map->xAxis->coordToPixel(x))),
+                static_cast<int>(std::lround(map->yAxis->coordToPixel(y))));
+}
+
+void open_sample(MainWindow& w) {
+  w.resize(1400, 900);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.open_path(kProject);
+  QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
+  w.map()->replot(QCustomPlot::rpImmediateRefresh);
+}
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void opens_the_sample_project() {
+    MainWindow w(false);
+    open_sample(w);
+    QCOMPARE(corridor_count(w), std::size_t(4));
+    QCOMPARE(w.session().analysis()->pdr.steps.size(), std::size_t(314));
+    QVERIFY(w.map()->plottableCount() > 5);
+    QCOMPARE(w.corridor_table()->rowCount(), 4);
+    QVERIFY(!w.session().modified());
+  }
+
+  void draws_a_corridor_and_undoes_it() {
+    MainWindow w(false);
+    open_sample(w);
+    const double ghd_before = ghd_mean(w);
+    // A corridor along the walker's 97° heading on leg 2 (drawn from (50, −20) to (60, −21.2)).
+    w.draw_action()->trigger();
+    QVERIFY(w.map()->draw_mode());
+    QTest::mousePress(w.map(), Qt::LeftButton, {}, pixel(w.map(), 50, -20));
+    QTest::mouseMove(w.map(), pixel(w.map(), 55, -20.6));
+    QTest::mouseRelease(w.map(), Qt::LeftButton, {}, pixel(w.map(), 60, -21.2));
+    QCOMPARE(corridor_count(w), std::size_t(5));
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(ghd_mean(w) != ghd_before);  // GHD now snaps leg 2 to 97°
+    w.draw_action()->trigger();
+    w.undo_action()->trigger();
+    QCOMPARE(corridor_count(w), std::size_t(4));
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(ghd_mean(w), ghd_before);  // and back, exactly
+    w.redo_action()->trigger();
+    QCOMPARE(corridor_count(w), std::size_t(5));
+    QVERIFY(w.session().modified());
+  }
+
+  void one_drag_is_one_undo_step() {
+    MainWindow w(false);
+    open_sample(w);
+    const double khd_before = khd_mean(w);
+    const auto& c = w.session().project().plan->corridors[1];  // leg 2, 90°
+    const double x1 = c.x1_m, y1 = c.y1_m, x0 = c.x0_m;
+    const int commands_before = w.session().undo_stack()->count();
+    QTest::mousePress(w.map(), Qt::LeftButton, {}, pixel(w.map(), x1, y1));
+    for (int k = 1; k <= 5; ++k) QTest::mouseMove(w.map(), pixel(w.map(), x1, y1 + 2.0 * k));
+    QTest::mouseRelease(w.map(), Qt::LeftButton, {}, pixel(w.map(), x1, y1 + 10.0));
+    QCOMPARE(w.session().undo_stack()->count(), commands_before + 1);
+    const auto& moved = w.session().project().plan->corridors[1];
+    QVERIFY(std::abs(moved.y1_m - (y1 + 10.0)) < 0.5);
+    QVERIFY(moved.direction_deg() < 85.0);  // turned: leg 2 now points up and right
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(khd_mean(w) != khd_before);
+    w.undo_action()->trigger();
+    QCOMPARE(w.session().project().plan->corridors[1].x0_m, x0);
+    QCOMPARE(w.session().project().plan->corridors[1].y1_m, y1);
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(khd_mean(w), khd_before);
+  }
+
+  void deletes_the_selected_corridor() {
+    MainWindow w(false);
+    open_sample(w);
+    const auto& c = w.session().project().plan->corridors[3];  // leg 4, 270°
+    QTest::mouseClick(w.map(), Qt::LeftButton, {}, pixel(w.map(), 0.5 * (c.x0_m + c.x1_m), 0.5 * (c.y0_m + c.y1_m)));
+    QCOMPARE(w.map()->selected_corridor(), std::optional<int>(3));
+    QTest::keyClick(w.map(), Qt::Key_Delete);
+    QCOMPARE(corridor_count(w), std::size_t(3));
+    QVERIFY(wait_for_analysis(w));
+    w.undo_action()->trigger();
+    QCOMPARE(corridor_count(w), std::size_t(4));
+  }
+
+  void a_parameter_change_recomputes_and_undoes() {
+    MainWindow w(false);
+    open_sample(w);
+    const std::size_t segments = w.session().analysis()->methods->segments.size();
+    w.parameters()->turn_threshold()->setValue(60.0);  // turns of the walk stay under 60° a step
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(w.session().analysis()->methods->segments.size() < segments);
+    QCOMPARE(w.session().project().methods.turn_threshold_deg, 60.0);
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().analysis()->methods->segments.size(), segments);
+    QCOMPARE(w.parameters()->turn_threshold()->value(), 10.0);
+  }
+
+  void saves_and_reopens_the_project() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("edited.headway"));
+    double khd = 0.0;
+    {
+      MainWindow w(false);
+      open_sample(w);
+      w.session().set_corridor_direction(1, 95.0);  // the table's edit
+      QVERIFY(wait_for_analysis(w));
+      khd = khd_mean(w);
+      QVERIFY(w.save_to(path));
+      QVERIFY(!w.session().modified());
+    }
+    MainWindow again(false);
+    again.show();
+    again.open_path(path);
+    QTRY_VERIFY_WITH_TIMEOUT(again.session().analysis() != nullptr, 20000);
+    QCOMPARE(corridor_count(again), std::size_t(4));
+    QVERIFY(std::abs(again.session().project().plan->corridors[1].direction_deg() - 95.0) < 1e-6);
+    QCOMPARE(khd_mean(again), khd);
+    QVERIFY(!again.session().floor_image().isNull());  // the image path was rewritten relative to the new place
+  }
+
+  void rejects_a_malformed_recording_with_a_message() {
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.txt"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("ACCE;0.01;100;0;0;9.8;3\nACCE;0.02;100.02;oops;0;9.8;3\n");
+    f.close();
+    MainWindow w(false);
+    w.show();
+    w.open_path(bad);
+    QTRY_VERIFY_WITH_TIMEOUT(w.log_panel()->toPlainText().contains(QStringLiteral("bad.txt:2: error")), 10000);
+    QVERIFY(w.log_panel()->toPlainText().contains(QStringLiteral("not a number: 'oops'")));
+    QVERIFY(w.session().analysis() == nullptr);
+    // and the window still works: the sample opens
+    w.open_path(kProject);
+    QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
+  }
+
+  void autosaves_unsaved_changes() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("p.headway"));
+    MainWindow w(false);
+    open_sample(w);
+    QVERIFY(w.save_to(path));
+    w.session().delete_corridor(0);
+    w.session().autosave();
+    QVERIFY(QFileInfo::exists(path + QStringLiteral(".autosave")));
+    const auto restored = headway::read_project((path + QStringLiteral(".autosave")).toStdString());
+    QCOMPARE(restored.plan->corridors.size(), std::size_t(3));
+    QVERIFY(w.save_to(path));
+    QVERIFY(!QFileInfo::exists(path + QStringLiteral(".autosave")));  // a clean save removes it
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "test_main_window.moc"

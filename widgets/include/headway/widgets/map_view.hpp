@@ -1,0 +1,60 @@
+#pragma once
+// The map: the trajectory plot made an editor of corridors. Drag a corridor's end to move it,
+// click a corridor to select it (Delete removes it), and in draw mode press-drag-release to draw
+// a new one. It reports what the user did; the owner changes the plan (through undo commands)
+// and shows it again.
+#include <optional>
+
+#include "headway/widgets/analysis_plots.hpp"
+
+namespace headway::widgets {
+
+class MapView : public TrajectoryPlot {
+  Q_OBJECT
+ public:
+  explicit MapView(QWidget* parent = nullptr);
+
+  void show_analysis(const Analysis& a, const PlotContext& ctx) override;
+  void set_draw_mode(bool on);
+  bool draw_mode() const { return draw_mode_; }
+  std::optional<int> selected_corridor() const { return selected_; }
+  void set_selected_corridor(std::optional<int> index);
+  /// Marks the walker's position at a step (the shared cursor); −1 hides it.
+  void set_cursor_step(int step) override;
+
+  // Gestures by plan coordinates, used by the mouse handlers and by tests alike.
+  void begin_end_drag(int corridor, int end);
+  void drag_end_to(double x_m, double y_m);
+  void finish_end_drag();
+
+ Q_SIGNALS:
+  void corridorDrawn(double x0_m, double y0_m, double x1_m, double y1_m);
+  /// `drag_id` is the same for every move of one drag: one drag is one undo step.
+  void corridorEndMoved(int corridor, int end, double x_m, double y_m, int drag_id);
+  void corridorDeleteRequested(int corridor);
+  void corridorSelected(int corridor);  ///< −1 when none
+
+ protected:
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+
+ private:
+  std::optional<std::pair<int, int>> end_near(const QPointF& px) const;  // corridor, end
+  std::optional<int> corridor_near(const QPointF& px) const;
+  void draw_selection();
+
+  bool draw_mode_ = false, view_set_ = false;
+  std::optional<int> selected_;
+  std::optional<std::pair<int, int>> dragging_;
+  int drag_id_ = 0;
+  std::optional<QPointF> draw_start_;
+  QCPItemLine* rubber_ = nullptr;
+  QCPCurve* cursor_ = nullptr;
+  QCPCurve* selection_ = nullptr;
+  std::optional<Plan> plan_;
+  std::vector<std::pair<double, double>> cursor_track_;  // per step: KHD (or raw) position
+};
+
+}  // namespace headway::widgets

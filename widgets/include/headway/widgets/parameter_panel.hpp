@@ -1,0 +1,40 @@
+#pragma once
+// Every option of `headway-cli run`, with its unit and the paper's default, and a reset.
+#include <QWidget>
+
+#include "headway/analysis.hpp"
+
+class QDoubleSpinBox;
+class QSpinBox;
+class QComboBox;
+class QLineEdit;
+
+namespace headway::widgets {
+
+class ParameterPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParameterPanel(QWidget* parent = nullptr);
+  void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods,
+                   const std::optional<std::vector<double>>& typed_directions);
+  PdrOptions pdr_options() const;
+  HeadingMethodOptions method_options() const;
+  /// The directions typed without a plan; nullopt when the field is empty. Throws nothing:
+  /// invalid text is shown in red and ignored.
+  std::optional<std::vector<double>> typed_directions() const;
+
+  QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }  ///< for tests and teaching
+
+ Q_SIGNALS:
+  void optionsEdited();  ///< the user changed a value (not emitted by set_options)
+
+ private:
+  void emit_edited();
+  bool filling_ = false;
+  QDoubleSpinBox *step_k_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
+  QSpinBox* train_steps_;
+  QComboBox* heading_source_;
+  QLineEdit* directions_;
+};
+
+}  // namespace headway::widgets

@@ -1,0 +1,31 @@
+#include "headway/widgets/metrics_table.hpp"
+
+#include <QHeaderView>
+
+#include "headway/widgets/method_style.hpp"
+
+namespace headway::widgets {
+
+MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(6, 4, parent) {
+  QStringList cols;
+  for (Method m : kMethods) cols << QString::fromLatin1(to_string(m)).toUpper();
+  setHorizontalHeaderLabels(cols);
+  setVerticalHeaderLabels({tr("min (m)"), tr("mean (m)"), tr("max (m)"), tr("std (m)"), tr("RMSE (m)"), tr("p75 (m)")});
+  horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  setEditTriggers(QAbstractItemView::NoEditTriggers);
+  for (int c = 0; c < 4; ++c) horizontalHeaderItem(c)->setForeground(method_color(kMethods[c]));
+}
+
+void MetricsTable::show_analysis(const Analysis& a) {
+  for (int c = 0; c < 4; ++c) {
+    const auto& e = a.result(kMethods[c]).position_error_m;
+    const double v[6] = {e ? e->min : 0, e ? e->mean : 0, e ? e->max : 0, e ? e->std : 0, e ? e->rmse : 0, e ? e->p75 : 0};
+    for (int r = 0; r < 6; ++r) {
+      auto* item = new QTableWidgetItem(e ? QString::number(v[r], 'f', 2) : QStringLiteral("–"));
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      setItem(r, c, item);
+    }
+  }
+}
+
+}  // namespace headway::widgets

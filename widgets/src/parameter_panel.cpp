@@ -1,0 +1,146 @@
+#include "headway/widgets/parameter_panel.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace headway::widgets {
+namespace {
+QDoubleSpinBox* spin(double lo, double hi, int decimals, double step, const QString& suffix, const QString& tip) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setDecimals(decimals);
+  s->setSingleStep(step);
+  s->setSuffix(suffix);
+  s->setToolTip(tip);
+  s->setKeyboardTracking(false);
+  return s;
+}
+}  // namespace
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+  auto* form = new QFormLayout;
+  heading_source_ = new QComboBox;
+  heading_source_->addItem(tr("automatic (device where the log has it)"), QString());
+  heading_source_->addItem(tr("device orientation"), QStringLiteral("device"));
+  heading_source_->addItem(tr("tilt-compensated compass"), QStringLiteral("compass"));
+  heading_source_->addItem(tr("fused (eq. 6)"), QStringLiteral("fused"));
+  step_k_ = spin(0.05, 2.0, 3, 0.01, tr(" m/(m/s²)^¼"), tr("Weinberg K: L = K·(amax − amin)^¼. Default 0.45."));
+  declination_ = spin(-180, 180, 2, 0.5, tr(" °"), tr("Magnetic declination, east positive. Default 0."));
+  fusion_weight_ = spin(0, 1, 3, 0.005, QString(), tr("W of eq. 6, per IMU sample. Default 0.02."));
+  directions_ = new QLineEdit;
+  directions_->setPlaceholderText(tr("from the plan's corridors"));
+  directions_->setToolTip(tr("Corridor directions in degrees, e.g. 125, 90, 0, 270; used instead of the plan's."));
+  turn_threshold_ = spin(0, 180, 1, 1, tr(" °"), tr("T of eq. 7: a step turns when |SGyr| > T. Paper: 10°."));
+  train_steps_ = new QSpinBox;
+  train_steps_->setRange(1, 200);
+  train_steps_->setToolTip(tr("N training steps per straight segment. Paper: 10."));
+  train_steps_->setKeyboardTracking(false);
+  gate_ = spin(0.1, 90, 1, 1, tr(" °"), tr("G: a segment is fitted when |corridor − mean heading| < G. Default 15°."));
+  p0_ = spin(1e-6, 1e9, 4, 100, tr(" deg²"), tr("Initial covariance diagonal p0. Paper: 1000."));
+  q_ = spin(0, 1e6, 6, 1e-4, tr(" deg²"), tr("Process noise q. Paper: 1e-4."));
+  r_ = spin(1e-9, 1e6, 6, 1e-4, tr(" deg²"), tr("Measurement noise r. Paper: 1e-4."));
+  form->addRow(tr("Heading source"), heading_source_);
+  form->addRow(tr("Weinberg K"), step_k_);
+  form->addRow(tr("Declination"), declination_);
+  form->addRow(tr("Fusion weight W"), fusion_weight_);
+  form->addRow(tr("Directions"), directions_);
+  form->addRow(tr("Turn threshold T"), turn_threshold_);
+  form->addRow(tr("Training steps N"), train_steps_);
+  form->addRow(tr("Gate G"), gate_);
+  form->addRow(tr("Kalman p0"), p0_);
+  form->addRow(tr("Kalman q"), q_);
+  form->addRow(tr("Kalman r"), r_);
+  auto* reset = new QPushButton(tr("Reset to the paper's defaults"));
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(reset);
+  layout->addStretch();
+  set_options({}, {}, std::nullopt);
+
+  for (QDoubleSpinBox* s : {step_k_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_}) {
+    connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
+  }
+  connect(train_steps_, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
+  connect(heading_source_, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
+  connect(directions_, &QLineEdit::editingFinished, this, &ParameterPanel::emit_edited);
+  connect(reset, &QPushButton::clicked, this, [this] {
+    set_options({}, {}, std::nullopt);
+    Q_EMIT optionsEdited();
+  });
+}
+
+void ParameterPanel::emit_edited() {
+  if (!filling_) Q_EMIT optionsEdited();
+}
+
+void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptions& m,
+                                 const std::optional<std::vector<double>>& typed) {
+  filling_ = true;
+  heading_source_->setCurrentIndex(
+      pdr.heading_source ? heading_source_->findData(QString::fromLatin1(to_string(*pdr.heading_source))) : 0);
+  step_k_->setValue(pdr.step_k);
+  declination_->setValue(pdr.declination_deg);
+  fusion_weight_->setValue(pdr.fusion_weight);
+  QStringList d;
+  if (typed) {
+    for (double v : *typed) d << QString::number(v);
+  }
+  directions_->setText(d.join(QStringLiteral(", ")));
+  turn_threshold_->setValue(m.turn_threshold_deg);
+  train_steps_->setValue(static_cast<int>(m.train_steps));
+  gate_->setValue(m.gate_deg);
+  p0_->setValue(m.kf_p0);
+  q_->setValue(m.kf_q);
+  r_->setValue(m.kf_r);
+  filling_ = false;
+}
+
+PdrOptions ParameterPanel::pdr_options() const {
+  PdrOptions o;
+  const QString src = heading_source_->currentData().toString();
+  if (!src.isEmpty()) o.heading_source = parse_heading_source(src.toStdString());
+  o.step_k = step_k_->value();
+  o.declination_deg = declination_->value();
+  o.fusion_weight = fusion_weight_->value();
+  return o;
+}
+
+HeadingMethodOptions ParameterPanel::method_options() const {
+  HeadingMethodOptions o;
+  o.turn_threshold_deg = turn_threshold_->value();
+  o.train_steps = static_cast<std::size_t>(train_steps_->value());
+  o.gate_deg = gate_->value();
+  o.kf_p0 = p0_->value();
+  o.kf_q = q_->value();
+  o.kf_r = r_->value();
+  return o;
+}
+
+std::optional<std::vector<double>> ParameterPanel::typed_directions() const {
+  const QString text = directions_->text().trimmed();
+  if (text.isEmpty()) {
+    directions_->setStyleSheet(QString());
+    return std::nullopt;
+  }
+  std::vector<double> d;
+  for (const QString& part : text.split(QRegularExpression(QStringLiteral("[,;\\\\s]+")), Qt::SkipEmptyParts)) {
+    bool ok = false;
+    const double v = part.toDouble(&ok);
+    if (!ok || v < 0.0 || v >= 360.0) {
+      directions_->setStyleSheet(QStringLiteral("color: #b00020"));
+      directions_->setToolTip(tr("'%1' is not a direction in [0, 360)").arg(part));
+      return std::nullopt;
+    }
+    d.push_back(v);
+  }
+  directions_->setStyleSheet(QString());
+  return d;
+}
+
+}  // namespace headway::widgets
