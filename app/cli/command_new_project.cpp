@@ -13,10 +13,11 @@ namespace headway::cli {
 namespace fs = std::filesystem;
 
 int command_new_project(const std::vector<std::string>& args) {
-  std::set<std::string> value_options = {"out", "plan"};
+  std::set<std::string> value_options = {"out", "plan", "declination"};
   value_options.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   const Arguments a(args, value_options, {"help"});
-  constexpr const char* usage = "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] --out FILE.headway\n";
+  constexpr const char* usage =
+      "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--declination DEG] --out FILE.headway\n";
   if (a.has("help")) {
     std::cout << usage;
     return 0;
@@ -28,6 +29,7 @@ int command_new_project(const std::vector<std::string>& args) {
   p.recording_path = fs::relative(fs::absolute(a.positional()[0]), project_dir).string();
   p.methods = method_options(a);
   p.directions_deg = directions_option(a);
+  if (auto d = a.number("declination")) p.pdr.declination_deg = *d;
   if (auto plan_path = a.get("plan")) {
     p.plan = read_plan(*plan_path);
     if (p.plan->image && !p.plan->image->path.empty()) {
