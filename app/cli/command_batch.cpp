@@ -139,7 +139,7 @@ int command_batch(const std::vector<std::string>& args) {
         }
         const Analysis an = analyse(read_recording(job.path, req.format), o);
         const auto summary = write_run_outputs(an, o, *out + "/" + job.name, {req.tum, plan_path});
-        job.steps = an.pdr.steps.size();
+        job.steps = an.pdr().steps.size();
         job.distance_m = summary["pdr"]["distance_m"].get<double>();
         if (an.methods) {
           for (Method m : kMethods) job.errors[static_cast<std::size_t>(m)] = an.result(m).position_error_m;

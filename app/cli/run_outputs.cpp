@@ -11,7 +11,7 @@ namespace headway::cli {
 namespace {
 
 std::string steps_csv(const Analysis& a) {
-  const PdrResult& pdr = a.pdr;
+  const PdrResult& pdr = a.pdr();
   const MethodTracks tracks{&a.ohd.track, &a.ghd.track, &a.lhd.track, &a.khd.track};
   std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m";
   if (a.methods) out += ',' + method_heading_header() + ',' + method_position_header();
@@ -33,13 +33,13 @@ std::string steps_csv(const Analysis& a) {
 nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& options, const std::string& dir,
                                  const RunOutputOptions& out) {
   nlohmann::json summary;
-  summary["recording"] = describe_recording(a.recording);
-  summary["pdr"] = describe_pdr(a.pdr);
+  summary["recording"] = describe_recording(a.recording());
+  summary["pdr"] = describe_pdr(a.pdr());
   if (options.plan) {
     summary["plan"] = {{"path", out.plan_path}, {"name", options.plan->name},
                        {"up_azimuth_deg", options.plan->up_azimuth_deg}};
   }
-  nlohmann::json warnings = describe_warnings(a.recording, a.pdr);
+  nlohmann::json warnings = describe_warnings(a.recording(), a.pdr());
   if (a.methods) {
     summary["options"] = describe_options(options.methods, a.directions_deg);
     summary["methods"] = describe_methods(a);
@@ -62,18 +62,18 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
     } else {
       MethodResult raw;
       raw.track = a.raw_track;
-      for (const Step& s : a.pdr.steps) raw.heading_deg.push_back(s.heading_raw_deg);
+      for (const Step& s : a.pdr().steps) raw.heading_deg.push_back(s.heading_raw_deg);
       write_file_atomically(dir + "/trajectory_raw.tum", tum_trajectory(a, raw));
     }
-    if (!a.recording.truth.empty()) write_file_atomically(dir + "/truth.tum", tum_truth(a));
+    if (!a.recording().truth.empty()) write_file_atomically(dir + "/truth.tum", tum_truth(a));
   }
   return summary;
 }
 
 std::string run_outcome_line(const Analysis& a, const nlohmann::json& summary) {
-  std::string line = std::to_string(a.pdr.steps.size()) + " steps, " +
+  std::string line = std::to_string(a.pdr().steps.size()) + " steps, " +
                      format_fixed(summary["pdr"]["distance_m"].get<double>(), 1) + " m";
-  if (a.methods && !a.recording.truth.empty()) {
+  if (a.methods && !a.recording().truth.empty()) {
     line += "; mean position error";
     for (Method m : kMethods) line += std::string(" ") + to_string(m) + ' ' + format_fixed(a.result(m).position_error_m->mean, 2);
     line += " m";

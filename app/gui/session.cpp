@@ -180,6 +180,7 @@ void Session::start_load() {
       return;
     }
     recording_ = r.recording;
+    analysis_.reset();  // a new recording: nothing to reuse
     for (const Diagnostic& d : recording_->warnings) Q_EMIT message(QString::fromStdString(d.to_string()), false);
     Q_EMIT message(tr("Loaded %1: %2 accelerometer samples, %3 truth points")
                        .arg(QString::fromStdString(recording_->source_path))
@@ -221,13 +222,19 @@ void Session::start_recompute() {
   Q_EMIT busyChanged(true);
   const std::shared_ptr<const Recording> rec = recording_;
   const AnalysisOptions options = analysis_options(project_);
+  // A corridor or method edit keeps the PDR result: only the heading methods run again.
+  std::shared_ptr<const Analysis> previous;
+  if (analysis_ && analysis_->recording_data && same_pdr_inputs(analysis_options_, options)) previous = analysis_;
   auto* watcher = new QFutureWatcher<ComputeResult>(this);
-  connect(watcher, &QFutureWatcher<ComputeResult>::finished, this, [this, watcher] {
+  connect(watcher, &QFutureWatcher<ComputeResult>::finished, this, [this, watcher, options] {
     const ComputeResult r = watcher->result();
     watcher->deleteLater();
     if (r.generation != compute_generation_) return;
     computing_ = false;
-    if (r.analysis) analysis_ = r.analysis;
+    if (r.analysis) {
+      analysis_ = r.analysis;
+      analysis_options_ = options;
+    }
     else Q_EMIT message(r.error, true);
     if (recompute_pending_) {
       recompute_pending_ = false;
@@ -237,11 +244,11 @@ void Session::start_recompute() {
     }
     if (r.analysis) Q_EMIT analysisReady();
   });
-  watcher->setFuture(QtConcurrent::run([generation, rec, options] {
+  watcher->setFuture(QtConcurrent::run([generation, rec, options, previous] {
     ComputeResult r;
     r.generation = generation;
     try {
-      r.analysis = std::make_shared<const Analysis>(analyse(*rec, options));
+      r.analysis = std::make_shared<const Analysis>(previous ? reanalyse(*previous, options) : analyse(*rec, options));
     } catch (const std::exception& e) {
       r.error = QString::fromStdString(e.what());
     }

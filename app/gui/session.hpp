@@ -74,6 +74,7 @@ class Session : public QObject {
   QUndoStack undo_;
   std::shared_ptr<const Recording> recording_;
   std::shared_ptr<const Analysis> analysis_;
+  AnalysisOptions analysis_options_;  ///< what analysis_ was computed with
   QImage floor_image_;
   QString floor_image_path_;  ///< the path floor_image_ was read from
   QTimer debounce_;

@@ -25,39 +25,70 @@ const MethodResult& Analysis::result(Method m) const {
 }
 
 namespace {
+
 void fill(MethodResult& out, const std::vector<double>& heading, const Analysis& a) {
   out.heading_deg = heading;
-  out.track = dead_reckon(a.pdr.steps, heading, a.pdr.start_x_m, a.pdr.start_y_m);
-  if (!a.recording.truth.empty()) {
-    out.position_errors_m = position_errors_m(timed_track(a.pdr, out.track), a.recording.truth);
+  out.track = dead_reckon(a.pdr().steps, heading, a.pdr().start_x_m, a.pdr().start_y_m);
+  if (!a.recording().truth.empty()) {
+    out.position_errors_m = position_errors_m(timed_track(a.pdr(), out.track), a.recording().truth);
     out.position_error_m = error_stats(out.position_errors_m);
   }
   out.segment_heading_errors = segment_heading_errors(*a.methods, heading);
 }
-}  // namespace
 
-Analysis analyse(Recording recording, const AnalysisOptions& o) {
-  Analysis a;
-  a.recording = std::move(recording);
-  a.pdr = run_pdr(a.recording, o.pdr);
-  if (o.plan) {
-    move_to_plan_frame(o.plan->up_azimuth_deg, a.recording, a.pdr);
-    a.up_azimuth_deg = o.plan->up_azimuth_deg;
-  }
-  std::vector<double> raw(a.pdr.steps.size()), sgyr(a.pdr.steps.size());
+// The methods stage: everything after the PDR chain.
+void run_methods(Analysis& a, const AnalysisOptions& o) {
+  const PdrResult& pdr = a.pdr();
+  std::vector<double> raw(pdr.steps.size()), sgyr(pdr.steps.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
-    raw[i] = a.pdr.steps[i].heading_raw_deg;
-    sgyr[i] = a.pdr.steps[i].gyro_z_sum_deg;
+    raw[i] = pdr.steps[i].heading_raw_deg;
+    sgyr[i] = pdr.steps[i].gyro_z_sum_deg;
   }
-  a.raw_track = dead_reckon(a.pdr.steps, raw, a.pdr.start_x_m, a.pdr.start_y_m);
+  a.raw_track = dead_reckon(pdr.steps, raw, pdr.start_x_m, pdr.start_y_m);
+  a.directions_deg.clear();
   if (o.directions_deg) a.directions_deg = *o.directions_deg;
   else if (o.plan) a.directions_deg = plan_directions_deg(*o.plan);
-  if (a.directions_deg.empty()) return a;
+  if (a.directions_deg.empty()) return;
   a.methods = run_heading_methods(raw, sgyr, a.directions_deg, o.methods);
   fill(a.ohd, a.methods->ohd_deg, a);
   fill(a.ghd, a.methods->ghd_deg, a);
   fill(a.lhd, a.methods->lhd_deg, a);
   fill(a.khd, a.methods->khd_deg, a);
+}
+
+double up_azimuth(const AnalysisOptions& o) { return o.plan ? o.plan->up_azimuth_deg : 0.0; }
+
+}  // namespace
+
+Analysis analyse(Recording recording, const AnalysisOptions& o) {
+  Analysis a;
+  PdrResult pdr = run_pdr(recording, o.pdr);
+  a.up_azimuth_deg = up_azimuth(o);
+  move_to_plan_frame(a.up_azimuth_deg, recording, pdr);
+  a.recording_data = std::make_shared<const Recording>(std::move(recording));
+  a.pdr_data = std::make_shared<const PdrResult>(std::move(pdr));
+  run_methods(a, o);
+  return a;
+}
+
+bool same_pdr_inputs(const AnalysisOptions& p, const AnalysisOptions& o) {
+  const PdrOptions &x = p.pdr, &y = o.pdr;
+  const auto& dx = x.detection;
+  const auto& dy = y.detection;
+  return x.step_k == y.step_k && x.heading_source == y.heading_source && x.declination_deg == y.declination_deg &&
+         x.fusion_weight == y.fusion_weight && x.gravity_window_s == y.gravity_window_s &&
+         x.start_x_m == y.start_x_m && x.start_y_m == y.start_y_m && x.start_time_s == y.start_time_s &&
+         dx.lowpass_cutoff_hz == dy.lowpass_cutoff_hz && dx.lowpass_length_s == dy.lowpass_length_s &&
+         dx.min_amplitude_mps2 == dy.min_amplitude_mps2 && dx.min_period_s == dy.min_period_s &&
+         dx.max_period_s == dy.max_period_s && up_azimuth(p) == up_azimuth(o);
+}
+
+Analysis reanalyse(const Analysis& previous, const AnalysisOptions& o) {
+  Analysis a;
+  a.recording_data = previous.recording_data;
+  a.pdr_data = previous.pdr_data;
+  a.up_azimuth_deg = previous.up_azimuth_deg;
+  run_methods(a, o);
   return a;
 }
 

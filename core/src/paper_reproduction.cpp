@@ -100,7 +100,7 @@ ReproductionReport reproduce_paper() {
     for (int k = 0; k < 3; ++k) md += " " + fmt(st[k].min) + " (" + fmt(p[6 + k]) + ") |";
     md += "\n";
   }
-  md += "\n### Table 2: position error, SESSI 4th floor, " + std::to_string(sessi.pdr.steps.size()) +
+  md += "\n### Table 2: position error, SESSI 4th floor, " + std::to_string(sessi.pdr().steps.size()) +
         " steps (metres)\n\n| | OHPDR (OHD) | GEPDR (GHD) | LSMPDR (LHD) | KFPDR (KHD) |\n| --- | --- | --- | --- | --- |\n";
   const std::array<Method, 4> order{Method::ohd, Method::ghd, Method::lhd, Method::khd};
   const char* rows[3] = {"min", "mean", "max"};
@@ -120,7 +120,7 @@ ReproductionReport reproduce_paper() {
   // OHD's error against distance walked: least-squares slope over the reference points.
   {
     const auto& e = sessi.ohd.position_errors_m;
-    const auto& truth = sessi.recording.truth;
+    const auto& truth = sessi.recording().truth;
     std::vector<double> dist;
     double d = 0.0;
     for (std::size_t k = 0; k < truth.size(); ++k) {

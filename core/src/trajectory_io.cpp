@@ -22,10 +22,10 @@ std::string pose_line(double t, double x, double y, double azimuth_deg) {
 std::string tum_trajectory(const Analysis& a, const MethodResult& m) {
   std::string out = "# timestamp tx ty tz qx qy qz qw (Headway; metres, x east or plan right)\n";
   const double h0 = m.heading_deg.empty() ? 0.0 : m.heading_deg.front();
-  out += pose_line(a.pdr.start_time_s, a.pdr.start_x_m, a.pdr.start_y_m, h0);
-  for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) {
-    if (!a.pdr.steps[i].integrated) continue;
-    out += pose_line(a.pdr.steps[i].t_s, m.track.x_m[i], m.track.y_m[i], m.heading_deg[i]);
+  out += pose_line(a.pdr().start_time_s, a.pdr().start_x_m, a.pdr().start_y_m, h0);
+  for (std::size_t i = 0; i < a.pdr().steps.size(); ++i) {
+    if (!a.pdr().steps[i].integrated) continue;
+    out += pose_line(a.pdr().steps[i].t_s, m.track.x_m[i], m.track.y_m[i], m.heading_deg[i]);
   }
   return out;
 }
@@ -33,7 +33,7 @@ std::string tum_trajectory(const Analysis& a, const MethodResult& m) {
 std::string tum_truth(const Analysis& a) {
   std::string out = "# timestamp tx ty tz qx qy qz qw (Headway ground truth; orientation unknown)\n";
   char b[160];
-  for (const TruthPoint& p : a.recording.truth) {
+  for (const TruthPoint& p : a.recording().truth) {
     std::snprintf(b, sizeof b, "%.6f %.4f %.4f 0 0 0 0 1\n", p.t_s, p.x_m, p.y_m);
     out += b;
   }
@@ -42,9 +42,9 @@ std::string tum_truth(const Analysis& a) {
 
 std::string trajectories_geojson(const Analysis& a) {
   using nlohmann::json;
-  const bool geo = a.recording.origin_lat_deg.has_value();
+  const bool geo = a.recording().origin_lat_deg.has_value();
   std::optional<GeographicLib::LocalCartesian> enu;
-  if (geo) enu.emplace(*a.recording.origin_lat_deg, *a.recording.origin_lon_deg, 0.0);
+  if (geo) enu.emplace(*a.recording().origin_lat_deg, *a.recording().origin_lon_deg, 0.0);
   // Plan frame back to east/north: rotate by −up_azimuth (the inverse of move_to_plan_frame).
   const double c = std::cos(deg_to_rad(a.up_azimuth_deg)), s = std::sin(deg_to_rad(a.up_azimuth_deg));
   auto coord = [&](double x, double y) {
@@ -61,9 +61,9 @@ std::string trajectories_geojson(const Analysis& a) {
                         {"geometry", {{"type", "LineString"}, {"coordinates", coords}}}});
   };
   auto track_coords = [&](const Track& tr) {
-    json cs = json::array({coord(a.pdr.start_x_m, a.pdr.start_y_m)});
-    for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) {
-      if (a.pdr.steps[i].integrated) cs.push_back(coord(tr.x_m[i], tr.y_m[i]));
+    json cs = json::array({coord(a.pdr().start_x_m, a.pdr().start_y_m)});
+    for (std::size_t i = 0; i < a.pdr().steps.size(); ++i) {
+      if (a.pdr().steps[i].integrated) cs.push_back(coord(tr.x_m[i], tr.y_m[i]));
     }
     return cs;
   };
@@ -72,9 +72,9 @@ std::string trajectories_geojson(const Analysis& a) {
   } else {
     line("raw", track_coords(a.raw_track));
   }
-  if (!a.recording.truth.empty()) {
+  if (!a.recording().truth.empty()) {
     json cs = json::array();
-    for (const TruthPoint& p : a.recording.truth) cs.push_back(coord(p.x_m, p.y_m));
+    for (const TruthPoint& p : a.recording().truth) cs.push_back(coord(p.x_m, p.y_m));
     line("truth", cs);
   }
   json fc = {{"type", "FeatureCollection"}, {"features", features}};

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "headway/analysis.hpp"
 #include "headway/angles.hpp"
 #include "headway/heading_methods.hpp"
 #include "headway/heading_sources.hpp"
@@ -114,4 +115,24 @@ TEST(Simulator, UTurnCircleAndStopsAtOtherRates) {
   double turn = 0.0;
   for (const auto& st : pdr.steps) turn += st.gyro_z_sum_deg;
   EXPECT_NEAR(turn, 180.0 + 90.0 - 360.0, 15.0);
+}
+
+TEST(Analysis, ReanalyseReusesThePdrAndMatchesAFullAnalysis) {
+  const SimResult sim = simulate_walk(scenario_by_name("rectangle-3rd-floor"));
+  AnalysisOptions o;
+  o.plan = sim.plan;
+  const Analysis first = analyse(read_ipin_log(sim.ipin_log, "r"), o);
+  AnalysisOptions edited = o;
+  edited.plan->corridors[1].x1_m += 3.0;  // a corridor edit
+  edited.methods.gate_deg = 25.0;         // and a method option
+  ASSERT_TRUE(same_pdr_inputs(o, edited));
+  const Analysis re = reanalyse(first, edited);
+  const Analysis full = analyse(read_ipin_log(sim.ipin_log, "r"), edited);
+  EXPECT_EQ(re.pdr_data.get(), first.pdr_data.get());  // shared, not recomputed
+  EXPECT_EQ(re.directions_deg, full.directions_deg);
+  EXPECT_EQ(re.khd.heading_deg, full.khd.heading_deg);
+  EXPECT_EQ(re.ghd.position_errors_m, full.ghd.position_errors_m);
+  AnalysisOptions other_k = o;
+  other_k.pdr.step_k = 0.5;
+  EXPECT_FALSE(same_pdr_inputs(o, other_k));
 }

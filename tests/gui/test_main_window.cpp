@@ -52,7 +52,7 @@ class MainWindowTest : public QObject {
     MainWindow w(false);
     open_sample(w);
     QCOMPARE(corridor_count(w), std::size_t(4));
-    QCOMPARE(w.session().analysis()->pdr.steps.size(), std::size_t(314));
+    QCOMPARE(w.session().analysis()->pdr().steps.size(), std::size_t(314));
     QVERIFY(w.map()->plottableCount() > 5);
     QCOMPARE(w.corridor_table()->rowCount(), 4);
     QVERIFY(!w.session().modified());

@@ -100,11 +100,17 @@ class AzimuthTicker : public QCPAxisTickerFixed {
   }
 };
 
-// The raw heading made continuous (no jump at north), and another series placed on the same
-// unwrapped scale, each value the turn nearest to the raw heading of its step.
+// The raw heading made continuous through north, within one band: it is unwrapped, and folded
+// back into [0, 360) (with a gap) only when it leaves [−180°, 540°), so a corridor at 0° is not cut
+// in two and a walk of many loops keeps a readable axis. Other series are placed on the same
+// band, each value the turn nearest to the raw heading of its step.
+constexpr double kBandLow = -180.0, kBandHigh = 540.0;
 QVector<double> unwrap(const QVector<double>& azimuth) {
   QVector<double> u(azimuth.size());
-  for (qsizetype i = 0; i < u.size(); ++i) u[i] = i == 0 ? azimuth[0] : u[i - 1] + angle_diff(azimuth[i], azimuth[i - 1]);
+  for (qsizetype i = 0; i < u.size(); ++i) {
+    u[i] = i == 0 ? azimuth[0] : u[i - 1] + angle_diff(azimuth[i], azimuth[i - 1]);
+    if (u[i] < kBandLow || u[i] >= kBandHigh) u[i] = wrap360(u[i]);
+  }
   return u;
 }
 QVector<double> unwrap_near(const QVector<double>& azimuth, const QVector<double>& raw, const QVector<double>& raw_unwrapped) {
@@ -112,10 +118,42 @@ QVector<double> unwrap_near(const QVector<double>& azimuth, const QVector<double
   for (qsizetype i = 0; i < u.size(); ++i) u[i] = raw_unwrapped[i] + angle_diff(azimuth[i], raw[i]);
   return u;
 }
+// A gap (NaN) wherever a banded series folds back.
+void set_banded_data(QCPGraph* g, const QVector<double>& x, const QVector<double>& y) {
+  QVector<double> xs, ys;
+  xs.reserve(x.size() + 8);
+  ys.reserve(y.size() + 8);
+  for (qsizetype i = 0; i < x.size(); ++i) {
+    if (i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
+      xs.push_back(0.5 * (x[i] + x[i - 1]));
+      ys.push_back(std::nan(""));
+    }
+    xs.push_back(x[i]);
+    ys.push_back(y[i]);
+  }
+  g->setData(xs, ys, true);
+}
 
 // Pens wider than 1 px go through Qt's general stroker, which is slow on thousands of spiky
 // segments; at 1 px Qt uses its fast cosmetic stroker. Long series get the thin pen.
 QPen line_pen(const QColor& c, double width, qsizetype points) { return QPen(c, points > 1500 ? 1.0 : width); }
+
+// Per-step shading across the whole value range, as one image one pixel high and one pixel per
+// step, stretched over the plot: a single blit, where a hundred QCPItemRects or filled graphs take
+// 40 ms to draw on a one-hour walk.
+void add_step_shading(QCustomPlot* plot, const std::vector<QColor>& per_step, double lo, double hi) {
+  if (per_step.empty()) return;
+  QImage strip(static_cast<int>(per_step.size()), 1, QImage::Format_ARGB32);
+  for (int i = 0; i < strip.width(); ++i) strip.setPixelColor(i, 0, per_step[static_cast<std::size_t>(i)]);
+  auto* pix = new QCPItemPixmap(plot);
+  pix->setPixmap(QPixmap::fromImage(strip));
+  pix->setScaled(true, Qt::IgnoreAspectRatio, Qt::FastTransformation);
+  pix->topLeft->setCoords(-0.5, hi);
+  pix->bottomRight->setCoords(static_cast<double>(per_step.size()) - 0.5, lo);
+  pix->setLayer(QStringLiteral("background"));
+  pix->setClipToAxisRect(true);
+  pix->setSelectable(false);
+}
 
 // Step indices to x values of a per-step series.
 QVector<double> step_axis(std::size_t n) {
@@ -214,9 +252,9 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
       first = false;
     }
   }
-  if (!a.recording.truth.empty()) {
+  if (!a.recording().truth.empty()) {
     QVector<double> x, y;
-    for (const TruthPoint& p : a.recording.truth) {
+    for (const TruthPoint& p : a.recording().truth) {
       x.push_back(p.x_m);
       y.push_back(p.y_m);
     }
@@ -224,9 +262,9 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     t->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, kTruthColor, Qt::white, 6));
   }
   auto track_curve = [&](const Track& tr, const QPen& pen, const QString& name) {
-    QVector<double> x{a.pdr.start_x_m}, y{a.pdr.start_y_m};
-    for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) {
-      if (!a.pdr.steps[i].integrated) continue;
+    QVector<double> x{a.pdr().start_x_m}, y{a.pdr().start_y_m};
+    for (std::size_t i = 0; i < a.pdr().steps.size(); ++i) {
+      if (!a.pdr().steps[i].integrated) continue;
       x.push_back(tr.x_m[i]);
       y.push_back(tr.y_m[i]);
     }
@@ -239,7 +277,7 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   } else {
     track_curve(a.raw_track, QPen(method_color(Method::ohd), 1.8), QStringLiteral("raw heading"));
   }
-  QCPCurve* start = add_curve(this, {a.pdr.start_x_m}, {a.pdr.start_y_m}, QPen(Qt::black), QStringLiteral("start"));
+  QCPCurve* start = add_curve(this, {a.pdr().start_x_m}, {a.pdr().start_y_m}, QPen(Qt::black), QStringLiteral("start"));
   start->setLineStyle(QCPCurve::lsNone);
   start->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssStar, QPen(Qt::black, 2), QBrush(Qt::yellow), 14));
   legend->setVisible(true);
@@ -272,36 +310,25 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   reset(ctx.title + QStringLiteral(": headings"));
   step_axis_ = true;
   set_axis_titles(QStringLiteral("step"), QStringLiteral("heading (°, clockwise from north or plan up)"));
-  const QVector<double> x = step_axis(a.pdr.steps.size());
-  if (a.methods) {
-    for (const StraightSegment& seg : a.methods->segments) {
-      if (!seg.mean_heading_deg) continue;
-      auto* r = new QCPItemRect(this);
-      r->topLeft->setCoords(static_cast<double>(seg.training_steps.front()) - 0.5, 360.0);
-      r->bottomRight->setCoords(static_cast<double>(seg.training_steps.back()) + 0.5, 0.0);
-      r->setPen(Qt::NoPen);
-      r->setBrush(seg.fitted ? QColor(255, 200, 60, 60) : QColor(160, 160, 160, 40));
-      r->setLayer(QStringLiteral("background"));
-    }
-  }
+  const QVector<double> x = step_axis(a.pdr().steps.size());
   // Headings are drawn unwrapped (continuous through north); the labels read as azimuths.
   QVector<double> raw;
-  for (const Step& s : a.pdr.steps) raw.push_back(s.heading_raw_deg);
+  for (const Step& s : a.pdr().steps) raw.push_back(s.heading_raw_deg);
   const QVector<double> raw_u = unwrap(raw);
   QCPGraph* rg = addGraph();
-  rg->setData(x, raw_u, true);
+  set_banded_data(rg, x, raw_u);
   rg->setPen(line_pen(kRawColor, 2.5, x.size()));
   rg->setName(QStringLiteral("raw ξ (= OHD)"));
   if (a.methods) {
     for (Method m : kMethods) {
       if (m == Method::ohd || !ctx.visible_method(m)) continue;
       QCPGraph* g = addGraph();
-      g->setData(x, unwrap_near(qvec(a.result(m).heading_deg), raw, raw_u), true);
+      set_banded_data(g, x, unwrap_near(qvec(a.result(m).heading_deg), raw, raw_u));
       g->setPen(line_pen(method_color(m), 1.3, x.size()));
       g->setName(method_label(m));
     }
     QVector<double> tx, ty;
-    for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) {
+    for (std::size_t i = 0; i < a.pdr().steps.size(); ++i) {
       if (!a.methods->turning[i]) continue;
       tx.push_back(static_cast<double>(i));
       ty.push_back(raw_u[static_cast<qsizetype>(i)]);
@@ -312,7 +339,7 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     t->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QPen(Qt::black), QBrush(Qt::white), 7));
     t->setName(QStringLiteral("turning step (eq. 7)"));
   }
-  xAxis->setRange(-1.0, std::max<double>(1.0, static_cast<double>(a.pdr.steps.size())));
+  xAxis->setRange(-1.0, std::max<double>(1.0, static_cast<double>(a.pdr().steps.size())));
   double lo = 0.0, hi = 360.0;
   if (!raw_u.isEmpty()) {
     lo = *std::min_element(raw_u.begin(), raw_u.end()) - 30.0;
@@ -328,11 +355,15 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
       l->setPen(QPen(kCorridorColor, 1.0, Qt::DashLine));
     }
   }
-  for (int k = 0; k < itemCount(); ++k) {
-    if (auto* r = qobject_cast<QCPItemRect*>(item(k))) {  // training windows span the view
-      r->topLeft->setCoords(r->topLeft->coords().x(), hi);
-      r->bottomRight->setCoords(r->bottomRight->coords().x(), lo);
+  if (a.methods) {  // the training windows: yellow fitted, grey rejected by the gate
+    std::vector<QColor> shade(a.pdr().steps.size(), QColor(0, 0, 0, 0));
+    for (const StraightSegment& seg : a.methods->segments) {
+      if (!seg.mean_heading_deg) continue;
+      for (std::size_t i = seg.training_steps.front(); i <= seg.training_steps.back(); ++i) {
+        shade[i] = seg.fitted ? QColor(255, 200, 60, 70) : QColor(160, 160, 160, 60);
+      }
     }
+    add_step_shading(this, shade, lo, hi);
   }
   QSharedPointer<AzimuthTicker> ticker(new AzimuthTicker);
   ticker->setTickStep(hi - lo > 600.0 ? 90.0 : 45.0);
@@ -435,7 +466,7 @@ void CorrectionPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     g->setName(method_label(m));
   }
   rescaleAxes();
-  xAxis->setRange(-1.0, std::max<double>(1.0, static_cast<double>(a.pdr.steps.size())));
+  xAxis->setRange(-1.0, std::max<double>(1.0, static_cast<double>(a.pdr().steps.size())));
   if (yAxis->range().size() < 2.0) yAxis->setRange(yAxis->range().center(), 2.0);
 }
 
@@ -443,10 +474,10 @@ void CorrectionPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
 void PositionErrorPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   reset(ctx.title + QStringLiteral(": position error at the reference points"));
   set_axis_titles(QStringLiteral("time since the start (s)"), QStringLiteral("position error (m)"));
-  if (!a.methods || a.recording.truth.empty()) return;
+  if (!a.methods || a.recording().truth.empty()) return;
   QVector<double> t;
-  for (const TruthPoint& p : a.recording.truth) {
-    if (p.t_s >= a.pdr.start_time_s) t.push_back(p.t_s - a.pdr.start_time_s);
+  for (const TruthPoint& p : a.recording().truth) {
+    if (p.t_s >= a.pdr().start_time_s) t.push_back(p.t_s - a.pdr().start_time_s);
   }
   for (Method m : kMethods) {
     if (!ctx.visible_method(m)) continue;
@@ -481,7 +512,7 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     }
   }
   reset(ctx.title + QStringLiteral(": signals and detected steps"));
-  const PdrSignals& s = a.pdr.series;
+  const PdrSignals& s = a.pdr().series;
   const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
   QVector<double> t;
   for (double v : s.t_s) t.push_back(v - t0);
@@ -503,17 +534,17 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     const auto i = static_cast<qsizetype>(std::llround((time - t0) * s.rate_hz));
     return s.acc_filtered_mps2[static_cast<std::size_t>(std::clamp<qsizetype>(i, 0, t.size() - 1))];
   };
-  for (const Step& st : a.pdr.steps) {
+  for (const Step& st : a.pdr().steps) {
     vx.push_back(st.t_start_s - t0);
     vy.push_back(value_at(st.t_start_s));
     px.push_back(st.t_peak_s - t0);
     py.push_back(value_at(st.t_peak_s));
   }
-  if (!a.pdr.steps.empty()) {
-    vx.push_back(a.pdr.steps.back().t_s - t0);
-    vy.push_back(value_at(a.pdr.steps.back().t_s));
+  if (!a.pdr().steps.empty()) {
+    vx.push_back(a.pdr().steps.back().t_s - t0);
+    vy.push_back(value_at(a.pdr().steps.back().t_s));
   }
-  if (a.pdr.steps.size() > 2000) {  // markers of thousands of steps are a smear: the count stays in the legend
+  if (a.pdr().steps.size() > 2000) {  // markers of thousands of steps are a smear: the count stays in the legend
     vx.clear();
     vy.clear();
     px.clear();
@@ -528,7 +559,7 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   peaks->setData(px, py, true);
   peaks->setLineStyle(QCPGraph::lsNone);
   peaks->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QColor(44, 160, 44), 6));
-  peaks->setName(QStringLiteral("peaks (%1 steps)").arg(a.pdr.steps.size()));
+  peaks->setName(QStringLiteral("peaks (%1 steps)").arg(a.pdr().steps.size()));
   rescaleAxes();
 
   QCPAxis* gx = gyro_rect_->axis(QCPAxis::atBottom);
@@ -544,7 +575,7 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   QCPAxis* hx = heading_rect_->axis(QCPAxis::atBottom);
   QCPAxis* hy = heading_rect_->axis(QCPAxis::atLeft);
   hx->setLabel(QStringLiteral("time since the log's first sample (s)"));
-  hy->setLabel(QStringLiteral("heading (°) [%1]").arg(QString::fromLatin1(to_string(a.pdr.heading_source))));
+  hy->setLabel(QStringLiteral("heading (°) [%1]").arg(QString::fromLatin1(to_string(a.pdr().heading_source))));
   add_azimuth_graph(this, t, qvec(s.heading_deg), QPen(QColor(148, 103, 189), 1.0), QString(), hx, hy);
   graph(graphCount() - 1)->removeFromLegend();
   hx->setRange(xAxis->range());

@@ -21,10 +21,10 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
                                    "{text-align:left}img{max-width:100%;border:1px solid #ddd;margin:.5em 0}"
                                    ".warn{color:#8a5a00}</style></head><body>\n");
   h += QStringLiteral("<h1>Headway report: ") + esc(title) + QStringLiteral("</h1>\n");
-  h += QStringLiteral("<p>Recording <code>") + esc(QString::fromStdString(a.recording.source_path)) +
-       QStringLiteral("</code> (") + QString::fromLatin1(to_string(a.recording.format)) + QStringLiteral("), ") +
-       QString::number(a.pdr.steps.size()) + QStringLiteral(" steps, heading source ") +
-       QString::fromLatin1(to_string(a.pdr.heading_source)) + QStringLiteral(".</p>\n");
+  h += QStringLiteral("<p>Recording <code>") + esc(QString::fromStdString(a.recording().source_path)) +
+       QStringLiteral("</code> (") + QString::fromLatin1(to_string(a.recording().format)) + QStringLiteral("), ") +
+       QString::number(a.pdr().steps.size()) + QStringLiteral(" steps, heading source ") +
+       QString::fromLatin1(to_string(a.pdr().heading_source)) + QStringLiteral(".</p>\n");
 
   if (a.methods) {
     h += QStringLiteral("<h2>Position error at the reference points (m)</h2>\n<table><tr><th></th>");
@@ -85,12 +85,12 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
         QString::number(o.methods.kf_p0) + ", " + QString::number(o.methods.kf_q) + ", " + QString::number(o.methods.kf_r));
   param(QStringLiteral("Weinberg K"), num(o.pdr.step_k, 3));
   param(QStringLiteral("declination (°)"), num(o.pdr.declination_deg, 2));
-  param(QStringLiteral("start (m, s)"), num(a.pdr.start_x_m) + ", " + num(a.pdr.start_y_m) + " at " + num(a.pdr.start_time_s, 3));
+  param(QStringLiteral("start (m, s)"), num(a.pdr().start_x_m) + ", " + num(a.pdr().start_y_m) + " at " + num(a.pdr().start_time_s, 3));
   h += QStringLiteral("</table>\n");
 
   h += QStringLiteral("<h2>Warnings</h2>\n");
-  std::vector<Diagnostic> warnings = a.recording.warnings;
-  warnings.insert(warnings.end(), a.pdr.warnings.begin(), a.pdr.warnings.end());
+  std::vector<Diagnostic> warnings = a.recording().warnings;
+  warnings.insert(warnings.end(), a.pdr().warnings.begin(), a.pdr().warnings.end());
   if (warnings.empty()) h += QStringLiteral("<p>None.</p>\n");
   else {
     h += QStringLiteral("<ul>");

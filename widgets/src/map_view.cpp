@@ -27,7 +27,7 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   view_set_ = true;
   const Track& t = a.methods ? a.khd.track : a.raw_track;
   cursor_track_.clear();
-  for (std::size_t i = 0; i < a.pdr.steps.size(); ++i) cursor_track_.emplace_back(t.x_m[i], t.y_m[i]);
+  for (std::size_t i = 0; i < a.pdr().steps.size(); ++i) cursor_track_.emplace_back(t.x_m[i], t.y_m[i]);
   if (selected_ && (!plan_ || *selected_ >= static_cast<int>(plan_->corridors.size()))) selected_.reset();
   draw_selection();
   replot(QCustomPlot::rpQueuedReplot);

@@ -2,6 +2,7 @@
 // One analysis of a recording: the PDR chain, the four heading methods, their trajectories and
 // their accuracy against the truth. What `headway-cli run`, the paper reproduction and the GUI
 // compute; they differ only in what they show.
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -33,8 +34,13 @@ struct MethodResult {
 };
 
 struct Analysis {
-  Recording recording;  ///< moved into the plan frame when a plan is given
-  PdrResult pdr;
+  /// The recording (truth moved into the plan frame when a plan is given) and the PDR result are
+  /// shared between analyses that differ only in the heading methods' inputs (corridors, gate,
+  /// Kalman noise...): recomputing after a corridor edit does not rerun the PDR chain.
+  std::shared_ptr<const Recording> recording_data;
+  std::shared_ptr<const PdrResult> pdr_data;
+  const Recording& recording() const { return *recording_data; }
+  const PdrResult& pdr() const { return *pdr_data; }
   Track raw_track;      ///< positions with the raw heading
   std::vector<double> directions_deg;            ///< empty when none were given
   double up_azimuth_deg = 0.0;                   ///< the plan's up, clockwise from north (0 without a plan)
@@ -46,5 +52,13 @@ struct Analysis {
 
 /// Throws InputError (the recording lacks what the options need) or std::invalid_argument.
 Analysis analyse(Recording recording, const AnalysisOptions& options);
+
+/// True when `options` would give `previous` the same PDR result (same PDR options, same plan
+/// frame), so that reanalyse() can reuse it.
+bool same_pdr_inputs(const AnalysisOptions& previous, const AnalysisOptions& options);
+
+/// The heading methods and metrics again on `previous`'s recording and PDR result (shared, not
+/// copied). Only valid when same_pdr_inputs(previous options, options).
+Analysis reanalyse(const Analysis& previous, const AnalysisOptions& options);
 
 }  // namespace headway

@@ -1,0 +1,114 @@
+// The desktop application's speed on a one-hour recording (the simulator's one-hour loop):
+// recomputation after a corridor edit, redrawing the plots, and opening the sample project.
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include "headway/read_recording.hpp"
+#include "headway/simulator.hpp"
+#include "headway/widgets/map_view.hpp"
+#include "main_window.hpp"
+
+namespace {
+
+struct Hour {
+  headway::SimResult sim;
+  std::shared_ptr<const headway::Analysis> analysis;
+  headway::AnalysisOptions options;
+};
+
+const Hour& hour() {
+  static const Hour h = [] {
+    Hour r;
+    r.sim = headway::simulate_walk(headway::scenario_by_name("one-hour-loop"));
+    r.options.plan = r.sim.plan;
+    r.analysis = std::make_shared<const headway::Analysis>(
+        headway::analyse(headway::read_ipin_log(r.sim.ipin_log, "hour.txt"), r.options));
+    return r;
+  }();
+  return h;
+}
+
+// What the GUI runs after a corridor edit: the heading methods and metrics, the PDR reused.
+void BM_RecomputeAfterCorridorEdit(benchmark::State& state) {
+  const Hour& h = hour();
+  headway::AnalysisOptions edited = h.options;
+  int k = 0;
+  for (auto _ : state) {
+    edited.plan->corridors[1].x1_m += (k++ % 2 ? 0.5 : -0.5);
+    auto a = headway::reanalyse(*h.analysis, edited);
+    benchmark::DoNotOptimize(a.khd.track.x_m.data());
+  }
+  state.counters["steps"] = static_cast<double>(h.analysis->pdr().steps.size());
+}
+
+// Redrawing after a recomputation: the map and the visible plot take the new analysis and paint.
+void BM_RedrawMapAndHeadings(benchmark::State& state) {
+  const Hour& h = hour();
+  headway::widgets::PlotContext ctx;
+  ctx.plan = h.sim.plan;
+  headway::widgets::MapView map;
+  headway::widgets::HeadingPlot headings;
+  map.resize(900, 560);
+  headings.resize(1280, 260);
+  for (auto _ : state) {
+    map.show_analysis(*h.analysis, ctx);
+    headings.show_analysis(*h.analysis, ctx);
+    map.replot(QCustomPlot::rpImmediateRefresh);
+    headings.replot(QCustomPlot::rpImmediateRefresh);
+    benchmark::DoNotOptimize(map.toPixmap(900, 560));
+    benchmark::DoNotOptimize(headings.toPixmap(1280, 260));
+  }
+}
+
+void BM_RedrawOne(benchmark::State& state, bool map_plot) {
+  const Hour& h = hour();
+  headway::widgets::PlotContext ctx;
+  ctx.plan = h.sim.plan;
+  headway::widgets::MapView map;
+  headway::widgets::HeadingPlot headings;
+  headway::widgets::AnalysisPlot& p = map_plot ? static_cast<headway::widgets::AnalysisPlot&>(map) : headings;
+  p.resize(1000, 500);
+  for (auto _ : state) {
+    p.show_analysis(*h.analysis, ctx);
+    benchmark::DoNotOptimize(p.toPixmap(1000, 500));
+  }
+}
+
+// From opening the sample project to a complete window (analysis shown and painted).
+void BM_OpenSampleProject(benchmark::State& state) {
+  for (auto _ : state) {
+    headway::gui::MainWindow w(false);
+    w.show();
+    QElapsedTimer t;
+    t.start();
+    QSignalSpy ready(&w.session(), &headway::gui::Session::analysisReady);
+    w.open_path(QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/sessi-4th-floor/project.headway"));
+    if (!ready.wait(20000)) state.SkipWithError("no analysis");
+    QApplication::processEvents();
+    benchmark::DoNotOptimize(w.grab());
+    state.SetIterationTime(static_cast<double>(t.nsecsElapsed()) * 1e-9);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RegisterBenchmark("BM_RecomputeAfterCorridorEdit", BM_RecomputeAfterCorridorEdit)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_RedrawMapAndHeadings", BM_RedrawMapAndHeadings)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_RedrawMap", BM_RedrawOne, true)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_RedrawHeadings", BM_RedrawOne, false)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_OpenSampleProject", BM_OpenSampleProject)
+      ->Unit(benchmark::kMillisecond)
+      ->UseManualTime()
+      ->Iterations(5);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
