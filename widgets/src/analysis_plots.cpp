@@ -138,21 +138,18 @@ void set_banded_data(QCPGraph* g, const QVector<double>& x, const QVector<double
 // segments; at 1 px Qt uses its fast cosmetic stroker. Long series get the thin pen.
 QPen line_pen(const QColor& c, double width, qsizetype points) { return QPen(c, points > 1500 ? 1.0 : width); }
 
-// Per-step shading across the whole value range, as one image one pixel high and one pixel per
-// step, stretched over the plot: a single blit, where a hundred QCPItemRects or filled graphs take
-// 40 ms to draw on a one-hour walk.
-void add_step_shading(QCustomPlot* plot, const std::vector<QColor>& per_step, double lo, double hi) {
-  if (per_step.empty()) return;
-  QImage strip(static_cast<int>(per_step.size()), 1, QImage::Format_ARGB32);
-  for (int i = 0; i < strip.width(); ++i) strip.setPixelColor(i, 0, per_step[static_cast<std::size_t>(i)]);
-  auto* pix = new QCPItemPixmap(plot);
-  pix->setPixmap(QPixmap::fromImage(strip));
-  pix->setScaled(true, Qt::IgnoreAspectRatio, Qt::FastTransformation);
-  pix->topLeft->setCoords(-0.5, hi);
-  pix->bottomRight->setCoords(static_cast<double>(per_step.size()) - 0.5, lo);
-  pix->setLayer(QStringLiteral("background"));
-  pix->setClipToAxisRect(true);
-  pix->setSelectable(false);
+// An x range shaded across the whole value range, behind the grid and the lines. The colour is
+// opaque on purpose: Qt's raster engine blends translucent fills slowly (a hundred translucent
+// windows took 40 ms to draw on a one-hour walk, opaque ones 1 ms), and on the white background
+// a pale opaque colour looks the same. Rectangles stay vector in PDF and SVG.
+void add_window(QCustomPlot* plot, double x0, double x1, double lo, double hi, const QColor& colour) {
+  auto* r = new QCPItemRect(plot);
+  r->topLeft->setCoords(x0, hi);
+  r->bottomRight->setCoords(x1, lo);
+  r->setPen(Qt::NoPen);
+  r->setBrush(colour);
+  r->setLayer(QStringLiteral("background"));
+  r->setSelectable(false);
 }
 
 // Step indices to x values of a per-step series.
@@ -356,14 +353,12 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     }
   }
   if (a.methods) {  // the training windows: yellow fitted, grey rejected by the gate
-    std::vector<QColor> shade(a.pdr().steps.size(), QColor(0, 0, 0, 0));
     for (const StraightSegment& seg : a.methods->segments) {
       if (!seg.mean_heading_deg) continue;
-      for (std::size_t i = seg.training_steps.front(); i <= seg.training_steps.back(); ++i) {
-        shade[i] = seg.fitted ? QColor(255, 200, 60, 70) : QColor(160, 160, 160, 60);
-      }
+      add_window(this, static_cast<double>(seg.training_steps.front()) - 0.5,
+                 static_cast<double>(seg.training_steps.back()) + 0.5, lo, hi,
+                 seg.fitted ? QColor(255, 238, 196) : QColor(234, 234, 234));
     }
-    add_step_shading(this, shade, lo, hi);
   }
   QSharedPointer<AzimuthTicker> ticker(new AzimuthTicker);
   ticker->setTickStep(hi - lo > 600.0 ? 90.0 : 45.0);
