@@ -16,23 +16,8 @@ using headway::test::TempDir;
 using headway::test::write_file;
 
 namespace {
-struct Result {
-  int status = -1;
-  std::string output;
-};
-// Runs the CLI with no display at all: no DISPLAY, no WAYLAND_DISPLAY, no QT_QPA_PLATFORM.
-Result run_cli(const std::string& args) {
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + std::string(HEADWAY_CLI_PATH) +
-                          " " + args + " 2>&1";
-  Result r;
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using Result = headway::test::CommandResult;
+Result run_cli(const std::string& args) { return headway::test::run_cli_without_display(args); }
 const std::string kSamples = std::string(HEADWAY_SOURCE_DIR) + "/sample_data";
 const char* kFigures[] = {"trajectories", "headings", "kalman_covariance", "kalman_coefficients",
                           "corrections", "position_error", "signals"};

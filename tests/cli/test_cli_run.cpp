@@ -13,23 +13,8 @@ using headway::test::TempDir;
 using headway::test::write_file;
 
 namespace {
-struct Result {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result run_cli(const std::string& args) {
-  const std::string cmd = std::string(HEADWAY_CLI_PATH) + " " + args + " 2>&1";
-  Result r;
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using Result = headway::test::CommandResult;
+using headway::test::run_cli;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;

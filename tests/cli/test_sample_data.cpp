@@ -12,15 +12,9 @@ using headway::test::TempDir;
 
 namespace {
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(HEADWAY_CLI_PATH) + " " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int st = ::pclose(p);
-  if (output) *output = out;
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  const auto r = headway::test::run_cli(args);
+  if (output) *output = r.output;
+  return r.status;
 }
 const std::string kSamples = std::string(HEADWAY_SOURCE_DIR) + "/sample_data";
 }  // namespace

@@ -2,6 +2,9 @@
 // Helpers shared by Headway's tests: the shared real recordings, temporary files, running the CLI.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -54,6 +57,32 @@ inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
+
+/// Runs a shell command; its exit status and its output (stdout and stderr).
+struct CommandResult {
+  int status = -1;
+  std::string output;
+};
+inline CommandResult run_command(const std::string& command) {
+  CommandResult r;
+  std::FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+#ifdef HEADWAY_CLI_PATH
+/// Runs headway-cli with the given arguments.
+inline CommandResult run_cli(const std::string& args) { return run_command(std::string(HEADWAY_CLI_PATH) + " " + args); }
+/// Runs headway-cli with no display at all: no DISPLAY, WAYLAND_DISPLAY or QT_QPA_PLATFORM.
+inline CommandResult run_cli_without_display(const std::string& args) {
+  return run_command("env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + std::string(HEADWAY_CLI_PATH) + " " + args);
+}
+#endif
 
 }  // namespace headway::test
 

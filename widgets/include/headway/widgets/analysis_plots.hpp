@@ -43,6 +43,8 @@ class AnalysisPlot : public QCustomPlot {
   void reset(const QString& title);
   void set_axis_titles(const QString& x, const QString& y);
   void mouseMoveEvent(QMouseEvent* e) override;
+  template <class Value>
+  void add_kalman_graphs(const HeadingMethodsResult& r, const Value& value, const QString& name_pattern);
   /// The step under an x coordinate, for plots whose x is (or maps to) a step; −1 if none.
   std::vector<int> x_to_step_;  ///< empty: x is the step itself when step_axis_ is set
   bool step_axis_ = false;
