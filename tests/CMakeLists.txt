@@ -21,6 +21,7 @@ headway_test(headway_numerics_tests
   core/test_metrics.cpp
   core/test_plan.cpp
   core/test_simulator.cpp
+  core/test_plan_import.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
@@ -37,7 +38,8 @@ target_compile_definitions(headway_gui_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJE
 target_link_libraries(headway_gui_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_one_undo_step
            deletes_the_selected_corridor a_parameter_change_recomputes_and_undoes saves_and_reopens_the_project
-           rejects_a_malformed_recording_with_a_message autosaves_unsaved_changes)
+           rejects_a_malformed_recording_with_a_message autosaves_unsaved_changes
+           plan_tools_suggest_scale_move_and_turn imports_the_msilc_geojson_floor)
   add_test(NAME gui.${fn} COMMAND headway_gui_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()

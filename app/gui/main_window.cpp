@@ -3,6 +3,10 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QListWidget>
+#include <cstring>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -23,6 +27,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "headway/angles.hpp"
 #include "headway/widgets/analysis_plots.hpp"
 #include "headway/widgets/corridor_table.hpp"
 #include "headway/widgets/figure_export.hpp"
@@ -176,7 +181,6 @@ void MainWindow::build_menus() {
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuild_recent_menu();
   file->addAction(tr("Open &plan…"), this, &MainWindow::open_plan);
-  file->addAction(tr("Load floor &image…"), this, &MainWindow::load_floor_image_dialog);
   file->addSeparator();
   file->addAction(tr("&Save project"), QKeySequence::Save, this, [this] {
     if (session_.project_path().isEmpty()) {
@@ -209,6 +213,8 @@ void MainWindow::build_menus() {
   edit->addSeparator();
   edit->addAction(draw_);
   edit->addAction(delete_);
+
+  build_plan_menu();
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (Method m : kMethods) {
@@ -410,6 +416,164 @@ void MainWindow::open_plan() {
   } catch (const std::exception& e) {
     log(QString::fromStdString(e.what()), true);
   }
+}
+
+void MainWindow::build_plan_menu() {
+  QMenu* plan = menuBar()->addMenu(tr("&Plan"));
+  plan->addAction(tr("&Import a GeoJSON floor plan (lon/lat)…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import a GeoJSON floor plan"), QString(),
+                                                      tr("GeoJSON (*.json *.geojson)"));
+    if (!path.isEmpty()) import_geojson(path);
+  });
+  plan->addAction(tr("Load floor &image…"), this, &MainWindow::load_floor_image_dialog);
+  plan->addAction(tr("&Scale the floor image by two points…"), this, [this] {
+    log(tr("Click two points of the floor image whose distance you know."), false);
+    map_->pick_points(2);
+  });
+  plan->addAction(tr("Set the &origin by a click…"), this, [this] {
+    log(tr("Click the point that becomes (0, 0): where the walk starts."), false);
+    map_->pick_points(1);
+  });
+  plan->addAction(tr("Set the plan's &north…"), this, [this] {
+    bool ok = false;
+    const double v = QInputDialog::getDouble(this, tr("The plan's north"),
+                                             tr("Azimuth of the plan's up, clockwise from north (°):"),
+                                             session_.project().plan ? session_.project().plan->up_azimuth_deg : 0.0,
+                                             -360.0, 360.0, 3, &ok);
+    if (ok) set_plan_north(v);
+  });
+  plan->addAction(tr("Suggest corridor &directions…"), this, &MainWindow::suggest_directions_dialog);
+  connect(map_, &widgets::MapView::pointsPicked, this, [this](const QVector<QPointF>& pts) {
+    if (pts.size() == 1) {
+      set_plan_origin(pts.front());
+    } else if (pts.size() == 2 && interactive_) {
+      bool ok = false;
+      const double d = QInputDialog::getDouble(this, tr("Scale the floor image"), tr("Distance between the points (m):"),
+                                               10.0, 0.01, 10000.0, 3, &ok);
+      if (ok) scale_floor_image(pts[0], pts[1], d);
+    }
+  });
+}
+
+bool MainWindow::import_geojson(const QString& path) {
+  try {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) throw std::runtime_error(path.toStdString() + ": cannot open the file");
+    std::optional<std::pair<double, double>> origin;
+    if (const auto rec = session_.recording(); rec && rec->origin_lat_deg) {
+      origin = std::make_pair(*rec->origin_lat_deg, *rec->origin_lon_deg);  // aligned with the geodetic truth
+    }
+    const GeoJsonPlan g = import_geojson_plan(f.readAll().toStdString(), path.toStdString(), origin);
+    Plan p = session_.project().plan.value_or(Plan{});
+    p.outlines = g.plan.outlines;
+    session_.set_plan(p, tr("Import GeoJSON plan"));
+    log(tr("Imported %1 shapes from %2, about %3° N, %4° E").arg(g.plan.outlines.size()).arg(path)
+            .arg(g.origin_lat_deg, 0, 'f', 6).arg(g.origin_lon_deg, 0, 'f', 6), false);
+    return true;
+  } catch (const std::exception& e) {
+    log(QString::fromStdString(e.what()), true);
+    return false;
+  }
+}
+
+void MainWindow::scale_floor_image(QPointF a, QPointF b, double distance_m) {
+  Plan p = session_.project().plan.value_or(Plan{});
+  const double measured = std::hypot(b.x() - a.x(), b.y() - a.y());
+  if (!p.image || !(measured > 0.0) || !(distance_m > 0.0)) {
+    log(tr("Scaling needs a floor image and two distinct points."), true);
+    return;
+  }
+  p.image->metres_per_pixel *= distance_m / measured;
+  session_.set_plan(p, tr("Scale floor image"));
+  log(tr("Floor image scale: %1 m per pixel").arg(p.image->metres_per_pixel, 0, 'g', 6), false);
+}
+
+void MainWindow::set_plan_origin(QPointF o) {
+  Plan p = session_.project().plan.value_or(Plan{});
+  if (p.image) {
+    p.image->origin_x_px += o.x() / p.image->metres_per_pixel;
+    p.image->origin_y_px -= o.y() / p.image->metres_per_pixel;
+  }
+  for (Corridor& c : p.corridors) {
+    c.x0_m -= o.x();
+    c.x1_m -= o.x();
+    c.y0_m -= o.y();
+    c.y1_m -= o.y();
+  }
+  for (PlanOutline& outline : p.outlines) {
+    for (auto& [x, y] : outline.points_m) {
+      x -= o.x();
+      y -= o.y();
+    }
+  }
+  session_.set_plan(p, tr("Set plan origin"));
+}
+
+void MainWindow::set_plan_north(double up_azimuth_deg) {
+  Plan p = session_.project().plan.value_or(Plan{});
+  p.up_azimuth_deg = up_azimuth_deg;
+  session_.set_plan(p, tr("Set the plan's north"));
+}
+
+std::vector<SuggestedDirection> MainWindow::suggest_directions() const {
+  const auto& plan = session_.project().plan;
+  if (plan) {
+    const auto segments = plan_segments(*plan);
+    if (!segments.empty()) return headway::suggest_directions(segments);
+  }
+  const QImage& img = session_.floor_image();
+  if (img.isNull()) return {};
+  const QImage grey = img.convertToFormat(QImage::Format_Grayscale8);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(grey.width()) * static_cast<std::size_t>(grey.height()));
+  for (int y = 0; y < grey.height(); ++y) {
+    std::memcpy(bytes.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(grey.width()), grey.constScanLine(y),
+                static_cast<std::size_t>(grey.width()));
+  }
+  return suggest_directions_from_image(bytes, grey.width(), grey.height());
+}
+
+void MainWindow::accept_directions(const std::vector<double>& axes_deg) {
+  if (axes_deg.empty()) return;
+  Plan p = session_.project().plan.value_or(Plan{});
+  for (double a : axes_deg) {
+    p.extra_directions_deg.push_back(wrap360(a));
+    p.extra_directions_deg.push_back(wrap360(a + 180.0));
+  }
+  session_.set_plan(p, tr("Accept suggested directions"));
+}
+
+void MainWindow::suggest_directions_dialog() {
+  const auto suggested = suggest_directions();
+  if (suggested.empty()) {
+    log(tr("Nothing to suggest from: the plan has no outlines or corridors and no floor image."), true);
+    return;
+  }
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Suggested corridor directions"));
+  auto* layout = new QVBoxLayout(&dialog);
+  layout->addWidget(new QLabel(tr("Dominant directions of the plan's geometry. Tick the ones the walk follows:")));
+  auto* list = new QListWidget;
+  for (const SuggestedDirection& s : suggested) {
+    auto* item = new QListWidgetItem(tr("%1° and %2°  (strength %3)")
+                                         .arg(s.direction_deg, 0, 'f', 1)
+                                         .arg(wrap360(s.direction_deg + 180.0), 0, 'f', 1)
+                                         .arg(s.strength, 0, 'f', 2));
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+    item->setCheckState(s.strength > 0.5 ? Qt::Checked : Qt::Unchecked);
+    item->setData(Qt::UserRole, s.direction_deg);
+    list->addItem(item);
+  }
+  layout->addWidget(list);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  std::vector<double> chosen;
+  for (int i = 0; i < list->count(); ++i) {
+    if (list->item(i)->checkState() == Qt::Checked) chosen.push_back(list->item(i)->data(Qt::UserRole).toDouble());
+  }
+  accept_directions(chosen);
 }
 
 void MainWindow::load_floor_image_dialog() {

@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "headway/plan_import.hpp"
 #include "session.hpp"
 
 class QAction;
@@ -46,6 +47,18 @@ class MainWindow : public QMainWindow {
   void open_path(const QString& path);  ///< a recording, or a project (.headway)
   bool save_to(const QString& path);
 
+  // The plan tools (the menu's dialogs call these; tests too).
+  bool import_geojson(const QString& path);
+  /// The floor image scaled so that the two points (plan metres, as clicked) lie `distance_m` apart.
+  void scale_floor_image(QPointF a_m, QPointF b_m, double distance_m);
+  /// The clicked point becomes the plan's (0, 0): the image and the plan's geometry move.
+  void set_plan_origin(QPointF p_m);
+  void set_plan_north(double up_azimuth_deg);
+  /// Dominant directions of the plan's outlines and corridors, or else of its floor image.
+  std::vector<SuggestedDirection> suggest_directions() const;
+  /// Adds the axes (each direction and its opposite) to the plan's directions (one undo step).
+  void accept_directions(const std::vector<double>& axes_deg);
+
  protected:
   void closeEvent(QCloseEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
@@ -63,6 +76,8 @@ class MainWindow : public QMainWindow {
   void export_all();
   void open_plan();
   void load_floor_image_dialog();
+  void build_plan_menu();
+  void suggest_directions_dialog();
   bool maybe_save();
   void share_cursor(int step);
   widgets::PlotContext plot_context() const;

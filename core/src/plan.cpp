@@ -49,6 +49,15 @@ std::string plan_to_json(const Plan& p) {
                               {"direction_deg", c.direction_deg()}});
   }
   j["extra_directions_deg"] = p.extra_directions_deg;
+  if (!p.outlines.empty()) {
+    json outlines = json::array();
+    for (const PlanOutline& o : p.outlines) {
+      json pts = json::array();
+      for (const auto& [x, y] : o.points_m) pts.push_back({std::round(x * 1000.0) / 1000.0, std::round(y * 1000.0) / 1000.0});
+      outlines.push_back(pts);
+    }
+    j["outlines_m"] = outlines;
+  }
   if (p.image) {
     j["image"] = {{"path", p.image->path},
                   {"metres_per_pixel", p.image->metres_per_pixel},
@@ -99,6 +108,14 @@ Plan plan_from_json(const std::string& text, const std::string& path) {
       p.corridors.push_back(cor);
     }
   }
+  if (j.contains("outlines_m")) {
+    if (!j["outlines_m"].is_array()) throw InputError(path, 0, "outlines_m must be a list of polylines");
+    for (std::size_t k = 0; k < j["outlines_m"].size(); ++k) {
+      PlanOutline o;
+      for (const json& pt : j["outlines_m"][k]) o.points_m.push_back(point(pt, path, "outlines_m[" + std::to_string(k) + "]"));
+      p.outlines.push_back(std::move(o));
+    }
+  }
   if (j.contains("extra_directions_deg")) {
     for (const json& d : j["extra_directions_deg"]) {
       const double v = finite_number(d, path, "extra_directions_deg");
@@ -116,7 +133,9 @@ Plan plan_from_json(const std::string& text, const std::string& path) {
     f.rotation_deg = finite_number(im.value("rotation_deg", json(0.0)), path, "image.rotation_deg");
     p.image = f;
   }
-  if (plan_directions_deg(p).empty()) throw InputError(path, 0, "the plan has no corridors and no directions");
+  if (plan_directions_deg(p).empty() && p.outlines.empty()) {
+    throw InputError(path, 0, "the plan has no corridors, no directions and no outlines");
+  }
   return p;
 }
 

@@ -9,6 +9,7 @@
 #include "headway/widgets/corridor_table.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/parameter_panel.hpp"
+#include "headway/angles.hpp"
 #include "main_window.hpp"
 
 using headway::gui::MainWindow;
@@ -170,6 +171,66 @@ class MainWindowTest : public QObject {
     // and the window still works: the sample opens
     w.open_path(kProject);
     QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
+  }
+
+  void plan_tools_suggest_scale_move_and_turn() {
+    MainWindow w(false);
+    open_sample(w);
+    // Suggestions from the plan's corridors (125°, 90°, 0°, 270°): the axes 125° and 0°/90°.
+    const auto suggested = w.suggest_directions();
+    QVERIFY(suggested.size() >= 2);
+    bool has125 = false, has0 = false;
+    for (const auto& d : suggested) {
+      has125 |= std::abs(d.direction_deg - 125.0) < 0.5;
+      has0 |= std::abs(d.direction_deg) < 0.5 || std::abs(d.direction_deg - 180.0) < 0.5;
+    }
+    QVERIFY(has125 && has0);
+    const int commands = w.session().undo_stack()->count();
+    w.accept_directions({125.0});
+    QCOMPARE(w.session().undo_stack()->count(), commands + 1);
+    QCOMPARE(w.session().project().plan->extra_directions_deg.size(), std::size_t(2));  // 125° and 305°
+
+    // Two clicks on the map pick points (the mouse path), then the image is scaled by a distance.
+    QSignalSpy picked(w.map(), &headway::widgets::MapView::pointsPicked);
+    w.map()->pick_points(2);
+    QTest::mouseClick(w.map(), Qt::LeftButton, {}, pixel(w.map(), 0, 0));
+    QTest::mouseClick(w.map(), Qt::LeftButton, {}, pixel(w.map(), 50, 0));
+    QCOMPARE(picked.count(), 1);
+    const auto pts = picked.front().front().value<QVector<QPointF>>();
+    QCOMPARE(pts.size(), 2);
+    const double mpp = w.session().project().plan->image->metres_per_pixel;
+    w.scale_floor_image(pts[0], pts[1], 2.0 * std::hypot(pts[1].x() - pts[0].x(), pts[1].y() - pts[0].y()));
+    QVERIFY(std::abs(w.session().project().plan->image->metres_per_pixel - 2.0 * mpp) < 1e-9);
+
+    // The origin by a click: corridors move with it.
+    const double x0 = w.session().project().plan->corridors[0].x0_m;
+    w.set_plan_origin(QPointF(10.0, 5.0));
+    QVERIFY(std::abs(w.session().project().plan->corridors[0].x0_m - (x0 - 10.0)) < 1e-9);
+
+    // The plan's north: headings are measured from the plan's up, so the PDR runs again.
+    const double raw0 = w.session().analysis()->pdr().steps[20].heading_raw_deg;
+    w.set_plan_north(30.0);
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(std::abs(headway::angle_diff(w.session().analysis()->pdr().steps[20].heading_raw_deg, raw0 - 30.0)) < 1e-9);
+  }
+
+  void imports_the_msilc_geojson_floor() {
+    const QString data = QStringLiteral(HEADWAY_SOURCE_DIR "/../shared/data/msilc2020-site1-f1");
+    if (!QFileInfo::exists(data + QStringLiteral("/geojson_map.json"))) {
+      if (qEnvironmentVariable("CI") == QLatin1String("true")) QFAIL("CI=true but the shared data is missing");
+      QSKIP("shared recordings not found beside the checkout");
+    }
+    MainWindow w(false);
+    w.show();
+    w.open_path(data + QStringLiteral("/5dda0214c5b77e0006b17406.txt"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
+    QVERIFY(w.import_geojson(data + QStringLiteral("/geojson_map.json")));
+    QVERIFY(w.session().project().plan->outlines.size() > 170);
+    bool near11 = false;
+    for (const auto& d : w.suggest_directions()) near11 |= std::abs(d.direction_deg - 11.4) < 2.0;
+    QVERIFY(near11);
+    QVERIFY(!w.import_geojson(data + QStringLiteral("/floor_info.json")));  // not a shape file: a message
+    QVERIFY(w.log_panel()->toPlainText().contains(QStringLiteral("floor_info.json")));
   }
 
   void autosaves_unsaved_changes() {

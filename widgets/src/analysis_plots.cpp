@@ -240,6 +240,18 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     pix->setLayer(QStringLiteral("background"));
     pix->setClipToAxisRect(true);
   }
+  if (ctx.plan && !ctx.plan->outlines.empty()) {  // a vector plan's shapes, as one curve with gaps
+    QVector<double> x, y;
+    for (const PlanOutline& o : ctx.plan->outlines) {
+      for (const auto& [px, py] : o.points_m) {
+        x.push_back(px);
+        y.push_back(py);
+      }
+      x.push_back(std::nan(""));
+      y.push_back(std::nan(""));
+    }
+    add_curve(this, x, y, QPen(QColor(120, 120, 120), 1.0), QStringLiteral("plan outlines"));
+  }
   if (ctx.plan) {
     bool first = true;
     for (const Corridor& c : ctx.plan->corridors) {

@@ -39,6 +39,21 @@ void MapView::set_draw_mode(bool on) {
   setInteraction(QCP::iRangeDrag, !on);
 }
 
+void MapView::pick_points(int count) {
+  pick_remaining_ = count;
+  picked_.clear();
+  setCursor(count > 0 ? Qt::CrossCursor : (draw_mode_ ? Qt::CrossCursor : Qt::ArrowCursor));
+}
+
+void MapView::click_at(double x_m, double y_m) {
+  if (pick_remaining_ <= 0) return;
+  picked_.push_back(QPointF(x_m, y_m));
+  if (--pick_remaining_ == 0) {
+    setCursor(draw_mode_ ? Qt::CrossCursor : Qt::ArrowCursor);
+    Q_EMIT pointsPicked(picked_);
+  }
+}
+
 void MapView::set_selected_corridor(std::optional<int> index) {
   selected_ = index;
   draw_selection();
@@ -126,6 +141,10 @@ void MapView::finish_end_drag() { dragging_.reset(); }
 
 void MapView::mousePressEvent(QMouseEvent* e) {
   const QPointF px = e->position();
+  if (e->button() == Qt::LeftButton && pick_remaining_ > 0) {
+    click_at(xAxis->pixelToCoord(px.x()), yAxis->pixelToCoord(px.y()));
+    return;
+  }
   if (e->button() == Qt::LeftButton && draw_mode_) {
     draw_start_ = QPointF(xAxis->pixelToCoord(px.x()), yAxis->pixelToCoord(px.y()));
     rubber_ = new QCPItemLine(this);

@@ -10,8 +10,14 @@ namespace headway::widgets {
 PlanImage render_plan_image(const Plan& plan, const PlanImageOptions& o) {
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
   bool first = true;
+  std::vector<std::pair<double, double>> extent;
   for (const Corridor& c : plan.corridors) {
-    for (auto [x, y] : {std::pair{c.x0_m, c.y0_m}, std::pair{c.x1_m, c.y1_m}}) {
+    extent.emplace_back(c.x0_m, c.y0_m);
+    extent.emplace_back(c.x1_m, c.y1_m);
+  }
+  for (const PlanOutline& outline : plan.outlines) extent.insert(extent.end(), outline.points_m.begin(), outline.points_m.end());
+  {
+    for (auto [x, y] : extent) {
       xmin = first ? x : std::min(xmin, x);
       xmax = first ? x : std::max(xmax, x);
       ymin = first ? y : std::min(ymin, y);
@@ -65,6 +71,13 @@ PlanImage render_plan_image(const Plan& plan, const PlanImageOptions& o) {
   p.setPen(QPen(QColor(70, 70, 78), 0.25 * ppm, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin));
   p.setBrush(QColor(252, 251, 248));
   p.drawPath(floor);
+  p.setPen(QPen(QColor(70, 70, 78), 1.0));
+  p.setBrush(Qt::NoBrush);
+  for (const PlanOutline& outline : plan.outlines) {
+    QPolygonF line;
+    for (const auto& [x, y] : outline.points_m) line << px(x, y);
+    p.drawPolyline(line);
+  }
   p.end();
   return out;
 }

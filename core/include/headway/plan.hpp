@@ -24,10 +24,16 @@ struct FloorImage {
   double rotation_deg = 0.0;       ///< image rotation relative to the plan axes, clockwise
 };
 
+/// A polyline of a vector plan (a wall, a shop's outline), plan metres.
+struct PlanOutline {
+  std::vector<std::pair<double, double>> points_m;
+};
+
 struct Plan {
   std::string name;
   double up_azimuth_deg = 0.0;  ///< azimuth of the plan's +y axis, clockwise from north
   std::vector<Corridor> corridors;
+  std::vector<PlanOutline> outlines;  ///< walls and shapes of a vector plan (GeoJSON import)
   std::vector<double> extra_directions_deg;  ///< directions typed without geometry, plan frame
   std::optional<FloorImage> image;
 };

@@ -16,6 +16,10 @@ class MapView : public TrajectoryPlot {
 
   void show_analysis(const Analysis& a, const PlotContext& ctx) override;
   void set_draw_mode(bool on);
+  /// The next `count` clicks pick points (plan metres) instead of editing; then pointsPicked.
+  void pick_points(int count);
+  /// A click at plan coordinates, as the mouse makes it (also for tests).
+  void click_at(double x_m, double y_m);
   bool draw_mode() const { return draw_mode_; }
   std::optional<int> selected_corridor() const { return selected_; }
   void set_selected_corridor(std::optional<int> index);
@@ -33,6 +37,7 @@ class MapView : public TrajectoryPlot {
   void corridorEndMoved(int corridor, int end, double x_m, double y_m, int drag_id);
   void corridorDeleteRequested(int corridor);
   void corridorSelected(int corridor);  ///< −1 when none
+  void pointsPicked(const QVector<QPointF>& points_m);
 
  protected:
   void mousePressEvent(QMouseEvent* e) override;
@@ -46,6 +51,8 @@ class MapView : public TrajectoryPlot {
   void draw_selection();
 
   bool draw_mode_ = false, view_set_ = false;
+  int pick_remaining_ = 0;
+  QVector<QPointF> picked_;
   std::optional<int> selected_;
   std::optional<std::pair<int, int>> dragging_;
   int drag_id_ = 0;
