@@ -1,0 +1,59 @@
+#pragma once
+// RKHD, Headway's own robust heading method (not in the paper). It keeps the paper's five-term
+// compass error model and its Kalman filter, and changes what breaks on real walks:
+//   1. turns: the z-gyro summed over a window of steps, with hysteresis (a turn begins above
+//      turn_on, ends below turn_off), so gradual turns, U-turns and circles are found where eq. 7,
+//      one step at a time, misses them;
+//   2. training: a straight step is a measurement only when its corrected heading lies within the
+//      gate of a corridor AND the normalised innovation ν²/S is plausible (below nis_gate): a
+//      diagonal crossing or an open hall is not forced onto the nearest corridor;
+//   3. learning: one filter over the whole walk, never reset at a turn, so the model gathers
+//      headings from several corridors and becomes well conditioned; R is the gait jitter
+//      (jitter_sd² ≈ 9 deg², not 1e-4), q a slow drift, and a run of rejected innovations (a
+//      magnetic disturbance) inflates P so the filter can re-learn;
+//   4. correction only where supported: δ = h x is applied where √(h P hᵀ) < support_sd, else the
+//      raw heading is kept (nothing was learned there); the prior makes the fallback graceful;
+//   5. consistency: the normalised innovation squared (NIS) of the accepted updates, about 1 when
+//      R and q are right.
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "headway/heading_error_model.hpp"
+
+namespace headway {
+
+struct RobustHeadingOptions {
+  int turn_window_steps = 2;         ///< the gyro is summed over steps i−w … i+w
+  double turn_on_deg = 20.0;         ///< a turn begins when |Σ SGyr| over the window exceeds this
+  double turn_off_deg = 10.0;        ///< and ends when it falls below this
+  int settle_steps = 1;              ///< straight steps after a turn not used for training
+  double gate_deg = 15.0;            ///< largest |corridor − corrected heading| for a measurement
+  double nis_gate = 9.0;             ///< largest ν²/S (3σ) for a measurement
+  double jitter_sd_deg = 3.0;        ///< gait jitter: R = jitter_sd², deg²
+  double process_sd_deg = 0.05;      ///< drift of the coefficients per step: q = process_sd², deg²
+  double prior_sd_offset_deg = 30.0; ///< prior sd of A (a constant offset may be large)
+  double prior_sd_trig_deg = 5.0;    ///< prior sd of B…E
+  double support_sd_deg = 4.0;       ///< correct only where √(h P hᵀ) is below this
+  int disturbance_run = 4;           ///< this many rejected innovations in a row …
+  double inflation = 4.0;            ///< … multiply P by this
+};
+
+struct RobustHeadingResult {
+  std::vector<bool> turning;
+  std::vector<double> heading_deg;              ///< [0, 360)
+  std::vector<std::optional<double>> delta_deg; ///< empty where no correction
+  std::vector<bool> measured;                   ///< the step updated the filter
+  std::vector<double> predicted_sd_deg;         ///< √(h P hᵀ) at the step's heading, after it
+  std::size_t updates = 0, rejected = 0, inflations = 0;
+  double nis_mean = 0.0;                        ///< over the accepted updates (≈ 1 when consistent)
+  HeadingErrorCoefficients final_state;
+};
+
+RobustHeadingResult run_robust_heading(std::span<const double> raw_heading_deg, std::span<const double> gyro_z_sum_deg,
+                                       std::span<const double> directions_deg, const RobustHeadingOptions& options = {});
+
+/// The turning steps of RKHD alone (point 1), for tests and plots.
+std::vector<bool> robust_turning_steps(std::span<const double> gyro_z_sum_deg, const RobustHeadingOptions& options = {});
+
+}  // namespace headway

@@ -1,0 +1,108 @@
+#include "headway/robust_heading.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "headway/angles.hpp"
+#include "headway/heading_methods.hpp"
+
+namespace headway {
+
+std::vector<bool> robust_turning_steps(std::span<const double> s, const RobustHeadingOptions& o) {
+  const auto n = static_cast<long>(s.size());
+  std::vector<bool> turning(s.size(), false);
+  bool in_turn = false;
+  for (long i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (long k = std::max(0L, i - o.turn_window_steps); k <= std::min(n - 1, i + o.turn_window_steps); ++k) {
+      sum += s[static_cast<std::size_t>(k)];
+    }
+    // A step inside the window of a turn turns only if it turns itself a little: the steps before
+    // and after a sharp turn stay straight.
+    const bool self = std::abs(s[static_cast<std::size_t>(i)]) > 0.25 * o.turn_off_deg;
+    if (!in_turn && std::abs(sum) > o.turn_on_deg && self) in_turn = true;
+    else if (in_turn && (std::abs(sum) < o.turn_off_deg || !self)) in_turn = false;
+    turning[static_cast<std::size_t>(i)] = in_turn;
+  }
+  return turning;
+}
+
+RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<const double> sgyr,
+                                       std::span<const double> directions, const RobustHeadingOptions& o) {
+  validate_directions(directions);
+  if (xi.size() != sgyr.size()) throw std::invalid_argument("headings and gyro sums differ in length");
+  if (!(o.jitter_sd_deg > 0.0) || !(o.support_sd_deg > 0.0) || o.turn_window_steps < 0 || !(o.inflation >= 1.0)) {
+    throw std::invalid_argument("RKHD options out of range");
+  }
+  const std::size_t n = xi.size();
+  RobustHeadingResult r;
+  r.turning = robust_turning_steps(sgyr, o);
+  r.heading_deg.resize(n);
+  r.delta_deg.assign(n, std::nullopt);
+  r.measured.assign(n, false);
+  r.predicted_sd_deg.resize(n);
+
+  using Matrix5 = Eigen::Matrix<double, 5, 5>;
+  Eigen::Matrix<double, 5, 1> x = Eigen::Matrix<double, 5, 1>::Zero();
+  Matrix5 p = Matrix5::Zero();
+  p(0, 0) = o.prior_sd_offset_deg * o.prior_sd_offset_deg;
+  for (int j = 1; j < 5; ++j) p(j, j) = o.prior_sd_trig_deg * o.prior_sd_trig_deg;
+  const double rr = o.jitter_sd_deg * o.jitter_sd_deg, q = o.process_sd_deg * o.process_sd_deg;
+  const double support2 = o.support_sd_deg * o.support_sd_deg;
+  double nis_sum = 0.0;
+  int straight_run = 0, rejections = 0;
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const double raw = wrap360(xi[i]);
+    const ModelRow h = heading_model_row(raw);
+    p.diagonal().array() += q;
+    straight_run = r.turning[i] ? 0 : straight_run + 1;
+    if (straight_run > o.settle_steps) {
+      const double predicted = h.dot(x.transpose());
+      // The corridor is matched on the corrected heading only where the correction is supported:
+      // an extrapolated correction (large h P hᵀ) would pick a wrong corridor and lock onto it.
+      const double prior_var = h.dot((p * h.transpose()).transpose());
+      const double matched_on = prior_var < support2 ? raw + predicted : raw;
+      const double d = nearest_direction_deg(directions, wrap360(matched_on));
+      if (std::abs(angle_diff(d, matched_on)) < o.gate_deg) {
+        const double z = angle_diff(d, raw);
+        const double nu = z - predicted;
+        const Eigen::Matrix<double, 5, 1> ph = p * h.transpose();
+        const double s = h.dot(ph.transpose()) + rr;
+        const double nis = nu * nu / s;
+        if (nis < o.nis_gate) {
+          const Eigen::Matrix<double, 5, 1> k = ph / s;
+          x += k * nu;
+          const Matrix5 a = Matrix5::Identity() - k * h;
+          const Matrix5 joseph = a * p * a.transpose() + rr * k * k.transpose();
+          p = 0.5 * (joseph + joseph.transpose());
+          nis_sum += nis;
+          ++r.updates;
+          r.measured[i] = true;
+          rejections = 0;
+        } else {
+          ++r.rejected;
+          if (++rejections >= o.disturbance_run) {  // the compass has changed: re-learn
+            p *= o.inflation;
+            ++r.inflations;
+            rejections = 0;
+          }
+        }
+      }
+    }
+    const double var = h.dot((p * h.transpose()).transpose());
+    r.predicted_sd_deg[i] = std::sqrt(std::max(0.0, var));
+    if (var < support2) {
+      const double delta = h.dot(x.transpose());
+      r.delta_deg[i] = delta;
+      r.heading_deg[i] = wrap360(raw + delta);
+    } else {
+      r.heading_deg[i] = raw;
+    }
+  }
+  r.nis_mean = r.updates > 0 ? nis_sum / static_cast<double>(r.updates) : 0.0;
+  r.final_state.x = x;
+  return r;
+}
+
+}  // namespace headway

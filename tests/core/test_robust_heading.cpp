@@ -1,0 +1,147 @@
+// RKHD (issue 8): the behaviours it was designed for.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "headway/angles.hpp"
+#include "headway/heading_methods.hpp"
+#include "headway/robust_heading.hpp"
+
+using namespace headway;
+
+namespace {
+HeadingErrorCoefficients compass_error() {
+  HeadingErrorCoefficients c;
+  c.x << 4.0, 3.0, -2.0, 1.5, 1.0;
+  return c;
+}
+// A walk along `legs` (direction, steps), turning `turn_per_step` degrees a step between legs,
+// with the compass error model and gait jitter; returns raw headings and gyro sums.
+void walk(const std::vector<std::pair<double, int>>& legs, double turn_per_step, double jitter_sd, unsigned seed,
+          std::vector<double>& xi, std::vector<double>& sgyr, std::vector<double>& truth) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> jitter(0.0, jitter_sd);
+  const auto c = compass_error();
+  double heading = legs.front().first;
+  for (std::size_t l = 0; l < legs.size(); ++l) {
+    if (l > 0) {
+      const double delta = angle_diff(legs[l].first, heading);
+      const int n = static_cast<int>(std::ceil(std::abs(delta) / turn_per_step));
+      for (int k = 0; k < n; ++k) {
+        const double step = delta / n;
+        heading = wrap360(heading + step);
+        truth.push_back(heading);
+        sgyr.push_back(step);
+        // the compass reads ξ with true = ξ + δ(ξ): solve by fixed-point iteration
+        double x = heading;
+        for (int it = 0; it < 20; ++it) x = wrap360(heading - heading_correction_deg(c, x));
+        xi.push_back(wrap360(x + jitter(rng)));
+      }
+    }
+    heading = legs[l].first;
+    for (int k = 0; k < legs[l].second; ++k) {
+      truth.push_back(heading);
+      sgyr.push_back(jitter(rng) * 0.3);
+      double x = heading;
+      for (int it = 0; it < 20; ++it) x = wrap360(heading - heading_correction_deg(c, x));
+      xi.push_back(wrap360(x + jitter(rng)));
+    }
+  }
+}
+}  // namespace
+
+TEST(Rkhd, GradualTurnsOfFiveDegreesAStepAreFound) {
+  std::vector<double> xi, s, truth;
+  walk({{0.0, 30}, {90.0, 30}, {180.0, 30}}, 5.0, 0.5, 1, xi, s, truth);
+  const auto eq7 = turning_steps(s, 10.0);
+  const auto rk = robust_turning_steps(s);
+  int eq7_turning = 0, rk_in_turn1 = 0, rk_straight = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) eq7_turning += eq7[i];
+  EXPECT_EQ(eq7_turning, 0);  // the paper's eq. 7 sees no turn at all
+  for (std::size_t i = 32; i < 46; ++i) rk_in_turn1 += rk[i];  // the 18 steps of the first turn
+  EXPECT_GE(rk_in_turn1, 12);
+  for (std::size_t i = 5; i < 26; ++i) rk_straight += !rk[i];  // the first leg stays straight
+  EXPECT_EQ(rk_straight, 21);
+}
+
+TEST(Rkhd, LearnsAcrossCorridorsAndCorrectsTheCompass) {
+  std::vector<double> xi, s, truth;
+  walk({{0.0, 40}, {90.0, 40}, {180.0, 40}, {270.0, 40}, {0.0, 40}}, 10.0, 2.0, 2, xi, s, truth);
+  const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
+  const auto r = run_robust_heading(xi, s, d);
+  // The bias (mean signed error) of the last leg, after learning: jitter stays, bias goes.
+  double raw_bias = 0, rk_bias = 0;
+  for (std::size_t i = xi.size() - 40; i < xi.size(); ++i) {
+    raw_bias += angle_diff(xi[i], truth[i]) / 40.0;
+    rk_bias += angle_diff(r.heading_deg[i], truth[i]) / 40.0;
+  }
+  EXPECT_LT(raw_bias, -2.0);  // the compass reads 3° short at 0°
+  EXPECT_LT(std::abs(rk_bias), 0.75);
+  EXPECT_GT(r.updates, 100u);
+  // With corridors at 0, 90, 180 and 270° only the model's values there are observable (sin 2ξ
+  // vanishes at all four): those agree with the compass's true error.
+  for (double h : d) {
+    EXPECT_NEAR(heading_correction_deg(r.final_state, h), heading_correction_deg(compass_error(), h), 1.5) << h;
+  }
+}
+
+TEST(Rkhd, ADiagonalCrossingIsNotConstrained) {
+  std::vector<double> xi, s, truth;
+  walk({{0.0, 40}, {90.0, 40}, {45.0, 30}, {90.0, 20}}, 10.0, 1.0, 3, xi, s, truth);
+  const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
+  const auto r = run_robust_heading(xi, s, d);
+  const auto paper = run_heading_methods(xi, s, d);
+  // Steps 0-39 along 0°, a turn, 49-88 along 90°, a turn of 45°, then the diagonal from 94 on.
+  int measured_on_diagonal = 0;
+  for (std::size_t i = 96; i < 124; ++i) measured_on_diagonal += r.measured[i];
+  EXPECT_EQ(measured_on_diagonal, 0);
+  // GHD forces the diagonal onto a corridor; RKHD keeps its direction (about 45°).
+  double ghd = 0, rk = 0;
+  for (std::size_t i = 100; i < 120; ++i) {
+    ghd += std::abs(angle_diff(paper.ghd_deg[i], 45.0));
+    rk += std::abs(angle_diff(r.heading_deg[i], 45.0));
+  }
+  EXPECT_GT(ghd / 20, 30.0);
+  EXPECT_LT(rk / 20, 8.0);
+}
+
+TEST(Rkhd, NoCorrectionAtAHeadingTheModelNeverSaw) {
+  std::vector<double> xi, s, truth;
+  walk({{0.0, 60}}, 10.0, 2.0, 4, xi, s, truth);
+  xi.push_back(200.0);  // a heading never walked
+  s.push_back(0.0);
+  const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
+  const auto r = run_robust_heading(xi, s, d);
+  EXPECT_TRUE(r.delta_deg[50].has_value());     // learned along 0°
+  EXPECT_FALSE(r.delta_deg.back().has_value());  // not at 200°
+  EXPECT_DOUBLE_EQ(r.heading_deg.back(), 200.0);
+  EXPECT_GT(r.predicted_sd_deg.back(), 4.0);
+}
+
+TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
+  // Headings over many directions, measurement noise exactly the filter's R, a constant model.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  std::uniform_int_distribution<int> corridor(0, 7);
+  const auto c = compass_error();
+  std::vector<double> xi, s;
+  const std::vector<double> d{0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0};
+  for (int leg = 0; leg < 80; ++leg) {
+    const double truth = d[static_cast<std::size_t>(corridor(rng))];
+    for (int k = 0; k < 25; ++k) {
+      double x = truth;
+      for (int it = 0; it < 20; ++it) x = wrap360(truth - heading_correction_deg(c, x));
+      xi.push_back(wrap360(x - noise(rng)));  // z = d − ξ then has the filter's noise
+      s.push_back(0.0);
+    }
+    s.back() = 90.0;  // a turn between legs
+  }
+  RobustHeadingOptions o;
+  o.process_sd_deg = 0.0;
+  o.gate_deg = 20.0;
+  o.nis_gate = 1e9;  // no truncation of the innovation distribution
+  const auto r = run_robust_heading(xi, s, d, o);
+  EXPECT_GT(r.updates, 1500u);
+  EXPECT_NEAR(r.nis_mean, 1.0, 0.1);
+}
