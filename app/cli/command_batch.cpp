@@ -30,7 +30,7 @@ struct Job {
   std::string error;
   std::size_t steps = 0;
   double distance_m = 0.0;
-  std::array<std::optional<ErrorStats>, 4> errors;
+  std::array<std::optional<ErrorStats>, kMethodCount> errors;
 };
 
 bool is_recording(const fs::path& p) {
@@ -170,9 +170,9 @@ int command_batch(const std::vector<std::string>& args) {
   std::string md = "| recording | steps | distance (m) |";
   for (Method m : kMethods) md += std::string(" ") + to_string(m) + " mean | " + to_string(m) + " RMSE |";
   md += "\n| --- | --- | --- |";
-  for (std::size_t k = 0; k < 4; ++k) md += " --- | --- |";
+  for (std::size_t k = 0; k < kMethodCount; ++k) md += " --- | --- |";
   md += "\n";
-  std::array<double, 4> sum_mean{}, sum_rmse{};
+  std::array<double, kMethodCount> sum_mean{}, sum_rmse{};
   std::size_t with_metrics = 0, failed = 0;
   for (const Job& j : jobs) {
     std::string err = j.error;
@@ -196,7 +196,7 @@ int command_batch(const std::vector<std::string>& args) {
     md += "\n";
     if (j.errors[0]) {
       ++with_metrics;
-      for (std::size_t k = 0; k < 4; ++k) {
+      for (std::size_t k = 0; k < kMethodCount; ++k) {
         sum_mean[k] += j.errors[k]->mean;
         sum_rmse[k] += j.errors[k]->rmse;
       }
@@ -206,7 +206,7 @@ int command_batch(const std::vector<std::string>& args) {
     const auto n = static_cast<double>(with_metrics);
     md += "| **mean of " + std::to_string(with_metrics) + "** | | |";
     csv += "mean,,,";
-    for (std::size_t k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < kMethodCount; ++k) {
       md += " " + format_fixed(sum_mean[k] / n, 2) + " | " + format_fixed(sum_rmse[k] / n, 2) + " |";
       csv += ',' + format_fixed(sum_mean[k] / n, 3) + ",,," + format_fixed(sum_rmse[k] / n, 3) + ',';
     }

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "headway/csv_table.hpp"
 #include "headway/file_output.hpp"
+#include "headway/robust_heading.hpp"
 #include "headway/text_scan.hpp"
 #include "method_options.hpp"
 
@@ -62,18 +63,23 @@ int command_headings(const std::vector<std::string>& args) {
   if (xi.empty()) throw InputError(path, 0, "no steps in the file");
 
   const HeadingMethodsResult r = run_heading_methods(xi, sgyr, *directions, options);
+  const RobustHeadingResult robust = run_robust_heading(xi, sgyr, *directions);
+  Track robust_positions;
   std::string csv = "step," + method_heading_header();
   std::array<Track, 4> positions;
   const MethodTracks tracks{&positions[0], &positions[1], &positions[2], &positions[3]};
   if (length_col) {
     positions = {dead_reckon(steps, r.ohd_deg, 0, 0), dead_reckon(steps, r.ghd_deg, 0, 0),
                  dead_reckon(steps, r.lhd_deg, 0, 0), dead_reckon(steps, r.khd_deg, 0, 0)};
+    robust_positions = dead_reckon(steps, robust.heading_deg, 0, 0);
     csv += ',' + method_position_header();
   }
+  csv += ',' + rkhd_header(length_col.has_value());
   csv += '\n';
   for (std::size_t i = 0; i < xi.size(); ++i) {
     csv += std::to_string(i) + ',' + method_heading_cells(r, i);
     if (length_col) csv += ',' + method_position_cells(tracks, i);
+    csv += ',' + rkhd_cells(robust, length_col ? &robust_positions : nullptr, i);
     csv += '\n';
   }
   const auto parent = std::filesystem::path(*out).parent_path();

@@ -68,6 +68,35 @@ std::string method_position_cells(const MethodTracks& t, std::size_t i) {
   return out;
 }
 
+std::string rkhd_header(bool with_positions) {
+  return with_positions ? "rkhd_deg,rkhd_delta_deg,x_rkhd_m,y_rkhd_m" : "rkhd_deg,rkhd_delta_deg";
+}
+
+std::string rkhd_cells(const RobustHeadingResult& r, const Track* positions, std::size_t i) {
+  std::string out = format_fixed(r.heading_deg[i], 4) + ',' + (r.delta_deg[i] ? format_fixed(*r.delta_deg[i], 4) : std::string());
+  if (positions) out += ',' + format_fixed(positions->x_m[i], 4) + ',' + format_fixed(positions->y_m[i], 4);
+  return out;
+}
+
+nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOptions& o) {
+  std::size_t corrected = 0, turning = 0;
+  for (const auto& d : r.delta_deg) corrected += d.has_value();
+  for (bool t : r.turning) turning += t;
+  return {{"nis_mean", r.nis_mean},
+          {"updates", r.updates},
+          {"rejected", r.rejected},
+          {"inflations", r.inflations},
+          {"corrected_steps", corrected},
+          {"turning_steps", turning},
+          {"coefficients_deg", {r.final_state.a(), r.final_state.b(), r.final_state.c(), r.final_state.d(), r.final_state.e()}},
+          {"options",
+           {{"turn_window_steps", o.turn_window_steps}, {"turn_on_deg", o.turn_on_deg}, {"turn_off_deg", o.turn_off_deg},
+            {"gate_deg", o.gate_deg}, {"nis_gate", o.nis_gate}, {"jitter_sd_deg", o.jitter_sd_deg},
+            {"process_sd_deg", o.process_sd_deg}, {"prior_sd_offset_deg", o.prior_sd_offset_deg},
+            {"prior_sd_trig_deg", o.prior_sd_trig_deg}, {"support_sd_deg", o.support_sd_deg},
+            {"disturbance_run", o.disturbance_run}, {"inflation", o.inflation}}}};
+}
+
 std::string kf_trace_csv(const HeadingMethodsResult& r) {
   std::string out =
       "segment,step,update,p_a,p_b,p_c,p_d,p_e,innovation_deg,innovation_variance,a_deg,b_deg,c_deg,d_deg,e_deg\n";

@@ -33,6 +33,12 @@ std::string method_heading_cells(const HeadingMethodsResult& r, std::size_t i);
 std::string method_position_header();
 std::string method_position_cells(const MethodTracks& t, std::size_t i);
 
+/// RKHD's columns, after the paper's four: "rkhd_deg,rkhd_delta_deg" and, with positions,
+/// ",x_rkhd_m,y_rkhd_m".
+std::string rkhd_header(bool with_positions);
+std::string rkhd_cells(const RobustHeadingResult& r, const Track* positions, std::size_t i);
+nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOptions& o);
+
 /// kf_trace.csv: one row per Kalman update.
 std::string kf_trace_csv(const HeadingMethodsResult& r);
 

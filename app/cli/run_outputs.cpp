@@ -14,15 +14,18 @@ std::string steps_csv(const Analysis& a) {
   const PdrResult& pdr = a.pdr();
   const MethodTracks tracks{&a.ohd.track, &a.ghd.track, &a.lhd.track, &a.khd.track};
   std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m";
-  if (a.methods) out += ',' + method_heading_header() + ',' + method_position_header();
+  if (a.methods) out += ',' + method_heading_header() + ',' + method_position_header() + ',' + rkhd_header(true);
   out += '\n';
-  out.reserve(pdr.steps.size() * (a.methods ? 220 : 64));
+  out.reserve(pdr.steps.size() * (a.methods ? 280 : 64));
   for (std::size_t i = 0; i < pdr.steps.size(); ++i) {
     const Step& s = pdr.steps[i];
     out += std::to_string(i) + ',' + format_fixed(s.t_s, 4) + ',' + format_fixed(s.length_m, 4) + ',' +
            format_fixed(s.heading_raw_deg, 4) + ',' + format_fixed(s.gyro_z_sum_deg, 4) + ',' +
            format_fixed(a.raw_track.x_m[i], 4) + ',' + format_fixed(a.raw_track.y_m[i], 4);
-    if (a.methods) out += ',' + method_heading_cells(*a.methods, i) + ',' + method_position_cells(tracks, i);
+    if (a.methods) {
+      out += ',' + method_heading_cells(*a.methods, i) + ',' + method_position_cells(tracks, i) + ',' +
+             rkhd_cells(*a.robust, &a.rkhd.track, i);
+    }
     out += '\n';
   }
   return out;
@@ -44,6 +47,7 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
     summary["options"] = describe_options(options.methods, a.directions_deg);
     summary["methods"] = describe_methods(a);
     summary["segments"] = describe_segments(*a.methods);
+    summary["rkhd"] = describe_rkhd(*a.robust, options.robust);
   } else {
     warnings.push_back("no corridor directions (--directions or --plan): the heading methods did not run");
   }

@@ -251,7 +251,7 @@ widgets::PlotContext MainWindow::plot_context() const {
   ctx.title = QFileInfo(session_.recording_path()).fileName();
   ctx.plan = session_.project().plan;
   ctx.floor_image = session_.floor_image();
-  for (std::size_t k = 0; k < 4; ++k) ctx.visible[k] = method_visible_[k] ? method_visible_[k]->isChecked() : true;
+  for (std::size_t k = 0; k < kMethodCount; ++k) ctx.visible[k] = method_visible_[k] ? method_visible_[k]->isChecked() : true;
   return ctx;
 }
 
@@ -267,11 +267,13 @@ void MainWindow::refresh_views() {
   metrics_->show_analysis(*a);
   QString line = tr("%1 steps, %2 straight segments").arg(a->pdr().steps.size()).arg(a->methods ? a->methods->segments.size() : 0);
   if (a->methods && a->khd.position_error_m) {
-    line += tr("; mean position error OHD %1 m, GHD %2 m, LHD %3 m, KHD %4 m")
+    line += tr("; mean position error OHD %1 m, GHD %2 m, LHD %3 m, KHD %4 m, RKHD %5 m (NIS %6)")
                 .arg(a->ohd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->ghd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->lhd.position_error_m->mean, 0, 'f', 2)
-                .arg(a->khd.position_error_m->mean, 0, 'f', 2);
+                .arg(a->khd.position_error_m->mean, 0, 'f', 2)
+                .arg(a->rkhd.position_error_m->mean, 0, 'f', 2)
+                .arg(a->robust->nis_mean, 0, 'f', 2);
   } else if (!a->methods) {
     line += tr("; no corridor directions yet: draw corridors or type directions");
   }

@@ -92,7 +92,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* plot_tabs_ = nullptr;
   std::vector<widgets::AnalysisPlot*> plots_;
   QAction *undo_ = nullptr, *redo_ = nullptr, *draw_ = nullptr, *delete_ = nullptr;
-  std::array<QAction*, 4> method_visible_{};
+  std::array<QAction*, kMethodCount> method_visible_{};
   QMenu* recent_menu_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QToolButton* cancel_ = nullptr;

@@ -10,6 +10,7 @@ const char* to_string(Method m) {
     case Method::ghd: return "ghd";
     case Method::lhd: return "lhd";
     case Method::khd: return "khd";
+    case Method::rkhd: return "rkhd";
   }
   return "unknown";
 }
@@ -20,6 +21,7 @@ const MethodResult& Analysis::result(Method m) const {
     case Method::ghd: return ghd;
     case Method::lhd: return lhd;
     case Method::khd: return khd;
+    case Method::rkhd: return rkhd;
   }
   return ohd;
 }
@@ -50,10 +52,13 @@ void run_methods(Analysis& a, const AnalysisOptions& o) {
   else if (o.plan) a.directions_deg = plan_directions_deg(*o.plan);
   if (a.directions_deg.empty()) return;
   a.methods = run_heading_methods(raw, sgyr, a.directions_deg, o.methods);
+  a.robust.reset();
   fill(a.ohd, a.methods->ohd_deg, a);
   fill(a.ghd, a.methods->ghd_deg, a);
   fill(a.lhd, a.methods->lhd_deg, a);
   fill(a.khd, a.methods->khd_deg, a);
+  a.robust = run_robust_heading(raw, sgyr, a.directions_deg, o.robust);
+  fill(a.rkhd, a.robust->heading_deg, a);
 }
 
 double up_azimuth(const AnalysisOptions& o) { return o.plan ? o.plan->up_azimuth_deg : 0.0; }

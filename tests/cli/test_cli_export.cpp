@@ -129,9 +129,9 @@ TEST(CliInterchange, TumAndGeoJson) {
   }
   EXPECT_TRUE(std::filesystem::exists(out.file("truth.tum")));
   const auto geo = nlohmann::json::parse(read_file(out.file("trajectories.geojson")));
-  ASSERT_EQ(geo["features"].size(), 5u);  // four methods and the truth
-  const auto& first = geo["features"][4]["geometry"]["coordinates"][0];
-  EXPECT_EQ(geo["features"][4]["properties"]["method"], "truth");
+  ASSERT_EQ(geo["features"].size(), 6u);  // five methods and the truth
+  const auto& first = geo["features"][5]["geometry"]["coordinates"][0];
+  EXPECT_EQ(geo["features"][5]["properties"]["method"], "truth");
   EXPECT_NEAR(first[0].get<double>(), 11.111404024309, 1e-7);  // lon of the first reference point
   EXPECT_NEAR(first[1].get<double>(), 49.461282667648, 1e-7);  // lat
 }

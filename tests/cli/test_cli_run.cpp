@@ -83,12 +83,13 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   const auto lines = lines_of(read_file(out.file("steps.csv")));
   EXPECT_EQ(lines[0],
             "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m,turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,"
-            "lhd_delta_deg,khd_delta_deg,x_ohd_m,y_ohd_m,x_ghd_m,y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m");
+            "lhd_delta_deg,khd_delta_deg,x_ohd_m,y_ohd_m,x_ghd_m,y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m,"
+            "rkhd_deg,rkhd_delta_deg,x_rkhd_m,y_rkhd_m");
   const auto trace = lines_of(read_file(out.file("kf_trace.csv")));
   ASSERT_GT(trace.size(), 10u);
   EXPECT_EQ(trace[0].rfind("segment,step,update,p_a,p_b,p_c,p_d,p_e,innovation_deg", 0), 0u);
   const auto s = nlohmann::json::parse(read_file(out.file("summary.json")));
-  for (const char* m : {"ohd", "ghd", "lhd", "khd"}) {
+  for (const char* m : {"ohd", "ghd", "lhd", "khd", "rkhd"}) {
     const auto& e = s["methods"][m]["position_error_m"];
     EXPECT_EQ(e["count"].get<int>(), 12) << m;
     EXPECT_LE(e["min"].get<double>(), e["mean"].get<double>());
@@ -97,6 +98,8 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
     EXPECT_TRUE(s["methods"][m]["heading_error_per_segment"].is_array());
   }
   EXPECT_EQ(s["options"]["train_steps"], 10);
+  EXPECT_GT(s["rkhd"]["updates"].get<int>(), 20);
+  EXPECT_GT(s["rkhd"]["nis_mean"].get<double>(), 0.0);
 }
 
 TEST(CliHeadings, WritesTheSpecifiedColumns) {
@@ -113,11 +116,16 @@ TEST(CliHeadings, WritesTheSpecifiedColumns) {
   ASSERT_EQ(lines.size(), 15u);
   EXPECT_EQ(lines[0],
             "step,turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,lhd_delta_deg,khd_delta_deg,x_ohd_m,y_ohd_m,x_ghd_m,"
-            "y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m");
+            "y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m,rkhd_deg,rkhd_delta_deg,x_rkhd_m,y_rkhd_m");
   EXPECT_EQ(lines[1].rfind("0,0,3.0000,0.0000,3.0000,3.0000,,,", 0), 0u) << lines[1];  // no correction yet
   EXPECT_EQ(lines[13].rfind("12,1,3.0000,3.0000,3.0000,3.0000,,,", 0), 0u) << lines[13];  // turning
-  // step 9 is the 10th training step: corrected
-  EXPECT_EQ(lines[10].find(",,"), std::string::npos) << lines[10];
+  // step 9 is the 10th training step: LHD and KHD corrected (their deltas, columns 7 and 8, filled)
+  std::istringstream cells(lines[10]);
+  std::vector<std::string> c;
+  for (std::string f; std::getline(cells, f, ',');) c.push_back(f);
+  ASSERT_GE(c.size(), 8u);
+  EXPECT_FALSE(c[6].empty()) << lines[10];
+  EXPECT_FALSE(c[7].empty()) << lines[10];
 }
 
 TEST(CliHeadings, BadInputExitsWith2) {

@@ -449,9 +449,11 @@ void CorrectionPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   step_axis_ = true;
   set_axis_titles(QStringLiteral("step"), QStringLiteral("correction δ (°)"));
   if (!a.methods) return;
-  for (Method m : {Method::lhd, Method::khd}) {
+  for (Method m : {Method::lhd, Method::khd, Method::rkhd}) {
     if (!ctx.visible_method(m)) continue;
-    const auto& d = m == Method::lhd ? a.methods->lhd_delta_deg : a.methods->khd_delta_deg;
+    const auto& d = m == Method::lhd ? a.methods->lhd_delta_deg
+                    : m == Method::khd ? a.methods->khd_delta_deg
+                                       : a.robust->delta_deg;
     QVector<double> x, y;
     for (std::size_t i = 0; i < d.size(); ++i) {
       x.push_back(static_cast<double>(i));

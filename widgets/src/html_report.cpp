@@ -48,7 +48,7 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
     h += QStringLiteral("<table><tr><th>direction</th><th>steps</th>");
     for (Method m : kMethods) h += QStringLiteral("<th>mean ") + QString::fromLatin1(to_string(m)).toUpper() + "</th><th>max</th>";
     h += QStringLiteral("</tr>\n");
-    std::map<double, std::array<std::vector<double>, 4>> per_dir;
+    std::map<double, std::array<std::vector<double>, kMethodCount>> per_dir;
     for (Method m : kMethods) {
       const MethodResult& r = a.result(m);
       for (const SegmentHeadingError& e : r.segment_heading_errors) {

@@ -8,6 +8,7 @@ QColor method_color(Method m) {
     case Method::ghd: return {31, 119, 180};
     case Method::lhd: return {44, 160, 44};
     case Method::khd: return {227, 89, 173};
+    case Method::rkhd: return {255, 127, 14};
   }
   return Qt::black;
 }
@@ -18,6 +19,7 @@ QString method_label(Method m) {
     case Method::ghd: return QStringLiteral("GHD (map-snapped)");
     case Method::lhd: return QStringLiteral("LHD (least squares)");
     case Method::khd: return QStringLiteral("KHD (Kalman filter)");
+    case Method::rkhd: return QStringLiteral("RKHD (robust, Headway's)");
   }
   return {};
 }

@@ -6,18 +6,18 @@
 
 namespace headway::widgets {
 
-MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(6, 4, parent) {
+MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(6, static_cast<int>(kMethodCount), parent) {
   QStringList cols;
   for (Method m : kMethods) cols << QString::fromLatin1(to_string(m)).toUpper();
   setHorizontalHeaderLabels(cols);
   setVerticalHeaderLabels({tr("min (m)"), tr("mean (m)"), tr("max (m)"), tr("std (m)"), tr("RMSE (m)"), tr("p75 (m)")});
   horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   setEditTriggers(QAbstractItemView::NoEditTriggers);
-  for (int c = 0; c < 4; ++c) horizontalHeaderItem(c)->setForeground(method_color(kMethods[c]));
+  for (int c = 0; c < static_cast<int>(kMethodCount); ++c) horizontalHeaderItem(c)->setForeground(method_color(kMethods[c]));
 }
 
 void MetricsTable::show_analysis(const Analysis& a) {
-  for (int c = 0; c < 4; ++c) {
+  for (int c = 0; c < static_cast<int>(kMethodCount); ++c) {
     const auto& e = a.result(kMethods[c]).position_error_m;
     const double v[6] = {e ? e->min : 0, e ? e->mean : 0, e ? e->max : 0, e ? e->std : 0, e ? e->rmse : 0, e ? e->p75 : 0};
     for (int r = 0; r < 6; ++r) {

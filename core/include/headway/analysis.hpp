@@ -11,16 +11,20 @@
 #include "headway/pdr.hpp"
 #include "headway/plan.hpp"
 #include "headway/recording.hpp"
+#include "headway/robust_heading.hpp"
 
 namespace headway {
 
-enum class Method { ohd, ghd, lhd, khd };
-inline constexpr Method kMethods[] = {Method::ohd, Method::ghd, Method::lhd, Method::khd};
+/// The paper's four methods, then Headway's own robust one (RKHD, not in the paper).
+enum class Method { ohd, ghd, lhd, khd, rkhd };
+inline constexpr Method kMethods[] = {Method::ohd, Method::ghd, Method::lhd, Method::khd, Method::rkhd};
+inline constexpr std::size_t kMethodCount = std::size(kMethods);
 const char* to_string(Method m);
 
 struct AnalysisOptions {
   PdrOptions pdr;
   HeadingMethodOptions methods;
+  RobustHeadingOptions robust;                        ///< RKHD's (Headway's own method)
   std::optional<std::vector<double>> directions_deg;  ///< overrides the plan's
   std::optional<Plan> plan;
 };
@@ -45,7 +49,8 @@ struct Analysis {
   std::vector<double> directions_deg;            ///< empty when none were given
   double up_azimuth_deg = 0.0;                   ///< the plan's up, clockwise from north (0 without a plan)
   std::optional<HeadingMethodsResult> methods;   ///< when directions were given
-  MethodResult ohd, ghd, lhd, khd;               ///< empty when no directions
+  std::optional<RobustHeadingResult> robust;     ///< RKHD's details, when directions were given
+  MethodResult ohd, ghd, lhd, khd, rkhd;         ///< empty when no directions
 
   const MethodResult& result(Method m) const;
 };
