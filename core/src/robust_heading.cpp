@@ -52,12 +52,31 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   double nis_sum = 0.0;
   int straight_run = 0, rejections = 0;
 
+  auto reject = [&] {
+    ++r.rejected;
+    if (++rejections >= o.disturbance_run) {  // the compass has changed, or the walk left the corridors
+      p *= o.inflation;
+      ++r.inflations;
+      rejections = 0;
+    }
+  };
+  const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
   for (std::size_t i = 0; i < n; ++i) {
     const double raw = wrap360(xi[i]);
     const ModelRow h = heading_model_row(raw);
     p.diagonal().array() += q;
     straight_run = r.turning[i] ? 0 : straight_run + 1;
-    if (straight_run > o.settle_steps) {
+    // Compass against gyro over the last steps: a disagreement is a magnetic disturbance.
+    bool disturbed = false;
+    if (i >= window) {
+      double gyro = 0.0;
+      for (std::size_t k = i + 1 - window; k <= i; ++k) gyro += sgyr[k];
+      disturbed = std::abs(angle_diff(xi[i], xi[i - window]) - gyro) > o.consistency_deg;
+    }
+    if (disturbed && straight_run > o.settle_steps) {
+      ++r.disturbed;
+      reject();
+    } else if (straight_run > o.settle_steps) {
       const double predicted = h.dot(x.transpose());
       // The corridor is matched on the corrected heading only where the correction is supported:
       // an extrapolated correction (large h P hᵀ) would pick a wrong corridor and lock onto it.
@@ -81,24 +100,27 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
           r.measured[i] = true;
           rejections = 0;
         } else {
-          ++r.rejected;
-          if (++rejections >= o.disturbance_run) {  // the compass has changed: re-learn
-            p *= o.inflation;
-            ++r.inflations;
-            rejections = 0;
-          }
+          reject();
         }
+      } else {
+        reject();  // outside every corridor's gate
       }
     }
     const double var = h.dot((p * h.transpose()).transpose());
     r.predicted_sd_deg[i] = std::sqrt(std::max(0.0, var));
+    double heading = raw, heading_var = rr + var;
     if (var < support2) {
-      const double delta = h.dot(x.transpose());
-      r.delta_deg[i] = delta;
-      r.heading_deg[i] = wrap360(raw + delta);
+      heading = raw + h.dot(x.transpose());
     } else {
-      r.heading_deg[i] = raw;
+      heading_var = rr + o.prior_sd_offset_deg * o.prior_sd_offset_deg;  // the raw compass, uncorrected
     }
+    if (r.measured[i]) {  // matched to a corridor: fuse with it
+      const double d = nearest_direction_deg(directions, wrap360(heading));
+      const double c2 = o.corridor_sd_deg * o.corridor_sd_deg;
+      heading += heading_var / (heading_var + c2) * angle_diff(d, heading);
+    }
+    r.heading_deg[i] = wrap360(heading);
+    if (var < support2 || r.measured[i]) r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);
   }
   r.nis_mean = r.updates > 0 ? nis_sum / static_cast<double>(r.updates) : 0.0;
   r.final_state.x = x;

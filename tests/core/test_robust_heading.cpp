@@ -140,7 +140,8 @@ TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
   RobustHeadingOptions o;
   o.process_sd_deg = 0.0;
   o.gate_deg = 20.0;
-  o.nis_gate = 1e9;  // no truncation of the innovation distribution
+  o.nis_gate = 1e9;          // no truncation of the innovation distribution
+  o.consistency_deg = 1e9;   // and no disturbance detection: this tests the filter's calibration
   const auto r = run_robust_heading(xi, s, d, o);
   EXPECT_GT(r.updates, 1500u);
   EXPECT_NEAR(r.nis_mean, 1.0, 0.1);

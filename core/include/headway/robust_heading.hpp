@@ -9,10 +9,18 @@
 //      diagonal crossing or an open hall is not forced onto the nearest corridor;
 //   3. learning: one filter over the whole walk, never reset at a turn, so the model gathers
 //      headings from several corridors and becomes well conditioned; R is the gait jitter
-//      (jitter_sd² ≈ 9 deg², not 1e-4), q a slow drift, and a run of rejected innovations (a
-//      magnetic disturbance) inflates P so the filter can re-learn;
+//      (jitter_sd² ≈ 9 deg², not 1e-4), q a slow drift. A local magnetic disturbance is not a
+//      function of heading and must not be learned: a step whose compass heading changed over the
+//      last few steps by more than the gyro says is not a measurement, and a run of steps that
+//      are rejected or fall outside every corridor's gate inflates P, so the filter re-learns (and,
+//      meanwhile, corrects less);
 //   4. correction only where supported: δ = h x is applied where √(h P hᵀ) < support_sd, else the
 //      raw heading is kept (nothing was learned there); the prior makes the fallback graceful;
+//      and where a step is matched to a corridor (gate and NIS passed), the corridor is also a
+//      measurement of that step's heading: the output fuses the corrected compass (variance
+//      R + h P hᵀ) with the corridor (variance corridor_sd², how far walkers stray from its
+//      axis). On the shared recordings the corridor is the strongest evidence there is (GHD beats
+//      LHD and KHD on every one), and the gates keep a diagonal or a disturbance unconstrained;
 //   5. consistency: the normalised innovation squared (NIS) of the accepted updates, about 1 when
 //      R and q are right.
 #include <optional>
@@ -24,19 +32,22 @@
 namespace headway {
 
 struct RobustHeadingOptions {
-  int turn_window_steps = 2;         ///< the gyro is summed over steps i−w … i+w
-  double turn_on_deg = 20.0;         ///< a turn begins when |Σ SGyr| over the window exceeds this
-  double turn_off_deg = 10.0;        ///< and ends when it falls below this
+  int turn_window_steps = 3;         ///< the gyro is summed over steps i−w … i+w
+  double turn_on_deg = 30.0;         ///< a turn begins when |Σ SGyr| over the window exceeds this
+  double turn_off_deg = 15.0;        ///< and ends when it falls below this
   int settle_steps = 1;              ///< straight steps after a turn not used for training
-  double gate_deg = 15.0;            ///< largest |corridor − corrected heading| for a measurement
+  double gate_deg = 25.0;            ///< largest |corridor − corrected heading| for a measurement
   double nis_gate = 9.0;             ///< largest ν²/S (3σ) for a measurement
   double jitter_sd_deg = 3.0;        ///< gait jitter: R = jitter_sd², deg²
   double process_sd_deg = 0.05;      ///< drift of the coefficients per step: q = process_sd², deg²
   double prior_sd_offset_deg = 30.0; ///< prior sd of A (a constant offset may be large)
   double prior_sd_trig_deg = 5.0;    ///< prior sd of B…E
   double support_sd_deg = 4.0;       ///< correct only where √(h P hᵀ) is below this
-  int disturbance_run = 4;           ///< this many rejected innovations in a row …
+  int disturbance_run = 4;           ///< this many rejected or out-of-gate straight steps in a row …
   double inflation = 4.0;            ///< … multiply P by this
+  double corridor_sd_deg = 2.0;      ///< walkers' deviation from a matched corridor's axis, degrees
+  int consistency_window_steps = 4;  ///< compass and gyro compared over this many steps …
+  double consistency_deg = 10.0;     ///< … a larger disagreement marks a magnetic disturbance
 };
 
 struct RobustHeadingResult {
@@ -45,7 +56,7 @@ struct RobustHeadingResult {
   std::vector<std::optional<double>> delta_deg; ///< empty where no correction
   std::vector<bool> measured;                   ///< the step updated the filter
   std::vector<double> predicted_sd_deg;         ///< √(h P hᵀ) at the step's heading, after it
-  std::size_t updates = 0, rejected = 0, inflations = 0;
+  std::size_t updates = 0, rejected = 0, inflations = 0, disturbed = 0;
   double nis_mean = 0.0;                        ///< over the accepted updates (≈ 1 when consistent)
   HeadingErrorCoefficients final_state;
 };
