@@ -9,6 +9,7 @@ add_executable(headway-cli
   command_export.cpp
   command_batch.cpp
   command_new_project.cpp
+  command_calibrate.cpp
   method_options.cpp
   output_files.cpp
   run_request.cpp

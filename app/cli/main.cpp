@@ -25,7 +25,9 @@ constexpr const char* kUsage =
     "  batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]\n"
     "                          many recordings: per-recording outputs and one table of metrics\n"
     "  new-project LOG [--plan PLAN.json] --out FILE.headway\n"
-    "                          a project file for the desktop application\n";
+    "                          a project file for the desktop application\n"
+    "  calibrate LOG --out PROFILE.json\n"
+    "                          fits the walker's Weinberg K and heading offset on a recording with truth\n";
 }
 
 int main(int argc, char** argv) {
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "reproduce") return headway::cli::command_reproduce(args);
     if (command == "batch") return headway::cli::command_batch(args);
     if (command == "new-project") return headway::cli::command_new_project(args);
+    if (command == "calibrate") return headway::cli::command_calibrate(args);
     if (command == "plan-image" || command == "export") {
       // Qt draws offscreen when there is no display: no X server or Xvfb is needed.
       if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM") && !qEnvironmentVariableIsSet("DISPLAY") &&

@@ -1,13 +1,14 @@
 #include "run_request.hpp"
 
 #include "headway/plan.hpp"
+#include "headway/walker_calibration.hpp"
 #include "method_options.hpp"
 
 namespace headway::cli {
 
 std::set<std::string> run_value_options() {
   std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k",
-                             "start",  "start-time",     "plan",        "trajectory-format"};
+                             "start",  "start-time",     "plan",        "trajectory-format", "profile"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   return s;
 }
@@ -21,7 +22,8 @@ const char* const kRunOptionsHelp =
     "  --start X,Y           start position, metres (default: the first truth point)\n"
     "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n"
     "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n"
-    "  --trajectory-format tum  also write each method's trajectory in the TUM format\n";
+    "  --trajectory-format tum  also write each method's trajectory in the TUM format\n"
+    "  --profile WALKER.json a walker profile from `calibrate`: its K, and its heading offset added to the declination\n";
 
 RunRequest run_request(const Arguments& a) {
   RunRequest r;
@@ -48,6 +50,10 @@ RunRequest run_request(const Arguments& a) {
     o.start_y_m = v->second;
   }
   if (auto v = a.number("start-time")) o.start_time_s = *v;
+  if (auto p = a.get("profile")) {
+    if (a.has("step-k")) throw UsageError("--profile and --step-k both set K: give one");
+    o = apply_profile(o, read_profile(*p));
+  }
   r.options.methods = method_options(a);
   r.options.directions_deg = directions_option(a);
   if (auto p = a.get("plan")) {

@@ -148,3 +148,20 @@ TEST(CliHeadings, BadInputExitsWith2) {
   r = run_cli("headings " + dir.file("ok.csv") + " --directions 0,x --out " + dir.file("o.csv"));
   EXPECT_EQ(r.status, 2);
 }
+
+TEST(CliCalibrate, FitsAProfileThatRunUses) {
+  TempDir dir;
+  const std::string walk = std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt";
+  Result r = run_cli("calibrate " + walk + " --out " + dir.file("walker.json") + " --name tester");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto profile = nlohmann::json::parse(read_file(dir.file("walker.json")));
+  EXPECT_EQ(profile["format"], "headway-walker");
+  EXPECT_NEAR(profile["step_k"].get<double>(), 0.45, 0.03);  // the sample walker's own K
+  r = run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --out " + dir.file("out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --step-k 0.5 --out " + dir.file("o2")).status, 2);
+  write_file(dir.file("notruth.csv"), "t_s,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z\n0,0,0,9.8,0,0,0\n0.01,0,0,9.8,0,0,0\n");
+  r = run_cli("calibrate " + dir.file("notruth.csv") + " --out " + dir.file("p.json"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("at least two truth points"), std::string::npos) << r.output;
+}

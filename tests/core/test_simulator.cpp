@@ -10,6 +10,7 @@
 #include "headway/pdr.hpp"
 #include "headway/read_recording.hpp"
 #include "headway/simulator.hpp"
+#include "headway/walker_calibration.hpp"
 
 using namespace headway;
 
@@ -135,4 +136,23 @@ TEST(Analysis, ReanalyseReusesThePdrAndMatchesAFullAnalysis) {
   AnalysisOptions other_k = o;
   other_k.pdr.step_k = 0.5;
   EXPECT_FALSE(same_pdr_inputs(o, other_k));
+}
+
+TEST(WalkerCalibration, RecoversTheWalkersKAndAHeadingOffset) {
+  SimScenario s = with_walker(scenario_by_name("rectangle-3rd-floor"), paper_walkers()[4]);  // K 0.42
+  s.hard_iron_ut[0] = s.hard_iron_ut[1] = 0.0;
+  for (auto& row : s.soft_iron)
+    for (double& v : row) v = 0.0;
+  s.pitch_deg = s.roll_deg = 0.0;
+  const Recording rec = read_ipin_log(simulate_walk(s).ipin_log, "w");
+  const WalkerProfile p = calibrate_walker(rec);
+  EXPECT_NEAR(p.step_k, 0.42, 0.02);
+  EXPECT_NEAR(p.heading_offset_deg, 0.0, 1.5);
+  PdrOptions turned;
+  turned.declination_deg = 10.0;  // every heading 10° off: calibration takes it back
+  EXPECT_NEAR(calibrate_walker(rec, turned).heading_offset_deg, -10.0, 1.5);
+  const WalkerProfile q = profile_from_json(profile_to_json(p), "p.json");
+  EXPECT_DOUBLE_EQ(q.step_k, p.step_k);
+  EXPECT_DOUBLE_EQ(apply_profile(turned, q).declination_deg, 10.0 + p.heading_offset_deg);
+  EXPECT_THROW(profile_from_json(R"({"format":"headway-walker","step_k":-1})", "bad.json"), InputError);
 }
