@@ -10,6 +10,7 @@
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/parameter_panel.hpp"
 #include "headway/angles.hpp"
+#include "headway/walker_calibration.hpp"
 #include "main_window.hpp"
 
 using headway::gui::MainWindow;
@@ -130,6 +131,28 @@ class MainWindowTest : public QObject {
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->methods->segments.size(), segments);
     QCOMPARE(w.parameters()->turn_threshold()->value(), 10.0);
+  }
+
+  void applies_a_walker_profile() {
+    QTemporaryDir dir;
+    headway::WalkerProfile p;
+    p.step_k = 0.40;
+    p.heading_offset_deg = -3.0;
+    headway::write_profile(dir.filePath(QStringLiteral("walker.json")).toStdString(), p);
+    MainWindow w(false);
+    open_sample(w);
+    const double distance = [&] {
+      double d = 0;
+      for (const auto& st : w.session().analysis()->pdr().steps) d += st.length_m;
+      return d;
+    }();
+    w.parameters()->apply_walker_profile(dir.filePath(QStringLiteral("walker.json")).toStdString());
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().project().pdr.step_k, 0.40);
+    QCOMPARE(w.session().project().pdr.declination_deg, -3.0);
+    double d2 = 0;
+    for (const auto& st : w.session().analysis()->pdr().steps) d2 += st.length_m;
+    QVERIFY(std::abs(d2 - distance * 0.40 / 0.45) < 1e-6 * distance);
   }
 
   void saves_and_reopens_the_project() {

@@ -1,8 +1,12 @@
 #include "headway/widgets/parameter_panel.hpp"
 
+#include "headway/walker_calibration.hpp"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
+#include <QMessageBox>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -56,10 +60,22 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Kalman p0"), p0_);
   form->addRow(tr("Kalman q"), q_);
   form->addRow(tr("Kalman r"), r_);
+  auto* profile = new QPushButton(tr("Load a walker profile…"));
+  profile->setToolTip(tr("A profile from `headway-cli calibrate`: the walker's K and heading offset."));
   auto* reset = new QPushButton(tr("Reset to the paper's defaults"));
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
+  layout->addWidget(profile);
   layout->addWidget(reset);
+  connect(profile, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load a walker profile"), QString(), tr("Walker profiles (*.json)"));
+    if (path.isEmpty()) return;
+    try {
+      apply_walker_profile(path.toStdString());
+    } catch (const std::exception& e) {
+      QMessageBox::warning(this, tr("Not a walker profile"), QString::fromStdString(e.what()));
+    }
+  });
   layout->addStretch();
   set_options({}, {}, std::nullopt);
 
@@ -73,6 +89,17 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     set_options({}, {}, std::nullopt);
     Q_EMIT optionsEdited();
   });
+}
+
+void ParameterPanel::apply_walker_profile(const std::string& path) {
+  const WalkerProfile p = read_profile(path);
+  filling_ = true;
+  step_k_->setValue(p.step_k);
+  // Replace the previous profile's offset, keep the rest of the declination.
+  declination_->setValue(declination_->value() - profile_offset_deg_ + p.heading_offset_deg);
+  profile_offset_deg_ = p.heading_offset_deg;
+  filling_ = false;
+  Q_EMIT optionsEdited();
 }
 
 void ParameterPanel::emit_edited() {

@@ -24,12 +24,16 @@ class ParameterPanel : public QWidget {
   std::optional<std::vector<double>> typed_directions() const;
 
   QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }  ///< for tests and teaching
+  /// A walker profile (from `headway-cli calibrate`): its K, and its heading offset added to the
+  /// declination; emits optionsEdited. Throws InputError for a bad file.
+  void apply_walker_profile(const std::string& path);
 
  Q_SIGNALS:
   void optionsEdited();  ///< the user changed a value (not emitted by set_options)
 
  private:
   void emit_edited();
+  double profile_offset_deg_ = 0.0;  ///< the offset of the profile last applied
   bool filling_ = false;
   QDoubleSpinBox *step_k_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
   QSpinBox* train_steps_;
