@@ -52,12 +52,13 @@ void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double
 }
 
 
-// Azimuths plotted in [0, 360) with a gap (NaN) where the series wraps across north.
-void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
-                       const QString& name, QCPAxis* key = nullptr, QCPAxis* value = nullptr) {
-  QVector<double> xs, ys;
-  xs.reserve(x.size() * 2);
-  ys.reserve(y.size() * 2);
+// A gap (NaN) wherever an angle series jumps by more than half a turn: it wrapped across north
+// (or, for a banded series, folded back into its band).
+void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVector<double>& xs, QVector<double>& ys) {
+  xs.clear();
+  ys.clear();
+  xs.reserve(x.size() + 16);
+  ys.reserve(y.size() + 16);
   for (qsizetype i = 0; i < x.size(); ++i) {
     if (i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
       xs.push_back(0.5 * (x[i] + x[i - 1]));
@@ -66,6 +67,13 @@ void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVecto
     xs.push_back(x[i]);
     ys.push_back(y[i]);
   }
+}
+
+// Azimuths plotted in [0, 360) with a gap where the series wraps across north.
+void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                       const QString& name, QCPAxis* key = nullptr, QCPAxis* value = nullptr) {
+  QVector<double> xs, ys;
+  insert_wrap_gaps(x, y, xs, ys);
   QVector<double> xd, yd;
   decimate(xs, ys, xd, yd);
   QCPGraph* g = plot->addGraph(key, value);
@@ -121,16 +129,7 @@ QVector<double> unwrap_near(const QVector<double>& azimuth, const QVector<double
 // A gap (NaN) wherever a banded series folds back.
 void set_banded_data(QCPGraph* g, const QVector<double>& x, const QVector<double>& y) {
   QVector<double> xs, ys;
-  xs.reserve(x.size() + 8);
-  ys.reserve(y.size() + 8);
-  for (qsizetype i = 0; i < x.size(); ++i) {
-    if (i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
-      xs.push_back(0.5 * (x[i] + x[i - 1]));
-      ys.push_back(std::nan(""));
-    }
-    xs.push_back(x[i]);
-    ys.push_back(y[i]);
-  }
+  insert_wrap_gaps(x, y, xs, ys);
   g->setData(xs, ys, true);
 }
 
