@@ -311,7 +311,20 @@ void MainWindow::open_path(const QString& path) {
                                   .arg(QFileInfo(path).fileName())) == QMessageBox::Yes) {
       to_open = autosave;
     }
-    if (session_.open_project(to_open)) add_recent(path);
+    if (session_.open_project(to_open)) {
+      add_recent(path);
+      if (!QFileInfo::exists(session_.recording_path())) {  // the recording moved: ask where it is
+        log(tr("The project's recording is not at %1").arg(session_.recording_path()), true);
+        if (interactive_) {
+          QMessageBox::information(this, tr("Recording not found"),
+                                   tr("The recording of this project is not at\n%1\nPlease show where it is now.")
+                                       .arg(session_.recording_path()));
+          const QString moved = QFileDialog::getOpenFileName(this, tr("Where is the recording?"),
+                                                             QFileInfo(path).absolutePath());
+          if (!moved.isEmpty()) session_.relocate_recording(moved);
+        }
+      }
+    }
   } else {
     session_.open_recording(path);
     add_recent(path);

@@ -84,6 +84,13 @@ bool Session::open_project(const QString& path) {
   return true;
 }
 
+void Session::relocate_recording(const QString& path) {
+  Project after = project_;
+  after.recording_path = QFileInfo(path).absoluteFilePath().toStdString();
+  undo_.push(new ProjectEditCommand(this, project_, after, tr("Relocate the recording")));
+  start_load();
+}
+
 void Session::set_plan(const Plan& plan, const QString& label) {
   Project after = project_;
   after.plan = plan;

@@ -34,6 +34,8 @@ class Session : public QObject {
   void open_recording(const QString& path);
   /// Opens a project file; false (and a message) when it cannot be read.
   bool open_project(const QString& path);
+  /// The project's recording moved: point it at `path` (undoable) and load it.
+  void relocate_recording(const QString& path);
   /// Replaces the plan (undoable).
   void set_plan(const Plan& plan, const QString& label);
   /// Atomically (QSaveFile); false and a message on failure.

@@ -10,6 +10,7 @@
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/parameter_panel.hpp"
 #include "headway/angles.hpp"
+#include "headway/project.hpp"
 #include "headway/walker_calibration.hpp"
 #include "main_window.hpp"
 
@@ -131,6 +132,23 @@ class MainWindowTest : public QObject {
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->methods->segments.size(), segments);
     QCOMPARE(w.parameters()->turn_threshold()->value(), 10.0);
+  }
+
+  void a_moved_recording_can_be_relocated() {
+    QTemporaryDir dir;
+    auto project = headway::read_project(kProject.toStdString());
+    project.recording_path = "gone/walk.txt";  // the recording is not there any more
+    const QString path = dir.filePath(QStringLiteral("moved.headway"));
+    headway::write_project(path.toStdString(), project);
+    MainWindow w(false);
+    w.show();
+    w.open_path(path);
+    QTRY_VERIFY_WITH_TIMEOUT(w.log_panel()->toPlainText().contains(QStringLiteral("recording is not at")), 10000);
+    QVERIFY(w.session().analysis() == nullptr);
+    w.session().relocate_recording(QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/sessi-4th-floor/walk.txt"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
+    QCOMPARE(w.session().analysis()->pdr().steps.size(), std::size_t(314));
+    QVERIFY(w.session().modified());  // the new place is saved with the project
   }
 
   void applies_a_walker_profile() {
