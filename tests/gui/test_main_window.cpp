@@ -151,6 +151,19 @@ class MainWindowTest : public QObject {
     QVERIFY(w.session().modified());  // the new place is saved with the project
   }
 
+  void the_mouse_moves_one_cursor_through_every_plot() {
+    MainWindow w(false);
+    open_sample(w);
+    auto* headings = w.plots().front();  // the visible tab
+    headings->replot(QCustomPlot::rpImmediateRefresh);
+    const QPoint at(static_cast<int>(std::lround(headings->xAxis->coordToPixel(100.0))),
+                    static_cast<int>(std::lround(headings->yAxis->coordToPixel(90.0))));
+    QTest::mouseMove(headings, at);
+    QTRY_COMPARE(headings->cursor_step(), 100);
+    for (auto* p : w.plots()) QCOMPARE(p->cursor_step(), 100);  // the Kalman, δ, error and signal plots too
+    QCOMPARE(w.map()->cursor_step(), 100);
+  }
+
   void applies_a_walker_profile() {
     QTemporaryDir dir;
     headway::WalkerProfile p;

@@ -1,6 +1,7 @@
 #include "headway/widgets/analysis_plots.hpp"
 
 #include <QMouseEvent>
+#include <QToolTip>
 #include <algorithm>
 #include <cmath>
 
@@ -184,6 +185,8 @@ void AnalysisPlot::reset(const QString& title) {
   clearItems();
   cursor_line_ = nullptr;
   x_to_step_.clear();
+  step_times_.clear();
+  step_axis_ = false;
   title_->setText(title);
   yAxis->setScaleType(QCPAxis::stLinear);
   yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
@@ -191,9 +194,11 @@ void AnalysisPlot::reset(const QString& title) {
 
 void AnalysisPlot::set_cursor_step(int step) {
   cursor_step_ = step;
-  if (!step_axis_) return;
+  if (!step_axis_ && step_times_.empty()) return;
   double x = static_cast<double>(step);
-  if (!x_to_step_.empty()) {  // the first x (update) of that step
+  if (!step_times_.empty()) {
+    x = step >= 0 && step < static_cast<int>(step_times_.size()) ? step_times_[static_cast<std::size_t>(step)] : std::nan("");
+  } else if (!x_to_step_.empty()) {  // the first x (update) of that step
     const auto it = std::find(x_to_step_.begin(), x_to_step_.end(), step);
     x = it == x_to_step_.end() ? std::nan("") : static_cast<double>(it - x_to_step_.begin() + 1);
   }
@@ -207,10 +212,28 @@ void AnalysisPlot::set_cursor_step(int step) {
   replot(QCustomPlot::rpQueuedReplot);
 }
 
+QString AnalysisPlot::readout(double x, double y) const {
+  return QStringLiteral("%1: %2\n%3: %4")
+      .arg(xAxis->label().isEmpty() ? QStringLiteral("x") : xAxis->label())
+      .arg(x, 0, 'f', 2)
+      .arg(yAxis->label().isEmpty() ? QStringLiteral("y") : yAxis->label())
+      .arg(y, 0, 'g', 5);
+}
+
 void AnalysisPlot::mouseMoveEvent(QMouseEvent* e) {
   QCustomPlot::mouseMoveEvent(e);
-  if (!step_axis_ || e->buttons() != Qt::NoButton) return;
+  if (e->buttons() != Qt::NoButton) return;
   const double x = xAxis->pixelToCoord(e->position().x());
+  if (axisRect()->rect().contains(e->position().toPoint())) {  // the hover read-out
+    QToolTip::showText(e->globalPosition().toPoint(), readout(x, yAxis->pixelToCoord(e->position().y())), this);
+  }
+  if (!step_times_.empty()) {
+    const auto it = std::lower_bound(step_times_.begin(), step_times_.end(), x);
+    const int step = it == step_times_.end() ? -1 : static_cast<int>(it - step_times_.begin());
+    if (step != cursor_step_) Q_EMIT stepHovered(step);
+    return;
+  }
+  if (!step_axis_) return;
   int step = static_cast<int>(std::lround(x));
   if (!x_to_step_.empty()) {
     const long k = std::lround(x) - 1;
@@ -478,6 +501,7 @@ void PositionErrorPlot::show_analysis(const Analysis& a, const PlotContext& ctx)
   for (const TruthPoint& p : a.recording().truth) {
     if (p.t_s >= a.pdr().start_time_s) t.push_back(p.t_s - a.pdr().start_time_s);
   }
+  for (const Step& st : a.pdr().steps) step_times_.push_back(st.t_s - a.pdr().start_time_s);
   for (Method m : kMethods) {
     if (!ctx.visible_method(m)) continue;
     const auto& e = a.result(m).position_errors_m;
@@ -513,6 +537,7 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   reset(ctx.title + QStringLiteral(": signals and detected steps"));
   const PdrSignals& s = a.pdr().series;
   const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
+  for (const Step& st : a.pdr().steps) step_times_.push_back(st.t_s - t0);
   QVector<double> t;
   for (double v : s.t_s) t.push_back(v - t0);
   xAxis->setLabel(QString());

@@ -75,6 +75,7 @@ void MapView::draw_selection() {
 }
 
 void MapView::set_cursor_step(int step) {
+  AnalysisPlot::set_cursor_step(step);  // records the step (the map draws its own marker)
   if (!cursor_) {
     cursor_ = new QCPCurve(xAxis, yAxis);
     cursor_->setLineStyle(QCPCurve::lsNone);

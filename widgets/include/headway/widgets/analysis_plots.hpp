@@ -48,6 +48,11 @@ class AnalysisPlot : public QCustomPlot {
   /// The step under an x coordinate, for plots whose x is (or maps to) a step; −1 if none.
   std::vector<int> x_to_step_;  ///< empty: x is the step itself when step_axis_ is set
   bool step_axis_ = false;
+  /// For plots over time: the end time of each step on the plot's x axis (seconds); the step
+  /// under the mouse is the one being walked at that time.
+  std::vector<double> step_times_;
+  /// What the hover read-out shows for a point (axis units); the default: x and y.
+  virtual QString readout(double x, double y) const;
 
  private:
   QCPTextElement* title_ = nullptr;
