@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "headway/angles.hpp"
+#include "headway/heading_kalman.hpp"
 #include "headway/heading_methods.hpp"
 
 namespace headway {
@@ -42,12 +43,12 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   r.measured.assign(n, false);
   r.predicted_sd_deg.resize(n);
 
-  using Matrix5 = Eigen::Matrix<double, 5, 5>;
-  Eigen::Matrix<double, 5, 1> x = Eigen::Matrix<double, 5, 1>::Zero();
-  Matrix5 p = Matrix5::Zero();
-  p(0, 0) = o.prior_sd_offset_deg * o.prior_sd_offset_deg;
-  for (int j = 1; j < 5; ++j) p(j, j) = o.prior_sd_trig_deg * o.prior_sd_trig_deg;
-  const double rr = o.jitter_sd_deg * o.jitter_sd_deg, q = o.process_sd_deg * o.process_sd_deg;
+  Eigen::Matrix<double, 5, 1> prior;
+  prior << o.prior_sd_offset_deg * o.prior_sd_offset_deg, o.prior_sd_trig_deg * o.prior_sd_trig_deg,
+      o.prior_sd_trig_deg * o.prior_sd_trig_deg, o.prior_sd_trig_deg * o.prior_sd_trig_deg,
+      o.prior_sd_trig_deg * o.prior_sd_trig_deg;
+  HeadingKalman kf(prior, o.process_sd_deg * o.process_sd_deg, o.jitter_sd_deg * o.jitter_sd_deg);
+  const double rr = kf.measurement_variance();
   const double support2 = o.support_sd_deg * o.support_sd_deg;
   double nis_sum = 0.0;
   int straight_run = 0, rejections = 0;
@@ -55,7 +56,7 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   auto reject = [&] {
     ++r.rejected;
     if (++rejections >= o.disturbance_run) {  // the compass has changed, or the walk left the corridors
-      p *= o.inflation;
+      kf.inflate(o.inflation);
       ++r.inflations;
       rejections = 0;
     }
@@ -63,8 +64,7 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
   for (std::size_t i = 0; i < n; ++i) {
     const double raw = wrap360(xi[i]);
-    const ModelRow h = heading_model_row(raw);
-    p.diagonal().array() += q;
+    kf.predict();
     straight_run = r.turning[i] ? 0 : straight_run + 1;
     // Compass against gyro over the last steps: a disagreement is a magnetic disturbance.
     bool disturbed = false;
@@ -77,24 +77,18 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
       ++r.disturbed;
       reject();
     } else if (straight_run > o.settle_steps) {
-      const double predicted = h.dot(x.transpose());
+      const double predicted = kf.correction_deg(raw);
       // The corridor is matched on the corrected heading only where the correction is supported:
       // an extrapolated correction (large h P hᵀ) would pick a wrong corridor and lock onto it.
-      const double prior_var = h.dot((p * h.transpose()).transpose());
+      const double prior_var = kf.correction_variance(raw);
       const double matched_on = prior_var < support2 ? raw + predicted : raw;
       const double d = nearest_direction_deg(directions, wrap360(matched_on));
       if (std::abs(angle_diff(d, matched_on)) < o.gate_deg) {
         const double z = angle_diff(d, raw);
         const double nu = z - predicted;
-        const Eigen::Matrix<double, 5, 1> ph = p * h.transpose();
-        const double s = h.dot(ph.transpose()) + rr;
-        const double nis = nu * nu / s;
+        const double nis = nu * nu / (prior_var + rr);
         if (nis < o.nis_gate) {
-          const Eigen::Matrix<double, 5, 1> k = ph / s;
-          x += k * nu;
-          const Matrix5 a = Matrix5::Identity() - k * h;
-          const Matrix5 joseph = a * p * a.transpose() + rr * k * k.transpose();
-          p = 0.5 * (joseph + joseph.transpose());
+          kf.correct(raw, z);
           nis_sum += nis;
           ++r.updates;
           r.measured[i] = true;
@@ -106,11 +100,11 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
         reject();  // outside every corridor's gate
       }
     }
-    const double var = h.dot((p * h.transpose()).transpose());
+    const double var = kf.correction_variance(raw);
     r.predicted_sd_deg[i] = std::sqrt(std::max(0.0, var));
     double heading = raw, heading_var = rr + var;
     if (var < support2) {
-      heading = raw + h.dot(x.transpose());
+      heading = raw + kf.correction_deg(raw);
     } else {
       heading_var = rr + o.prior_sd_offset_deg * o.prior_sd_offset_deg;  // the raw compass, uncorrected
     }
@@ -123,7 +117,7 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
     if (var < support2 || r.measured[i]) r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);
   }
   r.nis_mean = r.updates > 0 ? nis_sum / static_cast<double>(r.updates) : 0.0;
-  r.final_state.x = x;
+  r.final_state = kf.coefficients();
   return r;
 }
 
