@@ -129,19 +129,14 @@ nlohmann::json describe_methods(const Analysis& a) {
     nlohmann::json m;
     m["position_error_m"] = r.position_error_m ? stats_json(*r.position_error_m) : nlohmann::json();
     nlohmann::json segs = nlohmann::json::array();
-    std::map<double, std::vector<double>> per_direction;
     for (const SegmentHeadingError& e : r.segment_heading_errors) {
       segs.push_back({{"segment", e.segment}, {"direction_deg", e.direction_deg}, {"steps", e.steps},
                       {"mean_abs_deg", e.mean_abs_deg}, {"max_abs_deg", e.max_abs_deg},
                       {"min_abs_deg", e.min_abs_deg}});
-      const StraightSegment& seg = a.methods->segments[e.segment];
-      for (std::size_t i = seg.first_step; i <= seg.last_step; ++i) {
-        per_direction[e.direction_deg].push_back(std::abs(angle_diff(r.heading_deg[i], e.direction_deg)));
-      }
     }
     m["heading_error_per_segment"] = segs;
     nlohmann::json dirs = nlohmann::json::array();
-    for (const auto& [d, errs] : per_direction) {
+    for (const auto& [d, errs] : heading_errors_by_direction(a, method)) {
       const ErrorStats s = error_stats(errs);
       dirs.push_back({{"direction_deg", d}, {"steps", s.count}, {"mean_abs_deg", s.mean}, {"max_abs_deg", s.max},
                       {"min_abs_deg", s.min}});

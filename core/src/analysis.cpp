@@ -1,5 +1,6 @@
 #include "headway/analysis.hpp"
 
+#include "headway/angles.hpp"
 #include "headway/plan_frame.hpp"
 
 namespace headway {
@@ -64,6 +65,19 @@ void run_methods(Analysis& a, const AnalysisOptions& o) {
 double up_azimuth(const AnalysisOptions& o) { return o.plan ? o.plan->up_azimuth_deg : 0.0; }
 
 }  // namespace
+
+std::map<double, std::vector<double>> heading_errors_by_direction(const Analysis& a, Method m) {
+  std::map<double, std::vector<double>> out;
+  if (!a.methods) return out;
+  const MethodResult& r = a.result(m);
+  for (const SegmentHeadingError& e : r.segment_heading_errors) {
+    const StraightSegment& seg = a.methods->segments[e.segment];
+    for (std::size_t i = seg.first_step; i <= seg.last_step; ++i) {
+      out[e.direction_deg].push_back(std::abs(angle_diff(r.heading_deg[i], e.direction_deg)));
+    }
+  }
+  return out;
+}
 
 Analysis analyse(Recording recording, const AnalysisOptions& o) {
   Analysis a;

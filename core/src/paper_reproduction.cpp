@@ -29,16 +29,10 @@ Analysis run_scenario(const SimScenario& s, std::optional<std::pair<double, doub
   return analyse(read_ipin_log(sim.ipin_log, s.name + ".txt"), o);
 }
 
-// Pooled heading errors per corridor direction for one method.
-std::map<long, std::vector<double>> heading_errors_by_direction(const Analysis& a, Method m) {
+// Pooled heading errors per corridor, keyed by the whole degree of the corridor (125, 90, ...).
+std::map<long, std::vector<double>> errors_per_corridor(const Analysis& a, Method m) {
   std::map<long, std::vector<double>> out;
-  const MethodResult& r = a.result(m);
-  for (const SegmentHeadingError& e : r.segment_heading_errors) {
-    const StraightSegment& seg = a.methods->segments[e.segment];
-    for (std::size_t i = seg.first_step; i <= seg.last_step; ++i) {
-      out[std::lround(e.direction_deg)].push_back(std::abs(std::remainder(r.heading_deg[i] - e.direction_deg, 360.0)));
-    }
-  }
+  for (auto& [d, errors] : heading_errors_by_direction(a, m)) out[std::lround(d)] = std::move(errors);
   return out;
 }
 
@@ -87,9 +81,9 @@ ReproductionReport reproduce_paper() {
   md += "### Table 1: heading error per corridor, SESSI 4th floor (degrees)\n\n";
   md += "| corridor | mean OHD | mean LHD | mean KHD | max OHD | max LHD | max KHD | min OHD | min LHD | min KHD |\n";
   md += "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  const auto h_ohd = heading_errors_by_direction(sessi, Method::ohd);
-  const auto h_lhd = heading_errors_by_direction(sessi, Method::lhd);
-  const auto h_khd = heading_errors_by_direction(sessi, Method::khd);
+  const auto h_ohd = errors_per_corridor(sessi, Method::ohd);
+  const auto h_lhd = errors_per_corridor(sessi, Method::lhd);
+  const auto h_khd = errors_per_corridor(sessi, Method::khd);
   for (long d : {125L, 90L, 0L, 270L}) {
     if (!h_ohd.count(d)) continue;
     const std::array<ErrorStats, 3> st{error_stats(h_ohd.at(d)), error_stats(h_lhd.at(d)), error_stats(h_khd.at(d))};

@@ -50,13 +50,7 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
     h += QStringLiteral("</tr>\n");
     std::map<double, std::array<std::vector<double>, kMethodCount>> per_dir;
     for (Method m : kMethods) {
-      const MethodResult& r = a.result(m);
-      for (const SegmentHeadingError& e : r.segment_heading_errors) {
-        const StraightSegment& seg = a.methods->segments[e.segment];
-        for (std::size_t i = seg.first_step; i <= seg.last_step; ++i) {
-          per_dir[e.direction_deg][static_cast<std::size_t>(m)].push_back(std::abs(angle_diff(r.heading_deg[i], e.direction_deg)));
-        }
-      }
+      for (auto& [d, errors] : heading_errors_by_direction(a, m)) per_dir[d][static_cast<std::size_t>(m)] = std::move(errors);
     }
     for (const auto& [d, errs] : per_dir) {
       h += QStringLiteral("<tr><td>") + num(d, 1) + "°</td><td>" + QString::number(errs[0].size()) + "</td>";

@@ -2,6 +2,7 @@
 // One analysis of a recording: the PDR chain, the four heading methods, their trajectories and
 // their accuracy against the truth. What `headway-cli run`, the paper reproduction and the GUI
 // compute; they differ only in what they show.
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -54,6 +55,10 @@ struct Analysis {
 
   const MethodResult& result(Method m) const;
 };
+
+/// A method's |wrap(h_i − d)| over the straight steps of every fitted segment, pooled by the
+/// segment's matched direction d (the paper's Table 1, per corridor). Empty without directions.
+std::map<double, std::vector<double>> heading_errors_by_direction(const Analysis& a, Method m);
 
 /// Throws InputError (the recording lacks what the options need) or std::invalid_argument.
 Analysis analyse(Recording recording, const AnalysisOptions& options);
