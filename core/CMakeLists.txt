@@ -31,6 +31,7 @@ add_library(headway_core STATIC
   src/plan_import.cpp
   src/robust_heading.cpp
   src/walker_calibration.cpp
+  src/step_explanation.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

@@ -42,6 +42,8 @@ void fill(MethodResult& out, const std::vector<double>& heading, const Analysis&
 // The methods stage: everything after the PDR chain.
 void run_methods(Analysis& a, const AnalysisOptions& o) {
   const PdrResult& pdr = a.pdr();
+  a.method_options = o.methods;
+  a.robust_options = o.robust;
   std::vector<double> raw(pdr.steps.size()), sgyr(pdr.steps.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
     raw[i] = pdr.steps[i].heading_raw_deg;
@@ -83,6 +85,7 @@ Analysis analyse(Recording recording, const AnalysisOptions& o) {
   Analysis a;
   PdrResult pdr = run_pdr(recording, o.pdr);
   a.up_azimuth_deg = up_azimuth(o);
+  a.pdr_options = o.pdr;
   move_to_plan_frame(a.up_azimuth_deg, recording, pdr);
   a.recording_data = std::make_shared<const Recording>(std::move(recording));
   a.pdr_data = std::make_shared<const PdrResult>(std::move(pdr));
@@ -107,6 +110,7 @@ Analysis reanalyse(const Analysis& previous, const AnalysisOptions& o) {
   a.recording_data = previous.recording_data;
   a.pdr_data = previous.pdr_data;
   a.up_azimuth_deg = previous.up_azimuth_deg;
+  a.pdr_options = previous.pdr_options;
   run_methods(a, o);
   return a;
 }

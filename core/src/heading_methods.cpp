@@ -82,11 +82,17 @@ void fit_segment(StraightSegment& seg, std::size_t index, std::span<const double
   seg.lhd = fit_least_squares(train_xi, train_z);
   HeadingKalman kf(o.kf_p0, o.kf_q, o.kf_r);
   for (std::size_t k = 0; k < train_xi.size(); ++k) {
-    const KalmanUpdate u = kf.update(train_xi[k], train_z[k]);
     KalmanTraceRow row;
+    row.x_before = kf.coefficients();
+    kf.predict();  // update() is predict() then correct(): split to record P in between
+    row.p_diagonal_before = kf.covariance().diagonal();
+    const KalmanUpdate u = kf.correct(train_xi[k], train_z[k]);
     row.segment = index;
     row.step = seg.training_steps[k];
     row.update = k + 1;
+    row.xi_deg = train_xi[k];
+    row.measurement_deg = train_z[k];
+    row.gain = u.gain;
     row.p_diagonal = kf.covariance().diagonal();
     row.innovation_deg = u.innovation_deg;
     row.innovation_variance = u.innovation_variance;

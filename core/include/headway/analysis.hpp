@@ -49,6 +49,9 @@ struct Analysis {
   Track raw_track;      ///< positions with the raw heading
   std::vector<double> directions_deg;            ///< empty when none were given
   double up_azimuth_deg = 0.0;                   ///< the plan's up, clockwise from north (0 without a plan)
+  PdrOptions pdr_options;                        ///< what the analysis was computed with
+  HeadingMethodOptions method_options;
+  RobustHeadingOptions robust_options;
   std::optional<HeadingMethodsResult> methods;   ///< when directions were given
   std::optional<RobustHeadingResult> robust;     ///< RKHD's details, when directions were given
   MethodResult ohd, ghd, lhd, khd, rkhd;         ///< empty when no directions

@@ -56,7 +56,12 @@ struct StraightSegment {
 /// One Kalman update of a segment's training: the data of the paper's Figures 6 and 7.
 struct KalmanTraceRow {
   std::size_t segment = 0, step = 0, update = 0;  ///< update counts from 1 within the segment
+  double xi_deg = 0.0;                            ///< ξ, the step's raw heading
+  double measurement_deg = 0.0;                   ///< z = FPH − OriH (eq. 14): the corridor minus ξ
+  Eigen::Matrix<double, 5, 1> p_diagonal_before;  ///< diag P after the prediction P + q I, before the update
   Eigen::Matrix<double, 5, 1> p_diagonal;         ///< diag P after the update
+  Eigen::Matrix<double, 5, 1> gain;               ///< K = P hᵀ / (h P hᵀ + r)
+  HeadingErrorCoefficients x_before;              ///< the coefficients before the update
   double innovation_deg = 0.0;                    ///< z − h x before the update
   double innovation_variance = 0.0;               ///< h P hᵀ + r
   HeadingErrorCoefficients x;                     ///< after the update
