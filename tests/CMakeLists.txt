@@ -42,7 +42,10 @@ foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_o
            deletes_the_selected_corridor a_parameter_change_recomputes_and_undoes saves_and_reopens_the_project
            rejects_a_malformed_recording_with_a_message autosaves_unsaved_changes
            plan_tools_suggest_scale_move_and_turn imports_the_msilc_geojson_floor applies_a_walker_profile
-           a_moved_recording_can_be_relocated the_mouse_moves_one_cursor_through_every_plot)
+           a_moved_recording_can_be_relocated the_mouse_moves_one_cursor_through_every_plot
+           playback_steps_seeks_and_plays_every_view_together playback_keys_work_from_the_window
+           the_panel_explains_the_kalman_update_of_a_training_step a_parameter_change_during_playback_changes_what_is_shown
+           every_lesson_opens_with_its_text_and_methods)
   add_test(NAME gui.${fn} COMMAND headway_gui_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()

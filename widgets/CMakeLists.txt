@@ -10,10 +10,15 @@ add_library(headway_widgets STATIC
   src/corridor_table.cpp
   src/parameter_panel.cpp
   src/metrics_table.cpp
+  src/playback_bar.cpp
+  src/step_explanation_html.cpp
+  src/pipeline_panel.cpp
   include/headway/widgets/analysis_plots.hpp
   include/headway/widgets/map_view.hpp
   include/headway/widgets/corridor_table.hpp
   include/headway/widgets/parameter_panel.hpp
+  include/headway/widgets/playback_bar.hpp
+  include/headway/widgets/pipeline_panel.hpp
 )
 set_target_properties(headway_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(headway_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

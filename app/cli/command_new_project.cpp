@@ -1,11 +1,14 @@
-// headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] --out FILE.headway: a project
-// the GUI opens, with the plan embedded and paths relative to the project file.
+// headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--lesson LESSON.json] --out FILE.headway:
+// a project the GUI opens, with the plan embedded and paths relative to the project file; with
+// --lesson, a guided lesson (title, text, the methods it shows) the GUI shows beside it.
 #include <filesystem>
 #include <iostream>
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "headway/diagnostics.hpp"
 #include "headway/plan.hpp"
+#include "headway/text_scan.hpp"
 #include "headway/project.hpp"
 #include "method_options.hpp"
 
@@ -13,11 +16,12 @@ namespace headway::cli {
 namespace fs = std::filesystem;
 
 int command_new_project(const std::vector<std::string>& args) {
-  std::set<std::string> value_options = {"out", "plan", "declination"};
+  std::set<std::string> value_options = {"out", "plan", "declination", "lesson"};
   value_options.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   const Arguments a(args, value_options, {"help"});
   constexpr const char* usage =
-      "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--declination DEG] --out FILE.headway\n";
+      "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--declination DEG]\n"
+      "                            [--lesson LESSON.json] [method options] --out FILE.headway\n";
   if (a.has("help")) {
     std::cout << usage;
     return 0;
@@ -35,6 +39,14 @@ int command_new_project(const std::vector<std::string>& args) {
     if (p.plan->image && !p.plan->image->path.empty()) {
       const fs::path img = resolve_project_path(*plan_path, p.plan->image->path);
       p.plan->image->path = fs::relative(img, project_dir).string();
+    }
+  }
+  if (auto lesson_path = a.get("lesson")) {
+    const std::string text = read_text_file(*lesson_path);
+    try {
+      p.lesson = lesson_from_json(nlohmann::json::parse(text), *lesson_path);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw InputError(*lesson_path, 0, std::string("not valid JSON: ") + e.what());
     }
   }
   fs::create_directories(project_dir);

@@ -3,9 +3,11 @@ add_library(headway_gui STATIC
   session.cpp session.hpp
   edit_commands.cpp
   main_window.cpp main_window.hpp
+  main_window_teaching.cpp
 )
 set_target_properties(headway_gui PROPERTIES AUTOMOC ON)
 target_include_directories(headway_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(headway_gui PRIVATE HEADWAY_LESSONS_DIR="${PROJECT_SOURCE_DIR}/sample_data/lessons")
 target_link_libraries(headway_gui PUBLIC headway_widgets Qt6::Widgets Qt6::Concurrent PRIVATE headway_warnings)
 
 add_executable(headway main.cpp ${PROJECT_SOURCE_DIR}/resources/headway.qrc)

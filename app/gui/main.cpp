@@ -1,5 +1,5 @@
 // headway: the desktop application. Thin: it parses the command line and opens the main window.
-//   headway [LOG | PROJECT.headway] [--project FILE] [--screenshot OUT.png]
+//   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--screenshot OUT.png]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
@@ -22,7 +22,15 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                       QStringLiteral("Open, run, save a picture of the window to OUT.png, and exit."),
                                       QStringLiteral("OUT.png"));
+  const QCommandLineOption teaching(QStringLiteral("teaching"), QStringLiteral("Start in teaching mode."));
+  const QCommandLineOption step(QStringLiteral("step"), QStringLiteral("Move the playback to step N (1-based)."),
+                                QStringLiteral("N"));
+  const QCommandLineOption tab(QStringLiteral("tab"), QStringLiteral("Show the plot tab NAME (e.g. \"Kalman P\")."),
+                               QStringLiteral("NAME"));
   parser.addOption(project);
+  parser.addOption(teaching);
+  parser.addOption(step);
+  parser.addOption(tab);
   parser.addOption(screenshot);
   parser.process(app);
 
@@ -31,6 +39,13 @@ int main(int argc, char** argv) {
   QString file = parser.value(project);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
   if (!file.isEmpty()) window.open_path(file);
+  if (parser.isSet(teaching)) window.set_teaching(true);
+  if (parser.isSet(tab)) window.show_plot_tab(parser.value(tab));
+  if (parser.isSet(step)) {  // once the walk is there
+    const int n = parser.value(step).toInt();
+    QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window,
+                     [&window, n] { window.playback_to_step(n - 1); });
+  }
   window.show();
   if (!shooting) return QApplication::exec();
 

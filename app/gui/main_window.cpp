@@ -35,6 +35,8 @@
 #include "headway/widgets/method_style.hpp"
 #include "headway/widgets/metrics_table.hpp"
 #include "headway/widgets/parameter_panel.hpp"
+#include "headway/widgets/pipeline_panel.hpp"
+#include "headway/widgets/playback_bar.hpp"
 
 namespace headway::gui {
 
@@ -42,7 +44,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   setWindowIcon(QIcon(QStringLiteral(":/headway/headway.svg")));
   setAcceptDrops(true);
   map_ = new widgets::MapView;
-  setCentralWidget(map_);
+  build_teaching();  // the map and the playback bar become the central widget
   build_docks();
   build_menus();
 
@@ -227,6 +229,16 @@ void MainWindow::build_menus() {
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
+  QMenu* teach = menuBar()->addMenu(tr("&Teach"));
+  teach->addAction(teaching_);
+  teach->addSeparator();
+  for (QAction* a : {playback_->play_action(), playback_->step_forward_action(), playback_->step_back_action(),
+                     playback_->rewind_action()}) {
+    teach->addAction(a);
+  }
+  teach->addSeparator();
+  build_lessons_menu(teach->addMenu(tr("&Lessons")));
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Headway"), this, [this] {
     QMessageBox::about(this, tr("About Headway"),
@@ -244,6 +256,8 @@ void MainWindow::build_menus() {
   tb->addAction(redo_);
   tb->addAction(draw_);
   tb->addAction(delete_);
+  tb->addSeparator();
+  tb->addAction(teaching_);
 }
 
 widgets::PlotContext MainWindow::plot_context() const {
@@ -278,11 +292,21 @@ void MainWindow::refresh_views() {
     line += tr("; no corridor directions yet: draw corridors or type directions");
   }
   status_->setText(line);
+  share_cursor(map_->cursor_step());  // the views were drawn anew: the cursor (and the explanation) too
 }
 
 void MainWindow::share_cursor(int step) {
   map_->set_cursor_step(step);
   for (widgets::AnalysisPlot* p : plots_) p->set_cursor_step(step);
+  if (teaching_->isChecked()) {
+    if (const auto a = session_.analysis()) pipeline_->show_step(*a, step);
+  }
+}
+
+void MainWindow::show_plot_tab(const QString& name) {
+  for (int i = 0; i < plot_tabs_->count(); ++i) {
+    if (plot_tabs_->tabText(i).compare(name, Qt::CaseInsensitive) == 0) plot_tabs_->setCurrentIndex(i);
+  }
 }
 
 void MainWindow::refresh_title() {
@@ -311,6 +335,7 @@ void MainWindow::open_path(const QString& path) {
                                   .arg(QFileInfo(path).fileName())) == QMessageBox::Yes) {
       to_open = autosave;
     }
+    lesson_just_opened_ = true;
     if (session_.open_project(to_open)) {
       add_recent(path);
       if (!QFileInfo::exists(session_.recording_path())) {  // the recording moved: ask where it is

@@ -10,7 +10,9 @@
 #include "session.hpp"
 
 class QAction;
+class QDockWidget;
 class QLabel;
+class QTextBrowser;
 class QPlainTextEdit;
 class QProgressBar;
 class QTabWidget;
@@ -23,6 +25,8 @@ class CorridorTable;
 class MapView;
 class MetricsTable;
 class ParameterPanel;
+class PipelinePanel;
+class PlaybackBar;
 }  // namespace headway::widgets
 
 namespace headway::gui {
@@ -43,6 +47,19 @@ class MainWindow : public QMainWindow {
   QAction* redo_action() const { return redo_; }
   QAction* draw_action() const { return draw_; }
   QAction* delete_action() const { return delete_; }
+  widgets::PlaybackBar* playback() const { return playback_; }
+  widgets::PipelinePanel* pipeline() const { return pipeline_; }
+  QTextBrowser* lesson_panel() const { return lesson_; }
+  QAction* teaching_action() const { return teaching_; }
+  bool method_shown(Method m) const;
+
+  /// Teaching mode: the step-by-step explanation and the lesson beside the map, trails on the map.
+  void set_teaching(bool on);
+  /// Moves the playback to the end of step `index` (0-based).
+  void playback_to_step(int index);
+  void show_plot_tab(const QString& name);
+  /// The guided lessons found beside the application (sample_data/lessons), by title.
+  static QStringList lesson_paths();
 
   void open_path(const QString& path);  ///< a recording, or a project (.headway)
   bool save_to(const QString& path);
@@ -80,6 +97,9 @@ class MainWindow : public QMainWindow {
   void suggest_directions_dialog();
   bool maybe_save();
   void share_cursor(int step);
+  void build_teaching();     // main_window_teaching.cpp
+  void build_lessons_menu(QMenu* menu);
+  void show_lesson();
   widgets::PlotContext plot_context() const;
 
   bool interactive_;
@@ -98,6 +118,12 @@ class MainWindow : public QMainWindow {
   QToolButton* cancel_ = nullptr;
   QLabel* status_ = nullptr;
   QTimer autosave_timer_;
+  widgets::PlaybackBar* playback_ = nullptr;
+  widgets::PipelinePanel* pipeline_ = nullptr;
+  QTextBrowser* lesson_ = nullptr;
+  QDockWidget *pipeline_dock_ = nullptr, *lesson_dock_ = nullptr;
+  QAction* teaching_ = nullptr;
+  bool lesson_just_opened_ = false;
 };
 
 }  // namespace headway::gui

@@ -1,5 +1,6 @@
 #include "headway/project.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -30,8 +31,39 @@ std::string project_to_json(const Project& p) {
   j["methods"] = {{"turn_threshold_deg", p.methods.turn_threshold_deg}, {"train_steps", p.methods.train_steps},
                   {"gate_deg", p.methods.gate_deg},                     {"kf_p0", p.methods.kf_p0},
                   {"kf_q", p.methods.kf_q},                             {"kf_r", p.methods.kf_r}};
+  if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
   return j.dump(2) + "\n";
+}
+
+nlohmann::json lesson_to_json(const Lesson& l) {
+  json shown = json::array();
+  for (Method m : l.methods_shown) shown.push_back(to_string(m));
+  return {{"title", l.title}, {"text", l.text}, {"methods_shown", shown}};
+}
+
+Lesson lesson_from_json(const json& j, const std::string& path) {
+  if (!j.is_object()) throw InputError(path, 0, "lesson must be an object with a title and a text");
+  Lesson l;
+  for (const char* key : {"title", "text"}) {
+    if (!j.contains(key) || !j[key].is_string() || j[key].get<std::string>().empty()) {
+      throw InputError(path, 0, std::string("lesson.") + key + " must be a non-empty string");
+    }
+  }
+  l.title = j["title"].get<std::string>();
+  l.text = j["text"].get<std::string>();
+  if (j.contains("methods_shown")) {
+    if (!j["methods_shown"].is_array()) throw InputError(path, 0, "lesson.methods_shown must be a list of method names");
+    for (const json& v : j["methods_shown"]) {
+      const std::string name = v.is_string() ? v.get<std::string>() : v.dump();
+      const auto it = std::find_if(std::begin(kMethods), std::end(kMethods), [&](Method m) { return name == to_string(m); });
+      if (it == std::end(kMethods)) {
+        throw InputError(path, 0, "lesson.methods_shown: unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd)");
+      }
+      l.methods_shown.push_back(*it);
+    }
+  }
+  return l;
 }
 
 namespace {
@@ -103,6 +135,7 @@ Project project_from_json(const std::string& text, const std::string& path) {
   } catch (const std::invalid_argument& e) {
     throw InputError(path, 0, e.what());
   }
+  if (j.contains("lesson") && !j["lesson"].is_null()) p.lesson = lesson_from_json(j["lesson"], path);
   if (j.contains("view") && j["view"].is_object()) p.view = j["view"];
   return p;
 }

@@ -273,6 +273,15 @@ SimScenario scenario_by_name(const std::string& name) {
     s.legs = {{90.0, 40}, {0.0, 20}, {270.0, 30}, {180.0, 40}};
     s.anomalies.push_back({-10.0, 20.0, 2.0, {-5.0, 6.0, 2.0}});
     s.seed = 6;
+  } else if (name == "magnetic-clasp") {
+    // For the lessons: the rectangle walked with a phone in a case with a magnetic clasp. The
+    // clasp's hard iron (about 24 µT against a 33 µT horizontal field) turns the compass by up to
+    // about 45°: the predictable five-term error at its worst, where GHD snaps to the wrong
+    // corridor and KHD learns the error.
+    s.legs = {{90.0, 45}, {180.0, 25}, {270.0, 45}, {0.0, 25}};
+    s.hard_iron_ut[0] = 24.0;
+    s.hard_iron_ut[1] = -14.0;
+    s.seed = 7;
   } else if (name == "one-hour-loop") {
     for (int lap = 0; lap < 47; ++lap) {
       for (SimLeg leg : std::vector<SimLeg>{{90.0, 45}, {180.0, 25}, {270.0, 45}, {0.0, 25}}) s.legs.push_back(leg);

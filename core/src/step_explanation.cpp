@@ -84,6 +84,8 @@ StepExplanation explain_step(const Analysis& a, std::size_t step) {
     if (seg.mean_heading_deg && seg.direction_deg) se.mismatch_deg = std::abs(angle_diff(*seg.direction_deg, *seg.mean_heading_deg));
     se.gate_deg = a.method_options.gate_deg;
     se.fitted = seg.fitted;
+    se.lhd = seg.lhd;
+    se.khd = seg.khd;
     e.segment = se;
     e.ghd_direction_deg = r.ghd_deg[step];
     for (const KalmanTraceRow& row : r.kf_trace) {

@@ -87,14 +87,14 @@ TEST(CliBatch, SharedRecordingsSampleDataAndABrokenFile) {
   const Result r = run_cli("batch " + data + " " + kSamples + " " + broken + " --out " + dir.file("out"));
   EXPECT_EQ(r.status, 1) << r.output;  // not all succeeded
   EXPECT_NE(r.output.find("broken.txt:2: error"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("8 of 9 recordings succeeded"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("9 of 10 recordings succeeded"), std::string::npos) << r.output;
   const std::string csv = read_file(dir.file("out/batch.csv"));
   EXPECT_NE(csv.find("\nbroken,failed,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nphyphox-hallway-loop,ok,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nsessi-4th-floor_walk,ok,314,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nmean,"), std::string::npos) << csv;
   const std::string md = read_file(dir.file("out/batch.md"));
-  EXPECT_NE(md.find("| **mean of 5** |"), std::string::npos) << md;  // the sample walks have plans beside
+  EXPECT_NE(md.find("| **mean of 6** |"), std::string::npos) << md;  // the sample walks (and the lesson walk) have plans beside
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/sessi-4th-floor_walk/summary.json")));
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/ipin2023-t3_IPIN2023_T3_TrainingTrial22_repetition01/steps.csv")));
 }

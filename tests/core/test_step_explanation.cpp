@@ -97,7 +97,9 @@ TEST(StepExplanation, CorrectionAndPositionsAreTheMethodsOwn) {
       ASSERT_TRUE(e.segment);
       EXPECT_TRUE(e.segment->fitted);
       // corrections apply from the N-th training step on (the fit is made there)
-      if (e.segment->training_position) EXPECT_EQ(*e.segment->training_position, a.method_options.train_steps);
+      if (e.segment->training_position) {
+        EXPECT_EQ(*e.segment->training_position, a.method_options.train_steps);
+      }
     }
   }
   EXPECT_GT(corrected, 20);

@@ -8,7 +8,12 @@
 
 #include "headway/widgets/corridor_table.hpp"
 #include "headway/widgets/map_view.hpp"
+#include "headway/widgets/method_style.hpp"
 #include "headway/widgets/parameter_panel.hpp"
+#include "headway/widgets/pipeline_panel.hpp"
+#include "headway/widgets/playback_bar.hpp"
+#include "headway/step_explanation.hpp"
+#include <QTextBrowser>
 #include "headway/angles.hpp"
 #include "headway/project.hpp"
 #include "headway/walker_calibration.hpp"
@@ -44,6 +49,32 @@ void open_sample(MainWindow& w) {
   QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
   w.map()->replot(QCustomPlot::rpImmediateRefresh);
 }
+// Every view shows the same step: the playback, the map's walkers, every plot, the explanation.
+void expect_one_step_everywhere(MainWindow& w, int step) {
+  QCOMPARE(w.playback()->step(), step);
+  QCOMPARE(w.map()->cursor_step(), step);
+  for (auto* p : w.plots()) QCOMPARE(p->cursor_step(), step);
+  QCOMPARE(w.pipeline()->shown_step(), step);
+  QVERIFY2(w.pipeline()->text().contains(QStringLiteral("Step %1 of").arg(step + 1)), qPrintable(w.pipeline()->text().left(80)));
+  const auto a = w.session().analysis();
+  const auto marks = w.map()->walker_marks();
+  QVERIFY(!marks.empty());
+  for (const auto& m : marks) {  // each walker is at its method's position after that step
+    bool found = false;
+    for (headway::Method method : headway::kMethods) {
+      const auto& t = a->result(method).track;
+      if (m.name == headway::widgets::method_label(method)) {
+        found = true;
+        QCOMPARE(m.x_m, t.x_m[static_cast<std::size_t>(step)]);
+        QCOMPARE(m.y_m, t.y_m[static_cast<std::size_t>(step)]);
+        QCOMPARE(m.trail_points, step + 2);  // the start and every step so far
+      }
+    }
+    QVERIFY2(found, qPrintable(m.name));
+  }
+}
+
+const QString kLessons = QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/lessons");
 }  // namespace
 
 class MainWindowTest : public QObject {
@@ -285,6 +316,126 @@ class MainWindowTest : public QObject {
     QVERIFY(near11);
     QVERIFY(!w.import_geojson(data + QStringLiteral("/floor_info.json")));  // not a shape file: a message
     QVERIFY(w.log_panel()->toPlainText().contains(QStringLiteral("floor_info.json")));
+  }
+
+  void playback_steps_seeks_and_plays_every_view_together() {
+    MainWindow w(false);
+    open_sample(w);
+    w.set_teaching(true);
+    auto* bar = w.playback();
+    QCOMPARE(bar->step(), 0);
+    bar->step_forward();
+    bar->step_forward();
+    bar->step_forward();
+    expect_one_step_everywhere(w, 3);
+    bar->step_back();
+    expect_one_step_everywhere(w, 2);
+    const auto& steps = w.session().analysis()->pdr().steps;
+    bar->seek(steps[150].t_s - 0.01);  // during step 150
+    expect_one_step_everywhere(w, 150);
+    bar->set_speed(4.0);
+    const double t = bar->time_s();
+    bar->advance(1.0);  // one second of playing at ×4
+    QCOMPARE(bar->time_s(), t + 4.0);
+    QCOMPARE(bar->step(), headway::step_at_time(w.session().analysis()->pdr(), t + 4.0));
+    expect_one_step_everywhere(w, bar->step());
+    bar->rewind();
+    expect_one_step_everywhere(w, 0);
+    // The timer plays in real time: the walk moves on by itself.
+    bar->set_speed(8.0);
+    bar->play();
+    QVERIFY(bar->playing());
+    QTRY_VERIFY_WITH_TIMEOUT(bar->step() >= 5, 5000);
+    bar->pause();
+    QVERIFY(!bar->playing());
+    expect_one_step_everywhere(w, bar->step());
+  }
+
+  void playback_keys_work_from_the_window() {
+    MainWindow w(false);
+    open_sample(w);
+    w.set_teaching(true);
+    w.map()->setFocus();
+    QTest::keyClick(&w, Qt::Key_Period);
+    QTest::keyClick(&w, Qt::Key_Period);
+    QCOMPARE(w.playback()->step(), 2);
+    QTest::keyClick(&w, Qt::Key_Comma);
+    QCOMPARE(w.playback()->step(), 1);
+    QTest::keyClick(&w, Qt::Key_Space);
+    QVERIFY(w.playback()->playing());
+    QTest::keyClick(&w, Qt::Key_Space);
+    QVERIFY(!w.playback()->playing());
+    QTest::keyClick(&w, Qt::Key_Home, Qt::ControlModifier);
+    QCOMPARE(w.playback()->step(), 0);
+  }
+
+  void the_panel_explains_the_kalman_update_of_a_training_step() {
+    MainWindow w(false);
+    open_sample(w);
+    w.set_teaching(true);
+    const auto a = w.session().analysis();
+    const auto& row = a->methods->kf_trace.at(3);  // the 4th update of the first fitted segment
+    w.playback_to_step(static_cast<int>(row.step));
+    expect_one_step_everywhere(w, static_cast<int>(row.step));
+    const QString text = w.pipeline()->text();
+    QVERIFY(text.contains(QStringLiteral("Kalman update")));
+    QVERIFY(text.contains(QStringLiteral("eq. 14")));
+    QVERIFY(text.contains(QStringLiteral("training step %1 of 10").arg(row.update)));
+    QVERIFY(text.contains(QStringLiteral("diag P before")));
+    // Past the training, the correction δ is explained instead.
+    const auto& seg = a->methods->segments[row.segment];
+    w.playback_to_step(static_cast<int>(seg.last_step));
+    QVERIFY(!w.pipeline()->text().contains(QStringLiteral("Kalman update")));
+    QVERIFY(w.pipeline()->text().contains(QStringLiteral("KHD's heading is ξ + δ")));
+  }
+
+  void a_parameter_change_during_playback_changes_what_is_shown() {
+    MainWindow w(false);
+    open_sample(w);
+    w.set_teaching(true);
+    w.playback_to_step(40);
+    w.playback()->play();
+    w.playback()->pause();
+    const double t = w.playback()->time_s();
+    const int step = w.playback()->step();
+    QVERIFY(w.pipeline()->text().contains(QStringLiteral("0.450 ·")));
+    const auto before = w.map()->walker_marks();
+    w.parameters()->step_k()->setValue(0.30);  // shorter steps: every walker falls behind
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.playback()->time_s(), t);  // the playback stays where it was
+    expect_one_step_everywhere(w, step);
+    QVERIFY(w.pipeline()->text().contains(QStringLiteral("0.300 ·")));
+    const auto after = w.map()->walker_marks();
+    QCOMPARE(after.size(), before.size());
+    for (std::size_t k = 0; k < after.size(); ++k) {
+      QVERIFY(std::hypot(after[k].x_m - before[k].x_m, after[k].y_m - before[k].y_m) > 1.0);
+    }
+    // A narrower gate: the segment is no longer matched, the explanation says so.
+    w.parameters()->gate()->setValue(0.5);
+    QVERIFY(wait_for_analysis(w));
+    expect_one_step_everywhere(w, step);
+    QVERIFY(w.pipeline()->text().contains(QStringLiteral("no corridor is close enough")));
+  }
+
+  void every_lesson_opens_with_its_text_and_methods() {
+    const QStringList lessons = MainWindow::lesson_paths();
+    QCOMPARE(lessons.size(), 4);
+    for (const QString& path : lessons) {
+      MainWindow w(false);
+      w.resize(1400, 900);
+      w.show();
+      w.open_path(path);
+      QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
+      const auto& lesson = w.session().project().lesson;
+      QVERIFY2(lesson.has_value(), qPrintable(path));
+      QVERIFY(w.teaching_action()->isChecked());
+      QVERIFY(w.lesson_panel()->toPlainText().contains(QString::fromStdString(lesson->title)));
+      for (headway::Method m : headway::kMethods) {
+        const bool listed = std::find(lesson->methods_shown.begin(), lesson->methods_shown.end(), m) != lesson->methods_shown.end();
+        QCOMPARE(w.method_shown(m), listed);
+      }
+      QVERIFY(w.session().analysis()->methods.has_value());
+    }
   }
 
   void autosaves_unsaved_changes() {

@@ -17,7 +17,6 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   const QCPRange xr = xAxis->range(), yr = yAxis->range();
   TrajectoryPlot::show_analysis(a, ctx);  // clears items: the helpers are made anew
   rubber_ = nullptr;
-  cursor_ = nullptr;
   selection_ = nullptr;
   plan_ = ctx.plan;
   if (view_set_) {  // keep the user's zoom and pan across recomputations
@@ -25,9 +24,32 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
     yAxis->setRange(yr);
   }
   view_set_ = true;
-  const Track& t = a.methods ? a.khd.track : a.raw_track;
-  cursor_track_.clear();
-  for (std::size_t i = 0; i < a.pdr().steps.size(); ++i) cursor_track_.emplace_back(t.x_m[i], t.y_m[i]);
+  walkers_.clear();
+  auto add_walker = [&](const Track& t, const QString& name, const QColor& color) {
+    Walker w;
+    w.name = name;
+    w.color = color;
+    w.x_m = t.x_m;
+    w.y_m = t.y_m;
+    w.x0_m = a.pdr().start_x_m;
+    w.y0_m = a.pdr().start_y_m;
+    for (int k = 0; k < plottableCount(); ++k) {  // the trajectory TrajectoryPlot drew under that name
+      if (auto* c = qobject_cast<QCPCurve*>(plottable(k)); c && c->name() == name) {
+        w.full = c;
+        w.full_pen = c->pen();
+      }
+    }
+    walkers_.push_back(std::move(w));
+  };
+  if (a.methods) {
+    for (Method m : kMethods) {
+      if (ctx.visible_method(m)) add_walker(a.result(m).track, method_label(m), method_color(m));
+    }
+  } else {
+    add_walker(a.raw_track, QStringLiteral("raw heading"), method_color(Method::ohd));
+  }
+  apply_trail_style();
+  if (cursor_step() >= 0) set_cursor_step(std::min(cursor_step(), static_cast<int>(a.pdr().steps.size()) - 1));
   if (selected_ && (!plan_ || *selected_ >= static_cast<int>(plan_->corridors.size()))) selected_.reset();
   draw_selection();
   replot(QCustomPlot::rpQueuedReplot);
@@ -75,19 +97,70 @@ void MapView::draw_selection() {
 }
 
 void MapView::set_cursor_step(int step) {
-  AnalysisPlot::set_cursor_step(step);  // records the step (the map draws its own marker)
-  if (!cursor_) {
-    cursor_ = new QCPCurve(xAxis, yAxis);
-    cursor_->setLineStyle(QCPCurve::lsNone);
-    cursor_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 2), QBrush(QColor(255, 230, 0)), 13));
-    cursor_->removeFromLegend();
-  }
-  cursor_->data()->clear();
-  if (step >= 0 && step < static_cast<int>(cursor_track_.size())) {
-    const auto [x, y] = cursor_track_[static_cast<std::size_t>(step)];
-    cursor_->addData(0, x, y);
+  AnalysisPlot::set_cursor_step(step);  // records the step (the map draws its own markers)
+  for (Walker& w : walkers_) {
+    const int n = static_cast<int>(w.x_m.size());
+    const bool shown = step >= 0 && step < n;
+    if (!w.head) {
+      w.head = new QCPCurve(xAxis, yAxis);
+      w.head->setLineStyle(QCPCurve::lsNone);
+      w.head->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 1.5), QBrush(w.color), 12));
+      w.head->removeFromLegend();
+    }
+    w.head->data()->clear();
+    if (shown) w.head->addData(0, w.x_m[static_cast<std::size_t>(step)], w.y_m[static_cast<std::size_t>(step)]);
+    if (!trails_) continue;
+    if (!w.trail) {
+      w.trail = new QCPCurve(xAxis, yAxis);
+      w.trail->removeFromLegend();
+    }
+    const int points = shown ? step + 2 : 0;  // the start, then the position after each step
+    QVector<double> t(points), x(points), y(points);
+    for (int i = 0; i < points; ++i) {
+      t[i] = i;
+      x[i] = i == 0 ? w.x0_m : w.x_m[static_cast<std::size_t>(i - 1)];
+      y[i] = i == 0 ? w.y0_m : w.y_m[static_cast<std::size_t>(i - 1)];
+    }
+    w.trail->setData(t, x, y, true);
+    w.trail->setPen(QPen(w.color, points > 1500 ? 1.0 : 2.5));  // wide pens are slow on long curves
   }
   replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::set_trails(bool on) {
+  if (trails_ == on) return;
+  trails_ = on;
+  apply_trail_style();
+  set_cursor_step(cursor_step());
+}
+
+void MapView::apply_trail_style() {
+  for (Walker& w : walkers_) {
+    if (w.full) {
+      QPen pen = w.full_pen;
+      if (trails_) {  // faint, yet opaque: translucent strokes are slow in the raster engine
+        const QColor c = w.full_pen.color();
+        pen.setColor(QColor((c.red() + 3 * 255) / 4, (c.green() + 3 * 255) / 4, (c.blue() + 3 * 255) / 4));
+        pen.setWidthF(1.0);
+      }
+      w.full->setPen(pen);
+    }
+    if (w.trail) w.trail->setVisible(trails_);
+  }
+}
+
+std::vector<MapView::WalkerMark> MapView::walker_marks() const {
+  std::vector<WalkerMark> out;
+  for (const Walker& w : walkers_) {
+    if (!w.head || w.head->data()->isEmpty()) continue;
+    WalkerMark m;
+    m.name = w.name;
+    m.x_m = w.head->data()->begin()->key;
+    m.y_m = w.head->data()->begin()->value;
+    m.trail_points = trails_ && w.trail ? w.trail->dataCount() : 0;
+    out.push_back(m);
+  }
+  return out;
 }
 
 std::optional<std::pair<int, int>> MapView::end_near(const QPointF& px) const {

@@ -10,6 +10,13 @@
 
 namespace headway {
 
+/// A guided lesson: a project prepared for teaching, with what to look at and what to try.
+struct Lesson {
+  std::string title;
+  std::string text;                  ///< paragraphs separated by blank lines
+  std::vector<Method> methods_shown; ///< the methods drawn when it opens; empty: all
+};
+
 struct Project {
   std::string recording_path;                  ///< as stored: relative to the project folder, or absolute
   std::optional<RecordingFormat> format;       ///< forced format, else detected
@@ -17,8 +24,13 @@ struct Project {
   std::optional<std::vector<double>> directions_deg;  ///< typed directions, used instead of the plan's
   PdrOptions pdr;
   HeadingMethodOptions methods;
+  std::optional<Lesson> lesson;                ///< when the project is a guided lesson
   nlohmann::json view = nlohmann::json::object();  ///< the GUI's state, kept as it is
 };
+
+/// A lesson from its JSON ({"title", "text", "methods_shown": ["ohd", ...]}); throws InputError.
+Lesson lesson_from_json(const nlohmann::json& j, const std::string& path);
+nlohmann::json lesson_to_json(const Lesson& l);
 
 std::string project_to_json(const Project& p);
 /// Throws InputError naming `path` and what is wrong.

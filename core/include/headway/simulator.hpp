@@ -78,8 +78,9 @@ struct SimResult {
 
 SimResult simulate_walk(const SimScenario& scenario);
 
-/// A scenario by name: the paper's (paper_scenario_names()) or "one-hour-loop" (the rectangle
-/// walked for an hour, for speed measurements). Throws std::invalid_argument if unknown.
+/// A scenario by name: the paper's (paper_scenario_names()), "magnetic-clasp" (the rectangle with
+/// a strong hard-iron error, for the lessons) or "one-hour-loop" (the rectangle walked for an
+/// hour, for speed measurements). Throws std::invalid_argument if unknown.
 SimScenario scenario_by_name(const std::string& name);
 std::vector<std::string> paper_scenario_names();
 

@@ -41,6 +41,7 @@ struct SegmentExplained {
   std::optional<double> mismatch_deg;          ///< |wrap(d − m)|
   double gate_deg = 0.0;                       ///< G
   bool fitted = false;                         ///< |wrap(d − m)| < G
+  HeadingErrorCoefficients lhd, khd;           ///< the segment's fits (zero until fitted)
 };
 
 struct MethodAtStep {

@@ -23,8 +23,18 @@ class MapView : public TrajectoryPlot {
   bool draw_mode() const { return draw_mode_; }
   std::optional<int> selected_corridor() const { return selected_; }
   void set_selected_corridor(std::optional<int> index);
-  /// Marks the walker's position at a step (the shared cursor); −1 hides it.
+  /// Marks the walker's position at a step (the shared cursor) for each method shown; −1 hides them.
   void set_cursor_step(int step) override;
+  /// Playback: each method's trajectory is drawn faint, and bold up to the cursor (its trail).
+  void set_trails(bool on);
+  bool trails() const { return trails_; }
+  /// What the cursor shows, for tests: the marked positions (method order) and the trails' lengths.
+  struct WalkerMark {
+    QString name;
+    double x_m = 0.0, y_m = 0.0;
+    int trail_points = 0;  ///< 0 when trails are off
+  };
+  std::vector<WalkerMark> walker_marks() const;
 
   // Gestures by plan coordinates, used by the mouse handlers and by tests alike.
   void begin_end_drag(int corridor, int end);
@@ -58,10 +68,21 @@ class MapView : public TrajectoryPlot {
   int drag_id_ = 0;
   std::optional<QPointF> draw_start_;
   QCPItemLine* rubber_ = nullptr;
-  QCPCurve* cursor_ = nullptr;
+  void apply_trail_style();
+  struct Walker {  // one method's positions, its marker and trail
+    QString name;
+    QColor color;
+    std::vector<double> x_m, y_m;  // after each step
+    double x0_m = 0.0, y0_m = 0.0;
+    QCPCurve* full = nullptr;      // the whole trajectory, drawn by TrajectoryPlot
+    QPen full_pen;
+    QCPCurve* trail = nullptr;
+    QCPCurve* head = nullptr;
+  };
+  std::vector<Walker> walkers_;
+  bool trails_ = false;
   QCPCurve* selection_ = nullptr;
   std::optional<Plan> plan_;
-  std::vector<std::pair<double, double>> cursor_track_;  // per step: KHD (or raw) position
 };
 
 }  // namespace headway::widgets

@@ -23,7 +23,10 @@ class ParameterPanel : public QWidget {
   /// invalid text is shown in red and ignored.
   std::optional<std::vector<double>> typed_directions() const;
 
-  QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }  ///< for tests and teaching
+  // The editors, for tests and teaching.
+  QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }
+  QDoubleSpinBox* step_k() const { return step_k_; }
+  QDoubleSpinBox* gate() const { return gate_; }
   /// A walker profile (from `headway-cli calibrate`): its K, and its heading offset added to the
   /// declination; emits optionsEdited. Throws InputError for a bad file.
   void apply_walker_profile(const std::string& path);

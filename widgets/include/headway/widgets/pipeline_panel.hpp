@@ -1,0 +1,32 @@
+#pragma once
+// The teaching panel: the pipeline explained at the cursor's step. A small plot of the step's
+// acceleration window (valleys and peak marked, a_max and a_min drawn) above the step's story:
+// detection, Weinberg length, eq. 7, the segment and its corridor, the Kalman update, the
+// correction δ and the positions, with the paper's equations and the step's numbers.
+#include <QWidget>
+
+#include "headway/analysis.hpp"
+
+class QCustomPlot;
+class QTextBrowser;
+
+namespace headway::widgets {
+
+class PipelinePanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PipelinePanel(QWidget* parent = nullptr);
+  /// Explains `step` of `a` (−1 or out of range: an invitation to play the walk).
+  void show_step(const Analysis& a, int step);
+  void clear();
+  int shown_step() const { return step_; }
+  QString text() const;  ///< the explanation as plain text (tests read it)
+  QCustomPlot* acceleration_plot() const { return plot_; }
+
+ private:
+  QCustomPlot* plot_ = nullptr;
+  QTextBrowser* text_ = nullptr;
+  int step_ = -1;
+};
+
+}  // namespace headway::widgets

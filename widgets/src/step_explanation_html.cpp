@@ -1,0 +1,181 @@
+#include "headway/widgets/step_explanation_html.hpp"
+
+#include <QCoreApplication>
+#include <cmath>
+
+#include "headway/angles.hpp"
+#include "headway/heading_error_model.hpp"
+#include "headway/widgets/method_style.hpp"
+
+namespace headway::widgets {
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("StepExplanation", text); }
+QString num(double v, int decimals = 2) { return QString::number(v, 'f', decimals); }
+QString deg(double v, int decimals = 1) { return num(v, decimals) + QStringLiteral("°"); }
+QString sci(double v) { return std::abs(v) >= 0.01 || v == 0.0 ? num(v, 3) : QString::number(v, 'e', 2); }
+
+QString section(const QString& title, const QString& body) {
+  return QStringLiteral("<h4 style=\"margin:10px 0 2px 0; color:#203050\">%1</h4>%2").arg(title, body);
+}
+QString formula(const QString& f) {
+  return QStringLiteral("<p style=\"margin:2px 0 2px 14px; font-family:serif\"><i>%1</i></p>").arg(f);
+}
+QString para(const QString& t) { return QStringLiteral("<p style=\"margin:2px 0\">%1</p>").arg(t); }
+QString verdict(bool good, const QString& t) {
+  return QStringLiteral("<b style=\"color:%1\">%2</b>").arg(good ? QStringLiteral("#1b7a1b") : QStringLiteral("#b05000"), t);
+}
+
+constexpr const char* kCoefficientNames[5] = {"A", "B", "C", "D", "E"};
+
+QString detection_html(const StepExplanation& e) {
+  const StepDetectionExplained& d = e.detection;
+  const double amplitude = d.a_max_mps2 - d.a_min_mps2;
+  QString body = para(tr("A step is a peak between two valleys of the low-passed dynamic acceleration |a| − |g| "
+                         "(plotted above): valley at %1 s, peak at %2 s, closing valley at %3 s.")
+                          .arg(num(d.t_start_s), num(d.t_peak_s), num(d.t_end_s)));
+  body += para(tr("a<sub>max</sub> = %1 m/s², a<sub>min</sub> = %2 m/s², a<sub>max</sub> − a<sub>min</sub> = %3 m/s².")
+                   .arg(num(d.a_max_mps2), num(d.a_min_mps2), num(amplitude)));
+  QString out = section(tr("1 · Step detection (section 3)"), body);
+  out += section(tr("2 · Step length (Weinberg)"),
+                 formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
+                             .arg(num(d.weinberg_k, 3), num(amplitude), num(d.length_m, 3))));
+  return out;
+}
+
+QString turn_html(const TurnTestExplained& t) {
+  QString body = formula(tr("turning when |SGyr<sub>k</sub>| &gt; T and SGyr<sub>k</sub> · SGyr<sub>k−1</sub> &gt; 0"));
+  QString values = tr("SGyr<sub>k</sub> = %1 (the z-gyro summed over the step)").arg(deg(t.gyro_sum_deg));
+  if (t.previous_gyro_sum_deg) values += tr(", SGyr<sub>k−1</sub> = %1").arg(deg(*t.previous_gyro_sum_deg));
+  values += tr(", T = %1.").arg(deg(t.threshold_deg));
+  body += para(values);
+  QString why;
+  if (!t.above_threshold) why = tr("|SGyr<sub>k</sub>| ≤ T: the step is <b>straight</b>.");
+  else if (!t.same_sign) why = tr("|SGyr<sub>k</sub>| &gt; T, but the previous step turned the other way: <b>straight</b> (a sway, not a turn).");
+  else why = tr("|SGyr<sub>k</sub>| &gt; T in the same sense as the previous step: <b>turning</b>; the segment ends here.");
+  body += para(why);
+  return section(tr("3 · Turning or straight (eq. 7)"), body);
+}
+
+QString segment_html(const StepExplanation& e) {
+  const SegmentExplained& s = *e.segment;
+  QString body = para(tr("Straight segment %1: steps %2 to %3. Its first N = %4 straight steps train the model.")
+                          .arg(s.index + 1).arg(s.first_step + 1).arg(s.last_step + 1).arg(s.train_steps_wanted));
+  if (s.training_position) {
+    body += para(tr("This step is training step <b>%1 of %2</b>.").arg(*s.training_position).arg(s.train_steps_wanted));
+  }
+  if (!s.trained) {
+    body += para(verdict(false, tr("Fewer than N straight steps so far: no corridor is chosen, no correction yet.")));
+  } else {
+    body += para(tr("Mean heading of the training steps m = %1; nearest corridor direction d = %2; |d − m| = %3, gate G = %4.")
+                     .arg(deg(*s.mean_heading_deg), deg(*s.direction_deg), deg(*s.mismatch_deg), deg(s.gate_deg)));
+    body += para(s.fitted ? verdict(true, tr("|d − m| &lt; G: the segment follows that corridor; LHD and KHD are fitted to it."))
+                          : verdict(false, tr("|d − m| ≥ G: no corridor is close enough; LHD and KHD keep the raw heading.")));
+  }
+  if (e.ghd_direction_deg) {
+    body += para(tr("GHD (section 3.1): ξ = %1 snaps to the nearest corridor direction, <b>%2</b>.")
+                     .arg(deg(e.raw_heading_deg), deg(*e.ghd_direction_deg)));
+  }
+  return section(tr("4 · Segment and corridor"), body);
+}
+
+QString vector_row(const QString& name, const Eigen::Matrix<double, 5, 1>& v) {
+  QString row = QStringLiteral("<tr><td>%1</td>").arg(name);
+  for (int j = 0; j < 5; ++j) row += QStringLiteral("<td align=\"right\">%1</td>").arg(sci(v(j)));
+  return row + QStringLiteral("</tr>");
+}
+
+QString kalman_html(const KalmanTraceRow& u) {
+  const ModelRow h = heading_model_row(u.xi_deg);
+  QString body = formula(tr("X = [A, B, C, D, E]ᵀ (eq. 12),   X<sub>k+1</sub> = X<sub>k</sub> + W<sub>k</sub> (eq. 13)"));
+  body += formula(tr("Z = FPH − OriH = d − ξ = %1 (eq. 14)").arg(deg(u.measurement_deg, 2)));
+  body += formula(tr("h = [1, sin ξ, cos ξ, sin 2ξ, cos 2ξ] = [%1, %2, %3, %4, %5] (a row of eq. 15)")
+                      .arg(num(h(0), 2), num(h(1), 3), num(h(2), 3), num(h(3), 3), num(h(4), 3)));
+  body += formula(tr("ν = Z − h X = %1,   S = h P hᵀ + r = %2,   K = P hᵀ / S")
+                      .arg(deg(u.innovation_deg, 3), sci(u.innovation_variance)));
+  QString table = QStringLiteral("<table cellspacing=\"0\" cellpadding=\"2\" border=\"0\"><tr><th></th>");
+  for (const char* n : kCoefficientNames) table += QStringLiteral("<th align=\"right\">%1</th>").arg(QLatin1String(n));
+  table += QStringLiteral("</tr>");
+  table += vector_row(tr("gain K"), u.gain);
+  table += vector_row(tr("diag P before"), u.p_diagonal_before);
+  table += vector_row(tr("diag P after"), u.p_diagonal);
+  table += vector_row(tr("X before"), u.x_before.x);
+  table += vector_row(tr("X after"), u.x.x);
+  table += QStringLiteral("</table>");
+  body += table;
+  body += para(tr("Update %1 of the segment: P shrinks (Figure 6, the Kalman P tab) as the coefficients settle "
+                  "(Figure 7, the Kalman A…E tab).").arg(u.update));
+  return section(tr("5 · Kalman update (KHD, section 3.3)"), body);
+}
+
+QString correction_html(const StepExplanation& e) {
+  const auto& khd = e.methods[static_cast<std::size_t>(Method::khd)];
+  const auto& lhd = e.methods[static_cast<std::size_t>(Method::lhd)];
+  if (!khd) return {};
+  QString body = formula(tr("δ = A + B sin ξ + C cos ξ + D sin 2ξ + E cos 2ξ (eq. 4)"));
+  if (khd->delta_deg && e.segment) {
+    const auto& x = e.segment->khd.x;
+    body += para(tr("KHD's coefficients for this segment: A = %1, B = %2, C = %3, D = %4, E = %5.")
+                     .arg(sci(x(0)), sci(x(1)), sci(x(2)), sci(x(3)), sci(x(4))));
+    body += para(tr("At ξ = %1: δ = <b>%2</b>, so KHD's heading is ξ + δ = <b>%3</b>.")
+                     .arg(deg(e.raw_heading_deg), deg(*khd->delta_deg, 2), deg(khd->heading_deg)));
+    if (lhd && lhd->delta_deg) body += para(tr("LHD (least squares on the same steps): δ = %1.").arg(deg(*lhd->delta_deg, 2)));
+  } else {
+    body += para(tr("No correction at this step: it is turning, still training, or its segment matched no corridor. "
+                    "KHD keeps the raw heading ξ = %1.").arg(deg(e.raw_heading_deg)));
+  }
+  return section(tr("6 · Heading correction"), body);
+}
+
+QString position_html(const StepExplanation& e) {
+  QString body = formula(tr("X<sub>i+1</sub> = X<sub>i</sub> + SL<sub>i</sub> · sin α<sub>i</sub>,   "
+                            "Y<sub>i+1</sub> = Y<sub>i</sub> + SL<sub>i</sub> · cos α<sub>i</sub> (eq. 5)"));
+  QString table = QStringLiteral("<table cellspacing=\"0\" cellpadding=\"2\"><tr><th align=\"left\">%1</th><th align=\"right\">α</th>"
+                                 "<th align=\"right\">δ</th><th align=\"right\">x (m)</th><th align=\"right\">y (m)</th></tr>")
+                      .arg(tr("method"));
+  for (Method m : kMethods) {
+    const auto& at = e.methods[static_cast<std::size_t>(m)];
+    if (!at) continue;
+    table += QStringLiteral("<tr><td><span style=\"color:%1\">■</span> %2</td><td align=\"right\">%3</td>"
+                            "<td align=\"right\">%4</td><td align=\"right\">%5</td><td align=\"right\">%6</td></tr>")
+                 .arg(method_color(m).name(), method_label(m), deg(at->heading_deg),
+                      at->delta_deg ? deg(*at->delta_deg, 2) : QStringLiteral("–"), num(at->x_m), num(at->y_m));
+  }
+  body += table + QStringLiteral("</table>");
+  return section(tr("7 · Position"), body);
+}
+
+QString robust_html(const RobustAtStep& r) {
+  QString body = para(tr("Its own turn test (the gyro over a window of steps, with hysteresis) says: <b>%1</b>.")
+                          .arg(r.turning ? tr("turning") : tr("straight")));
+  body += para(r.measured ? tr("The step matched a corridor (gate and normalised innovation passed) and updated its one, "
+                               "walk-long filter.")
+                          : tr("The step did not update its filter."));
+  body += para(r.predicted_sd_deg < r.support_sd_deg
+                   ? verdict(true, tr("√(h P hᵀ) = %1 &lt; %2 at this heading: the model is supported here, the correction applies.")
+                                       .arg(deg(r.predicted_sd_deg, 2), deg(r.support_sd_deg)))
+                   : verdict(false, tr("√(h P hᵀ) = %1 ≥ %2 at this heading: nothing was learned here, the raw heading is kept.")
+                                        .arg(deg(r.predicted_sd_deg, 2), deg(r.support_sd_deg))));
+  return section(tr("RKHD (Headway's own method, not in the paper)"), body);
+}
+
+}  // namespace
+
+QString step_explanation_html(const StepExplanation& e) {
+  QString html = QStringLiteral("<h3 style=\"margin:0\">%1</h3>")
+                     .arg(tr("Step %1 of %2 · raw heading ξ = %3").arg(e.step + 1).arg(e.step_count).arg(deg(e.raw_heading_deg)));
+  html += detection_html(e);
+  if (!e.turn) {
+    html += para(verdict(false, tr("No corridor directions: draw corridors or type directions to run the heading methods.")));
+    return html + position_html(e);
+  }
+  html += turn_html(*e.turn);
+  if (e.segment) html += segment_html(e);
+  if (e.kalman_update) html += kalman_html(*e.kalman_update);
+  html += correction_html(e);
+  html += position_html(e);
+  if (e.robust) html += robust_html(*e.robust);
+  return html;
+}
+
+}  // namespace headway::widgets
