@@ -1,10 +1,11 @@
 // headway: the desktop application. Thin: it parses the command line and opens the main window.
-//   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--screenshot OUT.png]
+//   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--explain SECTION] [--screenshot OUT.png]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
 #include <iostream>
 
+#include "headway/widgets/pipeline_panel.hpp"
 #include "main_window.hpp"
 
 int main(int argc, char** argv) {
@@ -27,8 +28,13 @@ int main(int argc, char** argv) {
                                 QStringLiteral("N"));
   const QCommandLineOption tab(QStringLiteral("tab"), QStringLiteral("Show the plot tab NAME (e.g. \"Kalman P\")."),
                                QStringLiteral("NAME"));
+  const QCommandLineOption explain(QStringLiteral("explain"),
+                                   QStringLiteral("Keep a section of the step explanation in view (detection, turn, segment, "
+                                                  "kalman, correction, position)."),
+                                   QStringLiteral("SECTION"));
   parser.addOption(project);
   parser.addOption(teaching);
+  parser.addOption(explain);
   parser.addOption(step);
   parser.addOption(tab);
   parser.addOption(screenshot);
@@ -41,6 +47,7 @@ int main(int argc, char** argv) {
   if (!file.isEmpty()) window.open_path(file);
   if (parser.isSet(teaching)) window.set_teaching(true);
   if (parser.isSet(tab)) window.show_plot_tab(parser.value(tab));
+  if (parser.isSet(explain)) window.pipeline()->follow_section(parser.value(explain));
   if (parser.isSet(step)) {  // once the walk is there
     const int n = parser.value(step).toInt();
     QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window,

@@ -103,6 +103,9 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
   }
+  set_teaching(false);  // the layout is restored, teaching mode is not: it starts off (a lesson turns it on)
+  pipeline_dock_->hide();
+  lesson_dock_->hide();
   refresh_title();
   log(tr("Headway ready. Open a recording or a project (File › Open), or drop one on the window."), false);
 }
@@ -281,13 +284,13 @@ void MainWindow::refresh_views() {
   metrics_->show_analysis(*a);
   QString line = tr("%1 steps, %2 straight segments").arg(a->pdr().steps.size()).arg(a->methods ? a->methods->segments.size() : 0);
   if (a->methods && a->khd.position_error_m) {
-    line += tr("; mean position error OHD %1 m, GHD %2 m, LHD %3 m, KHD %4 m, RKHD %5 m (NIS %6)")
+    line += tr("; mean position error OHD %1 m, GHD %2 m, LHD %3 m, KHD %4 m, RKHD %5 m (%6)")
                 .arg(a->ohd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->ghd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->lhd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->khd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->rkhd.position_error_m->mean, 0, 'f', 2)
-                .arg(a->robust->nis_mean, 0, 'f', 2);
+                .arg(a->robust->updates > 0 ? tr("NIS %1").arg(a->robust->nis_mean, 0, 'f', 2) : tr("no RKHD updates"));
   } else if (!a->methods) {
     line += tr("; no corridor directions yet: draw corridors or type directions");
   }
@@ -298,7 +301,7 @@ void MainWindow::refresh_views() {
 void MainWindow::share_cursor(int step) {
   map_->set_cursor_step(step);
   for (widgets::AnalysisPlot* p : plots_) p->set_cursor_step(step);
-  if (teaching_->isChecked()) {
+  if (!pipeline_dock_->isHidden()) {  // teaching mode, or the panel opened from the View menu
     if (const auto a = session_.analysis()) pipeline_->show_step(*a, step);
   }
 }

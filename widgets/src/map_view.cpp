@@ -112,7 +112,8 @@ void MapView::set_cursor_step(int step) {
     if (!trails_) continue;
     if (!w.trail) {
       w.trail = new QCPCurve(xAxis, yAxis);
-      w.trail->removeFromLegend();
+      w.trail->setName(w.name);
+      if (w.full) w.full->removeFromLegend();
     }
     const int points = shown ? step + 2 : 0;  // the start, then the position after each step
     QVector<double> t(points), x(points), y(points);
@@ -146,6 +147,15 @@ void MapView::apply_trail_style() {
       w.full->setPen(pen);
     }
     if (w.trail) w.trail->setVisible(trails_);
+    if (w.full && w.trail) {  // the legend names what is drawn boldly
+      if (trails_) {
+        w.full->removeFromLegend();
+        w.trail->addToLegend();
+      } else {
+        w.trail->removeFromLegend();
+        w.full->addToLegend();
+      }
+    }
   }
 }
 

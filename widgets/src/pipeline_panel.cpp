@@ -1,5 +1,6 @@
 #include "headway/widgets/pipeline_panel.hpp"
 
+#include <QScrollBar>
 #include <QTextBrowser>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
@@ -35,6 +36,7 @@ void level(QCustomPlot* plot, double a_mps2, const QColor& color) {
 PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
+  setMinimumWidth(380);
   plot_ = new QCustomPlot;
   plot_->setMinimumHeight(150);
   plot_->setMaximumHeight(190);
@@ -44,6 +46,10 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   text_ = new QTextBrowser;
   text_->setOpenLinks(false);
   layout->addWidget(text_, 1);
+  connect(text_, &QTextBrowser::anchorClicked, this, [this](const QUrl& url) { follow_section(url.fragment()); });
+  connect(text_->verticalScrollBar(), &QScrollBar::valueChanged, this, [this] {
+    if (!scrolling_) section_.clear();
+  });
   clear();
 }
 
@@ -93,7 +99,19 @@ void PipelinePanel::show_step(const Analysis& a, int step) {
     mark_time(plot_, e.detection.t_end_s, QColor(40, 140, 40), tr("valley"));
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);
+  scrolling_ = true;
+  const int kept = text_->verticalScrollBar()->value();
   text_->setHtml(step_explanation_html(e));
+  if (section_.isEmpty()) text_->verticalScrollBar()->setValue(kept);
+  else text_->scrollToAnchor(section_);
+  scrolling_ = false;
+}
+
+void PipelinePanel::follow_section(const QString& anchor) {
+  section_ = anchor;
+  scrolling_ = true;
+  if (!anchor.isEmpty()) text_->scrollToAnchor(anchor);
+  scrolling_ = false;
 }
 
 QString PipelinePanel::text() const { return text_->toPlainText(); }

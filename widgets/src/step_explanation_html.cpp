@@ -11,12 +11,17 @@ namespace headway::widgets {
 namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("StepExplanation", text); }
-QString num(double v, int decimals = 2) { return QString::number(v, 'f', decimals); }
+QString num(double v, int decimals = 2) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000"
+  return QString::number(v, 'f', decimals);
+}
 QString deg(double v, int decimals = 1) { return num(v, decimals) + QStringLiteral("°"); }
 QString sci(double v) { return std::abs(v) >= 0.01 || v == 0.0 ? num(v, 3) : QString::number(v, 'e', 2); }
 
-QString section(const QString& title, const QString& body) {
-  return QStringLiteral("<h4 style=\"margin:10px 0 2px 0; color:#203050\">%1</h4>%2").arg(title, body);
+// Each section has an anchor (the panel's links jump to them): detection, length, turn, segment,
+// kalman, correction, position, rkhd.
+QString section(const QString& anchor, const QString& title, const QString& body) {
+  return QStringLiteral("<a name=\"%1\"></a><h4 style=\"margin:10px 0 2px 0; color:#203050\">%2</h4>%3").arg(anchor, title, body);
 }
 QString formula(const QString& f) {
   return QStringLiteral("<p style=\"margin:2px 0 2px 14px; font-family:serif\"><i>%1</i></p>").arg(f);
@@ -36,8 +41,8 @@ QString detection_html(const StepExplanation& e) {
                           .arg(num(d.t_start_s), num(d.t_peak_s), num(d.t_end_s)));
   body += para(tr("a<sub>max</sub> = %1 m/s², a<sub>min</sub> = %2 m/s², a<sub>max</sub> − a<sub>min</sub> = %3 m/s².")
                    .arg(num(d.a_max_mps2), num(d.a_min_mps2), num(amplitude)));
-  QString out = section(tr("1 · Step detection (section 3)"), body);
-  out += section(tr("2 · Step length (Weinberg)"),
+  QString out = section(QStringLiteral("detection"), tr("1 · Step detection (section 3)"), body);
+  out += section(QStringLiteral("length"), tr("2 · Step length (Weinberg)"),
                  formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
                              .arg(num(d.weinberg_k, 3), num(amplitude), num(d.length_m, 3))));
   return out;
@@ -54,7 +59,7 @@ QString turn_html(const TurnTestExplained& t) {
   else if (!t.same_sign) why = tr("|SGyr<sub>k</sub>| &gt; T, but the previous step turned the other way: <b>straight</b> (a sway, not a turn).");
   else why = tr("|SGyr<sub>k</sub>| &gt; T in the same sense as the previous step: <b>turning</b>; the segment ends here.");
   body += para(why);
-  return section(tr("3 · Turning or straight (eq. 7)"), body);
+  return section(QStringLiteral("turn"), tr("3 · Turning or straight (eq. 7)"), body);
 }
 
 QString segment_html(const StepExplanation& e) {
@@ -76,7 +81,7 @@ QString segment_html(const StepExplanation& e) {
     body += para(tr("GHD (section 3.1): ξ = %1 snaps to the nearest corridor direction, <b>%2</b>.")
                      .arg(deg(e.raw_heading_deg), deg(*e.ghd_direction_deg)));
   }
-  return section(tr("4 · Segment and corridor"), body);
+  return section(QStringLiteral("segment"), tr("4 · Segment and corridor"), body);
 }
 
 QString vector_row(const QString& name, const Eigen::Matrix<double, 5, 1>& v) {
@@ -105,7 +110,7 @@ QString kalman_html(const KalmanTraceRow& u) {
   body += table;
   body += para(tr("Update %1 of the segment: P shrinks (Figure 6, the Kalman P tab) as the coefficients settle "
                   "(Figure 7, the Kalman A…E tab).").arg(u.update));
-  return section(tr("5 · Kalman update (KHD, section 3.3)"), body);
+  return section(QStringLiteral("kalman"), tr("5 · Kalman update (KHD, section 3.3)"), body);
 }
 
 QString correction_html(const StepExplanation& e) {
@@ -124,7 +129,7 @@ QString correction_html(const StepExplanation& e) {
     body += para(tr("No correction at this step: it is turning, still training, or its segment matched no corridor. "
                     "KHD keeps the raw heading ξ = %1.").arg(deg(e.raw_heading_deg)));
   }
-  return section(tr("6 · Heading correction"), body);
+  return section(QStringLiteral("correction"), tr("6 · Heading correction"), body);
 }
 
 QString position_html(const StepExplanation& e) {
@@ -142,7 +147,7 @@ QString position_html(const StepExplanation& e) {
                       at->delta_deg ? deg(*at->delta_deg, 2) : QStringLiteral("–"), num(at->x_m), num(at->y_m));
   }
   body += table + QStringLiteral("</table>");
-  return section(tr("7 · Position"), body);
+  return section(QStringLiteral("position"), tr("7 · Position"), body);
 }
 
 QString robust_html(const RobustAtStep& r) {
@@ -156,7 +161,7 @@ QString robust_html(const RobustAtStep& r) {
                                        .arg(deg(r.predicted_sd_deg, 2), deg(r.support_sd_deg)))
                    : verdict(false, tr("√(h P hᵀ) = %1 ≥ %2 at this heading: nothing was learned here, the raw heading is kept.")
                                         .arg(deg(r.predicted_sd_deg, 2), deg(r.support_sd_deg))));
-  return section(tr("RKHD (Headway's own method, not in the paper)"), body);
+  return section(QStringLiteral("rkhd"), tr("RKHD (Headway's own method, not in the paper)"), body);
 }
 
 }  // namespace
@@ -164,6 +169,10 @@ QString robust_html(const RobustAtStep& r) {
 QString step_explanation_html(const StepExplanation& e) {
   QString html = QStringLiteral("<h3 style=\"margin:0\">%1</h3>")
                      .arg(tr("Step %1 of %2 · raw heading ξ = %3").arg(e.step + 1).arg(e.step_count).arg(deg(e.raw_heading_deg)));
+  html += QStringLiteral("<p style=\"margin:2px 0\"><a href=\"#detection\">%1</a> · <a href=\"#turn\">%2</a> · "
+                         "<a href=\"#segment\">%3</a> · <a href=\"#kalman\">%4</a> · <a href=\"#correction\">%5</a> · "
+                         "<a href=\"#position\">%6</a></p>")
+              .arg(tr("step"), tr("turn"), tr("corridor"), tr("Kalman"), tr("δ"), tr("position"));
   html += detection_html(e);
   if (!e.turn) {
     html += para(verdict(false, tr("No corridor directions: draw corridors or type directions to run the heading methods.")));

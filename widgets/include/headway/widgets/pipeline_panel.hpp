@@ -22,11 +22,17 @@ class PipelinePanel : public QWidget {
   int shown_step() const { return step_; }
   QString text() const;  ///< the explanation as plain text (tests read it)
   QCustomPlot* acceleration_plot() const { return plot_; }
+  /// Keeps a section in view from step to step ("detection", "turn", "segment", "kalman",
+  /// "correction", "position", "rkhd"; empty: the scroll position is kept instead). The links at
+  /// the top of the explanation set it; scrolling by hand clears it.
+  void follow_section(const QString& anchor);
 
  private:
   QCustomPlot* plot_ = nullptr;
   QTextBrowser* text_ = nullptr;
   int step_ = -1;
+  QString section_;
+  bool scrolling_ = false;  // the panel, not the user, moves the scroll bar
 };
 
 }  // namespace headway::widgets
