@@ -10,6 +10,7 @@
 #include "headway/read_recording.hpp"
 #include "headway/simulator.hpp"
 #include "headway/widgets/map_view.hpp"
+#include "headway/widgets/pipeline_panel.hpp"
 #include "main_window.hpp"
 
 namespace {
@@ -78,6 +79,37 @@ void BM_RedrawOne(benchmark::State& state, bool map_plot) {
   }
 }
 
+// One frame of playback in teaching mode: the cursor moves a step; the map redraws its walkers and
+// trails (half the hour walked: about 3,300 points per method), the heading plot its cursor, and
+// the panel explains the step.
+void BM_PlaybackFrame(benchmark::State& state, int part) {  // part: 0 all, 1 map, 2 headings, 3 panel
+  const Hour& h = hour();
+  headway::widgets::PlotContext ctx;
+  ctx.plan = h.sim.plan;
+  headway::widgets::MapView map;
+  headway::widgets::HeadingPlot headings;
+  headway::widgets::PipelinePanel panel;
+  map.resize(900, 560);
+  headings.resize(1280, 260);
+  panel.resize(400, 700);
+  map.show_analysis(*h.analysis, ctx);
+  headings.show_analysis(*h.analysis, ctx);
+  map.set_trails(true);
+  int step = static_cast<int>(h.analysis->pdr().steps.size()) / 2;
+  for (auto _ : state) {
+    ++step;
+    if (part == 0 || part == 1) {
+      map.set_cursor_step(step);
+      map.replot(QCustomPlot::rpImmediateRefresh);
+    }
+    if (part == 0 || part == 2) {
+      headings.set_cursor_step(step);
+      headings.replot(QCustomPlot::rpImmediateRefresh);
+    }
+    if (part == 0 || part == 3) panel.show_step(*h.analysis, step);
+  }
+}
+
 // From opening the sample project to a complete window (analysis shown and painted).
 void BM_OpenSampleProject(benchmark::State& state) {
   for (auto _ : state) {
@@ -104,6 +136,10 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_RedrawMapAndHeadings", BM_RedrawMapAndHeadings)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_RedrawMap", BM_RedrawOne, true)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_RedrawHeadings", BM_RedrawOne, false)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_PlaybackFrame", BM_PlaybackFrame, 0)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_PlaybackFrame/map", BM_PlaybackFrame, 1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_PlaybackFrame/headings", BM_PlaybackFrame, 2)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_PlaybackFrame/panel", BM_PlaybackFrame, 3)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_OpenSampleProject", BM_OpenSampleProject)
       ->Unit(benchmark::kMillisecond)
       ->UseManualTime()

@@ -64,8 +64,12 @@ QString turn_html(const TurnTestExplained& t) {
 
 QString segment_html(const StepExplanation& e) {
   const SegmentExplained& s = *e.segment;
-  QString body = para(tr("Straight segment %1: steps %2 to %3. Its first N = %4 straight steps train the model.")
-                          .arg(s.index + 1).arg(s.first_step + 1).arg(s.last_step + 1).arg(s.train_steps_wanted));
+  QString body = para(tr("Straight segment %1: steps %2 to %3. Its first N = %4 straight steps train the model%5.")
+                          .arg(s.index + 1).arg(s.first_step + 1).arg(s.last_step + 1).arg(s.train_steps_wanted)
+                          .arg(s.training_steps.empty() ? QString()
+                                                        : tr(" (here steps %1 to %2)")
+                                                              .arg(s.training_steps.front() + 1)
+                                                              .arg(s.training_steps.back() + 1)));
   if (s.training_position) {
     body += para(tr("This step is training step <b>%1 of %2</b>.").arg(*s.training_position).arg(s.train_steps_wanted));
   }
