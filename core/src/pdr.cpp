@@ -80,6 +80,7 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
     s.heading_raw_deg = circular_mean(h);
     if (std::isnan(s.heading_raw_deg)) s.heading_raw_deg = heading[d.i_peak];
     s.gyro_z_sum_deg = yaw_cum[d.i_end] - yaw_cum[d.i_start];
+    s.gyro_yaw_deg = (yaw_cum[d.i_start] + yaw_cum[d.i_peak] + yaw_cum[d.i_end]) / 3.0;
     s.integrated = s.t_s > r.start_time_s;
     r.steps.push_back(s);
   }

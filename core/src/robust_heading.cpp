@@ -29,9 +29,11 @@ std::vector<bool> robust_turning_steps(std::span<const double> s, const RobustHe
 }
 
 RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<const double> sgyr,
-                                       std::span<const double> directions, const RobustHeadingOptions& o) {
+                                       std::span<const double> directions, const RobustHeadingOptions& o,
+                                       std::span<const double> yaw) {
   validate_directions(directions);
   if (xi.size() != sgyr.size()) throw std::invalid_argument("headings and gyro sums differ in length");
+  if (!yaw.empty() && yaw.size() != xi.size()) throw std::invalid_argument("headings and gyro yaws differ in length");
   if (!(o.jitter_sd_deg > 0.0) || !(o.support_sd_deg > 0.0) || o.turn_window_steps < 0 || !(o.inflation >= 1.0)) {
     throw std::invalid_argument("RKHD options out of range");
   }
@@ -62,10 +64,20 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
     }
   };
   const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
+  const double c2 = o.corridor_sd_deg * o.corridor_sd_deg;
+  // The heading filter (point 6): h and its variance ph, degrees.
+  double h = 0.0, ph = 0.0;
+  bool h_started = false;
+  int compass_rejections = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double raw = wrap360(xi[i]);
     kf.predict();
     straight_run = r.turning[i] ? 0 : straight_run + 1;
+    if (h_started && o.gyro_propagation) {  // the rotation from the middle of the last step to this one's
+      const double rotation = yaw.empty() ? 0.5 * (sgyr[i - 1] + sgyr[i]) : yaw[i] - yaw[i - 1];
+      h = wrap360(h + rotation);
+      ph += o.gyro_sd_per_step_deg * o.gyro_sd_per_step_deg + std::pow(o.gyro_scale_sd * rotation, 2);
+    }
     // Compass against gyro over the last steps: a disagreement is a magnetic disturbance.
     bool disturbed = false;
     if (i >= window) {
@@ -73,48 +85,79 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
       for (std::size_t k = i + 1 - window; k <= i; ++k) gyro += sgyr[k];
       disturbed = std::abs(angle_diff(xi[i], xi[i - window]) - gyro) > o.consistency_deg;
     }
-    if (disturbed && straight_run > o.settle_steps) {
+    const bool straight = straight_run > o.settle_steps;
+    const bool carried = o.gyro_propagation && h_started;
+
+    // The corrected compass as a measurement of the heading, with its variance.
+    const double var_before = kf.correction_variance(raw);
+    double compass = raw, compass_var = rr + var_before;
+    if (var_before < support2) {
+      compass = raw + kf.correction_deg(raw);
+    } else {  // the raw compass, uncorrected: a phone's compass is seldom off by more than this
+      compass_var = rr + o.compass_sd_unsupported_deg * o.compass_sd_unsupported_deg;
+    }
+    if (!carried) {
+      h = compass;
+      ph = compass_var;
+      h_started = true;
+    } else if (!r.turning[i]) {  // while turning the phone's fused compass lags the gyro: not a measurement
+      const double nu = angle_diff(compass, h);
+      const double s_var = ph + compass_var;
+      if (nu * nu / s_var < o.nis_gate) {
+        h += ph / s_var * nu;
+        ph *= compass_var / s_var;
+        compass_rejections = 0;
+      } else if (++compass_rejections >= o.compass_rejections_reset) {  // the gyro went astray, not the compass
+        h = compass;
+        ph = compass_var;
+        compass_rejections = 0;
+      }
+    }
+
+    // The corridor: matched on the gyro-carried heading (gate and normalised innovation), or, without
+    // the gyro, on the corrected compass where the correction is supported (an extrapolated one, with a
+    // large h P hᵀ, would pick a wrong corridor and lock onto it).
+    const double matched_on = carried ? h : var_before < support2 ? compass : raw;
+    const double d = nearest_direction_deg(directions, wrap360(matched_on));
+    const double corridor_nu = angle_diff(d, matched_on);
+    const bool in_gate = std::abs(corridor_nu) < o.gate_deg;
+    const bool corridor_ok = in_gate && (!carried || corridor_nu * corridor_nu / (ph + c2) < o.nis_gate);
+
+    // Training the error model: a straight, undisturbed step on a matched corridor, z = d − ξ (eq. 14).
+    if (straight && disturbed) {
       ++r.disturbed;
       reject();
-    } else if (straight_run > o.settle_steps) {
-      const double predicted = kf.correction_deg(raw);
-      // The corridor is matched on the corrected heading only where the correction is supported:
-      // an extrapolated correction (large h P hᵀ) would pick a wrong corridor and lock onto it.
-      const double prior_var = kf.correction_variance(raw);
-      const double matched_on = prior_var < support2 ? raw + predicted : raw;
-      const double d = nearest_direction_deg(directions, wrap360(matched_on));
-      if (std::abs(angle_diff(d, matched_on)) < o.gate_deg) {
-        const double z = angle_diff(d, raw);
-        const double nu = z - predicted;
-        const double nis = nu * nu / (prior_var + rr);
-        if (nis < o.nis_gate) {
-          kf.correct(raw, z);
-          nis_sum += nis;
-          ++r.updates;
-          r.measured[i] = true;
-          rejections = 0;
-        } else {
-          reject();
-        }
+    } else if (straight && corridor_ok) {
+      const double z = angle_diff(d, raw);
+      const double nu = z - kf.correction_deg(raw);
+      const double nis = nu * nu / (var_before + rr);
+      if (nis < o.nis_gate) {
+        kf.correct(raw, z);
+        nis_sum += nis;
+        ++r.updates;
+        r.measured[i] = true;
+        rejections = 0;
       } else {
-        reject();  // outside every corridor's gate
+        reject();
       }
+    } else if (straight) {
+      reject();  // outside every corridor's gate
+    }
+
+    // The matched corridor is also a measurement of the heading.
+    bool matched = false;
+    if (carried ? straight && corridor_ok : r.measured[i]) {
+      const double dh = nearest_direction_deg(directions, wrap360(h));
+      const double nu = angle_diff(dh, h);
+      h += ph / (ph + c2) * nu;
+      ph *= c2 / (ph + c2);
+      matched = true;
     }
     const double var = kf.correction_variance(raw);
     r.predicted_sd_deg[i] = std::sqrt(std::max(0.0, var));
-    double heading = raw, heading_var = rr + var;
-    if (var < support2) {
-      heading = raw + kf.correction_deg(raw);
-    } else {
-      heading_var = rr + o.prior_sd_offset_deg * o.prior_sd_offset_deg;  // the raw compass, uncorrected
-    }
-    if (r.measured[i]) {  // matched to a corridor: fuse with it
-      const double d = nearest_direction_deg(directions, wrap360(heading));
-      const double c2 = o.corridor_sd_deg * o.corridor_sd_deg;
-      heading += heading_var / (heading_var + c2) * angle_diff(d, heading);
-    }
-    r.heading_deg[i] = wrap360(heading);
-    if (var < support2 || r.measured[i]) r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);
+    if (!carried && !matched && var < support2) h = raw + kf.correction_deg(raw);  // the model after this step's update
+    r.heading_deg[i] = wrap360(h);
+    if (var < support2 || matched) r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);
   }
   r.nis_mean = r.updates > 0 ? nis_sum / static_cast<double>(r.updates) : 0.0;
   r.final_state = kf.coefficients();

@@ -108,15 +108,52 @@ TEST(Rkhd, ADiagonalCrossingIsNotConstrained) {
 
 TEST(Rkhd, NoCorrectionAtAHeadingTheModelNeverSaw) {
   std::vector<double> xi, s, truth;
-  walk({{0.0, 60}}, 10.0, 2.0, 4, xi, s, truth);
-  xi.push_back(200.0);  // a heading never walked
-  s.push_back(0.0);
+  walk({{0.0, 60}, {200.0, 6}}, 50.0, 2.0, 4, xi, s, truth);  // then a turn to 200°, never walked before
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
   const auto r = run_robust_heading(xi, s, d);
   EXPECT_TRUE(r.delta_deg[50].has_value());     // learned along 0°
-  EXPECT_FALSE(r.delta_deg.back().has_value());  // not at 200°
-  EXPECT_DOUBLE_EQ(r.heading_deg.back(), 200.0);
+  EXPECT_FALSE(r.delta_deg.back().has_value());  // not at 200°: no model there, and 180° is not matched
   EXPECT_GT(r.predicted_sd_deg.back(), 4.0);
+  // The heading there is the gyro's turn from the corrected heading, with the raw compass: near the truth.
+  EXPECT_LT(std::abs(angle_diff(r.heading_deg.back(), truth.back())), 5.0);
+}
+
+TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheCompassLags) {
+  // A right-angle turn in two steps; the phone's fused compass catches up over five steps after it
+  // (as the real recordings' do), the gyro does not lag.
+  std::vector<double> xi, s, truth;
+  walk({{90.0, 40}, {180.0, 30}}, 45.0, 1.0, 6, xi, s, truth);
+  const std::size_t turn_end = 41;
+  for (std::size_t k = 0; k < 5; ++k) {
+    xi[turn_end + 1 + k] = wrap360(xi[turn_end + 1 + k] - 30.0 * static_cast<double>(5 - k) / 5.0);
+  }
+  const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
+  const auto r = run_robust_heading(xi, s, d);
+  RobustHeadingOptions compass_only;
+  compass_only.gyro_propagation = false;
+  const auto c = run_robust_heading(xi, s, d, compass_only);
+  double gyro_err = 0, compass_err = 0;
+  for (std::size_t i = turn_end + 1; i <= turn_end + 5; ++i) {
+    gyro_err += std::abs(angle_diff(r.heading_deg[i], truth[i])) / 5.0;
+    compass_err += std::abs(angle_diff(c.heading_deg[i], truth[i])) / 5.0;
+  }
+  EXPECT_LT(gyro_err, 3.0);
+  EXPECT_GT(compass_err, 10.0);
+  for (std::size_t i = turn_end + 1; i <= turn_end + 4; ++i) EXPECT_FALSE(r.measured[i]) << i;  // the lag is not learned
+}
+
+TEST(Rkhd, AGyroThatWentAstrayDuringAPauseIsCaughtByTheCompass) {
+  // The walker stops, the phone is handled, the gyro's yaw jumps 60° that the walk never turned
+  // (found on IPIN trial 22 after a 28 s pause); the compass knows better, within a few steps.
+  std::vector<double> xi, s, truth;
+  walk({{90.0, 80}}, 10.0, 1.0, 8, xi, s, truth);
+  std::vector<double> yaw(xi.size());
+  double cum = 0.0;
+  for (std::size_t i = 0; i < yaw.size(); ++i) yaw[i] = (cum += s[i]) + (i >= 40 ? 60.0 : 0.0);
+  const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
+  const auto r = run_robust_heading(xi, s, d, {}, yaw);
+  EXPECT_LT(std::abs(angle_diff(r.heading_deg[38], 90.0)), 4.0);
+  for (std::size_t i = 52; i < xi.size(); ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 4.0) << i;
 }
 
 TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
@@ -142,6 +179,7 @@ TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
   o.gate_deg = 20.0;
   o.nis_gate = 1e9;          // no truncation of the innovation distribution
   o.consistency_deg = 1e9;   // and no disturbance detection: this tests the filter's calibration
+  o.gyro_propagation = false;  // the legs' headings are drawn at random, the gyro does not follow them
   const auto r = run_robust_heading(xi, s, d, o);
   EXPECT_GT(r.updates, 1500u);
   EXPECT_NEAR(r.nis_mean, 1.0, 0.1);

@@ -30,6 +30,9 @@ struct Step {
   double length_m = 0.0;
   double heading_raw_deg = 0.0;  ///< ξ: circular mean of the heading at the step's three extremes
   double gyro_z_sum_deg = 0.0;   ///< SGyr: accumulated clockwise z-gyro over the step, degrees
+  double gyro_yaw_deg = 0.0;     ///< the clockwise z-gyro integrated from the recording's start to the step
+                                 ///< (mean over its three extremes, as ξ): differences are the rotation
+                                 ///< between steps, gaps between steps included
   bool integrated = false;       ///< false for steps ending before the start time
 };
 

@@ -22,7 +22,12 @@
 //      axis). On the shared recordings the corridor is the strongest evidence there is (GHD beats
 //      LHD and KHD on every one), and the gates keep a diagonal or a disturbance unconstrained;
 //   5. consistency: the normalised innovation squared (NIS) of the accepted updates, about 1 when
-//      R and q are right.
+//      R and q are right;
+//   6. the heading itself is a scalar Kalman filter carried from step to step by the gyro (the
+//      rotation between two steps' middles), updated by the corrected compass (variance R + h P hᵀ,
+//      skipped when its innovation is implausible: the phone's fused heading lags the gyro for a
+//      few steps after a turn, and a disturbance bends it) and by the matched corridor. Right
+//      after a turn the heading is the previous one plus the turn, not the lagging compass.
 #include <optional>
 #include <span>
 #include <vector>
@@ -35,7 +40,8 @@ struct RobustHeadingOptions {
   int turn_window_steps = 3;         ///< the gyro is summed over steps i−w … i+w
   double turn_on_deg = 30.0;         ///< a turn begins when |Σ SGyr| over the window exceeds this
   double turn_off_deg = 15.0;        ///< and ends when it falls below this
-  int settle_steps = 1;              ///< straight steps after a turn not used for training
+  int settle_steps = 0;              ///< straight steps after a turn not used (the gyro carries the heading
+                                     ///< through the turn; the compass's lag is caught by the consistency check)
   double gate_deg = 25.0;            ///< largest |corridor − corrected heading| for a measurement
   double nis_gate = 9.0;             ///< largest ν²/S (3σ) for a measurement
   double jitter_sd_deg = 3.0;        ///< gait jitter: R = jitter_sd², deg²
@@ -48,12 +54,19 @@ struct RobustHeadingOptions {
   double corridor_sd_deg = 2.0;      ///< walkers' deviation from a matched corridor's axis, degrees
   int consistency_window_steps = 4;  ///< compass and gyro compared over this many steps …
   double consistency_deg = 10.0;     ///< … a larger disagreement marks a magnetic disturbance
+  bool gyro_propagation = true;      ///< the heading is carried from step to step by the gyro (point 6)
+  double gyro_sd_per_step_deg = 0.5; ///< the gyro's heading noise per step (bias, integration, sway), degrees
+  double gyro_scale_sd = 0.03;       ///< and its scale error: a fraction of the rotation measured
+  int compass_rejections_reset = 6;  ///< this many compass rejections in a row re-start the heading from it
+  double compass_sd_unsupported_deg = 10.0;  ///< the raw compass's error where the model is not supported
 };
 
 struct RobustHeadingResult {
   std::vector<bool> turning;
   std::vector<double> heading_deg;              ///< [0, 360)
-  std::vector<std::optional<double>> delta_deg; ///< empty where no correction
+  std::vector<std::optional<double>> delta_deg; ///< heading − raw where a correction applies (the model is
+                                                ///< supported, or a corridor was matched); empty where the
+                                                ///< heading is the gyro-carried raw compass alone
   std::vector<bool> measured;                   ///< the step updated the filter
   std::vector<double> predicted_sd_deg;         ///< √(h P hᵀ) at the step's heading, after it
   std::size_t updates = 0, rejected = 0, inflations = 0, disturbed = 0;
@@ -61,8 +74,12 @@ struct RobustHeadingResult {
   HeadingErrorCoefficients final_state;
 };
 
+/// `gyro_yaw_deg`, when given, is the gyro's integrated yaw at each step (Step::gyro_yaw_deg): its
+/// differences carry the heading from step to step. Without it the rotation between two steps is
+/// taken as half of each one's SGyr (which misses any turn between steps that are not contiguous).
 RobustHeadingResult run_robust_heading(std::span<const double> raw_heading_deg, std::span<const double> gyro_z_sum_deg,
-                                       std::span<const double> directions_deg, const RobustHeadingOptions& options = {});
+                                       std::span<const double> directions_deg, const RobustHeadingOptions& options = {},
+                                       std::span<const double> gyro_yaw_deg = {});
 
 /// The turning steps of RKHD alone (point 1), for tests and plots.
 std::vector<bool> robust_turning_steps(std::span<const double> gyro_z_sum_deg, const RobustHeadingOptions& options = {});
