@@ -94,7 +94,10 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
             {"gate_deg", o.gate_deg}, {"nis_gate", o.nis_gate}, {"jitter_sd_deg", o.jitter_sd_deg},
             {"process_sd_deg", o.process_sd_deg}, {"prior_sd_offset_deg", o.prior_sd_offset_deg},
             {"prior_sd_trig_deg", o.prior_sd_trig_deg}, {"support_sd_deg", o.support_sd_deg},
-            {"disturbance_run", o.disturbance_run}, {"inflation", o.inflation}}}};
+            {"disturbance_run", o.disturbance_run}, {"inflation", o.inflation},
+            {"corridor_sd_deg", o.corridor_sd_deg}, {"gyro_propagation", o.gyro_propagation},
+            {"gyro_sd_per_step_deg", o.gyro_sd_per_step_deg}, {"gyro_scale_sd", o.gyro_scale_sd},
+            {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}}}};
 }
 
 std::string kf_trace_csv(const HeadingMethodsResult& r) {

@@ -8,7 +8,8 @@ namespace headway::cli {
 
 std::set<std::string> run_value_options() {
   std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k",
-                             "start",  "start-time",     "plan",        "trajectory-format", "profile"};
+                             "start",  "start-time",     "plan",        "trajectory-format", "profile",
+                             "rkhd-gyro"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   return s;
 }
@@ -23,7 +24,8 @@ const char* const kRunOptionsHelp =
     "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n"
     "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n"
     "  --trajectory-format tum  also write each method's trajectory in the TUM format\n"
-    "  --profile WALKER.json a walker profile from `calibrate`: its K, and its heading offset added to the declination\n";
+    "  --profile WALKER.json a walker profile from `calibrate`: its K, and its heading offset added to the declination\n"
+    "  --rkhd-gyro on|off    RKHD carries the heading from step to step by the gyro (default on; off: the compass alone)\n";
 
 RunRequest run_request(const Arguments& a) {
   RunRequest r;
@@ -59,6 +61,10 @@ RunRequest run_request(const Arguments& a) {
   if (auto p = a.get("plan")) {
     r.plan_path = *p;
     r.options.plan = read_plan(*p);
+  }
+  if (auto g = a.get("rkhd-gyro")) {
+    if (*g != "on" && *g != "off") throw UsageError("--rkhd-gyro must be on or off, not '" + *g + "'");
+    r.options.robust.gyro_propagation = *g == "on";
   }
   if (auto t = a.get("trajectory-format")) {
     if (*t != "tum") throw UsageError("--trajectory-format must be tum, not '" + *t + "'");

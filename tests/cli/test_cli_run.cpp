@@ -100,6 +100,25 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   EXPECT_EQ(s["options"]["train_steps"], 10);
   EXPECT_GT(s["rkhd"]["updates"].get<int>(), 20);
   EXPECT_GT(s["rkhd"]["nis_mean"].get<double>(), 0.0);
+  // The measured result of issue 8 on this walk (README, "Beyond the paper"): RKHD below GHD and
+  // at most half the raw heading's error; without the gyro carrying its heading it is not.
+  const auto mean = [](const nlohmann::json& j, const char* m) { return j["methods"][m]["position_error_m"]["mean"].get<double>(); };
+  EXPECT_LT(mean(s, "rkhd"), mean(s, "ghd"));
+  EXPECT_LE(mean(s, "rkhd"), 0.5 * mean(s, "ohd"));
+  EXPECT_TRUE(s["rkhd"]["options"]["gyro_propagation"].get<bool>());
+  TempDir off;
+  ASSERT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
+                    " --directions 339.264,69.264,159.264,249.264 --declination 4 --rkhd-gyro off")
+                .status,
+            0);
+  const auto s_off = nlohmann::json::parse(read_file(off.file("summary.json")));
+  EXPECT_FALSE(s_off["rkhd"]["options"]["gyro_propagation"].get<bool>());
+  EXPECT_GT(mean(s_off, "rkhd"), mean(s, "ghd"));
+  EXPECT_EQ(mean(s_off, "ghd"), mean(s, "ghd"));  // the paper's methods do not change
+  EXPECT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
+                    " --directions 0 --rkhd-gyro maybe")
+                .status,
+            2);
 }
 
 TEST(CliHeadings, WritesTheSpecifiedColumns) {

@@ -144,7 +144,8 @@ TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheCompassLags) {
 
 TEST(Rkhd, AGyroThatWentAstrayDuringAPauseIsCaughtByTheCompass) {
   // The walker stops, the phone is handled, the gyro's yaw jumps 60° that the walk never turned
-  // (found on IPIN trial 22 after a 28 s pause); the compass knows better, within a few steps.
+  // (as the carried heading and the compass disagreed by about 60° after a 28 s pause on IPIN
+  // trial 22); the compass knows better, within a few steps.
   std::vector<double> xi, s, truth;
   walk({{90.0, 80}}, 10.0, 1.0, 8, xi, s, truth);
   std::vector<double> yaw(xi.size());

@@ -155,7 +155,9 @@ QString position_html(const StepExplanation& e) {
 }
 
 QString robust_html(const RobustAtStep& r) {
-  QString body = para(tr("Its own turn test (the gyro over a window of steps, with hysteresis) says: <b>%1</b>.")
+  QString body = para(tr("Its own turn test (the gyro over a window of steps, with hysteresis) says: <b>%1</b>. "
+                         "Its heading is carried from the last step by the gyro, then updated by the corrected compass "
+                         "(not while turning: the phone's compass lags) and by a matched corridor.")
                           .arg(r.turning ? tr("turning") : tr("straight")));
   body += para(r.measured ? tr("The step matched a corridor (gate and normalised innovation passed) and updated its one, "
                                "walk-long filter.")
