@@ -83,6 +83,7 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
   for (const auto& d : r.delta_deg) corrected += d.has_value();
   for (bool t : r.turning) turning += t;
   return {{"nis_mean", r.nis_mean},
+          {"jitter_sd_deg", r.jitter_sd_deg},
           {"updates", r.updates},
           {"rejected", r.rejected},
           {"inflations", r.inflations},
@@ -97,7 +98,7 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
             {"disturbance_run", o.disturbance_run}, {"inflation", o.inflation},
             {"corridor_sd_deg", o.corridor_sd_deg}, {"gyro_propagation", o.gyro_propagation},
             {"gyro_sd_per_step_deg", o.gyro_sd_per_step_deg}, {"gyro_scale_sd", o.gyro_scale_sd},
-            {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}}}};
+            {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}, {"estimate_jitter", o.estimate_jitter}}}};
 }
 
 std::string kf_trace_csv(const HeadingMethodsResult& r) {

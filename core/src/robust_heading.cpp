@@ -1,5 +1,6 @@
 #include "headway/robust_heading.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -49,8 +50,14 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   prior << o.prior_sd_offset_deg * o.prior_sd_offset_deg, o.prior_sd_trig_deg * o.prior_sd_trig_deg,
       o.prior_sd_trig_deg * o.prior_sd_trig_deg, o.prior_sd_trig_deg * o.prior_sd_trig_deg,
       o.prior_sd_trig_deg * o.prior_sd_trig_deg;
-  HeadingKalman kf(prior, o.process_sd_deg * o.process_sd_deg, o.jitter_sd_deg * o.jitter_sd_deg);
-  const double rr = kf.measurement_variance();
+  // The model's measurement z = d − ξ errs by the compass's jitter and by the walker's deviation
+  // from the corridor's axis: R = jitter² + corridor_sd². The heading filter's compass has the jitter alone.
+  const double c2 = std::max(1e-6, o.corridor_sd_deg * o.corridor_sd_deg);
+  double rr = o.jitter_sd_deg * o.jitter_sd_deg;
+  HeadingKalman kf(prior, o.process_sd_deg * o.process_sd_deg, rr + c2);
+  std::vector<double> jitter_samples;  // |compass change − gyro change| between straight steps, a ring
+  std::size_t jitter_next = 0;
+  std::vector<double> scratch;
   const double support2 = o.support_sd_deg * o.support_sd_deg;
   double nis_sum = 0.0;
   int straight_run = 0, rejections = 0;
@@ -58,13 +65,15 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   auto reject = [&] {
     ++r.rejected;
     if (++rejections >= o.disturbance_run) {  // the compass has changed, or the walk left the corridors
-      kf.inflate(o.inflation);
+      // Re-learn, but never beyond what was known before the walk: P stays below the prior.
+      double factor = o.inflation;
+      for (int j = 0; j < 5; ++j) factor = std::min(factor, prior(j) / std::max(1e-12, kf.covariance()(j, j)));
+      if (factor > 1.0) kf.inflate(factor);
       ++r.inflations;
       rejections = 0;
     }
   };
   const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
-  const double c2 = o.corridor_sd_deg * o.corridor_sd_deg;
   // The heading filter (point 6): h and its variance ph, degrees.
   double h = 0.0, ph = 0.0;
   bool h_started = false;
@@ -86,6 +95,20 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
       disturbed = std::abs(angle_diff(xi[i], xi[i - window]) - gyro) > o.consistency_deg;
     }
     const bool straight = straight_run > o.settle_steps;
+    if (o.estimate_jitter && i > 0 && !r.turning[i] && !r.turning[i - 1]) {
+      const double rotation = yaw.empty() ? 0.5 * (sgyr[i - 1] + sgyr[i]) : yaw[i] - yaw[i - 1];
+      const double d_jitter = std::abs(angle_diff(xi[i], xi[i - 1]) - rotation);
+      const auto cap = static_cast<std::size_t>(std::max(10, o.jitter_window_steps));
+      if (jitter_samples.size() < cap) jitter_samples.push_back(d_jitter);
+      else jitter_samples[jitter_next++ % cap] = d_jitter;
+      if (jitter_samples.size() >= 10) {
+        scratch = jitter_samples;
+        std::nth_element(scratch.begin(), scratch.begin() + static_cast<long>(scratch.size() / 2), scratch.end());
+        const double sd = 1.4826 * scratch[scratch.size() / 2] / std::sqrt(2.0);
+        rr = std::pow(std::clamp(sd, o.jitter_floor_deg, 10.0), 2);
+        kf.set_measurement_variance(rr + c2);
+      }
+    }
     const bool carried = o.gyro_propagation && h_started;
 
     // The corrected compass as a measurement of the heading, with its variance.
@@ -130,7 +153,7 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
     } else if (straight && corridor_ok) {
       const double z = angle_diff(d, raw);
       const double nu = z - kf.correction_deg(raw);
-      const double nis = nu * nu / (var_before + rr);
+      const double nis = nu * nu / (var_before + kf.measurement_variance());
       if (nis < o.nis_gate) {
         kf.correct(raw, z);
         nis_sum += nis;
@@ -159,6 +182,7 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
     r.heading_deg[i] = wrap360(h);
     if (var < support2 || matched) r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);
   }
+  r.jitter_sd_deg = std::sqrt(rr);
   r.nis_mean = r.updates > 0 ? nis_sum / static_cast<double>(r.updates) : 0.0;
   r.final_state = kf.coefficients();
   return r;

@@ -181,6 +181,7 @@ TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
   o.nis_gate = 1e9;          // no truncation of the innovation distribution
   o.consistency_deg = 1e9;   // and no disturbance detection: this tests the filter's calibration
   o.gyro_propagation = false;  // the legs' headings are drawn at random, the gyro does not follow them
+  o.corridor_sd_deg = 0.0;     // the walk is exactly on the corridors: R is the compass's noise alone
   const auto r = run_robust_heading(xi, s, d, o);
   EXPECT_GT(r.updates, 1500u);
   EXPECT_NEAR(r.nis_mean, 1.0, 0.1);

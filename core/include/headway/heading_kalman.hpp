@@ -41,6 +41,7 @@ class HeadingKalman {
   double correction_deg(double xi_deg) const;
   double correction_variance(double xi_deg) const;
   double measurement_variance() const { return r_; }
+  void set_measurement_variance(double r) { r_ = r; }
   /// P ← factor · P (forgetting, after evidence that the error model changed).
   void inflate(double factor) { p_ *= factor; }
 

@@ -4,30 +4,28 @@
 //   1. turns: the z-gyro summed over a window of steps, with hysteresis (a turn begins above
 //      turn_on, ends below turn_off), so gradual turns, U-turns and circles are found where eq. 7,
 //      one step at a time, misses them;
-//   2. training: a straight step is a measurement only when its corrected heading lies within the
-//      gate of a corridor AND the normalised innovation ν²/S is plausible (below nis_gate): a
-//      diagonal crossing or an open hall is not forced onto the nearest corridor;
+//   2. training: a straight step is a measurement only when its heading lies within the gate of a
+//      corridor AND the normalised innovations (of the heading, and of the model) are plausible
+//      (below nis_gate): a diagonal crossing or an open hall is not forced onto the nearest corridor;
 //   3. learning: one filter over the whole walk, never reset at a turn, so the model gathers
-//      headings from several corridors and becomes well conditioned; R is the gait jitter
-//      (jitter_sd² ≈ 9 deg², not 1e-4), q a slow drift. A local magnetic disturbance is not a
-//      function of heading and must not be learned: a step whose compass heading changed over the
-//      last few steps by more than the gyro says is not a measurement, and a run of steps that
-//      are rejected or fall outside every corridor's gate inflates P, so the filter re-learns (and,
-//      meanwhile, corrects less);
-//   4. correction only where supported: δ = h x is applied where √(h P hᵀ) < support_sd, else the
-//      raw heading is kept (nothing was learned there); the prior makes the fallback graceful;
-//      and where a step is matched to a corridor (gate and NIS passed), the corridor is also a
-//      measurement of that step's heading: the output fuses the corrected compass (variance
-//      R + h P hᵀ) with the corridor (variance corridor_sd², how far walkers stray from its
-//      axis). On the shared recordings the corridor is the strongest evidence there is (GHD beats
-//      LHD and KHD on every one), and the gates keep a diagonal or a disturbance unconstrained;
+//      headings from several corridors and becomes well conditioned. Its R is the gait jitter plus
+//      the walker's deviation from the corridor's axis (jitter² + corridor_sd², not 1e-4), the
+//      jitter estimated from the walk (the compass's step-to-step change against the gyro's); q a
+//      slow drift. A local magnetic disturbance is not a function of heading and must not be
+//      learned: a step whose compass heading changed over the last few steps by more than the gyro
+//      says is not a measurement, and a run of steps that are rejected or fall outside every
+//      corridor's gate inflates P (up to the prior), so the filter re-learns;
+//   4. correction only where supported: the model's δ = h x corrects the compass where
+//      √(h P hᵀ) < support_sd; elsewhere the compass counts as uncorrected (compass_sd_unsupported);
 //   5. consistency: the normalised innovation squared (NIS) of the accepted updates, about 1 when
 //      R and q are right;
-//   6. the heading itself is a scalar Kalman filter carried from step to step by the gyro (the
-//      rotation between two steps' middles), updated by the corrected compass (variance R + h P hᵀ,
-//      skipped when its innovation is implausible: the phone's fused heading lags the gyro for a
-//      few steps after a turn, and a disturbance bends it) and by the matched corridor. Right
-//      after a turn the heading is the previous one plus the turn, not the lagging compass.
+//   6. the heading itself is a scalar Kalman filter carried from step to step by the gyro (its
+//      integrated yaw between the steps), updated by the corrected compass (variance jitter² +
+//      h P hᵀ; not while turning, when the phone's fused heading lags the gyro; skipped when its
+//      innovation is implausible, and a run of such restarts the heading from the compass) and by
+//      the matched corridor (variance corridor_sd²: on the shared recordings the corridor is the
+//      strongest evidence there is, GHD beats LHD and KHD on every one). Right after a turn the
+//      heading is the previous one plus the turn, not the lagging compass.
 #include <optional>
 #include <span>
 #include <vector>
@@ -44,7 +42,7 @@ struct RobustHeadingOptions {
                                      ///< through the turn; the compass's lag is caught by the consistency check)
   double gate_deg = 25.0;            ///< largest |corridor − corrected heading| for a measurement
   double nis_gate = 9.0;             ///< largest ν²/S (3σ) for a measurement
-  double jitter_sd_deg = 3.0;        ///< gait jitter: R = jitter_sd², deg²
+  double jitter_sd_deg = 3.0;        ///< gait jitter: R = jitter_sd², deg² (the start, with estimate_jitter)
   double process_sd_deg = 0.05;      ///< drift of the coefficients per step: q = process_sd², deg²
   double prior_sd_offset_deg = 30.0; ///< prior sd of A (a constant offset may be large)
   double prior_sd_trig_deg = 5.0;    ///< prior sd of B…E
@@ -59,6 +57,10 @@ struct RobustHeadingOptions {
   double gyro_scale_sd = 0.03;       ///< and its scale error: a fraction of the rotation measured
   int compass_rejections_reset = 6;  ///< this many compass rejections in a row re-start the heading from it
   double compass_sd_unsupported_deg = 10.0;  ///< the raw compass's error where the model is not supported
+  bool estimate_jitter = true;       ///< R from the walk itself: the compass's step-to-step change against the
+                                     ///< gyro's over the last straight steps (robust: 1.4826 · median |·| / √2)
+  int jitter_window_steps = 50;      ///< the straight steps the estimate looks back on (jitter_sd_deg until 10)
+  double jitter_floor_deg = 0.5;     ///< the estimate is kept in [floor, 10°]
 };
 
 struct RobustHeadingResult {
@@ -71,6 +73,7 @@ struct RobustHeadingResult {
   std::vector<double> predicted_sd_deg;         ///< √(h P hᵀ) at the step's heading, after it
   std::size_t updates = 0, rejected = 0, inflations = 0, disturbed = 0;
   double nis_mean = 0.0;                        ///< over the accepted updates (≈ 1 when consistent)
+  double jitter_sd_deg = 0.0;                   ///< √R at the end of the walk (estimated, or the option's)
   HeadingErrorCoefficients final_state;
 };
 
