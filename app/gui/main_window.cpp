@@ -18,6 +18,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -66,7 +67,8 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   connect(&session_, &Session::projectChanged, this, [this] {
     refresh_title();
     corridors_->show_plan(session_.project().plan);
-    parameters_->set_options(session_.project().pdr, session_.project().methods, session_.project().directions_deg);
+    parameters_->set_options(session_.project().pdr, session_.project().methods, session_.project().robust,
+                             session_.project().directions_deg);
   });
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
     progress_->setVisible(busy);
@@ -88,7 +90,8 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
           [this](int i) { map_->set_selected_corridor(i < 0 ? std::nullopt : std::optional<int>(i)); });
   connect(corridors_, &widgets::CorridorTable::directionEdited, &session_, &Session::set_corridor_direction);
   connect(parameters_, &widgets::ParameterPanel::optionsEdited, this, [this] {
-    session_.set_options(parameters_->pdr_options(), parameters_->method_options(), parameters_->typed_directions());
+    session_.set_options(parameters_->pdr_options(), parameters_->method_options(), parameters_->robust_options(),
+                         parameters_->typed_directions());
   });
   connect(map_, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);
   for (widgets::AnalysisPlot* p : plots_) connect(p, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);
@@ -145,7 +148,11 @@ void MainWindow::build_docks() {
   dock(tr("Corridors"), QStringLiteral("corridors"), corridor_box, Qt::RightDockWidgetArea);
 
   parameters_ = new widgets::ParameterPanel;
-  dock(tr("Parameters"), QStringLiteral("parameters"), parameters_, Qt::RightDockWidgetArea);
+  auto* parameter_scroll = new QScrollArea;  // the panel is long: it scrolls rather than squeezing the map
+  parameter_scroll->setWidget(parameters_);
+  parameter_scroll->setWidgetResizable(true);
+  parameter_scroll->setFrameShape(QFrame::NoFrame);
+  dock(tr("Parameters"), QStringLiteral("parameters"), parameter_scroll, Qt::RightDockWidgetArea);
   metrics_ = new widgets::MetricsTable;
   dock(tr("Metrics (position error at the reference points)"), QStringLiteral("metrics"), metrics_, Qt::RightDockWidgetArea);
   log_ = new QPlainTextEdit;

@@ -298,7 +298,7 @@ void Session::set_corridor_direction(int index, double direction_deg) {
   undo_.push(new ProjectEditCommand(this, project_, after, tr("Set corridor direction")));
 }
 
-void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods,
+void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
                           const std::optional<std::vector<double>>& typed_directions) {
   Project after = project_;
   const auto keep_start = project_.pdr;
@@ -307,6 +307,9 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.pdr.start_y_m = keep_start.start_y_m;
   after.pdr.start_time_s = keep_start.start_time_s;
   after.methods = methods;
+  after.robust.gyro_propagation = robust.gyro_propagation;  // the options the panel edits
+  after.robust.gate_deg = robust.gate_deg;
+  after.robust.corridor_sd_deg = robust.corridor_sd_deg;
   after.directions_deg = typed_directions;
   if (project_to_json(after) == project_to_json(project_)) return;
   undo_.push(new ProjectEditCommand(this, project_, after, tr("Change parameters")));

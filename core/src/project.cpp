@@ -31,6 +31,9 @@ std::string project_to_json(const Project& p) {
   j["methods"] = {{"turn_threshold_deg", p.methods.turn_threshold_deg}, {"train_steps", p.methods.train_steps},
                   {"gate_deg", p.methods.gate_deg},                     {"kf_p0", p.methods.kf_p0},
                   {"kf_q", p.methods.kf_q},                             {"kf_r", p.methods.kf_r}};
+  j["rkhd"] = {{"gyro_propagation", p.robust.gyro_propagation},
+               {"gate_deg", p.robust.gate_deg},
+               {"corridor_sd_deg", p.robust.corridor_sd_deg}};
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
   return j.dump(2) + "\n";
@@ -135,6 +138,16 @@ Project project_from_json(const std::string& text, const std::string& path) {
   } catch (const std::invalid_argument& e) {
     throw InputError(path, 0, e.what());
   }
+  const json rk = j.value("rkhd", json::object());
+  if (rk.contains("gyro_propagation")) {
+    if (!rk["gyro_propagation"].is_boolean()) throw InputError(path, 0, "rkhd.gyro_propagation must be true or false");
+    p.robust.gyro_propagation = rk["gyro_propagation"].get<bool>();
+  }
+  p.robust.gate_deg = number(rk, "gate_deg", p.robust.gate_deg, path);
+  p.robust.corridor_sd_deg = number(rk, "corridor_sd_deg", p.robust.corridor_sd_deg, path);
+  if (!(p.robust.gate_deg > 0.0) || !(p.robust.corridor_sd_deg > 0.0)) {
+    throw InputError(path, 0, "rkhd.gate_deg and rkhd.corridor_sd_deg must be positive");
+  }
   if (j.contains("lesson") && !j["lesson"].is_null()) p.lesson = lesson_from_json(j["lesson"], path);
   if (j.contains("view") && j["view"].is_object()) p.view = j["view"];
   return p;
@@ -154,6 +167,7 @@ AnalysisOptions analysis_options(const Project& p) {
   AnalysisOptions o;
   o.pdr = p.pdr;
   o.methods = p.methods;
+  o.robust = p.robust;
   o.directions_deg = p.directions_deg;
   o.plan = p.plan;
   return o;

@@ -1,5 +1,6 @@
 // The desktop application, driven as a user drives it (QTest, offscreen platform).
 #include <QAction>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QPlainTextEdit>
 #include <QTemporaryDir>
@@ -127,13 +128,20 @@ class MainWindowTest : public QObject {
     QTest::mouseRelease(w.map(), Qt::LeftButton, {}, pixel(w.map(), x1, y1 + 10.0));
     QCOMPARE(w.session().undo_stack()->count(), commands_before + 1);
     const auto& moved = w.session().project().plan->corridors[1];
-    QVERIFY(std::abs(moved.y1_m - (y1 + 10.0)) < 0.5);
-    QVERIFY(moved.direction_deg() < 85.0);  // turned: leg 2 now points up and right
+    // Leg 2's end is also leg 3's start: whichever of the two the mouse took, that end moved.
+    const auto& corridors = w.session().project().plan->corridors;
+    const bool leg2 = std::abs(moved.y1_m - (y1 + 10.0)) < 0.5;
+    const bool leg3 = std::abs(corridors[2].y0_m - (y1 + 10.0)) < 0.5;
+    QVERIFY(leg2 != leg3);
+    if (leg2) {
+      QVERIFY(moved.direction_deg() < 85.0);  // turned: leg 2 now points up and right
+    }
     QVERIFY(wait_for_analysis(w));
     QVERIFY(khd_mean(w) != khd_before);
     w.undo_action()->trigger();
     QCOMPARE(w.session().project().plan->corridors[1].x0_m, x0);
     QCOMPARE(w.session().project().plan->corridors[1].y1_m, y1);
+    QCOMPARE(w.session().project().plan->corridors[2].y0_m, y1);
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(khd_mean(w), khd_before);
   }
@@ -415,6 +423,27 @@ class MainWindowTest : public QObject {
     QVERIFY(wait_for_analysis(w));
     expect_one_step_everywhere(w, step);
     QVERIFY(w.pipeline()->text().contains(QStringLiteral("no corridor is close enough")));
+  }
+
+  void rkhd_options_change_rkhd_alone_and_are_saved() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("rkhd.headway"));
+    MainWindow w(false);
+    open_sample(w);
+    const double rkhd = w.session().analysis()->rkhd.position_error_m->mean;
+    const double khd = khd_mean(w);
+    QVERIFY(w.parameters()->rkhd_gyro()->isChecked());
+    w.parameters()->rkhd_gyro()->setChecked(false);  // RKHD on the compass alone
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(!w.session().project().robust.gyro_propagation);
+    QVERIFY(w.session().analysis()->rkhd.position_error_m->mean != rkhd);
+    QCOMPARE(khd_mean(w), khd);  // the paper's methods are untouched
+    QVERIFY(w.save_to(path));
+    QVERIFY(!headway::read_project(path.toStdString()).robust.gyro_propagation);
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().analysis()->rkhd.position_error_m->mean, rkhd);
+    QVERIFY(w.parameters()->rkhd_gyro()->isChecked());
   }
 
   void every_lesson_opens_with_its_text_and_methods() {

@@ -2,6 +2,7 @@
 
 #include "headway/walker_calibration.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -60,6 +61,15 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Kalman p0"), p0_);
   form->addRow(tr("Kalman q"), q_);
   form->addRow(tr("Kalman r"), r_);
+  rkhd_gyro_ = new QCheckBox(tr("carry the heading by the gyro"));
+  rkhd_gyro_->setToolTip(tr("RKHD (Headway's own method): the gyro carries the heading from step to step; "
+                            "off: the corrected compass alone. Default on."));
+  rkhd_gate_ = spin(0.1, 90, 1, 1, tr(" °"), tr("RKHD's gate: a step is matched to a corridor within it. Default 25°."));
+  rkhd_corridor_sd_ = spin(0.1, 45, 1, 0.5, tr(" °"),
+                           tr("RKHD: how far walkers stray from a corridor's axis (the corridor's weight). Default 2°."));
+  form->addRow(tr("RKHD"), rkhd_gyro_);
+  form->addRow(tr("RKHD gate"), rkhd_gate_);
+  form->addRow(tr("RKHD corridor sd"), rkhd_corridor_sd_);
   auto* profile = new QPushButton(tr("Load a walker profile…"));
   profile->setToolTip(tr("A profile from `headway-cli calibrate`: the walker's K and heading offset."));
   auto* reset = new QPushButton(tr("Reset to the paper's defaults"));
@@ -77,16 +87,18 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     }
   });
   layout->addStretch();
-  set_options({}, {}, std::nullopt);
+  set_options({}, {}, {}, std::nullopt);
 
-  for (QDoubleSpinBox* s : {step_k_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_}) {
+  for (QDoubleSpinBox* s : {step_k_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
+                            rkhd_corridor_sd_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
   connect(train_steps_, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
+  connect(rkhd_gyro_, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
   connect(heading_source_, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
   connect(directions_, &QLineEdit::editingFinished, this, &ParameterPanel::emit_edited);
   connect(reset, &QPushButton::clicked, this, [this] {
-    set_options({}, {}, std::nullopt);
+    set_options({}, {}, {}, std::nullopt);
     Q_EMIT optionsEdited();
   });
 }
@@ -106,7 +118,7 @@ void ParameterPanel::emit_edited() {
   if (!filling_) Q_EMIT optionsEdited();
 }
 
-void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptions& m,
+void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptions& m, const RobustHeadingOptions& rk,
                                  const std::optional<std::vector<double>>& typed) {
   filling_ = true;
   heading_source_->setCurrentIndex(
@@ -125,7 +137,18 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   p0_->setValue(m.kf_p0);
   q_->setValue(m.kf_q);
   r_->setValue(m.kf_r);
+  rkhd_gyro_->setChecked(rk.gyro_propagation);
+  rkhd_gate_->setValue(rk.gate_deg);
+  rkhd_corridor_sd_->setValue(rk.corridor_sd_deg);
   filling_ = false;
+}
+
+RobustHeadingOptions ParameterPanel::robust_options() const {
+  RobustHeadingOptions o;
+  o.gyro_propagation = rkhd_gyro_->isChecked();
+  o.gate_deg = rkhd_gate_->value();
+  o.corridor_sd_deg = rkhd_corridor_sd_->value();
+  return o;
 }
 
 PdrOptions ParameterPanel::pdr_options() const {

@@ -24,6 +24,7 @@ struct Project {
   std::optional<std::vector<double>> directions_deg;  ///< typed directions, used instead of the plan's
   PdrOptions pdr;
   HeadingMethodOptions methods;
+  RobustHeadingOptions robust;                 ///< RKHD's; the file keeps gyro_propagation, gate_deg, corridor_sd_deg
   std::optional<Lesson> lesson;                ///< when the project is a guided lesson
   nlohmann::json view = nlohmann::json::object();  ///< the GUI's state, kept as it is
 };

@@ -4,6 +4,7 @@
 
 #include "headway/analysis.hpp"
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QSpinBox;
 class QComboBox;
@@ -15,10 +16,12 @@ class ParameterPanel : public QWidget {
   Q_OBJECT
  public:
   explicit ParameterPanel(QWidget* parent = nullptr);
-  void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods,
+  void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
                    const std::optional<std::vector<double>>& typed_directions);
   PdrOptions pdr_options() const;
   HeadingMethodOptions method_options() const;
+  /// RKHD's options: the panel's (gyro, gate, corridor deviation), the rest at their defaults.
+  RobustHeadingOptions robust_options() const;
   /// The directions typed without a plan; nullopt when the field is empty. Throws nothing:
   /// invalid text is shown in red and ignored.
   std::optional<std::vector<double>> typed_directions() const;
@@ -27,6 +30,7 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }
   QDoubleSpinBox* step_k() const { return step_k_; }
   QDoubleSpinBox* gate() const { return gate_; }
+  QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
   /// A walker profile (from `headway-cli calibrate`): its K, and its heading offset added to the
   /// declination; emits optionsEdited. Throws InputError for a bad file.
   void apply_walker_profile(const std::string& path);
@@ -40,6 +44,8 @@ class ParameterPanel : public QWidget {
   bool filling_ = false;
   QDoubleSpinBox *step_k_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
   QSpinBox* train_steps_;
+  QCheckBox* rkhd_gyro_;
+  QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_;
   QComboBox* heading_source_;
   QLineEdit* directions_;
 };

@@ -1,0 +1,80 @@
+// The project file (.headway): what is saved comes back, and a malformed file is refused with
+// the file and what is wrong.
+#include <gtest/gtest.h>
+
+#include "headway/diagnostics.hpp"
+#include "headway/project.hpp"
+
+using namespace headway;
+
+namespace {
+Project sample() {
+  Project p;
+  p.recording_path = "walk.txt";
+  p.pdr.step_k = 0.41;
+  p.pdr.declination_deg = -3.5;
+  p.methods.gate_deg = 2.0;
+  p.methods.train_steps = 5;
+  p.directions_deg = std::vector<double>{0.0, 90.0};
+  p.robust.gyro_propagation = false;
+  p.robust.gate_deg = 30.0;
+  p.robust.corridor_sd_deg = 3.5;
+  p.lesson = Lesson{"A title", "One.\n\nTwo.", {Method::ohd, Method::khd}};
+  p.view["layout"] = "kept";
+  return p;
+}
+
+std::string message_of(const std::string& text) {
+  try {
+    project_from_json(text, "p.headway");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+}  // namespace
+
+TEST(Project, WhatIsSavedComesBack) {
+  const Project p = sample();
+  const Project q = project_from_json(project_to_json(p), "p.headway");
+  EXPECT_EQ(q.recording_path, "walk.txt");
+  EXPECT_EQ(q.pdr.step_k, 0.41);
+  EXPECT_EQ(q.pdr.declination_deg, -3.5);
+  EXPECT_EQ(q.methods.gate_deg, 2.0);
+  EXPECT_EQ(q.methods.train_steps, 5u);
+  EXPECT_EQ(*q.directions_deg, (std::vector<double>{0.0, 90.0}));
+  EXPECT_FALSE(q.robust.gyro_propagation);
+  EXPECT_EQ(q.robust.gate_deg, 30.0);
+  EXPECT_EQ(q.robust.corridor_sd_deg, 3.5);
+  ASSERT_TRUE(q.lesson);
+  EXPECT_EQ(q.lesson->title, "A title");
+  EXPECT_EQ(q.lesson->text, "One.\n\nTwo.");
+  EXPECT_EQ(q.lesson->methods_shown, (std::vector<Method>{Method::ohd, Method::khd}));
+  EXPECT_EQ(q.view["layout"], "kept");
+  EXPECT_EQ(project_to_json(q), project_to_json(p));
+  const AnalysisOptions o = analysis_options(q);
+  EXPECT_FALSE(o.robust.gyro_propagation);
+  EXPECT_EQ(o.methods.train_steps, 5u);
+}
+
+TEST(Project, AnOlderProjectWithoutRkhdOrLessonGetsTheDefaults) {
+  const Project q = project_from_json(R"({"format": "headway-project", "recording": {"path": "w.txt"}})", "old.headway");
+  EXPECT_TRUE(q.robust.gyro_propagation);
+  EXPECT_EQ(q.robust.gate_deg, RobustHeadingOptions{}.gate_deg);
+  EXPECT_FALSE(q.lesson);
+}
+
+TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
+  EXPECT_NE(message_of("{not json").find("p.headway"), std::string::npos);
+  EXPECT_NE(message_of("{not json").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(message_of(R"({"format": "other"})").find("not a Headway project"), std::string::npos);
+  EXPECT_NE(message_of(R"({"format": "headway-project"})").find("recording.path"), std::string::npos);
+  const std::string head = R"({"format": "headway-project", "recording": {"path": "w.txt"}, )";
+  EXPECT_NE(message_of(head + R"("rkhd": {"gyro_propagation": "yes"}})").find("rkhd.gyro_propagation"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("rkhd": {"gate_deg": -1}})").find("must be positive"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("lesson": {"title": "t"}})").find("lesson.text"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("lesson": {"title": "t", "text": "x", "methods_shown": ["pdr"]}})").find("unknown method 'pdr'"),
+            std::string::npos);
+  EXPECT_NE(message_of(head + R"("methods": {"train_steps": 2.5}})").find("train_steps"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("pdr": {"step_k": "big"}})").find("step_k"), std::string::npos);
+}
