@@ -30,6 +30,9 @@ void MainWindow::build_teaching() {
   layout->addWidget(playback_);
   setCentralWidget(centre);
   connect(playback_, &widgets::PlaybackBar::stepChanged, this, &MainWindow::share_cursor);
+  connect(playback_, &widgets::PlaybackBar::timeChanged, this, [this](double, int step, double fraction) {
+    if (map_->cursor_step() == step) map_->set_cursor_progress(step, fraction);  // the walkers move smoothly
+  });
   connect(playback_, &widgets::PlaybackBar::playingChanged, this,
           [this](bool playing) { map_->set_trails(playing || (teaching_ && teaching_->isChecked())); });
 

@@ -66,8 +66,13 @@ void expect_one_step_everywhere(MainWindow& w, int step) {
       const auto& t = a->result(method).track;
       if (m.name == headway::widgets::method_label(method)) {
         found = true;
-        QCOMPARE(m.x_m, t.x_m[static_cast<std::size_t>(step)]);
-        QCOMPARE(m.y_m, t.y_m[static_cast<std::size_t>(step)]);
+        // between the position after the previous step and after this one (playback moves smoothly)
+        const auto k = static_cast<std::size_t>(step);
+        const double px = k == 0 ? a->pdr().start_x_m : t.x_m[k - 1], py = k == 0 ? a->pdr().start_y_m : t.y_m[k - 1];
+        const double dx = t.x_m[k] - px, dy = t.y_m[k] - py, len2 = dx * dx + dy * dy;
+        const double f = len2 > 0 ? ((m.x_m - px) * dx + (m.y_m - py) * dy) / len2 : 1.0;
+        QVERIFY2(f > -1e-9 && f < 1.0 + 1e-9, qPrintable(QString::number(f)));
+        QVERIFY(std::hypot(px + f * dx - m.x_m, py + f * dy - m.y_m) < 1e-9);
         QCOMPARE(m.trail_points, step + 2);  // the start and every step so far
       }
     }
@@ -338,6 +343,11 @@ class MainWindowTest : public QObject {
     expect_one_step_everywhere(w, 3);
     bar->step_back();
     expect_one_step_everywhere(w, 2);
+    for (const auto& m : w.map()->walker_marks()) {  // at a step's end, the walker is where the step ends
+      for (headway::Method method : headway::kMethods) {
+        if (m.name == headway::widgets::method_label(method)) QCOMPARE(m.x_m, w.session().analysis()->result(method).track.x_m[2]);
+      }
+    }
     const auto& steps = w.session().analysis()->pdr().steps;
     bar->seek(steps[150].t_s - 0.01);  // during step 150
     expect_one_step_everywhere(w, 150);

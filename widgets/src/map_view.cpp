@@ -2,6 +2,7 @@
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <algorithm>
 #include <cmath>
 
 #include "headway/widgets/method_style.hpp"
@@ -96,8 +97,11 @@ void MapView::draw_selection() {
   selection_->removeFromLegend();
 }
 
-void MapView::set_cursor_step(int step) {
+void MapView::set_cursor_step(int step) { set_cursor_progress(step, 1.0); }
+
+void MapView::set_cursor_progress(int step, double fraction) {
   AnalysisPlot::set_cursor_step(step);  // records the step (the map draws its own markers)
+  fraction = std::clamp(std::isfinite(fraction) ? fraction : 1.0, 0.0, 1.0);
   for (Walker& w : walkers_) {
     const int n = static_cast<int>(w.x_m.size());
     const bool shown = step >= 0 && step < n;
@@ -108,19 +112,26 @@ void MapView::set_cursor_step(int step) {
       w.head->removeFromLegend();
     }
     w.head->data()->clear();
-    if (shown) w.head->addData(0, w.x_m[static_cast<std::size_t>(step)], w.y_m[static_cast<std::size_t>(step)]);
+    double hx = 0.0, hy = 0.0;
+    if (shown) {  // between the position after the previous step and after this one
+      const auto k = static_cast<std::size_t>(step);
+      const double px = k == 0 ? w.x0_m : w.x_m[k - 1], py = k == 0 ? w.y0_m : w.y_m[k - 1];
+      hx = px + fraction * (w.x_m[k] - px);
+      hy = py + fraction * (w.y_m[k] - py);
+      w.head->addData(0, hx, hy);
+    }
     if (!trails_) continue;
     if (!w.trail) {
       w.trail = new QCPCurve(xAxis, yAxis);
       w.trail->setName(w.name);
       if (w.full) w.full->removeFromLegend();
     }
-    const int points = shown ? step + 2 : 0;  // the start, then the position after each step
+    const int points = shown ? step + 2 : 0;  // the start, the position after each earlier step, the walker
     QVector<double> t(points), x(points), y(points);
     for (int i = 0; i < points; ++i) {
       t[i] = i;
-      x[i] = i == 0 ? w.x0_m : w.x_m[static_cast<std::size_t>(i - 1)];
-      y[i] = i == 0 ? w.y0_m : w.y_m[static_cast<std::size_t>(i - 1)];
+      x[i] = i == 0 ? w.x0_m : i == points - 1 ? hx : w.x_m[static_cast<std::size_t>(i - 1)];
+      y[i] = i == 0 ? w.y0_m : i == points - 1 ? hy : w.y_m[static_cast<std::size_t>(i - 1)];
     }
     w.trail->setData(t, x, y, true);
     w.trail->setPen(QPen(w.color, points > 1500 ? 1.0 : 2.5));  // wide pens are slow on long curves

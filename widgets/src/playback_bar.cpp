@@ -69,7 +69,11 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
 
 void PlaybackBar::set_walk(const PdrResult& pdr) {
   step_end_s_.clear();
-  for (const Step& s : pdr.steps) step_end_s_.push_back(s.t_s);
+  step_start_s_.clear();
+  for (const Step& s : pdr.steps) {
+    step_end_s_.push_back(s.t_s);
+    step_start_s_.push_back(s.t_start_s);
+  }
   const bool first = end_s_ <= start_s_;
   if (pdr.steps.empty()) {
     start_s_ = end_s_ = 0.0;
@@ -144,6 +148,12 @@ void PlaybackBar::set_time(double t_s) {
   step_ = step;
   update_controls();
   if (changed) Q_EMIT stepChanged(step_);
+  if (step_ >= 0) {
+    const auto k = static_cast<std::size_t>(step_);
+    const double span = step_end_s_[k] - step_start_s_[k];
+    const double fraction = span > 0.0 ? std::clamp((time_s_ - step_start_s_[k]) / span, 0.0, 1.0) : 1.0;
+    Q_EMIT timeChanged(time_s_, step_, fraction);
+  }
 }
 
 void PlaybackBar::update_controls() {

@@ -25,6 +25,8 @@ class MapView : public TrajectoryPlot {
   void set_selected_corridor(std::optional<int> index);
   /// Marks the walker's position at a step (the shared cursor) for each method shown; −1 hides them.
   void set_cursor_step(int step) override;
+  /// The same, the walkers `fraction` (0…1) of the way through the step: playback moves smoothly.
+  void set_cursor_progress(int step, double fraction);
   /// Playback: each method's trajectory is drawn faint, and bold up to the cursor (its trail).
   void set_trails(bool on);
   bool trails() const { return trails_; }

@@ -52,6 +52,8 @@ class PlaybackBar : public QWidget {
 
  Q_SIGNALS:
   void stepChanged(int step);
+  /// Every change of the time; `fraction` is how far through its step the walker is (0…1).
+  void timeChanged(double t_s, int step, double fraction);
   void playingChanged(bool playing);
 
  private:
@@ -59,7 +61,7 @@ class PlaybackBar : public QWidget {
   void update_controls();
   void tick();
 
-  std::vector<double> step_end_s_;
+  std::vector<double> step_end_s_, step_start_s_;
   double start_s_ = 0.0, end_s_ = 0.0, time_s_ = 0.0, speed_ = 1.0;
   int step_ = -1;
   QTimer timer_;
