@@ -19,6 +19,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -152,6 +153,9 @@ void MainWindow::build_docks() {
   parameter_scroll->setWidget(parameters_);
   parameter_scroll->setWidgetResizable(true);
   parameter_scroll->setFrameShape(QFrame::NoFrame);
+  parameter_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  parameter_scroll->setMinimumWidth(parameters_->sizeHint().width() +
+                                    parameter_scroll->verticalScrollBar()->sizeHint().width());
   dock(tr("Parameters"), QStringLiteral("parameters"), parameter_scroll, Qt::RightDockWidgetArea);
   metrics_ = new widgets::MetricsTable;
   dock(tr("Metrics (position error at the reference points)"), QStringLiteral("metrics"), metrics_, Qt::RightDockWidgetArea);
