@@ -132,6 +132,7 @@ nlohmann::json describe_methods(const Analysis& a) {
     const MethodResult& r = a.result(method);
     nlohmann::json m;
     m["position_error_m"] = r.position_error_m ? stats_json(*r.position_error_m) : nlohmann::json();
+    m["heading_error_vs_truth_deg"] = r.heading_error_vs_truth_deg ? stats_json(*r.heading_error_vs_truth_deg) : nlohmann::json();
     nlohmann::json segs = nlohmann::json::array();
     for (const SegmentHeadingError& e : r.segment_heading_errors) {
       segs.push_back({{"segment", e.segment}, {"direction_deg", e.direction_deg}, {"steps", e.steps},

@@ -92,4 +92,25 @@ std::vector<SegmentHeadingError> segment_heading_errors(const HeadingMethodsResu
   return out;
 }
 
+std::vector<double> heading_errors_vs_truth_deg(const PdrResult& pdr, std::span<const TruthPoint> truth,
+                                                std::span<const double> heading_deg, double margin_s, double min_leg_m) {
+  std::vector<double> out;
+  if (truth.size() < 2 || heading_deg.size() != pdr.steps.size()) return out;
+  std::size_t leg = 0;  // truth[leg] → truth[leg + 1] holds the step's time
+  for (std::size_t i = 0; i < pdr.steps.size(); ++i) {
+    const Step& s = pdr.steps[i];
+    if (!s.integrated) continue;
+    const double t = s.t_peak_s;
+    while (leg + 1 < truth.size() && truth[leg + 1].t_s < t) ++leg;
+    if (leg + 1 >= truth.size() || truth[leg].t_s > t) continue;
+    const TruthPoint &a = truth[leg], &b = truth[leg + 1];
+    if (t - a.t_s < margin_s || b.t_s - t < margin_s) continue;
+    const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+    if (std::hypot(dx, dy) < min_leg_m) continue;
+    const double bearing = wrap360(rad_to_deg(std::atan2(dx, dy)));
+    out.push_back(std::abs(angle_diff(heading_deg[i], bearing)));
+  }
+  return out;
+}
+
 }  // namespace headway

@@ -36,6 +36,7 @@ struct MethodResult {
   std::optional<ErrorStats> position_error_m;  ///< when the recording has truth
   std::vector<double> position_errors_m;       ///< at each truth point from the start on
   std::vector<SegmentHeadingError> segment_heading_errors;
+  std::optional<ErrorStats> heading_error_vs_truth_deg;  ///< against the truth's bearing between marks, when there is truth
 };
 
 struct Analysis {

@@ -33,6 +33,14 @@ std::pair<double, double> position_at(const TimedTrack& track, double t_s);
 /// point; only truth points at or after the track's start time count.
 std::vector<double> position_errors_m(const TimedTrack& track, std::span<const TruthPoint> truth);
 
+/// Heading errors against the truth's own direction: for each integrated step whose peak lies
+/// between two consecutive truth points and at least `margin_s` from both (away from the corners,
+/// where the path between marks is not straight), |wrap(h_i − bearing from one mark to the
+/// next)|. Truth points closer than `min_leg_m` are skipped over (their bearing is noise).
+std::vector<double> heading_errors_vs_truth_deg(const PdrResult& pdr, std::span<const TruthPoint> truth,
+                                                std::span<const double> heading_deg, double margin_s = 1.5,
+                                                double min_leg_m = 2.0);
+
 /// Heading errors |wrap(h_i − d)| over the straight steps of a matched segment.
 struct SegmentHeadingError {
   std::size_t segment = 0;
