@@ -44,6 +44,12 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
       }
       h += QStringLiteral("</tr>\n");
     }
+    h += QStringLiteral("<tr><td>heading vs truth (°)</td>");
+    for (Method m : kMethods) {
+      const auto& e = a.result(m).heading_error_vs_truth_deg;
+      h += QStringLiteral("<td>") + (e ? num(e->mean) : QStringLiteral("–")) + "</td>";
+    }
+    h += QStringLiteral("</tr>\n");
     h += QStringLiteral("</table>\n<h2>Heading error per corridor direction (°, |error| over the fitted segments)</h2>\n");
     h += QStringLiteral("<table><tr><th>direction</th><th>steps</th>");
     for (Method m : kMethods) h += QStringLiteral("<th>mean ") + QString::fromLatin1(to_string(m)).toUpper() + "</th><th>max</th>";

@@ -6,11 +6,14 @@
 
 namespace headway::widgets {
 
-MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(6, static_cast<int>(kMethodCount), parent) {
+MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(7, static_cast<int>(kMethodCount), parent) {
   QStringList cols;
   for (Method m : kMethods) cols << QString::fromLatin1(to_string(m)).toUpper();
   setHorizontalHeaderLabels(cols);
-  setVerticalHeaderLabels({tr("min (m)"), tr("mean (m)"), tr("max (m)"), tr("std (m)"), tr("RMSE (m)"), tr("p75 (m)")});
+  setVerticalHeaderLabels({tr("min (m)"), tr("mean (m)"), tr("max (m)"), tr("std (m)"), tr("RMSE (m)"), tr("p75 (m)"),
+                          tr("heading vs truth (°)")});
+  verticalHeaderItem(6)->setToolTip(tr("Mean |heading error| against the truth's bearing between reference points "
+                                       "(away from the corners)"));
   horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   setEditTriggers(QAbstractItemView::NoEditTriggers);
   for (int c = 0; c < static_cast<int>(kMethodCount); ++c) horizontalHeaderItem(c)->setForeground(method_color(kMethods[c]));
@@ -25,6 +28,10 @@ void MetricsTable::show_analysis(const Analysis& a) {
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       setItem(r, c, item);
     }
+    const auto& h = a.result(kMethods[c]).heading_error_vs_truth_deg;
+    auto* item = new QTableWidgetItem(h ? QString::number(h->mean, 'f', 2) : QStringLiteral("–"));
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    setItem(6, c, item);
   }
 }
 
