@@ -280,10 +280,19 @@ void Session::delete_corridor(int index) {
 void Session::move_corridor_end(int index, int end, double x_m, double y_m, int drag_id) {
   if (!project_.plan || index < 0 || index >= static_cast<int>(project_.plan->corridors.size())) return;
   Project after = project_;
-  Corridor& c = after.plan->corridors[static_cast<std::size_t>(index)];
-  (end == 0 ? c.x0_m : c.x1_m) = x_m;
-  (end == 0 ? c.y0_m : c.y1_m) = y_m;
-  if (c.x0_m == c.x1_m && c.y0_m == c.y1_m) return;  // a corridor keeps a length
+  const Corridor& grabbed = project_.plan->corridors[static_cast<std::size_t>(index)];
+  const double gx = end == 0 ? grabbed.x0_m : grabbed.x1_m, gy = end == 0 ? grabbed.y0_m : grabbed.y1_m;
+  // A junction moves as one: every corridor end at the grabbed end's place moves with it.
+  for (Corridor& c : after.plan->corridors) {
+    for (int e = 0; e < 2; ++e) {
+      double& cx = e == 0 ? c.x0_m : c.x1_m;
+      double& cy = e == 0 ? c.y0_m : c.y1_m;
+      if (std::hypot(cx - gx, cy - gy) > 1e-6) continue;
+      cx = x_m;
+      cy = y_m;
+      if (c.x0_m == c.x1_m && c.y0_m == c.y1_m) return;  // a corridor keeps a length
+    }
+  }
   undo_.push(new MoveCorridorEndCommand(this, project_, after, drag_id));
 }
 

@@ -133,14 +133,12 @@ class MainWindowTest : public QObject {
     QTest::mouseRelease(w.map(), Qt::LeftButton, {}, pixel(w.map(), x1, y1 + 10.0));
     QCOMPARE(w.session().undo_stack()->count(), commands_before + 1);
     const auto& moved = w.session().project().plan->corridors[1];
-    // Leg 2's end is also leg 3's start: whichever of the two the mouse took, that end moved.
+    // Leg 2's end is also leg 3's start: the junction moves as one, whichever end the mouse took.
     const auto& corridors = w.session().project().plan->corridors;
-    const bool leg2 = std::abs(moved.y1_m - (y1 + 10.0)) < 0.5;
-    const bool leg3 = std::abs(corridors[2].y0_m - (y1 + 10.0)) < 0.5;
-    QVERIFY(leg2 != leg3);
-    if (leg2) {
-      QVERIFY(moved.direction_deg() < 85.0);  // turned: leg 2 now points up and right
-    }
+    QVERIFY(std::abs(moved.y1_m - (y1 + 10.0)) < 0.5);
+    QCOMPARE(corridors[2].x0_m, moved.x1_m);
+    QCOMPARE(corridors[2].y0_m, moved.y1_m);
+    QVERIFY(moved.direction_deg() < 85.0);  // turned: leg 2 now points up and right
     QVERIFY(wait_for_analysis(w));
     QVERIFY(khd_mean(w) != khd_before);
     w.undo_action()->trigger();
