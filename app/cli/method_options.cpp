@@ -38,6 +38,7 @@ HeadingMethodOptions method_options(const Arguments& a) {
 }
 
 std::optional<std::vector<double>> directions_option(const Arguments& a) {
+  if (a.get("directions") == std::optional<std::string>("walk")) return std::nullopt;  // run_request takes it
   auto d = a.list("directions");
   if (!d) return std::nullopt;
   try {
@@ -133,6 +134,7 @@ nlohmann::json describe_methods(const Analysis& a) {
     nlohmann::json m;
     m["position_error_m"] = r.position_error_m ? stats_json(*r.position_error_m) : nlohmann::json();
     m["heading_error_vs_truth_deg"] = r.heading_error_vs_truth_deg ? stats_json(*r.heading_error_vs_truth_deg) : nlohmann::json();
+    m["end_to_start_m"] = r.end_to_start_m;
     nlohmann::json segs = nlohmann::json::array();
     for (const SegmentHeadingError& e : r.segment_heading_errors) {
       segs.push_back({{"segment", e.segment}, {"direction_deg", e.direction_deg}, {"steps", e.steps},

@@ -25,6 +25,7 @@ const char* const kRunOptionsHelp =
     "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n"
     "  --trajectory-format tum  also write each method's trajectory in the TUM format\n"
     "  --profile WALKER.json a walker profile from `calibrate`: its K, and its heading offset added to the declination\n"
+    "  --directions walk     without a plan: the dominant axes of the raw walk itself as the corridor directions\n"
     "  --rkhd-gyro on|off    RKHD carries the heading from step to step by the gyro (default on; off: the compass alone)\n";
 
 RunRequest run_request(const Arguments& a) {
@@ -58,6 +59,7 @@ RunRequest run_request(const Arguments& a) {
   }
   r.options.methods = method_options(a);
   r.options.directions_deg = directions_option(a);
+  r.options.directions_from_walk = a.get("directions") == std::optional<std::string>("walk");
   if (auto p = a.get("plan")) {
     r.plan_path = *p;
     r.options.plan = read_plan(*p);

@@ -1,5 +1,11 @@
 #include "headway/analysis.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "headway/plan_import.hpp"
+
 #include "headway/angles.hpp"
 #include "headway/plan_frame.hpp"
 
@@ -32,6 +38,9 @@ namespace {
 void fill(MethodResult& out, const std::vector<double>& heading, const Analysis& a) {
   out.heading_deg = heading;
   out.track = dead_reckon(a.pdr().steps, heading, a.pdr().start_x_m, a.pdr().start_y_m);
+  if (!out.track.x_m.empty()) {
+    out.end_to_start_m = std::hypot(out.track.x_m.back() - a.pdr().start_x_m, out.track.y_m.back() - a.pdr().start_y_m);
+  }
   if (!a.recording().truth.empty()) {
     out.position_errors_m = position_errors_m(timed_track(a.pdr(), out.track), a.recording().truth);
     out.position_error_m = error_stats(out.position_errors_m);
@@ -56,6 +65,7 @@ void run_methods(Analysis& a, const AnalysisOptions& o) {
   a.directions_deg.clear();
   if (o.directions_deg) a.directions_deg = *o.directions_deg;
   else if (o.plan) a.directions_deg = plan_directions_deg(*o.plan);
+  if (a.directions_deg.empty() && o.directions_from_walk) a.directions_deg = directions_from_walk(pdr, a.raw_track);
   if (a.directions_deg.empty()) return;
   a.methods = run_heading_methods(raw, sgyr, a.directions_deg, o.methods);
   a.robust.reset();
@@ -70,6 +80,49 @@ void run_methods(Analysis& a, const AnalysisOptions& o) {
 double up_azimuth(const AnalysisOptions& o) { return o.plan ? o.plan->up_azimuth_deg : 0.0; }
 
 }  // namespace
+
+std::vector<double> directions_from_walk(const PdrResult& pdr, const Track& raw) {
+  std::vector<std::array<double, 4>> segments;
+  double x = pdr.start_x_m, y = pdr.start_y_m;
+  for (std::size_t i = 0; i < pdr.steps.size() && i < raw.x_m.size(); ++i) {
+    if (!pdr.steps[i].integrated) continue;
+    segments.push_back({x, y, raw.x_m[i], raw.y_m[i]});
+    x = raw.x_m[i];
+    y = raw.y_m[i];
+  }
+  // A corridor walked both ways reads as two nearby peaks (the compass's error differs with the
+  // direction, by up to twice its error): peaks within 20° merge into one axis, strength-weighted on the
+  // doubled angle (axes are modulo 180°); then axes under 0.3 of the strongest are dropped.
+  struct Axis {
+    double sin2 = 0.0, cos2 = 0.0, strength = 0.0;
+    double deg() const { return wrap360(0.5 * rad_to_deg(std::atan2(sin2, cos2))); }
+  };
+  std::vector<Axis> axes;
+  for (const SuggestedDirection& d : suggest_directions(segments, 0.0)) {  // strongest first
+    const double s2 = d.strength * std::sin(2.0 * deg_to_rad(d.direction_deg));
+    const double c2 = d.strength * std::cos(2.0 * deg_to_rad(d.direction_deg));
+    auto near = std::find_if(axes.begin(), axes.end(), [&](const Axis& a) {
+      return std::abs(angle_diff(2.0 * a.deg(), 2.0 * d.direction_deg)) < 2.0 * 20.0;
+    });
+    if (near == axes.end()) {
+      axes.push_back({s2, c2, d.strength});
+    } else {
+      near->sin2 += s2;
+      near->cos2 += c2;
+      near->strength += d.strength;
+    }
+  }
+  double strongest = 0.0;
+  for (const Axis& a : axes) strongest = std::max(strongest, a.strength);
+  std::vector<double> out;
+  for (const Axis& a : axes) {
+    if (a.strength < 0.3 * strongest) continue;
+    const double axis = std::fmod(a.deg(), 180.0);
+    out.push_back(axis);
+    out.push_back(axis + 180.0);
+  }
+  return out;
+}
 
 std::map<double, std::vector<double>> heading_errors_by_direction(const Analysis& a, Method m) {
   std::map<double, std::vector<double>> out;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -37,6 +38,26 @@ TEST(CliRun, WritesStepsAndSummaryForARealRecording) {
   EXPECT_EQ(summary["pdr"]["steps"].get<std::size_t>(), lines.size() - 1);
   EXPECT_GT(summary["pdr"]["distance_m"].get<double>(), 100.0);
   EXPECT_TRUE(summary["warnings"].is_array());
+}
+
+TEST(CliRun, DirectionsFromTheWalkItselfWithoutAPlan) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir out;
+  const Result r = run_cli("run " + data + "/phyphox-hallway-loop --directions walk --out " + out.str());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto s = nlohmann::json::parse(read_file(out.file("summary.json")));
+  const auto d = s["options"]["directions_deg"].get<std::vector<double>>();
+  ASSERT_GE(d.size(), 4u);  // at least the loop's two axes, each with its opposite
+  for (std::size_t k = 0; k + 1 < d.size(); k += 2) EXPECT_NEAR(std::fmod(d[k + 1] - d[k] + 360.0, 360.0), 180.0, 1e-9);
+  // The hallway's long axis, about 28° / 208° on this walk, is among them.
+  bool long_axis = false;
+  for (double v : d) long_axis = long_axis || std::abs(v - 28.0) < 5.0 || std::abs(v - 208.0) < 5.0;
+  EXPECT_TRUE(long_axis);
+  for (const char* m : {"ohd", "ghd", "lhd", "khd", "rkhd"}) {
+    EXPECT_GE(s["methods"][m]["end_to_start_m"].get<double>(), 0.0) << m;
+  }
+  // A loop: snapping to its own axes closes it better than the raw heading.
+  EXPECT_LT(s["methods"]["ghd"]["end_to_start_m"].get<double>(), s["methods"]["ohd"]["end_to_start_m"].get<double>());
 }
 
 TEST(CliRun, OptionsChangeTheResult) {

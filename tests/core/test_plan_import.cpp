@@ -6,6 +6,9 @@
 #include "headway/angles.hpp"
 #include "headway/diagnostics.hpp"
 #include "headway/plan_import.hpp"
+#include "headway/read_recording.hpp"
+#include "headway/simulator.hpp"
+#include "headway/analysis.hpp"
 #include "headway/text_scan.hpp"
 #include "test_support.hpp"
 
@@ -68,4 +71,22 @@ TEST(GeoJsonPlan, MsilcFloorSuggestsItsCorridorDirections) {
   };
   EXPECT_TRUE(near(11.4)) << ::testing::PrintToString(axes);
   EXPECT_TRUE(near(101.4)) << ::testing::PrintToString(axes);
+}
+
+TEST(DirectionsFromWalk, TheRectanglesAxesFromItsOwnRawTrack) {
+  const SimResult sim = simulate_walk(scenario_by_name("rectangle-3rd-floor"));
+  const Analysis a = analyse(read_ipin_log(sim.ipin_log, "walk.txt"), AnalysisOptions{});
+  const auto d = directions_from_walk(a.pdr(), a.raw_track);
+  ASSERT_EQ(d.size(), 4u);  // two axes, each with its opposite
+  // The legs run at 90°, 180°, 270° and 0°; the raw heading is a few degrees off on each.
+  for (double want : {0.0, 90.0, 180.0, 270.0}) {
+    double best = 180.0;
+    for (double v : d) best = std::min(best, std::abs(angle_diff(v, want)));
+    EXPECT_LT(best, 8.0) << want;
+  }
+  AnalysisOptions o;
+  o.directions_from_walk = true;
+  const Analysis with = analyse(read_ipin_log(sim.ipin_log, "walk.txt"), o);
+  EXPECT_EQ(with.directions_deg, d);
+  EXPECT_TRUE(with.methods.has_value());
 }

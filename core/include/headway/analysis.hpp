@@ -28,6 +28,9 @@ struct AnalysisOptions {
   RobustHeadingOptions robust;                        ///< RKHD's (Headway's own method)
   std::optional<std::vector<double>> directions_deg;  ///< overrides the plan's
   std::optional<Plan> plan;
+  /// Without directions or a plan: take the dominant axes of the raw walk itself (for recordings
+  /// with no floor plan; the axes are learned from the walk that is then scored).
+  bool directions_from_walk = false;
 };
 
 struct MethodResult {
@@ -37,6 +40,7 @@ struct MethodResult {
   std::vector<double> position_errors_m;       ///< at each truth point from the start on
   std::vector<SegmentHeadingError> segment_heading_errors;
   std::optional<ErrorStats> heading_error_vs_truth_deg;  ///< against the truth's bearing between marks, when there is truth
+  double end_to_start_m = 0.0;  ///< distance from the last position to the start: the loop-closure error of a loop
 };
 
 struct Analysis {
@@ -59,6 +63,11 @@ struct Analysis {
 
   const MethodResult& result(Method m) const;
 };
+
+/// The dominant axes of a walk's raw track (each axis and its opposite), strongest first, from
+/// the step-by-step segments weighted by length; peaks within 20° merge (a corridor walked both
+/// ways), and axes under 0.3 of the strongest are dropped.
+std::vector<double> directions_from_walk(const PdrResult& pdr, const Track& raw_track);
 
 /// A method's |wrap(h_i − d)| over the straight steps of every fitted segment, pooled by the
 /// segment's matched direction d (the paper's Table 1, per corridor). Empty without directions.
