@@ -293,6 +293,7 @@ void MainWindow::refresh_views() {
     p->replot(QCustomPlot::rpQueuedReplot);
   }
   metrics_->show_analysis(*a);
+  for (std::size_t k = 0; k < kMethodCount; ++k) metrics_->setColumnHidden(static_cast<int>(k), !ctx.visible[k]);
   QString line = tr("%1 steps, %2 straight segments").arg(a->pdr().steps.size()).arg(a->methods ? a->methods->segments.size() : 0);
   if (a->methods && a->khd.position_error_m) {
     line += tr("; mean position error OHD %1 m, GHD %2 m, LHD %3 m, KHD %4 m, RKHD %5 m (%6)")

@@ -41,6 +41,7 @@ class MainWindow : public QMainWindow {
   widgets::MapView* map() const { return map_; }
   widgets::CorridorTable* corridor_table() const { return corridors_; }
   widgets::ParameterPanel* parameters() const { return parameters_; }
+  widgets::MetricsTable* metrics_table() const { return metrics_; }
   QPlainTextEdit* log_panel() const { return log_; }
   const std::vector<widgets::AnalysisPlot*>& plots() const { return plots_; }
   QAction* undo_action() const { return undo_; }

@@ -9,6 +9,7 @@
 
 #include "headway/widgets/corridor_table.hpp"
 #include "headway/widgets/map_view.hpp"
+#include "headway/widgets/metrics_table.hpp"
 #include "headway/widgets/method_style.hpp"
 #include "headway/widgets/parameter_panel.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
@@ -470,6 +471,7 @@ class MainWindowTest : public QObject {
       for (headway::Method m : headway::kMethods) {
         const bool listed = std::find(lesson->methods_shown.begin(), lesson->methods_shown.end(), m) != lesson->methods_shown.end();
         QCOMPARE(w.method_shown(m), listed);
+        QCOMPARE(w.metrics_table()->isColumnHidden(static_cast<int>(m)), !listed);  // the metrics follow
       }
       QVERIFY(w.session().analysis()->methods.has_value());
     }
