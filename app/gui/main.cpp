@@ -4,6 +4,7 @@
 #include <QCommandLineParser>
 #include <QTimer>
 #include <iostream>
+#include <memory>
 
 #include "headway/widgets/pipeline_panel.hpp"
 #include "main_window.hpp"
@@ -48,10 +49,13 @@ int main(int argc, char** argv) {
   if (parser.isSet(teaching)) window.set_teaching(true);
   if (parser.isSet(tab)) window.show_plot_tab(parser.value(tab));
   if (parser.isSet(explain)) window.pipeline()->follow_section(parser.value(explain));
-  if (parser.isSet(step)) {  // once the walk is there
+  if (parser.isSet(step)) {  // once, when the walk is first there (later analyses keep the playback's time)
     const int n = parser.value(step).toInt();
-    QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window,
-                     [&window, n] { window.playback_to_step(n - 1); });
+    auto once = std::make_shared<QMetaObject::Connection>();
+    *once = QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window, [&window, n, once] {
+      window.playback_to_step(n - 1);
+      QObject::disconnect(*once);
+    });
   }
   window.show();
   if (!shooting) return QApplication::exec();
