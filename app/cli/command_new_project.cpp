@@ -33,6 +33,7 @@ int command_new_project(const std::vector<std::string>& args) {
   p.recording_path = fs::relative(fs::absolute(a.positional()[0]), project_dir).string();
   p.methods = method_options(a);
   p.directions_deg = directions_option(a);
+  p.directions_from_walk = a.get("directions") == std::optional<std::string>("walk");
   if (auto d = a.number("declination")) p.pdr.declination_deg = *d;
   if (auto plan_path = a.get("plan")) {
     p.plan = read_plan(*plan_path);

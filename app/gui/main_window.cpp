@@ -69,7 +69,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
     refresh_title();
     corridors_->show_plan(session_.project().plan);
     parameters_->set_options(session_.project().pdr, session_.project().methods, session_.project().robust,
-                             session_.project().directions_deg);
+                             session_.project().directions_deg, session_.project().directions_from_walk);
   });
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
     progress_->setVisible(busy);
@@ -92,7 +92,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   connect(corridors_, &widgets::CorridorTable::directionEdited, &session_, &Session::set_corridor_direction);
   connect(parameters_, &widgets::ParameterPanel::optionsEdited, this, [this] {
     session_.set_options(parameters_->pdr_options(), parameters_->method_options(), parameters_->robust_options(),
-                         parameters_->typed_directions());
+                         parameters_->typed_directions(), parameters_->directions_from_walk());
   });
   connect(map_, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);
   for (widgets::AnalysisPlot* p : plots_) connect(p, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);

@@ -308,7 +308,7 @@ void Session::set_corridor_direction(int index, double direction_deg) {
 }
 
 void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
-                          const std::optional<std::vector<double>>& typed_directions) {
+                          const std::optional<std::vector<double>>& typed_directions, bool directions_from_walk) {
   Project after = project_;
   const auto keep_start = project_.pdr;
   after.pdr = pdr;
@@ -320,6 +320,7 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.robust.gate_deg = robust.gate_deg;
   after.robust.corridor_sd_deg = robust.corridor_sd_deg;
   after.directions_deg = typed_directions;
+  after.directions_from_walk = directions_from_walk;
   if (project_to_json(after) == project_to_json(project_)) return;
   undo_.push(new ProjectEditCommand(this, project_, after, tr("Change parameters")));
 }

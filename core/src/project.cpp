@@ -21,6 +21,7 @@ std::string project_to_json(const Project& p) {
   if (p.format) j["recording"]["format"] = to_string(*p.format);
   j["plan"] = p.plan ? json::parse(plan_to_json(*p.plan)) : json();
   j["directions_deg"] = p.directions_deg ? json(*p.directions_deg) : json();
+  if (p.directions_from_walk) j["directions_from_walk"] = true;
   j["pdr"] = {{"step_k", p.pdr.step_k},
               {"heading_source", p.pdr.heading_source ? json(to_string(*p.pdr.heading_source)) : json()},
               {"declination_deg", p.pdr.declination_deg},
@@ -112,6 +113,10 @@ Project project_from_json(const std::string& text, const std::string& path) {
     }
     p.directions_deg = d;
   }
+  if (j.contains("directions_from_walk")) {
+    if (!j["directions_from_walk"].is_boolean()) throw InputError(path, 0, "directions_from_walk must be true or false");
+    p.directions_from_walk = j["directions_from_walk"].get<bool>();
+  }
   const json pdr = j.value("pdr", json::object());
   p.pdr.step_k = number(pdr, "step_k", p.pdr.step_k, path);
   if (pdr.contains("heading_source") && pdr["heading_source"].is_string()) {
@@ -169,6 +174,7 @@ AnalysisOptions analysis_options(const Project& p) {
   o.methods = p.methods;
   o.robust = p.robust;
   o.directions_deg = p.directions_deg;
+  o.directions_from_walk = p.directions_from_walk;
   o.plan = p.plan;
   return o;
 }

@@ -16,6 +16,7 @@ Project sample() {
   p.methods.gate_deg = 2.0;
   p.methods.train_steps = 5;
   p.directions_deg = std::vector<double>{0.0, 90.0};
+  p.directions_from_walk = true;
   p.robust.gyro_propagation = false;
   p.robust.gate_deg = 30.0;
   p.robust.corridor_sd_deg = 3.5;
@@ -43,6 +44,7 @@ TEST(Project, WhatIsSavedComesBack) {
   EXPECT_EQ(q.methods.gate_deg, 2.0);
   EXPECT_EQ(q.methods.train_steps, 5u);
   EXPECT_EQ(*q.directions_deg, (std::vector<double>{0.0, 90.0}));
+  EXPECT_TRUE(q.directions_from_walk);
   EXPECT_FALSE(q.robust.gyro_propagation);
   EXPECT_EQ(q.robust.gate_deg, 30.0);
   EXPECT_EQ(q.robust.corridor_sd_deg, 3.5);
@@ -54,6 +56,7 @@ TEST(Project, WhatIsSavedComesBack) {
   EXPECT_EQ(project_to_json(q), project_to_json(p));
   const AnalysisOptions o = analysis_options(q);
   EXPECT_FALSE(o.robust.gyro_propagation);
+  EXPECT_TRUE(o.directions_from_walk);
   EXPECT_EQ(o.methods.train_steps, 5u);
 }
 
@@ -72,6 +75,7 @@ TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
   const std::string head = R"({"format": "headway-project", "recording": {"path": "w.txt"}, )";
   EXPECT_NE(message_of(head + R"("rkhd": {"gyro_propagation": "yes"}})").find("rkhd.gyro_propagation"), std::string::npos);
   EXPECT_NE(message_of(head + R"("rkhd": {"gate_deg": -1}})").find("must be positive"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("directions_from_walk": 1})").find("directions_from_walk"), std::string::npos);
   EXPECT_NE(message_of(head + R"("lesson": {"title": "t"}})").find("lesson.text"), std::string::npos);
   EXPECT_NE(message_of(head + R"("lesson": {"title": "t", "text": "x", "methods_shown": ["pdr"]}})").find("unknown method 'pdr'"),
             std::string::npos);

@@ -1,5 +1,7 @@
 // The desktop application, driven as a user drives it (QTest, offscreen platform).
 #include <QAction>
+#include <QFile>
+#include <QLineEdit>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QPlainTextEdit>
@@ -453,6 +455,27 @@ class MainWindowTest : public QObject {
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->rkhd.position_error_m->mean, rkhd);
     QVERIFY(w.parameters()->rkhd_gyro()->isChecked());
+  }
+
+  void a_walk_without_a_plan_takes_its_own_axes() {
+    QTemporaryDir dir;  // the recording alone: no plan.json beside it
+    QVERIFY(QFile::copy(QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/rectangle-3rd-floor/walk.txt"),
+                        dir.filePath(QStringLiteral("walk.txt"))));
+    MainWindow w(false);
+    w.show();
+    w.open_path(dir.filePath(QStringLiteral("walk.txt")));
+    QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr, 20000);
+    QVERIFY(!w.session().analysis()->methods.has_value());  // no directions yet
+    w.parameters()->directions()->setText(QStringLiteral("walk"));
+    Q_EMIT w.parameters()->directions()->editingFinished();
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(w.session().project().directions_from_walk);
+    QVERIFY(w.session().analysis()->methods.has_value());
+    QCOMPARE(w.session().analysis()->directions_deg.size(), std::size_t(4));  // the rectangle's two axes
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(!w.session().analysis()->methods.has_value());
+    QCOMPARE(w.parameters()->directions()->text(), QString());
   }
 
   void every_lesson_opens_with_its_text_and_methods() {

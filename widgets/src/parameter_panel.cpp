@@ -40,7 +40,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   fusion_weight_ = spin(0, 1, 3, 0.005, QString(), tr("W of eq. 6, per IMU sample. Default 0.02."));
   directions_ = new QLineEdit;
   directions_->setPlaceholderText(tr("from the plan's corridors"));
-  directions_->setToolTip(tr("Corridor directions in degrees, e.g. 125, 90, 0, 270; used instead of the plan's."));
+  directions_->setToolTip(tr("Corridor directions in degrees, e.g. 125, 90, 0, 270; used instead of the plan's. "
+                             "Or \"walk\": the dominant axes of the walk itself (no plan needed)."));
   turn_threshold_ = spin(0, 180, 1, 1, tr(" °"), tr("T of eq. 7: a step turns when |SGyr| > T. Paper: 10°."));
   train_steps_ = new QSpinBox;
   train_steps_->setRange(1, 200);
@@ -119,7 +120,7 @@ void ParameterPanel::emit_edited() {
 }
 
 void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptions& m, const RobustHeadingOptions& rk,
-                                 const std::optional<std::vector<double>>& typed) {
+                                 const std::optional<std::vector<double>>& typed, bool from_walk) {
   filling_ = true;
   heading_source_->setCurrentIndex(
       pdr.heading_source ? heading_source_->findData(QString::fromLatin1(to_string(*pdr.heading_source))) : 0);
@@ -130,7 +131,7 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   if (typed) {
     for (double v : *typed) d << QString::number(v);
   }
-  directions_->setText(d.join(QStringLiteral(", ")));
+  directions_->setText(from_walk && !typed ? QStringLiteral("walk") : d.join(QStringLiteral(", ")));
   turn_threshold_->setValue(m.turn_threshold_deg);
   train_steps_->setValue(static_cast<int>(m.train_steps));
   gate_->setValue(m.gate_deg);
@@ -172,9 +173,13 @@ HeadingMethodOptions ParameterPanel::method_options() const {
   return o;
 }
 
+bool ParameterPanel::directions_from_walk() const {
+  return directions_->text().trimmed().compare(QStringLiteral("walk"), Qt::CaseInsensitive) == 0;
+}
+
 std::optional<std::vector<double>> ParameterPanel::typed_directions() const {
   const QString text = directions_->text().trimmed();
-  if (text.isEmpty()) {
+  if (text.isEmpty() || directions_from_walk()) {
     directions_->setStyleSheet(QString());
     return std::nullopt;
   }

@@ -22,6 +22,7 @@ struct Project {
   std::optional<RecordingFormat> format;       ///< forced format, else detected
   std::optional<Plan> plan;                    ///< embedded; its image path relative to the project folder
   std::optional<std::vector<double>> directions_deg;  ///< typed directions, used instead of the plan's
+  bool directions_from_walk = false;           ///< no plan or typed directions: the walk's own axes
   PdrOptions pdr;
   HeadingMethodOptions methods;
   RobustHeadingOptions robust;                 ///< RKHD's; the file keeps gyro_propagation, gate_deg, corridor_sd_deg

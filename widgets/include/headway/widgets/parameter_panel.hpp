@@ -17,7 +17,7 @@ class ParameterPanel : public QWidget {
  public:
   explicit ParameterPanel(QWidget* parent = nullptr);
   void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
-                   const std::optional<std::vector<double>>& typed_directions);
+                   const std::optional<std::vector<double>>& typed_directions, bool directions_from_walk = false);
   PdrOptions pdr_options() const;
   HeadingMethodOptions method_options() const;
   /// RKHD's options: the panel's (gyro, gate, corridor deviation), the rest at their defaults.
@@ -25,6 +25,9 @@ class ParameterPanel : public QWidget {
   /// The directions typed without a plan; nullopt when the field is empty. Throws nothing:
   /// invalid text is shown in red and ignored.
   std::optional<std::vector<double>> typed_directions() const;
+  /// "walk" typed as the directions: the walk's own dominant axes.
+  bool directions_from_walk() const;
+  QLineEdit* directions() const { return directions_; }
 
   // The editors, for tests and teaching.
   QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }
