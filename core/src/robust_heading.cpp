@@ -9,6 +9,16 @@
 #include "headway/heading_methods.hpp"
 
 namespace headway {
+namespace {
+
+// A scalar Kalman update of a heading h (variance ph) by a measurement at innovation nu with
+// variance r.
+void update_heading(double& h, double& ph, double nu, double r) {
+  h += ph / (ph + r) * nu;
+  ph *= r / (ph + r);
+}
+
+}  // namespace
 
 std::vector<bool> robust_turning_steps(std::span<const double> s, const RobustHeadingOptions& o) {
   const auto n = static_cast<long>(s.size());
@@ -82,8 +92,9 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
     const double raw = wrap360(xi[i]);
     kf.predict();
     straight_run = r.turning[i] ? 0 : straight_run + 1;
-    if (h_started && o.gyro_propagation) {  // the rotation from the middle of the last step to this one's
-      const double rotation = yaw.empty() ? 0.5 * (sgyr[i - 1] + sgyr[i]) : yaw[i] - yaw[i - 1];
+    // The gyro's rotation from the middle of the last step to this one's.
+    const double rotation = i == 0 ? 0.0 : yaw.empty() ? 0.5 * (sgyr[i - 1] + sgyr[i]) : yaw[i] - yaw[i - 1];
+    if (h_started && o.gyro_propagation) {
       h = wrap360(h + rotation);
       ph += o.gyro_sd_per_step_deg * o.gyro_sd_per_step_deg + std::pow(o.gyro_scale_sd * rotation, 2);
     }
@@ -96,7 +107,6 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
     }
     const bool straight = straight_run > o.settle_steps;
     if (o.estimate_jitter && i > 0 && !r.turning[i] && !r.turning[i - 1]) {
-      const double rotation = yaw.empty() ? 0.5 * (sgyr[i - 1] + sgyr[i]) : yaw[i] - yaw[i - 1];
       const double d_jitter = std::abs(angle_diff(xi[i], xi[i - 1]) - rotation);
       const auto cap = static_cast<std::size_t>(std::max(10, o.jitter_window_steps));
       if (jitter_samples.size() < cap) jitter_samples.push_back(d_jitter);
@@ -125,10 +135,8 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
       h_started = true;
     } else if (!r.turning[i]) {  // while turning the phone's fused compass lags the gyro: not a measurement
       const double nu = angle_diff(compass, h);
-      const double s_var = ph + compass_var;
-      if (nu * nu / s_var < o.nis_gate) {
-        h += ph / s_var * nu;
-        ph *= compass_var / s_var;
+      if (nu * nu / (ph + compass_var) < o.nis_gate) {
+        update_heading(h, ph, nu, compass_var);
         compass_rejections = 0;
       } else if (++compass_rejections >= o.compass_rejections_reset) {  // the gyro went astray, not the compass
         h = compass;
@@ -137,12 +145,11 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
       }
     }
 
-    // The corridor: matched on the gyro-carried heading (gate and normalised innovation), or, without
-    // the gyro, on the corrected compass where the correction is supported (an extrapolated one, with a
-    // large h P hᵀ, would pick a wrong corridor and lock onto it).
-    const double matched_on = carried ? h : var_before < support2 ? compass : raw;
-    const double d = nearest_direction_deg(directions, wrap360(matched_on));
-    const double corridor_nu = angle_diff(d, matched_on);
+    // The corridor, matched on the heading h: the gyro-carried one, or, without the gyro, the corrected
+    // compass where the correction is supported and the raw one elsewhere (an extrapolated
+    // correction, with a large h P hᵀ, would pick a wrong corridor and lock onto it).
+    const double d = nearest_direction_deg(directions, wrap360(h));
+    const double corridor_nu = angle_diff(d, h);
     const bool in_gate = std::abs(corridor_nu) < o.gate_deg;
     const bool corridor_ok = in_gate && (!carried || corridor_nu * corridor_nu / (ph + c2) < o.nis_gate);
 
@@ -170,10 +177,7 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
     // The matched corridor is also a measurement of the heading.
     bool matched = false;
     if (carried ? straight && corridor_ok : r.measured[i]) {
-      const double dh = nearest_direction_deg(directions, wrap360(h));
-      const double nu = angle_diff(dh, h);
-      h += ph / (ph + c2) * nu;
-      ph *= c2 / (ph + c2);
+      update_heading(h, ph, corridor_nu, c2);  // h has not moved since the match
       matched = true;
     }
     const double var = kf.correction_variance(raw);
