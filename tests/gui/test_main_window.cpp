@@ -77,6 +77,8 @@ void expect_one_step_everywhere(MainWindow& w, int step) {
         QVERIFY2(f > -1e-9 && f < 1.0 + 1e-9, qPrintable(QString::number(f)));
         QVERIFY(std::hypot(px + f * dx - m.x_m, py + f * dy - m.y_m) < 1e-9);
         QCOMPARE(m.trail_points, step + 2);  // the start and every step so far
+        QCOMPARE(m.trail_tip_x_m, m.x_m);  // the trail ends at the walker
+        QCOMPARE(m.trail_tip_y_m, m.y_m);
       }
     }
     QVERIFY2(found, qPrintable(m.name));
@@ -351,6 +353,8 @@ class MainWindowTest : public QObject {
     }
     const auto& steps = w.session().analysis()->pdr().steps;
     bar->seek(steps[150].t_s - 0.01);  // during step 150
+    expect_one_step_everywhere(w, 150);
+    bar->seek(steps[150].t_s - 0.2);  // elsewhere in the same step: the walkers and trail tips move
     expect_one_step_everywhere(w, 150);
     bar->set_speed(4.0);
     const double t = bar->time_s();

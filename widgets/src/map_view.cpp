@@ -179,6 +179,10 @@ std::vector<MapView::WalkerMark> MapView::walker_marks() const {
     m.x_m = w.head->data()->begin()->key;
     m.y_m = w.head->data()->begin()->value;
     m.trail_points = trails_ && w.trail ? w.trail->dataCount() : 0;
+    if (m.trail_points > 0) {
+      m.trail_tip_x_m = (w.trail->data()->constEnd() - 1)->key;
+      m.trail_tip_y_m = (w.trail->data()->constEnd() - 1)->value;
+    }
     out.push_back(m);
   }
   return out;

@@ -35,6 +35,7 @@ class MapView : public TrajectoryPlot {
     QString name;
     double x_m = 0.0, y_m = 0.0;
     int trail_points = 0;  ///< 0 when trails are off
+    double trail_tip_x_m = 0.0, trail_tip_y_m = 0.0;  ///< the trail's last point (the walker, with trails on)
   };
   std::vector<WalkerMark> walker_marks() const;
 
