@@ -64,7 +64,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   connect(cancel_, &QToolButton::clicked, &session_, &Session::cancel);
 
   connect(&session_, &Session::message, this, &MainWindow::log);
-  connect(&session_, &Session::analysisReady, this, &MainWindow::refresh_views);
+  connect(&session_, &Session::analysisReady, this, [this] { refresh_views(true); });
   connect(&session_, &Session::projectChanged, this, [this] {
     refresh_title();
     corridors_->show_plan(session_.project().plan);
@@ -237,7 +237,7 @@ void MainWindow::build_menus() {
     QAction* a = view->addAction(widgets::method_label(m));
     a->setCheckable(true);
     a->setChecked(true);
-    connect(a, &QAction::toggled, this, &MainWindow::refresh_views);
+    connect(a, &QAction::toggled, this, [this] { refresh_views(false); });
     method_visible_[static_cast<std::size_t>(m)] = a;
   }
   view->addSeparator();
@@ -283,7 +283,7 @@ widgets::PlotContext MainWindow::plot_context() const {
   return ctx;
 }
 
-void MainWindow::refresh_views() {
+void MainWindow::refresh_views(bool new_analysis) {
   const auto a = session_.analysis();
   if (!a) return;
   const widgets::PlotContext ctx = plot_context();
@@ -307,7 +307,10 @@ void MainWindow::refresh_views() {
     line += tr("; no corridor directions yet: draw corridors or type directions");
   }
   status_->setText(line);
-  share_cursor(map_->cursor_step());  // the views were drawn anew: the cursor (and the explanation) too
+  // The views were drawn anew: the cursor (and the explanation) too. A new analysis goes to the
+  // playback, which keeps its time (a what-if continues where it was) and puts the cursor on its step.
+  if (new_analysis) playback_->set_walk(a->pdr());
+  else share_cursor(map_->cursor_step());
 }
 
 void MainWindow::share_cursor(int step) {

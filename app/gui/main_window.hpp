@@ -85,7 +85,7 @@ class MainWindow : public QMainWindow {
  private:
   void build_menus();
   void build_docks();
-  void refresh_views();
+  void refresh_views(bool new_analysis);
   void refresh_title();
   void log(const QString& text, bool error);
   void add_recent(const QString& path);

@@ -59,9 +59,6 @@ void MainWindow::build_teaching() {
   teaching_->setToolTip(tr("Explain each step beside the map and draw the walkers' trails while playing"));
   connect(teaching_, &QAction::toggled, this, &MainWindow::set_teaching);
 
-  connect(&session_, &Session::analysisReady, this, [this] {
-    if (const auto a = session_.analysis()) playback_->set_walk(a->pdr());  // keeps the time: a what-if continues
-  });
   connect(&session_, &Session::projectChanged, this, &MainWindow::show_lesson);
 }
 
