@@ -5,9 +5,9 @@
 #include <QDir>
 #include <QTemporaryDir>
 
-#include "headway/analysis.hpp"
-#include "headway/read_recording.hpp"
-#include "headway/simulator.hpp"
+#include "headway/pipeline/analysis.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/simulation/simulator.hpp"
 #include "headway/widgets/figure_export.hpp"
 
 namespace {

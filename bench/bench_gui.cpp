@@ -7,8 +7,8 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
-#include "headway/read_recording.hpp"
-#include "headway/simulator.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/simulation/simulator.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
 #include "main_window.hpp"

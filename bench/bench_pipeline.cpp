@@ -1,9 +1,9 @@
 // The PDR chain and the four heading methods on a one-hour synthetic recording.
 #include <benchmark/benchmark.h>
 
-#include "headway/heading_methods.hpp"
-#include "headway/pdr.hpp"
-#include "headway/read_recording.hpp"
+#include "headway/heading/heading_methods.hpp"
+#include "headway/pdr/pdr.hpp"
+#include "headway/io/read_recording.hpp"
 #include "synthetic_logs.hpp"
 
 namespace {

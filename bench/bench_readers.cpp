@@ -1,7 +1,7 @@
 // Reader throughput in MB/s on one-hour synthetic logs (goal: at least 200 MB/s on one core).
 #include <benchmark/benchmark.h>
 
-#include "headway/read_recording.hpp"
+#include "headway/io/read_recording.hpp"
 #include "synthetic_logs.hpp"
 
 namespace {

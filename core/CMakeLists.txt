@@ -1,37 +1,40 @@
-# headway_core: the library. C++20 + Eigen, no Qt.
+# headway_core: the library. C++20 + Eigen, no Qt. One folder per stage of the pipeline, in the
+# order of HEADWAY_CORE_STAGES (core/README.md): a stage includes only itself and the stages before it.
+set(HEADWAY_CORE_STAGES base io pdr heading plan simulation metrics pipeline evaluation teaching
+    CACHE INTERNAL "core stages, earliest first")
 add_library(headway_core STATIC
-  src/angles.cpp
-  src/diagnostics.cpp
-  src/text_scan.cpp
-  src/record_fields.cpp
-  src/csv_table.cpp
-  src/orientation_math.cpp
-  src/read_ipin.cpp
-  src/read_msilc.cpp
-  src/read_csv_folders.cpp
-  src/read_plain_csv.cpp
-  src/read_recording.cpp
-  src/signal.cpp
-  src/imu_grid.cpp
-  src/heading_sources.cpp
-  src/step_detection.cpp
-  src/pdr.cpp
-  src/file_output.cpp
-  src/heading_error_model.cpp
-  src/heading_kalman.cpp
-  src/heading_methods.cpp
-  src/metrics.cpp
-  src/plan.cpp
-  src/plan_frame.cpp
-  src/simulator.cpp
-  src/analysis.cpp
-  src/paper_reproduction.cpp
-  src/project.cpp
-  src/trajectory_io.cpp
-  src/plan_import.cpp
-  src/robust_heading.cpp
-  src/walker_calibration.cpp
-  src/step_explanation.cpp
+  src/base/angles.cpp
+  src/base/diagnostics.cpp
+  src/io/text_scan.cpp
+  src/io/record_fields.cpp
+  src/io/csv_table.cpp
+  src/io/orientation_math.cpp
+  src/io/read_ipin.cpp
+  src/io/read_msilc.cpp
+  src/io/read_csv_folders.cpp
+  src/io/read_plain_csv.cpp
+  src/io/read_recording.cpp
+  src/io/file_output.cpp
+  src/pdr/signal.cpp
+  src/pdr/imu_grid.cpp
+  src/pdr/heading_sources.cpp
+  src/pdr/step_detection.cpp
+  src/pdr/pdr.cpp
+  src/heading/heading_error_model.cpp
+  src/heading/heading_kalman.cpp
+  src/heading/heading_methods.cpp
+  src/heading/robust_heading.cpp
+  src/plan/plan.cpp
+  src/plan/plan_frame.cpp
+  src/plan/plan_import.cpp
+  src/simulation/simulator.cpp
+  src/metrics/metrics.cpp
+  src/metrics/walker_calibration.cpp
+  src/pipeline/analysis.cpp
+  src/pipeline/project.cpp
+  src/pipeline/trajectory_io.cpp
+  src/evaluation/paper_reproduction.cpp
+  src/teaching/step_explanation.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

@@ -51,3 +51,8 @@ foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_o
   add_test(NAME gui.${fn} COMMAND headway_gui_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()
+
+# core's stages include only themselves and the stages before them (core/README.md).
+add_test(NAME core.layering
+  COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)

@@ -13,9 +13,9 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/file_output.hpp"
-#include "headway/plan.hpp"
-#include "headway/read_recording.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/plan/plan.hpp"
+#include "headway/io/read_recording.hpp"
 #include "method_options.hpp"
 #include "run_outputs.hpp"
 #include "run_request.hpp"

@@ -4,9 +4,9 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/file_output.hpp"
-#include "headway/read_recording.hpp"
-#include "headway/walker_calibration.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/metrics/walker_calibration.hpp"
 #include "run_request.hpp"
 
 namespace headway::cli {

@@ -8,9 +8,9 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/file_output.hpp"
-#include "headway/project.hpp"
-#include "headway/read_recording.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/pipeline/project.hpp"
+#include "headway/io/read_recording.hpp"
 #include "headway/widgets/figure_export.hpp"
 #include "headway/widgets/html_report.hpp"
 #include "method_options.hpp"

@@ -5,10 +5,10 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/csv_table.hpp"
-#include "headway/file_output.hpp"
-#include "headway/robust_heading.hpp"
-#include "headway/text_scan.hpp"
+#include "headway/io/csv_table.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/heading/robust_heading.hpp"
+#include "headway/io/text_scan.hpp"
 #include "method_options.hpp"
 
 namespace headway::cli {

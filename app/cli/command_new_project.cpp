@@ -6,10 +6,10 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/diagnostics.hpp"
-#include "headway/plan.hpp"
-#include "headway/text_scan.hpp"
-#include "headway/project.hpp"
+#include "headway/base/diagnostics.hpp"
+#include "headway/plan/plan.hpp"
+#include "headway/io/text_scan.hpp"
+#include "headway/pipeline/project.hpp"
 #include "method_options.hpp"
 
 namespace headway::cli {

@@ -5,7 +5,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/plan.hpp"
+#include "headway/plan/plan.hpp"
 #include "headway/widgets/plan_painter.hpp"
 
 namespace headway::cli {

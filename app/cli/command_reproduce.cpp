@@ -4,8 +4,8 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/file_output.hpp"
-#include "headway/paper_reproduction.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/evaluation/paper_reproduction.hpp"
 
 namespace headway::cli {
 

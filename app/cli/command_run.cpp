@@ -3,7 +3,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/read_recording.hpp"
+#include "headway/io/read_recording.hpp"
 #include "method_options.hpp"
 #include "run_outputs.hpp"
 #include "run_request.hpp"

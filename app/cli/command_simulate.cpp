@@ -5,8 +5,8 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/file_output.hpp"
-#include "headway/simulator.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/simulation/simulator.hpp"
 
 namespace headway::cli {
 

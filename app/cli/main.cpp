@@ -6,7 +6,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/diagnostics.hpp"
+#include "headway/base/diagnostics.hpp"
 
 namespace {
 constexpr const char* kUsage =

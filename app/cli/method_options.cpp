@@ -4,8 +4,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "headway/angles.hpp"
-#include "headway/file_output.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/io/file_output.hpp"
 
 namespace headway::cli {
 

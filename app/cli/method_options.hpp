@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "arguments.hpp"
-#include "headway/analysis.hpp"
-#include "headway/heading_methods.hpp"
-#include "headway/pdr.hpp"
+#include "headway/pipeline/analysis.hpp"
+#include "headway/heading/heading_methods.hpp"
+#include "headway/pdr/pdr.hpp"
 
 namespace headway::cli {
 

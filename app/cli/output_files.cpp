@@ -1,6 +1,6 @@
 #include "output_files.hpp"
 
-#include "headway/signal.hpp"
+#include "headway/pdr/signal.hpp"
 
 namespace headway::cli {
 

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "headway/pdr.hpp"
-#include "headway/recording.hpp"
+#include "headway/pdr/pdr.hpp"
+#include "headway/io/recording.hpp"
 
 namespace headway::cli {
 

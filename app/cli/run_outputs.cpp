@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "headway/file_output.hpp"
-#include "headway/trajectory_io.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/pipeline/trajectory_io.hpp"
 #include "method_options.hpp"
 #include "output_files.hpp"
 

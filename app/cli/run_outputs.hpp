@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "headway/analysis.hpp"
+#include "headway/pipeline/analysis.hpp"
 
 namespace headway::cli {
 

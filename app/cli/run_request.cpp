@@ -1,7 +1,7 @@
 #include "run_request.hpp"
 
-#include "headway/plan.hpp"
-#include "headway/walker_calibration.hpp"
+#include "headway/plan/plan.hpp"
+#include "headway/metrics/walker_calibration.hpp"
 #include "method_options.hpp"
 
 namespace headway::cli {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "arguments.hpp"
-#include "headway/analysis.hpp"
-#include "headway/recording.hpp"
+#include "headway/pipeline/analysis.hpp"
+#include "headway/io/recording.hpp"
 
 namespace headway::cli {
 

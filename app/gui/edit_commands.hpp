@@ -2,7 +2,7 @@
 // Every edit of a project is a QUndoCommand; moving a corridor's end merges the moves of one drag.
 #include <QUndoCommand>
 
-#include "headway/project.hpp"
+#include "headway/pipeline/project.hpp"
 
 namespace headway::gui {
 

@@ -29,7 +29,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
-#include "headway/angles.hpp"
+#include "headway/base/angles.hpp"
 #include "headway/widgets/analysis_plots.hpp"
 #include "headway/widgets/corridor_table.hpp"
 #include "headway/widgets/figure_export.hpp"

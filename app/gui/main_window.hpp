@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "headway/plan_import.hpp"
+#include "headway/plan/plan_import.hpp"
 #include "session.hpp"
 
 class QAction;

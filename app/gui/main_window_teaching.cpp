@@ -10,7 +10,7 @@
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
-#include "headway/project.hpp"
+#include "headway/pipeline/project.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/method_style.hpp"
 #include "headway/widgets/pipeline_panel.hpp"

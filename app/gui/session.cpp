@@ -9,8 +9,8 @@
 #include <filesystem>
 
 #include "edit_commands.hpp"
-#include "headway/angles.hpp"
-#include "headway/read_recording.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/io/read_recording.hpp"
 
 namespace headway::gui {
 namespace {

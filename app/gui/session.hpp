@@ -9,8 +9,8 @@
 #include <QUndoStack>
 #include <memory>
 
-#include "headway/analysis.hpp"
-#include "headway/project.hpp"
+#include "headway/pipeline/analysis.hpp"
+#include "headway/pipeline/project.hpp"
 
 namespace headway::gui {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "headway/project.hpp"
+#include "headway/pipeline/project.hpp"
 #include "test_support.hpp"
 
 using headway::test::read_file;

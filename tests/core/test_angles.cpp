@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "headway/angles.hpp"
+#include "headway/base/angles.hpp"
 
 using namespace headway;
 

@@ -2,7 +2,7 @@
 // harmless oddities become warnings.
 #include <gtest/gtest.h>
 
-#include "headway/read_recording.hpp"
+#include "headway/io/read_recording.hpp"
 #include "test_support.hpp"
 
 using namespace headway;

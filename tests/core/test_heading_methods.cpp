@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "headway/angles.hpp"
-#include "headway/heading_kalman.hpp"
-#include "headway/heading_methods.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/heading/heading_kalman.hpp"
+#include "headway/heading/heading_methods.hpp"
 
 using namespace headway;
 

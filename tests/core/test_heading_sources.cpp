@@ -3,9 +3,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "headway/angles.hpp"
-#include "headway/heading_sources.hpp"
-#include "headway/orientation_math.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/pdr/heading_sources.hpp"
+#include "headway/io/orientation_math.hpp"
 
 using namespace headway;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "headway/metrics.hpp"
+#include "headway/metrics/metrics.hpp"
 
 using namespace headway;
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "headway/plan.hpp"
-#include "headway/plan_frame.hpp"
+#include "headway/plan/plan.hpp"
+#include "headway/plan/plan_frame.hpp"
 #include "test_support.hpp"
 
 using namespace headway;

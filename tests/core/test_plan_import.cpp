@@ -3,13 +3,13 @@
 
 #include <cmath>
 
-#include "headway/angles.hpp"
-#include "headway/diagnostics.hpp"
-#include "headway/plan_import.hpp"
-#include "headway/read_recording.hpp"
-#include "headway/simulator.hpp"
-#include "headway/analysis.hpp"
-#include "headway/text_scan.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/base/diagnostics.hpp"
+#include "headway/plan/plan_import.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/simulation/simulator.hpp"
+#include "headway/pipeline/analysis.hpp"
+#include "headway/io/text_scan.hpp"
 #include "test_support.hpp"
 
 using namespace headway;

@@ -2,8 +2,8 @@
 // the file and what is wrong.
 #include <gtest/gtest.h>
 
-#include "headway/diagnostics.hpp"
-#include "headway/project.hpp"
+#include "headway/base/diagnostics.hpp"
+#include "headway/pipeline/project.hpp"
 
 using namespace headway;
 

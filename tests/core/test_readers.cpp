@@ -1,7 +1,7 @@
 // Readers on small hand-made files of every format.
 #include <gtest/gtest.h>
 
-#include "headway/read_recording.hpp"
+#include "headway/io/read_recording.hpp"
 #include "test_support.hpp"
 
 using namespace headway;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "headway/pdr.hpp"
-#include "headway/read_recording.hpp"
+#include "headway/pdr/pdr.hpp"
+#include "headway/io/read_recording.hpp"
 #include "test_support.hpp"
 
 using namespace headway;

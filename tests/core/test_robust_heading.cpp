@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "headway/angles.hpp"
-#include "headway/heading_methods.hpp"
-#include "headway/robust_heading.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/heading/heading_methods.hpp"
+#include "headway/heading/robust_heading.hpp"
 
 using namespace headway;
 

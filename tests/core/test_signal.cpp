@@ -4,7 +4,7 @@
 #include <numbers>
 #include <numeric>
 
-#include "headway/signal.hpp"
+#include "headway/pdr/signal.hpp"
 
 using namespace headway;
 

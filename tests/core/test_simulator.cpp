@@ -3,14 +3,14 @@
 
 #include <cmath>
 
-#include "headway/analysis.hpp"
-#include "headway/angles.hpp"
-#include "headway/heading_methods.hpp"
-#include "headway/heading_sources.hpp"
-#include "headway/pdr.hpp"
-#include "headway/read_recording.hpp"
-#include "headway/simulator.hpp"
-#include "headway/walker_calibration.hpp"
+#include "headway/pipeline/analysis.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/heading/heading_methods.hpp"
+#include "headway/pdr/heading_sources.hpp"
+#include "headway/pdr/pdr.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/simulation/simulator.hpp"
+#include "headway/metrics/walker_calibration.hpp"
 
 using namespace headway;
 

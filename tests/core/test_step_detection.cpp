@@ -4,8 +4,8 @@
 #include <numbers>
 #include <random>
 
-#include "headway/pdr.hpp"
-#include "headway/step_detection.hpp"
+#include "headway/pdr/pdr.hpp"
+#include "headway/pdr/step_detection.hpp"
 
 using namespace headway;
 

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "headway/angles.hpp"
-#include "headway/heading_error_model.hpp"
-#include "headway/read_recording.hpp"
-#include "headway/simulator.hpp"
-#include "headway/step_explanation.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/heading/heading_error_model.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/simulation/simulator.hpp"
+#include "headway/teaching/step_explanation.hpp"
 
 namespace headway {
 namespace {

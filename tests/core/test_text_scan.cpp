@@ -5,7 +5,7 @@
 #include <cstring>
 #include <random>
 
-#include "headway/text_scan.hpp"
+#include "headway/io/text_scan.hpp"
 
 using namespace headway;
 

@@ -16,11 +16,11 @@
 #include "headway/widgets/parameter_panel.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
 #include "headway/widgets/playback_bar.hpp"
-#include "headway/step_explanation.hpp"
+#include "headway/teaching/step_explanation.hpp"
 #include <QTextBrowser>
-#include "headway/angles.hpp"
-#include "headway/project.hpp"
-#include "headway/walker_calibration.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/pipeline/project.hpp"
+#include "headway/metrics/walker_calibration.hpp"
 #include "main_window.hpp"
 
 using headway::gui::MainWindow;

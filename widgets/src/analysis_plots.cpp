@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "headway/angles.hpp"
+#include "headway/base/angles.hpp"
 #include "headway/widgets/method_style.hpp"
 
 namespace headway::widgets {

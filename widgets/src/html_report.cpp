@@ -2,7 +2,7 @@
 
 #include <map>
 
-#include "headway/angles.hpp"
+#include "headway/base/angles.hpp"
 #include "headway/widgets/method_style.hpp"
 
 namespace headway::widgets {

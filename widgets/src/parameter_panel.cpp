@@ -1,6 +1,6 @@
 #include "headway/widgets/parameter_panel.hpp"
 
-#include "headway/walker_calibration.hpp"
+#include "headway/metrics/walker_calibration.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -5,7 +5,7 @@
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
-#include "headway/step_explanation.hpp"
+#include "headway/teaching/step_explanation.hpp"
 #include "headway/widgets/step_explanation_html.hpp"
 
 namespace headway::widgets {

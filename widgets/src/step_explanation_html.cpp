@@ -3,8 +3,8 @@
 #include <QCoreApplication>
 #include <cmath>
 
-#include "headway/angles.hpp"
-#include "headway/heading_error_model.hpp"
+#include "headway/base/angles.hpp"
+#include "headway/heading/heading_error_model.hpp"
 #include "headway/widgets/method_style.hpp"
 
 namespace headway::widgets {

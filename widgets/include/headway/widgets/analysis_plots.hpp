@@ -8,7 +8,7 @@
 
 #include <qcustomplot.h>
 
-#include "headway/analysis.hpp"
+#include "headway/pipeline/analysis.hpp"
 
 namespace headway::widgets {
 

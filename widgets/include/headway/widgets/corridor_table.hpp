@@ -3,7 +3,7 @@
 // corridor about its first end to exactly that direction.
 #include <QTableWidget>
 
-#include "headway/plan.hpp"
+#include "headway/plan/plan.hpp"
 
 namespace headway::widgets {
 

@@ -4,7 +4,7 @@
 #include <QString>
 #include <vector>
 
-#include "headway/analysis.hpp"
+#include "headway/pipeline/analysis.hpp"
 #include "headway/widgets/figure_export.hpp"
 
 namespace headway::widgets {

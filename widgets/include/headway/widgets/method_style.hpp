@@ -4,7 +4,7 @@
 #include <QColor>
 #include <QString>
 
-#include "headway/analysis.hpp"
+#include "headway/pipeline/analysis.hpp"
 
 namespace headway::widgets {
 

@@ -3,7 +3,7 @@
 // position error at the reference points.
 #include <QTableWidget>
 
-#include "headway/analysis.hpp"
+#include "headway/pipeline/analysis.hpp"
 
 namespace headway::widgets {
 

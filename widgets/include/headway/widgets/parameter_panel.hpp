@@ -2,7 +2,7 @@
 // Every option of `headway-cli run`, with its unit and the paper's default, and a reset.
 #include <QWidget>
 
-#include "headway/analysis.hpp"
+#include "headway/pipeline/analysis.hpp"
 
 class QCheckBox;
 class QDoubleSpinBox;

@@ -5,7 +5,7 @@
 // correction δ and the positions, with the paper's equations and the step's numbers.
 #include <QWidget>
 
-#include "headway/analysis.hpp"
+#include "headway/pipeline/analysis.hpp"
 
 class QCustomPlot;
 class QTextBrowser;

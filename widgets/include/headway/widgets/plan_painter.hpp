@@ -2,7 +2,7 @@
 // Drawing a floor plan from its geometry: corridors as floor with walls, on a metric grid.
 #include <QImage>
 
-#include "headway/plan.hpp"
+#include "headway/plan/plan.hpp"
 
 namespace headway::widgets {
 

@@ -7,7 +7,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "headway/pdr.hpp"
+#include "headway/pdr/pdr.hpp"
 
 class QAction;
 class QComboBox;

@@ -3,7 +3,7 @@
 // paper's equation and the step's own numbers in it.
 #include <QString>
 
-#include "headway/step_explanation.hpp"
+#include "headway/teaching/step_explanation.hpp"
 
 namespace headway::widgets {
 

@@ -1,0 +1,12 @@
+#pragma once
+// Orientation conversions shared by the readers and the pipeline.
+#include "headway/io/recording.hpp"
+
+namespace headway {
+
+/// Azimuth, pitch and roll (degrees, Android getOrientation convention) of a unit quaternion
+/// (w, x, y, z) rotating device coordinates into the east-north-up world frame.
+/// yaw_deg is the azimuth of the device y axis, clockwise from north, in [0, 360).
+OrientationSample orientation_from_quaternion(double t_s, double w, double x, double y, double z);
+
+}  // namespace headway

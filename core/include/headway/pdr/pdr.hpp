@@ -1,0 +1,69 @@
+#pragma once
+// The PDR chain of the paper (sections 2 and 3): attitude, step detection, Weinberg step length,
+// heading per step, accumulated z-gyro per step, and positions by eq. 5.
+#include <optional>
+#include <vector>
+
+#include "headway/pdr/heading_sources.hpp"
+#include "headway/io/recording.hpp"
+#include "headway/pdr/step_detection.hpp"
+
+namespace headway {
+
+/// Weinberg K chosen on the shared recordings (see README, "Step length"), m per (m/s²)^(1/4).
+inline constexpr double kDefaultWeinbergK = 0.45;
+
+struct PdrOptions {
+  double step_k = kDefaultWeinbergK;            ///< Weinberg K: L = K · (amax − amin)^(1/4)
+  std::optional<HeadingSource> heading_source;  ///< default: device if the log has it, else fused
+  double declination_deg = 0.0;                 ///< added to magnetic headings, degrees east positive
+  double fusion_weight = 0.02;                  ///< W of eq. 6, per sample of the IMU grid
+  double gravity_window_s = 1.0;                ///< averaging window of the gravity estimate, s
+  StepDetectionOptions detection;
+  std::optional<double> start_x_m, start_y_m;   ///< default: the first truth point (0, 0)
+  std::optional<double> start_time_s;           ///< default: the first truth point's time
+};
+
+struct Step {
+  double t_start_s = 0.0, t_peak_s = 0.0, t_s = 0.0;  ///< first valley, peak, end (closing valley)
+  double a_max_mps2 = 0.0, a_min_mps2 = 0.0;
+  double length_m = 0.0;
+  double heading_raw_deg = 0.0;  ///< ξ: circular mean of the heading at the step's three extremes
+  double gyro_z_sum_deg = 0.0;   ///< SGyr: accumulated clockwise z-gyro over the step, degrees
+  double gyro_yaw_deg = 0.0;     ///< the clockwise z-gyro integrated from the recording's start to the step
+                                 ///< (mean over its three extremes, as ξ): differences are the rotation
+                                 ///< between steps, gaps between steps included
+  bool integrated = false;       ///< false for steps ending before the start time
+};
+
+struct PdrSignals {
+  double rate_hz = 0.0;
+  std::vector<double> t_s;
+  std::vector<double> acc_dynamic_mps2;   ///< |a| − |g|
+  std::vector<double> acc_filtered_mps2;  ///< after the FIR low-pass
+  std::vector<double> heading_deg;        ///< the chosen heading source, per grid sample
+  std::vector<double> yaw_rate_cw_dps;
+};
+
+struct PdrResult {
+  HeadingSource heading_source = HeadingSource::device;
+  double start_x_m = 0.0, start_y_m = 0.0, start_time_s = 0.0;
+  std::vector<Step> steps;
+  PdrSignals series;  ///< the per-sample signals behind the steps (named series: Qt reserves "signals")
+  std::vector<Diagnostic> warnings;
+};
+
+/// Throws InputError when the recording lacks a sensor the options need.
+PdrResult run_pdr(const Recording& rec, const PdrOptions& options = {});
+
+/// Weinberg step length, metres. Amplitude below zero counts as zero.
+double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k);
+
+/// Positions by eq. 5 (X += L sin α, Y += L cos α) for steps with the given headings, starting at
+/// (x0, y0); steps not `integrated` keep the start point. Returns x and y after each step.
+struct Track {
+  std::vector<double> x_m, y_m;
+};
+Track dead_reckon(const std::vector<Step>& steps, const std::vector<double>& heading_deg, double x0_m, double y0_m);
+
+}  // namespace headway

@@ -1,0 +1,87 @@
+#pragma once
+// One analysis of a recording: the PDR chain, the four heading methods, their trajectories and
+// their accuracy against the truth. What `headway-cli run`, the paper reproduction and the GUI
+// compute; they differ only in what they show.
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "headway/heading/heading_methods.hpp"
+#include "headway/metrics/metrics.hpp"
+#include "headway/pdr/pdr.hpp"
+#include "headway/plan/plan.hpp"
+#include "headway/io/recording.hpp"
+#include "headway/heading/robust_heading.hpp"
+
+namespace headway {
+
+/// The paper's four methods, then Headway's own robust one (RKHD, not in the paper).
+enum class Method { ohd, ghd, lhd, khd, rkhd };
+inline constexpr Method kMethods[] = {Method::ohd, Method::ghd, Method::lhd, Method::khd, Method::rkhd};
+inline constexpr std::size_t kMethodCount = std::size(kMethods);
+const char* to_string(Method m);
+
+struct AnalysisOptions {
+  PdrOptions pdr;
+  HeadingMethodOptions methods;
+  RobustHeadingOptions robust;                        ///< RKHD's (Headway's own method)
+  std::optional<std::vector<double>> directions_deg;  ///< overrides the plan's
+  std::optional<Plan> plan;
+  /// Without directions or a plan: take the dominant axes of the raw walk itself (for recordings
+  /// with no floor plan; the axes are learned from the walk that is then scored).
+  bool directions_from_walk = false;
+};
+
+struct MethodResult {
+  std::vector<double> heading_deg;
+  Track track;
+  std::optional<ErrorStats> position_error_m;  ///< when the recording has truth
+  std::vector<double> position_errors_m;       ///< at each truth point from the start on
+  std::vector<SegmentHeadingError> segment_heading_errors;
+  std::optional<ErrorStats> heading_error_vs_truth_deg;  ///< against the truth's bearing between marks, when there is truth
+  double end_to_start_m = 0.0;  ///< distance from the last position to the start: the loop-closure error of a loop
+};
+
+struct Analysis {
+  /// The recording (truth moved into the plan frame when a plan is given) and the PDR result are
+  /// shared between analyses that differ only in the heading methods' inputs (corridors, gate,
+  /// Kalman noise...): recomputing after a corridor edit does not rerun the PDR chain.
+  std::shared_ptr<const Recording> recording_data;
+  std::shared_ptr<const PdrResult> pdr_data;
+  const Recording& recording() const { return *recording_data; }
+  const PdrResult& pdr() const { return *pdr_data; }
+  Track raw_track;      ///< positions with the raw heading
+  std::vector<double> directions_deg;            ///< empty when none were given
+  double up_azimuth_deg = 0.0;                   ///< the plan's up, clockwise from north (0 without a plan)
+  PdrOptions pdr_options;                        ///< what the analysis was computed with
+  HeadingMethodOptions method_options;
+  RobustHeadingOptions robust_options;
+  std::optional<HeadingMethodsResult> methods;   ///< when directions were given
+  std::optional<RobustHeadingResult> robust;     ///< RKHD's details, when directions were given
+  MethodResult ohd, ghd, lhd, khd, rkhd;         ///< empty when no directions
+
+  const MethodResult& result(Method m) const;
+};
+
+/// The dominant axes of a walk's raw track (each axis and its opposite), strongest first, from
+/// the step-by-step segments weighted by length; peaks within 20° merge (a corridor walked both
+/// ways), and axes under 0.3 of the strongest are dropped.
+std::vector<double> directions_from_walk(const PdrResult& pdr, const Track& raw_track);
+
+/// A method's |wrap(h_i − d)| over the straight steps of every fitted segment, pooled by the
+/// segment's matched direction d (the paper's Table 1, per corridor). Empty without directions.
+std::map<double, std::vector<double>> heading_errors_by_direction(const Analysis& a, Method m);
+
+/// Throws InputError (the recording lacks what the options need) or std::invalid_argument.
+Analysis analyse(Recording recording, const AnalysisOptions& options);
+
+/// True when `options` would give `previous` the same PDR result (same PDR options, same plan
+/// frame), so that reanalyse() can reuse it.
+bool same_pdr_inputs(const AnalysisOptions& previous, const AnalysisOptions& options);
+
+/// The heading methods and metrics again on `previous`'s recording and PDR result (shared, not
+/// copied). Only valid when same_pdr_inputs(previous options, options).
+Analysis reanalyse(const Analysis& previous, const AnalysisOptions& options);
+
+}  // namespace headway

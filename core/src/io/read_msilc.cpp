@@ -1,0 +1,117 @@
+// Reader for Microsoft Indoor Location Competition 2.0 traces: tab-separated
+// `unix_ms TYPE values...`, '#' lines hold metadata. Used: TYPE_ACCELEROMETER, TYPE_GYROSCOPE,
+// TYPE_MAGNETIC_FIELD, TYPE_ROTATION_VECTOR (x y z [accuracy]; w recovered from the unit norm)
+// and TYPE_WAYPOINT (x_m y_m in the floor plan's metric frame). Time: unix ms / 1000.
+#include <array>
+#include <cmath>
+
+#include "headway/io/orientation_math.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/io/record_fields.hpp"
+#include "headway/io/sample_stream.hpp"
+
+namespace headway {
+namespace {
+
+void read_header_metadata(std::string_view line, Recording& rec) {
+  FieldCursor fields(line.substr(1), '\t');
+  std::string_view f;
+  while (fields.next(f)) {
+    f = trim(f);
+    const auto colon = f.find(':');
+    if (colon == std::string_view::npos) continue;
+    const std::string key = to_lower(f.substr(0, colon));
+    if (key == "brand" || key == "model" || key == "sitename" || key == "floorname" || key == "siteid" ||
+        key == "starttime" || key == "androidname") {
+      rec.metadata[key] = std::string(trim(f.substr(colon + 1)));
+    }
+  }
+}
+
+}  // namespace
+
+Recording read_msilc_trace(std::string_view text, const std::string& path) {
+  Recording rec;
+  rec.format = RecordingFormat::msilc;
+  rec.source_path = path;
+  DiagnosticSink sink;
+  SampleStream<Vec3Sample> acc("TYPE_ACCELEROMETER", path, sink), gyr("TYPE_GYROSCOPE", path, sink),
+      mag("TYPE_MAGNETIC_FIELD", path, sink);
+  SampleStream<OrientationSample> rot("TYPE_ROTATION_VECTOR", path, sink);
+
+  LineCursor lines(text);
+  std::string_view line;
+  std::string problem;
+  std::size_t records = 0;
+  while (lines.next(line)) {
+    if (line.empty()) continue;
+    if (line.front() == '#') {
+      read_header_metadata(line, rec);
+      continue;
+    }
+    FieldCursor fields(line, '\t');
+    std::string_view ts_field, type;
+    double t_ms = 0.0;
+    if (!fields.next(ts_field) || !fields.next(type)) {
+      if (lines.last_line_unterminated()) {
+        sink.warn(path, lines.line_number(), "truncated last line ignored");
+        continue;
+      }
+      throw InputError(path, lines.line_number(), "expected 'unix_ms<TAB>TYPE<TAB>values'");
+    }
+    if (!type.starts_with("TYPE_")) {
+      throw InputError(path, lines.line_number(), "not a trace record: '" + std::string(line.substr(0, 40)) + "'");
+    }
+    const bool vec3 = type == "TYPE_ACCELEROMETER" || type == "TYPE_GYROSCOPE" || type == "TYPE_MAGNETIC_FIELD";
+    const bool rotation = type == "TYPE_ROTATION_VECTOR";
+    const bool waypoint = type == "TYPE_WAYPOINT";
+    if (!vec3 && !rotation && !waypoint) continue;
+    ++records;
+    const NumberStatus ts_status = parse_number(ts_field, t_ms);
+    if (ts_status != NumberStatus::ok) {
+      throw InputError(path, lines.line_number(), "timestamp: " + describe_number_problem(ts_status, ts_field));
+    }
+    const double t_s = t_ms / 1000.0;
+    std::array<double, 3> v{};
+    bool missing = false;
+    const std::span<double> wanted = waypoint ? std::span<double>(v.data(), 2) : std::span<double>(v);
+    if (!read_number_fields(fields, wanted, type, problem, missing)) {
+      if (missing && lines.last_line_unterminated()) {
+        sink.warn(path, lines.line_number(), "truncated last line ignored");
+        continue;
+      }
+      throw InputError(path, lines.line_number(), problem);
+    }
+    if (vec3) {
+      const Vec3Sample s{t_s, v[0], v[1], v[2]};
+      (type == "TYPE_ACCELEROMETER" ? acc : type == "TYPE_GYROSCOPE" ? gyr : mag).add(s, lines.line_number());
+    } else if (rotation) {
+      const double n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      if (n2 > 1.0 + 1e-3) {
+        throw InputError(path, lines.line_number(), "TYPE_ROTATION_VECTOR is not a unit quaternion part (norm " +
+                                                        std::to_string(std::sqrt(n2)) + " > 1)");
+      }
+      const double w = std::sqrt(std::max(0.0, 1.0 - n2));
+      rot.add(orientation_from_quaternion(t_s, w, v[0], v[1], v[2]), lines.line_number());
+    } else {
+      TruthPoint p;
+      p.t_s = t_s;
+      p.x_m = v[0];
+      p.y_m = v[1];
+      rec.truth.push_back(p);
+    }
+  }
+  if (records == 0) {
+    throw InputError(path, 0, text.empty() ? "file is empty" : "no sensor or waypoint records found");
+  }
+  rec.accel = acc.finish();
+  rec.gyro = gyr.finish();
+  rec.mag = mag.finish();
+  rec.orientation = rot.finish();
+  if (!rec.truth.empty()) rec.truth_frame = TruthFrame::planar_map;
+  rec.warnings = sink.take();
+  finish_recording(rec);
+  return rec;
+}
+
+}  // namespace headway

@@ -1,0 +1,147 @@
+#include "headway/io/text_scan.hpp"
+
+#include <array>
+#include <cstdint>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include "headway/base/diagnostics.hpp"
+
+namespace headway {
+
+std::string read_text_file(const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
+  std::string data;
+  std::array<char, 1 << 16> chunk{};
+  for (;;) {
+    const std::size_t n = std::fread(chunk.data(), 1, chunk.size(), f.get());
+    data.append(chunk.data(), n);
+    if (n < chunk.size()) break;
+  }
+  if (std::ferror(f.get())) throw InputError(path, 0, "read error");
+  return data;
+}
+
+bool LineCursor::next(std::string_view& line) {
+  if (pos_ >= text_.size()) return false;
+  const char* begin = text_.data() + pos_;
+  const std::size_t remaining = text_.size() - pos_;
+  const void* nl = std::memchr(begin, '\n', remaining);
+  std::size_t len;
+  if (nl) {
+    len = static_cast<std::size_t>(static_cast<const char*>(nl) - begin);
+    pos_ += len + 1;
+    unterminated_ = false;
+  } else {
+    len = remaining;
+    pos_ = text_.size();
+    unterminated_ = true;
+  }
+  if (len > 0 && begin[len - 1] == '\r') --len;
+  line = std::string_view(begin, len);
+  ++line_number_;
+  return true;
+}
+
+bool FieldCursor::next(std::string_view& field) {
+  if (done_) return false;
+  const std::size_t p = rest_.find(sep_);
+  if (p == std::string_view::npos) {
+    field = rest_;
+    done_ = true;
+  } else {
+    field = rest_.substr(0, p);
+    rest_.remove_prefix(p + 1);
+  }
+  return true;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '"')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '"' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+std::string to_lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+namespace {
+
+// Clinger's fast path: "[-]digits[.digits]" with at most 15 significant digits is an exact integer
+// divided by an exact power of ten, so one correctly rounded division gives the correctly rounded
+// result, the same as from_chars. Anything else (exponents, long mantissas) takes from_chars.
+bool parse_simple_decimal(std::string_view s, char point, double& out) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) negative = s[i++] == '-';
+  std::uint64_t mantissa = 0;
+  int digits = 0, fraction_digits = 0;
+  bool any = false, seen_point = false;
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c >= '0' && c <= '9') {
+      any = true;
+      if (mantissa == 0 && c == '0' && !seen_point) continue;  // leading zeros
+      if (++digits > 15) return false;
+      mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+      if (seen_point) ++fraction_digits;
+    } else if (c == point && !seen_point) {
+      seen_point = true;
+    } else {
+      return false;
+    }
+  }
+  if (!any) return false;
+  const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];
+  out = negative ? -v : v;
+  return true;
+}
+
+}  // namespace
+
+NumberStatus parse_number(std::string_view text, double& out, bool decimal_comma) {
+  std::string_view s = trim(text);
+  if (s.empty()) return NumberStatus::empty;
+  if (parse_simple_decimal(s, '.', out)) return NumberStatus::ok;
+  if (decimal_comma && parse_simple_decimal(s, ',', out)) return NumberStatus::ok;
+  std::array<char, 64> buf{};
+  if (decimal_comma && s.find(',') != std::string_view::npos) {
+    if (s.size() >= buf.size()) return NumberStatus::invalid;
+    for (std::size_t i = 0; i < s.size(); ++i) buf[i] = s[i] == ',' ? '.' : s[i];
+    s = std::string_view(buf.data(), s.size());
+  }
+  const char* first = s.data();
+  if (*first == '+') ++first;  // from_chars does not accept a leading plus
+  const char* last = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(first, last, out);
+  if (ec != std::errc() || ptr != last) {
+    if (ec == std::errc::result_out_of_range) return NumberStatus::not_finite;
+    return NumberStatus::invalid;
+  }
+  if (!std::isfinite(out)) return NumberStatus::not_finite;
+  return NumberStatus::ok;
+}
+
+std::string describe_number_problem(NumberStatus status, std::string_view text) {
+  const std::string shown(trim(text).substr(0, 40));
+  switch (status) {
+    case NumberStatus::ok: return "ok";
+    case NumberStatus::empty: return "empty field where a number is expected";
+    case NumberStatus::invalid: return "not a number: '" + shown + "'";
+    case NumberStatus::not_finite: return "value is not finite (NaN or Inf): '" + shown + "'";
+  }
+  return "bad number";
+}
+
+}  // namespace headway

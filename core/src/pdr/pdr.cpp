@@ -1,0 +1,99 @@
+#include "headway/pdr/pdr.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "headway/base/angles.hpp"
+
+namespace headway {
+
+double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k) {
+  return k * std::pow(std::max(0.0, a_max_mps2 - a_min_mps2), 0.25);
+}
+
+Track dead_reckon(const std::vector<Step>& steps, const std::vector<double>& heading_deg, double x0_m, double y0_m) {
+  Track t;
+  t.x_m.resize(steps.size());
+  t.y_m.resize(steps.size());
+  double x = x0_m, y = y0_m;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (steps[i].integrated) {
+      x += steps[i].length_m * std::sin(deg_to_rad(heading_deg[i]));
+      y += steps[i].length_m * std::cos(deg_to_rad(heading_deg[i]));
+    }
+    t.x_m[i] = x;
+    t.y_m[i] = y;
+  }
+  return t;
+}
+
+PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
+  DiagnosticSink sink;
+  PdrResult r;
+  const ImuGrid grid = make_imu_grid(rec, sink);
+  const Attitude att = estimate_attitude(grid, o.gravity_window_s);
+
+  r.heading_source = o.heading_source.value_or(rec.orientation.empty() ? HeadingSource::fused : HeadingSource::device);
+  std::vector<double> heading;
+  if (r.heading_source == HeadingSource::device) {
+    if (rec.orientation.empty()) {
+      throw InputError(rec.source_path, 0, "heading source 'device' needs the phone's orientation, which this log lacks "
+                                           "(use --heading-source compass or fused)");
+    }
+    heading = interpolate_yaw_deg(rec.orientation, grid.t_s);
+  } else {
+    if (!grid.has_mag) {
+      throw InputError(rec.source_path, 0, std::string("missing sensor: heading source '") + to_string(r.heading_source) +
+                                               "' needs the magnetometer, which this log lacks");
+    }
+    heading = compass_heading_deg(grid, att);
+    if (r.heading_source == HeadingSource::fused) {
+      heading = fused_heading_deg(heading, att.yaw_rate_cw_dps, grid.rate_hz, o.fusion_weight);
+    }
+  }
+  if (o.declination_deg != 0.0) {
+    for (double& h : heading) h = wrap360(h + o.declination_deg);
+  }
+
+  StepDetection det = detect_steps(att.acc_dynamic_mps2, grid.rate_hz, o.detection);
+
+  // Cumulative clockwise yaw (degrees) by the trapezoidal rule, for SGyr over each step.
+  std::vector<double> yaw_cum(grid.t_s.size(), 0.0);
+  for (std::size_t i = 1; i < yaw_cum.size(); ++i) {
+    yaw_cum[i] = yaw_cum[i - 1] + 0.5 * (att.yaw_rate_cw_dps[i] + att.yaw_rate_cw_dps[i - 1]) / grid.rate_hz;
+  }
+
+  r.start_time_s = o.start_time_s.value_or(rec.truth.empty() ? grid.t_s.front() : rec.truth.front().t_s);
+  r.start_x_m = o.start_x_m.value_or(rec.truth.empty() ? 0.0 : rec.truth.front().x_m);
+  r.start_y_m = o.start_y_m.value_or(rec.truth.empty() ? 0.0 : rec.truth.front().y_m);
+
+  r.steps.reserve(det.steps.size());
+  for (const DetectedStep& d : det.steps) {
+    Step s;
+    s.t_start_s = grid.t_s[d.i_start];
+    s.t_peak_s = grid.t_s[d.i_peak];
+    s.t_s = grid.t_s[d.i_end];
+    s.a_max_mps2 = d.a_max_mps2;
+    s.a_min_mps2 = d.a_min_mps2;
+    s.length_m = weinberg_length_m(d.a_max_mps2, d.a_min_mps2, o.step_k);
+    const std::array<double, 3> h{heading[d.i_start], heading[d.i_peak], heading[d.i_end]};
+    s.heading_raw_deg = circular_mean(h);
+    if (std::isnan(s.heading_raw_deg)) s.heading_raw_deg = heading[d.i_peak];
+    s.gyro_z_sum_deg = yaw_cum[d.i_end] - yaw_cum[d.i_start];
+    s.gyro_yaw_deg = (yaw_cum[d.i_start] + yaw_cum[d.i_peak] + yaw_cum[d.i_end]) / 3.0;
+    s.integrated = s.t_s > r.start_time_s;
+    r.steps.push_back(s);
+  }
+  if (r.steps.empty()) sink.warn(rec.source_path, 0, "no steps detected");
+
+  r.series.rate_hz = grid.rate_hz;
+  r.series.t_s = grid.t_s;
+  r.series.acc_dynamic_mps2 = att.acc_dynamic_mps2;
+  r.series.acc_filtered_mps2 = std::move(det.filtered_mps2);
+  r.series.heading_deg = std::move(heading);
+  r.series.yaw_rate_cw_dps = att.yaw_rate_cw_dps;
+  r.warnings = sink.take();
+  return r;
+}
+
+}  // namespace headway

@@ -1,0 +1,182 @@
+#include "headway/pipeline/project.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "headway/base/diagnostics.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/io/text_scan.hpp"
+
+namespace headway {
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string project_to_json(const Project& p) {
+  json j;
+  j["format"] = "headway-project";
+  j["version"] = 1;
+  j["recording"] = {{"path", p.recording_path}};
+  if (p.format) j["recording"]["format"] = to_string(*p.format);
+  j["plan"] = p.plan ? json::parse(plan_to_json(*p.plan)) : json();
+  j["directions_deg"] = p.directions_deg ? json(*p.directions_deg) : json();
+  if (p.directions_from_walk) j["directions_from_walk"] = true;
+  j["pdr"] = {{"step_k", p.pdr.step_k},
+              {"heading_source", p.pdr.heading_source ? json(to_string(*p.pdr.heading_source)) : json()},
+              {"declination_deg", p.pdr.declination_deg},
+              {"fusion_weight", p.pdr.fusion_weight},
+              {"start_x_m", p.pdr.start_x_m ? json(*p.pdr.start_x_m) : json()},
+              {"start_y_m", p.pdr.start_y_m ? json(*p.pdr.start_y_m) : json()},
+              {"start_time_s", p.pdr.start_time_s ? json(*p.pdr.start_time_s) : json()}};
+  j["methods"] = {{"turn_threshold_deg", p.methods.turn_threshold_deg}, {"train_steps", p.methods.train_steps},
+                  {"gate_deg", p.methods.gate_deg},                     {"kf_p0", p.methods.kf_p0},
+                  {"kf_q", p.methods.kf_q},                             {"kf_r", p.methods.kf_r}};
+  j["rkhd"] = {{"gyro_propagation", p.robust.gyro_propagation},
+               {"gate_deg", p.robust.gate_deg},
+               {"corridor_sd_deg", p.robust.corridor_sd_deg}};
+  if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
+  j["view"] = p.view;
+  return j.dump(2) + "\n";
+}
+
+nlohmann::json lesson_to_json(const Lesson& l) {
+  json shown = json::array();
+  for (Method m : l.methods_shown) shown.push_back(to_string(m));
+  return {{"title", l.title}, {"text", l.text}, {"methods_shown", shown}};
+}
+
+Lesson lesson_from_json(const json& j, const std::string& path) {
+  if (!j.is_object()) throw InputError(path, 0, "lesson must be an object with a title and a text");
+  Lesson l;
+  for (const char* key : {"title", "text"}) {
+    if (!j.contains(key) || !j[key].is_string() || j[key].get<std::string>().empty()) {
+      throw InputError(path, 0, std::string("lesson.") + key + " must be a non-empty string");
+    }
+  }
+  l.title = j["title"].get<std::string>();
+  l.text = j["text"].get<std::string>();
+  if (j.contains("methods_shown")) {
+    if (!j["methods_shown"].is_array()) throw InputError(path, 0, "lesson.methods_shown must be a list of method names");
+    for (const json& v : j["methods_shown"]) {
+      const std::string name = v.is_string() ? v.get<std::string>() : v.dump();
+      const auto it = std::find_if(std::begin(kMethods), std::end(kMethods), [&](Method m) { return name == to_string(m); });
+      if (it == std::end(kMethods)) {
+        throw InputError(path, 0, "lesson.methods_shown: unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd)");
+      }
+      l.methods_shown.push_back(*it);
+    }
+  }
+  return l;
+}
+
+namespace {
+double number(const json& obj, const char* key, double fallback, const std::string& path) {
+  if (!obj.contains(key) || obj[key].is_null()) return fallback;
+  if (!obj[key].is_number() || !std::isfinite(obj[key].get<double>())) {
+    throw InputError(path, 0, std::string(key) + " must be a finite number");
+  }
+  return obj[key].get<double>();
+}
+std::optional<double> optional_number(const json& obj, const char* key, const std::string& path) {
+  if (!obj.contains(key) || obj[key].is_null()) return std::nullopt;
+  return number(obj, key, 0.0, path);
+}
+}  // namespace
+
+Project project_from_json(const std::string& text, const std::string& path) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", "") != "headway-project") {
+    throw InputError(path, 0, "not a Headway project (\"format\": \"headway-project\" missing)");
+  }
+  Project p;
+  const json rec = j.value("recording", json::object());
+  if (!rec.contains("path") || !rec["path"].is_string() || rec["path"].get<std::string>().empty()) {
+    throw InputError(path, 0, "the project names no recording (recording.path)");
+  }
+  p.recording_path = rec["path"].get<std::string>();
+  if (rec.contains("format") && rec["format"].is_string()) {
+    p.format = parse_recording_format(rec["format"].get<std::string>());
+    if (!p.format) throw InputError(path, 0, "unknown recording format '" + rec["format"].get<std::string>() + "'");
+  }
+  if (j.contains("plan") && !j["plan"].is_null()) p.plan = plan_from_json(j["plan"].dump(), path);
+  if (j.contains("directions_deg") && !j["directions_deg"].is_null()) {
+    std::vector<double> d;
+    for (const json& v : j["directions_deg"]) {
+      if (!v.is_number()) throw InputError(path, 0, "directions_deg must hold numbers");
+      d.push_back(v.get<double>());
+    }
+    p.directions_deg = d;
+  }
+  if (j.contains("directions_from_walk")) {
+    if (!j["directions_from_walk"].is_boolean()) throw InputError(path, 0, "directions_from_walk must be true or false");
+    p.directions_from_walk = j["directions_from_walk"].get<bool>();
+  }
+  const json pdr = j.value("pdr", json::object());
+  p.pdr.step_k = number(pdr, "step_k", p.pdr.step_k, path);
+  if (pdr.contains("heading_source") && pdr["heading_source"].is_string()) {
+    p.pdr.heading_source = parse_heading_source(pdr["heading_source"].get<std::string>());
+    if (!p.pdr.heading_source) throw InputError(path, 0, "unknown heading source");
+  }
+  p.pdr.declination_deg = number(pdr, "declination_deg", 0.0, path);
+  p.pdr.fusion_weight = number(pdr, "fusion_weight", p.pdr.fusion_weight, path);
+  p.pdr.start_x_m = optional_number(pdr, "start_x_m", path);
+  p.pdr.start_y_m = optional_number(pdr, "start_y_m", path);
+  p.pdr.start_time_s = optional_number(pdr, "start_time_s", path);
+  const json m = j.value("methods", json::object());
+  p.methods.turn_threshold_deg = number(m, "turn_threshold_deg", p.methods.turn_threshold_deg, path);
+  const double n = number(m, "train_steps", static_cast<double>(p.methods.train_steps), path);
+  if (n < 1 || n != std::floor(n)) throw InputError(path, 0, "methods.train_steps must be a whole number >= 1");
+  p.methods.train_steps = static_cast<std::size_t>(n);
+  p.methods.gate_deg = number(m, "gate_deg", p.methods.gate_deg, path);
+  p.methods.kf_p0 = number(m, "kf_p0", p.methods.kf_p0, path);
+  p.methods.kf_q = number(m, "kf_q", p.methods.kf_q, path);
+  p.methods.kf_r = number(m, "kf_r", p.methods.kf_r, path);
+  try {
+    validate(p.methods);
+    if (p.directions_deg) validate_directions(*p.directions_deg);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, 0, e.what());
+  }
+  const json rk = j.value("rkhd", json::object());
+  if (rk.contains("gyro_propagation")) {
+    if (!rk["gyro_propagation"].is_boolean()) throw InputError(path, 0, "rkhd.gyro_propagation must be true or false");
+    p.robust.gyro_propagation = rk["gyro_propagation"].get<bool>();
+  }
+  p.robust.gate_deg = number(rk, "gate_deg", p.robust.gate_deg, path);
+  p.robust.corridor_sd_deg = number(rk, "corridor_sd_deg", p.robust.corridor_sd_deg, path);
+  if (!(p.robust.gate_deg > 0.0) || !(p.robust.corridor_sd_deg > 0.0)) {
+    throw InputError(path, 0, "rkhd.gate_deg and rkhd.corridor_sd_deg must be positive");
+  }
+  if (j.contains("lesson") && !j["lesson"].is_null()) p.lesson = lesson_from_json(j["lesson"], path);
+  if (j.contains("view") && j["view"].is_object()) p.view = j["view"];
+  return p;
+}
+
+Project read_project(const std::string& path) { return project_from_json(read_text_file(path), path); }
+
+void write_project(const std::string& path, const Project& p) { write_file_atomically(path, project_to_json(p)); }
+
+std::string resolve_project_path(const std::string& project_file, const std::string& stored) {
+  const fs::path s(stored);
+  if (s.is_absolute()) return s.string();
+  return (fs::absolute(project_file).parent_path() / s).lexically_normal().string();
+}
+
+AnalysisOptions analysis_options(const Project& p) {
+  AnalysisOptions o;
+  o.pdr = p.pdr;
+  o.methods = p.methods;
+  o.robust = p.robust;
+  o.directions_deg = p.directions_deg;
+  o.directions_from_walk = p.directions_from_walk;
+  o.plan = p.plan;
+  return o;
+}
+
+}  // namespace headway

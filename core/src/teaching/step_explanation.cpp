@@ -1,0 +1,126 @@
+#include "headway/teaching/step_explanation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "headway/base/angles.hpp"
+
+namespace headway {
+namespace {
+
+StepDetectionExplained explain_detection(const Analysis& a, const Step& s) {
+  StepDetectionExplained d;
+  d.t_start_s = s.t_start_s;
+  d.t_peak_s = s.t_peak_s;
+  d.t_end_s = s.t_s;
+  d.a_max_mps2 = s.a_max_mps2;
+  d.a_min_mps2 = s.a_min_mps2;
+  d.length_m = s.length_m;
+  d.weinberg_k = a.pdr_options.step_k;
+  const std::vector<double>& t = a.pdr().series.t_s;
+  if (!t.empty()) {
+    const double span = std::max(0.2, s.t_s - s.t_start_s);  // a step's worth of context on each side
+    const auto first = std::lower_bound(t.begin(), t.end(), s.t_start_s - 0.5 * span);
+    const auto last = std::upper_bound(t.begin(), t.end(), s.t_s + 0.5 * span);
+    d.window_first = static_cast<std::size_t>(first - t.begin());
+    d.window_last = static_cast<std::size_t>(std::max(first, last - 1) - t.begin());
+    d.window_last = std::min(d.window_last, t.size() - 1);
+  }
+  return d;
+}
+
+}  // namespace
+
+StepExplanation explain_step(const Analysis& a, std::size_t step) {
+  const std::vector<Step>& steps = a.pdr().steps;
+  if (step >= steps.size()) {
+    throw std::out_of_range("step " + std::to_string(step) + " is not a step of the analysis (" +
+                            std::to_string(steps.size()) + " steps)");
+  }
+  const Step& s = steps[step];
+  StepExplanation e;
+  e.step = step;
+  e.step_count = steps.size();
+  e.raw_heading_deg = s.heading_raw_deg;
+  e.detection = explain_detection(a, s);
+
+  if (!a.methods) {
+    MethodAtStep raw;
+    raw.heading_deg = wrap360(s.heading_raw_deg);
+    raw.x_m = a.raw_track.x_m[step];
+    raw.y_m = a.raw_track.y_m[step];
+    e.methods[0] = raw;  // OHD: the raw heading is all there is without directions
+    return e;
+  }
+  const HeadingMethodsResult& r = *a.methods;
+  TurnTestExplained turn;
+  turn.gyro_sum_deg = s.gyro_z_sum_deg;
+  turn.threshold_deg = a.method_options.turn_threshold_deg;
+  turn.above_threshold = std::abs(s.gyro_z_sum_deg) > turn.threshold_deg;
+  if (step > 0) {
+    turn.previous_gyro_sum_deg = steps[step - 1].gyro_z_sum_deg;
+    turn.same_sign = s.gyro_z_sum_deg * *turn.previous_gyro_sum_deg > 0.0;
+  }
+  turn.turning = r.turning[step];
+  e.turn = turn;
+
+  if (r.segment[step] >= 0) {
+    const auto index = static_cast<std::size_t>(r.segment[step]);
+    const StraightSegment& seg = r.segments[index];
+    SegmentExplained se;
+    se.index = index;
+    se.first_step = seg.first_step;
+    se.last_step = seg.last_step;
+    se.training_steps = seg.training_steps;
+    se.train_steps_wanted = a.method_options.train_steps;
+    const auto it = std::find(seg.training_steps.begin(), seg.training_steps.end(), step);
+    if (it != seg.training_steps.end()) se.training_position = static_cast<std::size_t>(it - seg.training_steps.begin()) + 1;
+    se.trained = seg.mean_heading_deg.has_value();
+    se.mean_heading_deg = seg.mean_heading_deg;
+    se.direction_deg = seg.direction_deg;
+    if (seg.mean_heading_deg && seg.direction_deg) se.mismatch_deg = std::abs(angle_diff(*seg.direction_deg, *seg.mean_heading_deg));
+    se.gate_deg = a.method_options.gate_deg;
+    se.fitted = seg.fitted;
+    se.lhd = seg.lhd;
+    se.khd = seg.khd;
+    e.segment = se;
+    e.ghd_direction_deg = r.ghd_deg[step];
+    for (const KalmanTraceRow& row : r.kf_trace) {
+      if (row.step == step) e.kalman_update = row;
+    }
+  }
+  for (Method m : kMethods) {
+    const MethodResult& mr = a.result(m);
+    if (mr.heading_deg.size() != steps.size()) continue;
+    MethodAtStep at;
+    at.heading_deg = mr.heading_deg[step];
+    at.x_m = mr.track.x_m[step];
+    at.y_m = mr.track.y_m[step];
+    if (m == Method::lhd) at.delta_deg = r.lhd_delta_deg[step];
+    if (m == Method::khd) at.delta_deg = r.khd_delta_deg[step];
+    if (m == Method::rkhd && a.robust) at.delta_deg = a.robust->delta_deg[step];
+    e.methods[static_cast<std::size_t>(m)] = at;
+  }
+  if (a.robust) {
+    RobustAtStep rb;
+    rb.turning = a.robust->turning[step];
+    rb.measured = a.robust->measured[step];
+    rb.predicted_sd_deg = a.robust->predicted_sd_deg[step];
+    rb.support_sd_deg = a.robust_options.support_sd_deg;
+    e.robust = rb;
+  }
+  return e;
+}
+
+int step_at_time(const PdrResult& pdr, double t_s) {
+  if (pdr.steps.empty()) return -1;
+  const auto it = std::lower_bound(pdr.steps.begin(), pdr.steps.end(), t_s,
+                                   [](const Step& s, double t) { return s.t_s < t; });
+  if (it == pdr.steps.end()) return static_cast<int>(pdr.steps.size()) - 1;
+  return static_cast<int>(it - pdr.steps.begin());
+}
+
+}  // namespace headway
