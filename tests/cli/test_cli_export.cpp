@@ -84,7 +84,10 @@ TEST(CliBatch, SharedRecordingsSampleDataAndABrokenFile) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir dir;
   const std::string broken = write_file(dir.file("broken.txt"), "ACCE;0.01;100;0;0;9.8;3\nACCE;0.02;100.02;x;0;9.8;3\n");
-  const Result r = run_cli("batch " + data + " " + kSamples + " " + broken + " --out " + dir.file("out"));
+  // The three recordings at the top of the shared folder (its bench/ set is evaluate's), the sample
+  // walks and one broken file.
+  const std::string shared = data + "/ipin2023-t3 " + data + "/msilc2020-site1-f1 " + data + "/phyphox-hallway-loop";
+  const Result r = run_cli("batch " + shared + " " + kSamples + " " + broken + " --out " + dir.file("out"));
   EXPECT_EQ(r.status, 1) << r.output;  // not all succeeded
   EXPECT_NE(r.output.find("broken.txt:2: error"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("9 of 10 recordings succeeded"), std::string::npos) << r.output;
