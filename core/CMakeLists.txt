@@ -14,6 +14,7 @@ add_library(headway_core STATIC
   src/io/read_csv_folders.cpp
   src/io/read_plain_csv.cpp
   src/io/read_recording.cpp
+  src/io/find_recordings.cpp
   src/io/file_output.cpp
   src/pdr/signal.cpp
   src/pdr/imu_grid.cpp
@@ -34,6 +35,11 @@ add_library(headway_core STATIC
   src/pipeline/project.cpp
   src/pipeline/trajectory_io.cpp
   src/evaluation/paper_reproduction.cpp
+  src/evaluation/walk_manifest.cpp
+  src/evaluation/set_statistics.cpp
+  src/evaluation/walk_set.cpp
+  src/evaluation/set_summary.cpp
+  src/evaluation/set_tables.cpp
   src/teaching/step_explanation.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -13,6 +13,10 @@ add_library(headway_widgets STATIC
   src/playback_bar.cpp
   src/step_explanation_html.cpp
   src/pipeline_panel.cpp
+  src/walk_set_plots.cpp
+  src/walk_set_report.cpp
+  src/walk_set_panel.cpp
+  include/headway/widgets/walk_set_panel.hpp
   include/headway/widgets/analysis_plots.hpp
   include/headway/widgets/map_view.hpp
   include/headway/widgets/corridor_table.hpp
@@ -23,5 +27,5 @@ add_library(headway_widgets STATIC
 set_target_properties(headway_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(headway_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(headway_widgets
-  PUBLIC headway_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
+  PUBLIC headway_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::Svg Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6
   PRIVATE headway_warnings)

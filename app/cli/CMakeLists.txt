@@ -10,6 +10,8 @@ add_executable(headway-cli
   command_batch.cpp
   command_new_project.cpp
   command_calibrate.cpp
+  command_evaluate.cpp
+  floor_image.cpp
   method_options.cpp
   output_files.cpp
   run_request.cpp

@@ -14,6 +14,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "headway/io/file_output.hpp"
+#include "headway/io/find_recordings.hpp"
 #include "headway/plan/plan.hpp"
 #include "headway/io/read_recording.hpp"
 #include "method_options.hpp"
@@ -32,36 +33,6 @@ struct Job {
   double distance_m = 0.0;
   std::array<std::optional<ErrorStats>, kMethodCount> errors;
 };
-
-bool is_recording(const fs::path& p) {
-  try {
-    detect_recording_format(p.string());
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
-}
-
-// Recordings in a folder, depth first, sorted: a recording folder (phyphox, Sensor Logger) is taken
-// whole; other files are taken when their format is recognised.
-void collect(const fs::path& dir, int depth, std::vector<std::string>& out) {
-  std::vector<fs::path> entries;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().filename().string().starts_with(".")) continue;
-    entries.push_back(e.path());
-  }
-  std::sort(entries.begin(), entries.end());
-  for (const fs::path& e : entries) {
-    if (fs::is_directory(e)) {
-      if (is_recording(e)) out.push_back(e.string());
-      else if (depth < 3) collect(e, depth + 1, out);
-    } else {
-      const std::string ext = e.extension().string();
-      if (ext == ".json" || ext == ".png" || ext == ".md" || ext == ".geojson" || ext == ".tum") continue;
-      if (is_recording(e)) out.push_back(e.string());
-    }
-  }
-}
 
 std::string job_name(const std::string& path, const fs::path& base) {
   std::string rel = base.empty() ? fs::path(path).filename().string() : fs::relative(path, base).string();
@@ -103,8 +74,7 @@ int command_batch(const std::vector<std::string>& args) {
   for (const std::string& arg : a.positional()) {
     std::vector<std::pair<std::string, std::string>> found;  // path, name
     if (fs::is_directory(arg) && !is_recording(arg)) {
-      std::vector<std::string> paths;
-      collect(arg, 0, paths);
+      const std::vector<std::string> paths = find_recordings(arg);
       if (paths.empty()) throw InputError(arg, 0, "no recordings found in this folder");
       for (const auto& p : paths) found.emplace_back(p, job_name(p, fs::path(arg)));
     } else {

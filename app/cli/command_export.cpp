@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "floor_image.hpp"
 #include "headway/io/file_output.hpp"
 #include "headway/pipeline/project.hpp"
 #include "headway/io/read_recording.hpp"
@@ -48,14 +49,6 @@ widgets::ExportOptions export_options(const Arguments& a) {
     o.dpi = static_cast<int>(*d);
   }
   return o;
-}
-
-QImage floor_image(const std::optional<Plan>& plan, const std::string& relative_to_file) {
-  if (!plan || !plan->image || plan->image->path.empty()) return {};
-  const std::string path = resolve_project_path(relative_to_file, plan->image->path);
-  QImage img(QString::fromStdString(path));
-  if (img.isNull()) std::cerr << path << ": warning: cannot read the floor image; the map is drawn without it\n";
-  return img;
 }
 
 }  // namespace
@@ -102,7 +95,7 @@ int command_export(const std::vector<std::string>& args) {
   widgets::PlotContext ctx;
   ctx.title = QString::fromStdString(std::filesystem::path(log).filename().string());
   ctx.plan = options.plan;
-  ctx.floor_image = floor_image(options.plan, plan_file);
+  ctx.floor_image = load_floor_image(options.plan, plan_file);
   const auto figures = widgets::export_figures(an, ctx, QString::fromStdString(*out), eo);
   write_file_atomically(*out + "/report.html", widgets::html_report(an, options, ctx.title, figures).toStdString());
   for (const auto& w : summary["warnings"]) std::cerr << w.get<std::string>() << '\n';

@@ -14,5 +14,6 @@ int command_export(const std::vector<std::string>& args);
 int command_batch(const std::vector<std::string>& args);
 int command_new_project(const std::vector<std::string>& args);
 int command_calibrate(const std::vector<std::string>& args);
+int command_evaluate(const std::vector<std::string>& args);
 
 }  // namespace headway::cli

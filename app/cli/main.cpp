@@ -26,6 +26,8 @@ constexpr const char* kUsage =
     "                          many recordings: per-recording outputs and one table of metrics\n"
     "  new-project LOG [--plan PLAN.json] --out FILE.headway\n"
     "                          a project file for the desktop application\n"
+    "  evaluate SET... --out DIR [run options] [--sweep OPTION=V1,V2,...] [--folds group]\n"
+    "                          every method on a set of walks: tables, a paired bootstrap, cross-validated sweeps\n"
     "  calibrate LOG --out PROFILE.json\n"
     "                          fits the walker's Weinberg K and heading offset on a recording with truth\n";
 }
@@ -46,13 +48,14 @@ int main(int argc, char** argv) {
     if (command == "batch") return headway::cli::command_batch(args);
     if (command == "new-project") return headway::cli::command_new_project(args);
     if (command == "calibrate") return headway::cli::command_calibrate(args);
-    if (command == "plan-image" || command == "export") {
+    if (command == "plan-image" || command == "export" || command == "evaluate") {
       // Qt draws offscreen when there is no display: no X server or Xvfb is needed.
       if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM") && !qEnvironmentVariableIsSet("DISPLAY") &&
           !qEnvironmentVariableIsSet("WAYLAND_DISPLAY")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
       }
       QApplication app(argc, argv);
+      if (command == "evaluate") return headway::cli::command_evaluate(args);
       return command == "export" ? headway::cli::command_export(args) : headway::cli::command_plan_image(args);
     }
     std::cerr << "headway-cli: unknown command '" << command << "'\n" << kUsage;

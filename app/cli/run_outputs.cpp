@@ -77,7 +77,9 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
 std::string run_outcome_line(const Analysis& a, const nlohmann::json& summary) {
   std::string line = std::to_string(a.pdr().steps.size()) + " steps, " +
                      format_fixed(summary["pdr"]["distance_m"].get<double>(), 1) + " m";
-  if (a.methods && !a.recording().truth.empty()) {
+  if (a.methods && !a.recording().truth.empty() && !a.ohd.position_error_m) {
+    line += "; no truth point after the start: no position error";
+  } else if (a.methods && !a.recording().truth.empty()) {
     line += "; mean position error";
     for (Method m : kMethods) line += std::string(" ") + to_string(m) + ' ' + format_fixed(a.result(m).position_error_m->mean, 2);
     line += " m";

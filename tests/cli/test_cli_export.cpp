@@ -99,7 +99,7 @@ TEST(CliBatch, SharedRecordingsSampleDataAndABrokenFile) {
   const std::string md = read_file(dir.file("out/batch.md"));
   EXPECT_NE(md.find("| **mean of 6** |"), std::string::npos) << md;  // the sample walks (and the lesson walk) have plans beside
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/sessi-4th-floor_walk/summary.json")));
-  EXPECT_TRUE(std::filesystem::exists(dir.file("out/ipin2023-t3_IPIN2023_T3_TrainingTrial22_repetition01/steps.csv")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out/IPIN2023_T3_TrainingTrial22_repetition01/steps.csv")));
 }
 
 TEST(CliBatch, AllSucceedingExitsWith0UsingOneWorker) {

@@ -112,7 +112,7 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   const auto s = nlohmann::json::parse(read_file(out.file("summary.json")));
   for (const char* m : {"ohd", "ghd", "lhd", "khd", "rkhd"}) {
     const auto& e = s["methods"][m]["position_error_m"];
-    EXPECT_EQ(e["count"].get<int>(), 12) << m;
+    EXPECT_EQ(e["count"].get<int>(), 11) << m;  // 12 marks; the one the walk starts from is not scored
     EXPECT_LE(e["min"].get<double>(), e["mean"].get<double>());
     EXPECT_LE(e["mean"].get<double>(), e["max"].get<double>());
     EXPECT_LE(e["p75"].get<double>(), e["max"].get<double>());

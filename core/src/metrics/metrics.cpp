@@ -61,7 +61,7 @@ std::vector<double> position_errors_m(const TimedTrack& track, std::span<const T
   std::vector<double> e;
   if (track.t_s.empty()) return e;
   for (const TruthPoint& p : truth) {
-    if (p.t_s < track.t_s.front()) continue;
+    if (p.t_s <= track.t_s.front()) continue;  // the start point: its error is zero by construction
     const auto [x, y] = position_at(track, p.t_s);
     e.push_back(std::hypot(x - p.x_m, y - p.y_m));
   }

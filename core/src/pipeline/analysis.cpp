@@ -43,7 +43,7 @@ void fill(MethodResult& out, const std::vector<double>& heading, const Analysis&
   }
   if (!a.recording().truth.empty()) {
     out.position_errors_m = position_errors_m(timed_track(a.pdr(), out.track), a.recording().truth);
-    out.position_error_m = error_stats(out.position_errors_m);
+    if (!out.position_errors_m.empty()) out.position_error_m = error_stats(out.position_errors_m);
     const auto heading_errors = heading_errors_vs_truth_deg(a.pdr(), a.recording().truth, heading);
     if (!heading_errors.empty()) out.heading_error_vs_truth_deg = error_stats(heading_errors);
   }

@@ -30,7 +30,8 @@ TimedTrack timed_track(const PdrResult& pdr, const Track& track);
 std::pair<double, double> position_at(const TimedTrack& track, double t_s);
 
 /// Euclidean distance between the track, interpolated at each truth point's time, and the truth
-/// point; only truth points at or after the track's start time count.
+/// point; only truth points after the track's start time count (the point the walk starts from
+/// is not scored: its error is zero by construction, and counting it only dilutes the mean).
 std::vector<double> position_errors_m(const TimedTrack& track, std::span<const TruthPoint> truth);
 
 /// Heading errors against the truth's own direction: for each integrated step whose peak lies

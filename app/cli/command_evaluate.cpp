@@ -1,0 +1,386 @@
+// headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N]
+//   [--sweep OPTION=V1,V2,...]... [--folds COLUMN] [--baseline METHOD] [--no-report]
+// Every method on a set of walks (a manifest or a folder): per-walk metrics, per-dataset figures
+// with a paired bootstrap against a baseline, a sweep of any numeric run option with
+// leave-one-group-out cross-validation, and a self-contained HTML report.
+#include <unistd.h>
+
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "headway/evaluation/set_tables.hpp"
+#include "floor_image.hpp"
+#include "headway/io/file_output.hpp"
+#include "headway/io/find_recordings.hpp"
+#include "headway/widgets/analysis_plots.hpp"
+#include "headway/widgets/walk_set_plots.hpp"
+#include "headway/widgets/walk_set_report.hpp"
+#include "method_options.hpp"
+#include "run_outputs.hpp"
+#include "run_request.hpp"
+
+namespace headway::cli {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kUsage =
+    "usage: headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N]\n"
+    "         [--sweep OPTION=V1,V2,...]... [--folds COLUMN] [--baseline METHOD] [--no-report]\n"
+    "  SET                   a walk manifest (CSV: recording, dataset, group, directions_deg, declination_deg,\n"
+    "                        plan, profile, notes) or a folder searched for recordings\n"
+    "  --methods LIST        methods to compare, e.g. ohd,ghd,rkhd (default: all)\n"
+    "  --baseline METHOD     the paired comparison's reference (default ghd)\n"
+    "  --jobs N              walks evaluated in parallel (default: the cores)\n"
+    "  --sweep OPTION=V,...  evaluate every value of a numeric run option (repeat for a grid)\n"
+    "  --folds COLUMN        with --sweep: leave-one-COLUMN-out cross-validation (group, dataset, ...)\n"
+    "  --no-report           skip report.html and the trajectory figures\n";
+
+struct Sweep {
+  std::string option;
+  std::vector<double> values;
+};
+
+Sweep parse_sweep(const std::string& spec, const std::set<std::string>& numeric_options) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
+    throw UsageError("--sweep takes OPTION=V1,V2,..., not '" + spec + "'");
+  }
+  Sweep s;
+  s.option = spec.substr(0, eq);
+  if (!numeric_options.count(s.option)) throw UsageError("--sweep: '" + s.option + "' is not a numeric run option");
+  std::string rest = spec.substr(eq + 1);
+  std::size_t start = 0;
+  while (start <= rest.size()) {
+    const auto comma = rest.find(',', start);
+    const std::string v = rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    s.values.push_back(parse_finite(v, "--sweep " + s.option + " value"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return s;
+}
+
+// The run arguments with `option value` set (an existing occurrence replaced).
+std::vector<std::string> with_option(std::vector<std::string> args, const std::string& option, double value) {
+  const std::string flag = "--" + option;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == flag && i + 1 < args.size()) {
+      args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
+      --i;
+    } else if (args[i].starts_with(flag + "=")) {
+      args.erase(args.begin() + static_cast<long>(i));
+      --i;
+    }
+  }
+  args.push_back(flag);
+  args.push_back(format_fixed(value, 9));
+  return args;
+}
+
+std::vector<Method> parse_methods(const std::string& list) {
+  std::vector<Method> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const auto comma = list.find(',', start);
+    const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    bool found = false;
+    for (Method m : kMethods) {
+      if (name == to_string(m)) {
+        if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+        found = true;
+      }
+    }
+    if (!found) throw UsageError("unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd)");
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::vector<WalkEntry> read_sets(const std::vector<std::string>& sets) {
+  std::vector<WalkEntry> walks;
+  for (const std::string& set : sets) {
+    if (!fs::exists(set)) throw UsageError("no such walk set: " + set);
+    std::vector<WalkEntry> found;
+    if (fs::is_directory(set) && !is_recording(set)) {
+      found = walks_in_folder(set, find_recordings(set));
+      if (found.empty()) throw InputError(set, 0, "no recordings found in this folder");
+    } else {
+      found = read_walk_manifest(set);
+    }
+    walks.insert(walks.end(), found.begin(), found.end());
+  }
+  name_walks(walks);
+  return walks;
+}
+
+std::string failure_line(const WalkEntry& w, const std::string& error) {
+  if (w.line > 0) {
+    return fs::path(w.source).filename().string() + ":" + std::to_string(w.line) + ": error: " + w.recording + ": " + error;
+  }
+  return error;
+}
+
+// Each walk's trajectories, drawn on the main thread (Qt's widgets live there) while the workers
+// go on with the other walks.
+struct ThumbnailQueue {
+  struct Item {
+    std::size_t walk = 0;
+    std::shared_ptr<const Analysis> analysis;
+    AnalysisOptions options;
+  };
+  std::mutex lock;
+  std::condition_variable ready;
+  std::deque<Item> items;
+  bool finished = false;
+};
+
+QByteArray trajectory_png(const Analysis& a, const AnalysisOptions& o, const WalkEntry& w) {
+  widgets::TrajectoryPlot plot;
+  widgets::PlotContext ctx;
+  ctx.title = QString::fromStdString(w.name);
+  ctx.plan = o.plan;
+  ctx.floor_image = load_floor_image(o.plan, w.plan.value_or(""));
+  plot.show_analysis(a, ctx);
+  plot.prepare_for_size(480, 380);
+  return widgets::plot_png(plot, 480, 380);
+}
+
+}  // namespace
+
+int command_evaluate(const std::vector<std::string>& all_args) {
+  std::vector<std::string> args, sweep_specs;
+  for (std::size_t i = 0; i < all_args.size(); ++i) {
+    if (all_args[i] == "--sweep") {
+      if (i + 1 >= all_args.size()) throw UsageError("--sweep needs OPTION=V1,V2,...");
+      sweep_specs.push_back(all_args[++i]);
+    } else if (all_args[i].starts_with("--sweep=")) {
+      sweep_specs.push_back(all_args[i].substr(8));
+    } else {
+      args.push_back(all_args[i]);
+    }
+  }
+  std::set<std::string> value_options = run_value_options();
+  value_options.insert({"out", "jobs", "methods", "folds", "baseline"});
+  const Arguments a(args, value_options, {"help", "no-report"});
+  if (a.has("help")) {
+    std::cout << kUsage << kRunOptionsHelp << kMethodOptionsHelp;
+    return 0;
+  }
+  const auto out = a.get("out");
+  if (!out || a.positional().empty()) throw UsageError(std::string("evaluate needs walk sets and --out DIR\n") + kUsage);
+  const std::vector<Method> methods = a.get("methods") ? parse_methods(*a.get("methods")) : std::vector<Method>(std::begin(kMethods), std::end(kMethods));
+  const Method baseline = parse_methods(a.get("baseline").value_or("ghd")).front();
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  if (auto j = a.number("jobs")) {
+    if (*j < 1 || *j != std::floor(*j)) throw UsageError("--jobs must be a whole number >= 1");
+    jobs = static_cast<unsigned>(*j);
+  }
+  // Every run option that takes a number can be swept.
+  std::set<std::string> numeric = run_value_options();
+  for (const char* text : {"format", "heading-source", "start", "plan", "trajectory-format", "profile", "rkhd-gyro", "directions"}) {
+    numeric.erase(text);
+  }
+  std::vector<Sweep> sweeps;
+  for (const std::string& s : sweep_specs) {
+    sweeps.push_back(parse_sweep(s, numeric));
+  }
+  const std::optional<std::string> folds = a.get("folds");
+
+  // Option variants: the command line's, then every grid point of the sweep.
+  // The run options alone, without evaluate's own (run_request knows only run's).
+  std::vector<std::string> run_args;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    const bool own = s == "--out" || s == "--jobs" || s == "--methods" || s == "--folds" || s == "--baseline";
+    if (own) {
+      ++i;
+      continue;
+    }
+    if (s.starts_with("--out=") || s.starts_with("--jobs=") || s.starts_with("--methods=") || s.starts_with("--folds=") ||
+        s.starts_with("--baseline=") || s == "--no-report" || !s.starts_with("--")) {
+      continue;
+    }
+    run_args.push_back(s);
+    if (i + 1 < args.size() && value_options.count(s.substr(2))) run_args.push_back(args[++i]);
+  }
+  auto request = [&](const std::vector<std::string>& ra) { return run_request(Arguments(ra, run_value_options(), {})); };
+  const RunRequest base = request(run_args);
+  std::vector<AnalysisOptions> variants{base.options};
+  std::vector<SweepPoint> grid;
+  if (!sweeps.empty()) {
+    std::vector<std::size_t> index(sweeps.size(), 0);
+    while (true) {
+      SweepPoint p;
+      std::vector<std::string> ra = run_args;
+      for (std::size_t k = 0; k < sweeps.size(); ++k) {
+        const double v = sweeps[k].values[index[k]];
+        p.values.emplace_back(sweeps[k].option, v);
+        ra = with_option(ra, sweeps[k].option, v);
+      }
+      variants.push_back(request(ra).options);
+      grid.push_back(std::move(p));
+      std::size_t k = 0;
+      while (k < sweeps.size() && ++index[k] == sweeps[k].values.size()) index[k++] = 0;
+      if (k == sweeps.size()) break;
+    }
+  }
+  if (folds && grid.empty()) std::cerr << "warning: --folds needs --sweep (there is nothing to choose): ignored\n";
+
+  std::vector<WalkEntry> walks = read_sets(a.positional());
+  const bool report = !a.has("no-report");
+  const bool terminal = ::isatty(STDERR_FILENO);
+  ThumbnailQueue thumbs;
+  WalkSetProgress progress;
+  progress.walk_done = [&](std::size_t done, std::size_t total, const WalkEntry& w) {
+    if (terminal) std::cerr << "\r\033[K[" << done << "/" << total << "] " << w.name << std::flush;
+  };
+  progress.first_variant = [&](std::size_t index, const Analysis& an, const AnalysisOptions& o) {
+    const WalkEntry& w = walks[index];
+    write_run_outputs(an, o, *out + "/walks/" + w.name, {false, w.plan.value_or("")});
+    if (!report) return;
+    const std::lock_guard guard(thumbs.lock);
+    thumbs.items.push_back({index, std::make_shared<const Analysis>(an), o});
+    thumbs.ready.notify_one();
+  };
+  WalkSetResult result;
+  std::thread runner([&] {
+    result = evaluate_walk_set(walks, variants, jobs, progress);
+    const std::lock_guard guard(thumbs.lock);
+    thumbs.finished = true;
+    thumbs.ready.notify_one();
+  });
+  std::vector<QByteArray> walk_pngs(walks.size());
+  std::string thumb_error;
+  while (true) {
+    std::unique_lock guard(thumbs.lock);
+    thumbs.ready.wait(guard, [&] { return thumbs.finished || !thumbs.items.empty(); });
+    if (thumbs.items.empty() && thumbs.finished) break;
+    ThumbnailQueue::Item item = std::move(thumbs.items.front());
+    thumbs.items.pop_front();
+    guard.unlock();
+    try {
+      walk_pngs[item.walk] = trajectory_png(*item.analysis, item.options, walks[item.walk]);
+      write_file_atomically(*out + "/walks/" + walks[item.walk].name + "/trajectories.png", walk_pngs[item.walk].toStdString());
+    } catch (const std::exception& e) {
+      thumb_error = e.what();
+    }
+  }
+  runner.join();
+  if (terminal) std::cerr << "\r\033[K";
+  if (!thumb_error.empty()) std::cerr << "warning: a trajectory figure was not written: " << thumb_error << '\n';
+
+  std::size_t failed = 0;
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    if (result.scores[0][w].ok) continue;
+    ++failed;
+    std::cerr << failure_line(walks[w], result.scores[0][w].error) << '\n';
+  }
+
+  // The tables.
+  fs::create_directories(*out);
+  const std::vector<DatasetFigures> figures = summarise_walk_set(walks, result.scores[0], methods, baseline);
+  write_file_atomically(*out + "/walks.csv", walks_csv(walks, result.scores[0], methods));
+  nlohmann::json summary = summary_json(figures, baseline);
+  std::string command = "headway-cli evaluate";
+  for (const std::string& s : all_args) command += " " + s;
+  summary["command"] = command;
+  summary["walks"] = walks.size();
+  summary["failed"] = failed;
+  std::string md = summary_md(figures, baseline, "Walk set: " + std::to_string(walks.size()) + " walks");
+  std::vector<QByteArray> sweep_pngs;
+  if (!grid.empty()) {
+    std::vector<std::vector<DatasetFigures>> sweep_figures;
+    for (std::size_t v = 1; v < variants.size(); ++v) sweep_figures.push_back(summarise_walk_set(walks, result.scores[v], methods, baseline, 0));
+    write_file_atomically(*out + "/sweep.csv", sweep_csv(grid, sweep_figures));
+    nlohmann::json points = nlohmann::json::array();
+    for (const SweepPoint& p : grid) points.push_back(p.label());
+    summary["sweep"] = {{"points", points}};
+    if (folds) {
+      std::vector<std::string> fold_labels, datasets;
+      for (const WalkEntry& w : walks) {
+        fold_labels.push_back(fold_of(w, *folds));
+        datasets.push_back(w.dataset);
+      }
+      std::vector<MethodCrossValidation> cvs;
+      for (Method m : methods) {
+        std::vector<std::vector<double>> score;
+        for (std::size_t v = 1; v < variants.size(); ++v) {
+          std::vector<double> s;
+          for (const WalkScore& ws : result.scores[v]) s.push_back(ws.ok ? ws.mean_m(m) : std::nan(""));
+          score.push_back(std::move(s));
+        }
+        cvs.push_back({m, leave_one_group_out(score, fold_labels, datasets)});
+      }
+      summary["sweep"]["cross_validation"] = cross_validation_json(grid, walks, cvs, *folds);
+      md += cross_validation_md(grid, walks, cvs, *folds);
+    }
+    md += "## Sweep\n\n| point |";
+    for (Method m : methods) md += std::string(" ") + to_string(m) + " |";
+    md += " dataset |\n| --- |";
+    for (std::size_t k = 0; k < methods.size(); ++k) md += " --- |";
+    md += " --- |\n";
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      for (const DatasetFigures& d : sweep_figures[i]) {
+        md += "| " + grid[i].label() + " |";
+        for (const MethodSetFigures& f : d.methods) md += " " + (f.walks ? format_fixed(f.mean_of_means_m, 2) : std::string("–")) + " |";
+        md += " " + d.dataset + " |\n";
+      }
+    }
+    md += "\n";
+    if (report) {
+      for (std::size_t di = 0; di < sweep_figures.front().size(); ++di) {
+        std::vector<double> x;
+        QStringList labels;
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+          x.push_back(sweeps.size() == 1 ? grid[i].values.front().second : static_cast<double>(i));
+          if (sweeps.size() > 1) labels << QString::fromStdString(grid[i].label());
+        }
+        std::vector<std::vector<double>> y(methods.size(), std::vector<double>(grid.size()));
+        for (std::size_t k = 0; k < methods.size(); ++k) {
+          for (std::size_t i = 0; i < grid.size(); ++i) {
+            const MethodSetFigures& f = sweep_figures[i][di].methods[k];
+            y[k][i] = f.walks ? f.mean_of_means_m : std::nan("");
+          }
+        }
+        widgets::SweepPlot plot;
+        const QString name = QString::fromStdString(sweep_figures.front()[di].dataset);
+        plot.show_sweep(QObject::tr("Sensitivity, %1").arg(name),
+                        sweeps.size() == 1 ? QString::fromStdString(sweeps.front().option) : QObject::tr("grid point"), x, labels,
+                        methods, y);
+        sweep_pngs.push_back(widgets::plot_png(plot, 720, 440));
+        write_file_atomically(*out + "/sweep_" + name.toStdString() + ".png", sweep_pngs.back().toStdString());
+      }
+    }
+  }
+  write_file_atomically(*out + "/summary.json", summary.dump(2) + "\n");
+  write_file_atomically(*out + "/summary.md", md);
+  if (report) {
+    widgets::WalkSetReport r;
+    r.title = QObject::tr("Headway: %1 walks").arg(walks.size());
+    r.provenance = QString::fromStdString(command);
+    r.walks = walks;
+    r.scores = result.scores[0];
+    r.methods = methods;
+    r.figures = figures;
+    r.tables_md = QString::fromStdString(md);
+    r.sweep_pngs = sweep_pngs;
+    r.walk_pngs = walk_pngs;
+    for (const WalkEntry& w : walks) r.walk_links.push_back(QStringLiteral("walks/%1/summary.json").arg(QString::fromStdString(w.name)));
+    const std::vector<widgets::SetFigure> set_figures = widgets::walk_set_figures(r);
+    for (const widgets::SetFigure& f : set_figures) write_file_atomically(*out + "/" + f.name.toStdString() + ".png", f.png.toStdString());
+    write_file_atomically(*out + "/report.html", widgets::walk_set_report_html(r, set_figures).toStdString());
+  }
+  std::cerr << walks.size() - failed << " of " << walks.size() << " walks evaluated";
+  if (!grid.empty()) std::cerr << " under " << grid.size() << " sweep points";
+  std::cerr << " -> " << *out << "/summary.md\n";
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace headway::cli

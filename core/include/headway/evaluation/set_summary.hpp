@@ -1,0 +1,40 @@
+#pragma once
+// The figures of one variant of a walk-set evaluation, per dataset and method: what
+// `headway-cli evaluate` writes to summary.json and summary.md, and the GUI's Set tab shows.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "headway/evaluation/set_statistics.hpp"
+#include "headway/evaluation/walk_set.hpp"
+
+namespace headway {
+
+struct MethodSetFigures {
+  Method method = Method::ohd;
+  std::size_t walks = 0;             ///< walks with a position error
+  double mean_of_means_m = 0.0;      ///< the mean of the walks' mean errors
+  double median_of_means_m = 0.0;    ///< their median
+  double pooled_p75_m = 0.0;         ///< p75 of every reference-point error of the dataset, pooled (the IPIN metric)
+  std::size_t best_on = 0;           ///< walks on which this method has the lowest mean among the methods compared
+  /// Walks on which the method is worse than the better of OHD and GHD by more than 30 % and
+  /// 0.5 m together (the robustness criterion of Headway's own method).
+  std::size_t worse_than_ohd_ghd = 0;
+  /// Paired with the baseline: the mean over walks of (this − baseline) walk mean errors, with a
+  /// 95 % bootstrap interval that resamples whole groups. Absent for the baseline itself.
+  std::optional<MeanInterval> minus_baseline_m;
+  std::vector<double> pooled_errors_m;  ///< every reference-point error (for the CDF)
+};
+
+struct DatasetFigures {
+  std::string dataset;
+  std::size_t walks = 0, failed = 0, without_truth = 0;
+  std::vector<MethodSetFigures> methods;  ///< in the order asked
+};
+
+/// Per dataset (in order of first appearance), then "all" when there are several.
+std::vector<DatasetFigures> summarise_walk_set(const std::vector<WalkEntry>& walks, const std::vector<WalkScore>& scores,
+                                               const std::vector<Method>& methods, Method baseline,
+                                               std::size_t resamples = 10000);
+
+}  // namespace headway

@@ -1,0 +1,69 @@
+#pragma once
+// Evaluating every method on a set of walks, under one or several option variants (a sweep).
+// Each recording is read once; variants that give the same PDR result reuse it (a gate or Kalman
+// sweep reruns only the heading methods).
+#include <array>
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "headway/base/diagnostics.hpp"
+#include "headway/evaluation/walk_manifest.hpp"
+#include "headway/metrics/metrics.hpp"
+#include "headway/pipeline/analysis.hpp"
+
+namespace headway {
+
+/// One method on one walk: its errors at the truth points after the start (the start point is
+/// not scored: its error is zero by construction), their statistics, and the heading error against
+/// the truth's bearing between marks.
+struct WalkMethodScore {
+  std::optional<ErrorStats> position_m;
+  std::vector<double> position_errors_m;
+  std::optional<ErrorStats> heading_vs_truth_deg;
+};
+
+struct WalkScore {
+  bool ok = false;
+  std::string error;                  ///< why the walk failed ("file:line: error: ...")
+  std::size_t steps = 0;
+  double distance_m = 0.0;            ///< the steps' summed length
+  std::size_t truth_points = 0;       ///< scored truth points (after the start)
+  bool has_methods = false;           ///< false without corridor directions
+  std::array<WalkMethodScore, kMethodCount> methods;
+
+  /// The method's mean position error, NaN when it has none.
+  double mean_m(Method m) const;
+};
+
+/// The options of one walk: the row's directions, declination, plan and profile (in that order)
+/// override `base`. Throws InputError when the row's plan or profile cannot be read.
+AnalysisOptions options_for_walk(const WalkEntry& walk, AnalysisOptions base);
+
+/// The scores of one analysis.
+WalkScore score_analysis(const Analysis& a);
+
+struct WalkSetProgress {
+  /// Called after each walk (from a worker thread, one call at a time): walks done, total, the walk.
+  std::function<void(std::size_t done, std::size_t total, const WalkEntry& walk)> walk_done;
+  /// Called with the first variant's analysis of each walk that succeeded, from a worker thread
+  /// (concurrently for different walks): where a caller writes each walk's own outputs. An
+  /// exception thrown here fails the walk.
+  std::function<void(std::size_t walk, const Analysis& a, const AnalysisOptions& o)> first_variant;
+  const std::atomic<bool>* cancel = nullptr;  ///< checked between walks and variants
+};
+
+struct WalkSetResult {
+  std::vector<WalkEntry> walks;
+  std::vector<std::vector<WalkScore>> scores;  ///< [variant][walk]
+  bool cancelled = false;
+};
+
+/// Evaluates every walk under every variant on `jobs` threads. A walk that fails is reported in
+/// its WalkScore (the others still run); never throws for a bad recording.
+WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants,
+                                unsigned jobs, const WalkSetProgress& progress = {});
+
+}  // namespace headway

@@ -1,0 +1,250 @@
+#include "headway/evaluation/set_tables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "headway/io/file_output.hpp"
+
+namespace headway {
+namespace {
+
+std::string csv_text(std::string s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += "\"\"";
+    else if (c != '\n') out += c;
+  }
+  return out + "\"";
+}
+
+std::string md_num(double v, int decimals) { return std::isnan(v) ? std::string("–") : format_fixed(v, decimals); }
+
+std::string signed_num(double v, int decimals) { return (v > 0 ? "+" : "") + format_fixed(v, decimals); }
+
+nlohmann::json number_or_null(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
+
+// The mean of the walks' scores within each dataset, NaN scores skipped.
+std::map<std::string, double> per_dataset_mean(const std::vector<WalkEntry>& walks, const std::vector<double>& score) {
+  std::map<std::string, std::pair<double, double>> acc;
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    if (std::isnan(score[w])) continue;
+    auto& [s, n] = acc[walks[w].dataset];
+    s += score[w];
+    n += 1.0;
+  }
+  std::map<std::string, double> out;
+  for (const auto& [d, sn] : acc) out[d] = sn.first / sn.second;
+  return out;
+}
+
+std::vector<std::string> dataset_order(const std::vector<WalkEntry>& walks) {
+  std::vector<std::string> names;
+  for (const WalkEntry& w : walks) {
+    if (std::find(names.begin(), names.end(), w.dataset) == names.end()) names.push_back(w.dataset);
+  }
+  return names;
+}
+
+}  // namespace
+
+std::string SweepPoint::label() const {
+  std::string s;
+  for (const auto& [name, v] : values) {
+    if (!s.empty()) s += ' ';
+    std::string text = format_fixed(v, 6);
+    while (text.find('.') != std::string::npos && (text.back() == '0' || text.back() == '.')) {
+      const bool dot = text.back() == '.';
+      text.pop_back();
+      if (dot) break;
+    }
+    s += name + "=" + text;
+  }
+  return s;
+}
+
+std::string fold_of(const WalkEntry& w, const std::string& column) {
+  if (column == "group") return w.group;
+  if (column == "dataset") return w.dataset;
+  if (column == "recording") return w.recording;
+  const auto it = w.other_columns.find(column);
+  return it == w.other_columns.end() ? std::string() : it->second;
+}
+
+std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<WalkScore>& scores,
+                      const std::vector<Method>& methods) {
+  std::string csv =
+      "dataset,group,recording,method,steps,distance_m,truth_points,mean_m,p75_m,max_m,rmse_m,heading_error_deg,status\n";
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    const WalkEntry& e = walks[w];
+    const WalkScore& s = scores[w];
+    const std::string head = csv_text(e.dataset) + ',' + csv_text(e.group) + ',' + csv_text(e.recording) + ',';
+    if (!s.ok) {
+      csv += head + ",,,,,,,,,," + csv_text("failed: " + s.error) + '\n';
+      continue;
+    }
+    for (Method m : methods) {
+      const WalkMethodScore& ms = s.methods[static_cast<std::size_t>(m)];
+      csv += head + to_string(m) + ',' + std::to_string(s.steps) + ',' + format_fixed(s.distance_m, 2) + ',' +
+             std::to_string(s.truth_points) + ',';
+      if (ms.position_m) {
+        csv += format_fixed(ms.position_m->mean, 3) + ',' + format_fixed(ms.position_m->p75, 3) + ',' +
+               format_fixed(ms.position_m->max, 3) + ',' + format_fixed(ms.position_m->rmse, 3) + ',';
+      } else {
+        csv += ",,,,";
+      }
+      csv += (ms.heading_vs_truth_deg ? format_fixed(ms.heading_vs_truth_deg->mean, 3) : std::string()) + ',';
+      csv += !s.has_methods ? "no corridor directions" : ms.position_m ? "ok" : "no truth point after the start";
+      csv += '\n';
+    }
+  }
+  return csv;
+}
+
+nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method baseline) {
+  nlohmann::json out = nlohmann::json::object();
+  out["baseline"] = to_string(baseline);
+  out["metric"] = "mean position error at the truth points after the start, per walk; then over walks";
+  nlohmann::json datasets = nlohmann::json::array();
+  for (const DatasetFigures& d : figures) {
+    nlohmann::json j = {{"dataset", d.dataset}, {"walks", d.walks}, {"failed", d.failed}, {"without_truth", d.without_truth}};
+    nlohmann::json methods = nlohmann::json::object();
+    for (const MethodSetFigures& f : d.methods) {
+      nlohmann::json m = {{"walks", f.walks},
+                          {"mean_of_walk_means_m", f.mean_of_means_m},
+                          {"median_of_walk_means_m", f.median_of_means_m},
+                          {"pooled_p75_m", f.pooled_p75_m},
+                          {"reference_points", f.pooled_errors_m.size()},
+                          {"best_on_walks", f.best_on},
+                          {"worse_than_better_of_ohd_ghd", f.worse_than_ohd_ghd}};
+      if (f.walks == 0) m = {{"walks", 0}, {"note", "no walk with a position error"}};
+      if (f.minus_baseline_m) {
+        m["minus_" + std::string(to_string(baseline)) + "_m"] = {{"mean", f.minus_baseline_m->mean},
+                                                                 {"ci95_low", f.minus_baseline_m->low},
+                                                                 {"ci95_high", f.minus_baseline_m->high},
+                                                                 {"resamples", f.minus_baseline_m->resamples},
+                                                                 {"resampled", "groups"}};
+      }
+      methods[to_string(f.method)] = m;
+    }
+    j["methods"] = methods;
+    datasets.push_back(j);
+  }
+  out["datasets"] = datasets;
+  return out;
+}
+
+std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseline, const std::string& title) {
+  const std::string b = to_string(baseline);
+  std::string md = "## " + title + "\n\n";
+  md += "Mean position error at the truth points after the start (m): the mean and median over walks of each "
+        "walk's mean, the p75 of every reference point pooled, the walks on which the method is best, the walks "
+        "on which it is worse than the better of OHD and GHD by more than 30 % and 0.5 m, and the mean paired "
+        "difference to " + b + " with its 95 % bootstrap interval (groups resampled, 10,000 times).\n\n";
+  for (const DatasetFigures& d : figures) {
+    md += "### " + d.dataset + " (" + std::to_string(d.walks) + " walks";
+    if (d.failed) md += ", " + std::to_string(d.failed) + " failed";
+    if (d.without_truth) md += ", " + std::to_string(d.without_truth) + " without truth or directions";
+    md += ")\n\n| method | mean | median | pooled p75 | best on | worse than OHD/GHD | − " + b + " (95 % CI) |\n";
+    md += "| --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const MethodSetFigures& f : d.methods) {
+      if (f.walks == 0) {
+        md += "| " + std::string(to_string(f.method)) + " | no walk with a position error | | | | | |\n";
+        continue;
+      }
+      md += "| " + std::string(to_string(f.method)) + " | " + format_fixed(f.mean_of_means_m, 2) + " | " +
+            format_fixed(f.median_of_means_m, 2) + " | " + format_fixed(f.pooled_p75_m, 2) + " | " +
+            std::to_string(f.best_on) + " | " + std::to_string(f.worse_than_ohd_ghd) + " | ";
+      if (f.minus_baseline_m) {
+        md += signed_num(f.minus_baseline_m->mean, 2) + " (" + signed_num(f.minus_baseline_m->low, 2) + " … " +
+              signed_num(f.minus_baseline_m->high, 2) + ")";
+      } else {
+        md += "baseline";
+      }
+      md += " |\n";
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+std::string sweep_csv(const std::vector<SweepPoint>& grid, const std::vector<std::vector<DatasetFigures>>& figures) {
+  std::string csv;
+  for (const auto& [name, v] : grid.front().values) csv += name + ',';
+  csv += "dataset,method,walks,mean_m,median_m,pooled_p75_m,worse_than_better_of_ohd_ghd\n";
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    std::string head;
+    for (const auto& [name, v] : grid[i].values) head += format_fixed(v, 6) + ',';
+    for (const DatasetFigures& d : figures[i]) {
+      for (const MethodSetFigures& f : d.methods) {
+        csv += head + csv_text(d.dataset) + ',' + to_string(f.method) + ',' + std::to_string(f.walks) + ',';
+        if (f.walks > 0) {
+          csv += format_fixed(f.mean_of_means_m, 4) + ',' + format_fixed(f.median_of_means_m, 4) + ',' +
+                 format_fixed(f.pooled_p75_m, 4) + ',' + std::to_string(f.worse_than_ohd_ghd);
+        } else {
+          csv += ",,,";
+        }
+        csv += '\n';
+      }
+    }
+  }
+  return csv;
+}
+
+nlohmann::json cross_validation_json(const std::vector<SweepPoint>& grid, const std::vector<WalkEntry>& walks,
+                                     const std::vector<MethodCrossValidation>& cvs, const std::string& folds) {
+  nlohmann::json out = {{"folds", folds}, {"criterion", "mean over datasets of the mean of the training walks' mean errors"}};
+  nlohmann::json methods = nlohmann::json::object();
+  for (const MethodCrossValidation& m : cvs) {
+    nlohmann::json j;
+    j["in_sample_best"] = grid[m.cv.in_sample_best].label();
+    nlohmann::json criterion = nlohmann::json::array();
+    for (double c : m.cv.criterion) criterion.push_back(number_or_null(c));
+    j["criterion_per_point"] = criterion;
+    nlohmann::json fold_list = nlohmann::json::array();
+    for (const auto& f : m.cv.folds) fold_list.push_back({{"held_out", f.group}, {"chosen", grid[f.chosen].label()}});
+    j["folds"] = fold_list;
+    const auto cv_means = per_dataset_mean(walks, m.cv.walk_score);
+    const auto in_sample = per_dataset_mean(walks, m.cv.in_sample_walk_score);
+    nlohmann::json per = nlohmann::json::object();
+    for (const auto& [d, v] : cv_means) per[d] = {{"cross_validated_m", v}, {"in_sample_m", number_or_null(in_sample.count(d) ? in_sample.at(d) : NAN)}};
+    j["datasets"] = per;
+    methods[to_string(m.method)] = j;
+  }
+  out["methods"] = methods;
+  return out;
+}
+
+std::string cross_validation_md(const std::vector<SweepPoint>& grid, const std::vector<WalkEntry>& walks,
+                                const std::vector<MethodCrossValidation>& cvs, const std::string& folds) {
+  const std::vector<std::string> datasets = dataset_order(walks);
+  std::string md = "## Cross-validation (leave one " + folds + " out)\n\n";
+  md += "For each " + folds + ", the value with the lowest error on the other " + folds +
+        "s (the mean over datasets of their mean walk error) is scored on the held-out " + folds +
+        "; the cross-validated figure is the mean over walks of those held-out scores. The in-sample figure is the "
+        "best value's on every walk, which flatters it.\n\n| method |";
+  for (const std::string& d : datasets) md += " " + d + " cross-validated | " + d + " in-sample |";
+  md += " in-sample best | chosen per fold |\n| --- |";
+  for (std::size_t k = 0; k < datasets.size(); ++k) md += " --- | --- |";
+  md += " --- | --- |\n";
+  for (const MethodCrossValidation& m : cvs) {
+    const auto cv_means = per_dataset_mean(walks, m.cv.walk_score);
+    const auto in_sample = per_dataset_mean(walks, m.cv.in_sample_walk_score);
+    md += "| " + std::string(to_string(m.method)) + " |";
+    auto cell = [](const std::map<std::string, double>& means, const std::string& d) {
+      const auto it = means.find(d);
+      return it == means.end() ? std::string("–") : md_num(it->second, 2);
+    };
+    for (const std::string& d : datasets) md += " " + cell(cv_means, d) + " | " + cell(in_sample, d) + " |";
+    md += " " + grid[m.cv.in_sample_best].label() + " |";
+    std::map<std::string, int> chosen;
+    for (const auto& f : m.cv.folds) ++chosen[grid[f.chosen].label()];
+    std::string list;
+    for (const auto& [label, n] : chosen) list += (list.empty() ? "" : ", ") + label + " ×" + std::to_string(n);
+    md += " " + list + " |\n";
+  }
+  return md + "\n";
+}
+
+}  // namespace headway

@@ -1,0 +1,106 @@
+#include "headway/evaluation/walk_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "headway/io/read_recording.hpp"
+#include "headway/metrics/walker_calibration.hpp"
+#include "headway/plan/plan.hpp"
+
+namespace headway {
+
+double WalkScore::mean_m(Method m) const {
+  const auto& p = methods[static_cast<std::size_t>(m)].position_m;
+  return p ? p->mean : std::numeric_limits<double>::quiet_NaN();
+}
+
+AnalysisOptions options_for_walk(const WalkEntry& walk, AnalysisOptions o) {
+  if (walk.directions_deg) o.directions_deg = walk.directions_deg;
+  if (walk.declination_deg) o.pdr.declination_deg = *walk.declination_deg;
+  if (walk.plan) o.plan = read_plan(*walk.plan);
+  if (walk.profile) o.pdr = apply_profile(o.pdr, read_profile(*walk.profile));
+  return o;
+}
+
+WalkScore score_analysis(const Analysis& a) {
+  WalkScore s;
+  s.ok = true;
+  for (const Step& st : a.pdr().steps) {
+    if (!st.integrated) continue;
+    ++s.steps;
+    s.distance_m += st.length_m;
+  }
+  s.has_methods = a.methods.has_value();
+  if (!s.has_methods) return s;
+  for (Method m : kMethods) {
+    const MethodResult& r = a.result(m);
+    WalkMethodScore& out = s.methods[static_cast<std::size_t>(m)];
+    out.position_m = r.position_error_m;
+    out.position_errors_m = r.position_errors_m;
+    out.heading_vs_truth_deg = r.heading_error_vs_truth_deg;
+    s.truth_points = std::max(s.truth_points, r.position_errors_m.size());
+  }
+  return s;
+}
+
+namespace {
+
+// One walk under every variant; the PDR result is reused between variants with the same PDR inputs.
+std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, const std::vector<AnalysisOptions>& variants,
+                                     const WalkSetProgress& progress) {
+  std::vector<WalkScore> out(variants.size());
+  try {
+    const Recording recording = read_recording(walk.recording);
+    std::optional<Analysis> previous;
+    AnalysisOptions previous_options;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      if (progress.cancel && progress.cancel->load()) break;
+      const AnalysisOptions o = options_for_walk(walk, variants[v]);
+      Analysis a = previous && same_pdr_inputs(previous_options, o) ? reanalyse(*previous, o) : analyse(recording, o);
+      out[v] = score_analysis(a);
+      if (v == 0 && progress.first_variant) progress.first_variant(index, a, o);
+      previous = std::move(a);
+      previous_options = o;
+    }
+  } catch (const std::exception& e) {
+    for (WalkScore& s : out) {
+      s = WalkScore{};
+      s.error = e.what();
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants, unsigned jobs,
+                                const WalkSetProgress& progress) {
+  WalkSetResult r;
+  r.walks = std::move(walks);
+  r.scores.assign(variants.size(), std::vector<WalkScore>(r.walks.size()));
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex lock;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < r.walks.size(); i = next++) {
+      if (progress.cancel && progress.cancel->load()) return;
+      std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress);
+      const std::lock_guard guard(lock);
+      for (std::size_t v = 0; v < variants.size(); ++v) r.scores[v][i] = std::move(s[v]);
+      ++done;
+      if (progress.walk_done) progress.walk_done(done, r.walks.size(), r.walks[i]);
+    }
+  };
+  const std::size_t threads_n = std::clamp<std::size_t>(jobs, 1, std::max<std::size_t>(1, r.walks.size()));
+  std::vector<std::thread> threads;
+  for (std::size_t t = 1; t < threads_n; ++t) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  r.cancelled = progress.cancel && progress.cancel->load();
+  return r;
+}
+
+}  // namespace headway

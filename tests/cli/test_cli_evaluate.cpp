@@ -1,0 +1,151 @@
+// headway-cli evaluate end to end: a manifest of sample walks, a sweep with cross-validation, bad
+// rows and usage errors, and the real benchmark set.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using headway::test::read_file;
+using headway::test::TempDir;
+using headway::test::write_file;
+
+namespace {
+using headway::test::run_cli;
+const std::string kSamples = std::string(HEADWAY_SOURCE_DIR) + "/sample_data";
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// Five simulated walks in three groups, with their plans.
+std::string sample_manifest(const TempDir& dir) {
+  std::string m = "recording,dataset,group,plan,notes\n";
+  for (const char* w : {"sessi-4th-floor", "rectangle-3rd-floor", "b-to-c-5th-floor", "c-to-b-5th-floor", "circle-at-corner"}) {
+    const std::string name(w);
+    const std::string group = name.find("5th") != std::string::npos ? "5th" : name.find("3rd") != std::string::npos || name == "circle-at-corner" ? "3rd" : "4th";
+    m += kSamples + "/" + name + "/walk.txt,simulated," + group + "," + kSamples + "/" + name + "/plan.json,\"" + name + ", simulated\"\n";
+  }
+  return write_file(dir.file("walks.csv"), m);
+}
+}  // namespace
+
+TEST(CliEvaluate, AManifestOfSampleWalksEndToEnd) {
+  TempDir dir;
+  const std::string out = dir.file("out");
+  const auto r = run_cli("evaluate " + sample_manifest(dir) + " --out " + out + " --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("5 of 5 walks evaluated"), std::string::npos) << r.output;
+  const auto rows = lines_of(read_file(out + "/walks.csv"));
+  ASSERT_EQ(rows.size(), 1u + 5u * 5u);
+  EXPECT_EQ(rows[0].rfind("dataset,group,recording,method,steps,distance_m,truth_points,mean_m,p75_m,max_m,rmse_m,heading_error_deg", 0), 0u);
+  const auto summary = nlohmann::json::parse(read_file(out + "/summary.json"));
+  ASSERT_EQ(summary["datasets"].size(), 1u);
+  const auto& ds = summary["datasets"][0];
+  EXPECT_EQ(ds["dataset"], "simulated");
+  EXPECT_EQ(ds["walks"], 5);
+  // The mean of the walks' means agrees with walks.csv.
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& row : rows) {
+    if (row.find(",khd,") == std::string::npos) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(row);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    sum += std::stod(cells[7]);
+    ++n;
+  }
+  ASSERT_EQ(n, 5);
+  EXPECT_NEAR(ds["methods"]["khd"]["mean_of_walk_means_m"].get<double>(), sum / n, 1e-3);
+  EXPECT_TRUE(ds["methods"]["khd"].contains("minus_ghd_m"));
+  EXPECT_FALSE(ds["methods"]["ghd"].contains("minus_ghd_m"));
+  const auto& ci = ds["methods"]["ohd"]["minus_ghd_m"];
+  EXPECT_LE(ci["ci95_low"].get<double>(), ci["mean"].get<double>());
+  EXPECT_GE(ci["ci95_high"].get<double>(), ci["mean"].get<double>());
+  EXPECT_GT(ci["mean"].get<double>(), 0.0);  // the raw heading drifts on the simulated walks: GHD is better
+  const std::string md = read_file(out + "/summary.md");
+  EXPECT_NE(md.find("| khd |"), std::string::npos) << md;
+  const std::string html = read_file(out + "/report.html");
+  EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_NE(html.find("<table>"), std::string::npos);
+  for (const char* w : {"simulated_walk", "simulated_walk_2"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/walks/" + w + "/summary.json")) << w;
+    EXPECT_TRUE(std::filesystem::exists(out + "/walks/" + w + "/trajectories.png")) << w;
+  }
+}
+
+TEST(CliEvaluate, ASweepWithFoldsIsCrossValidated) {
+  TempDir dir;
+  const std::string out = dir.file("out");
+  const auto r = run_cli("evaluate " + sample_manifest(dir) + " --out " + out +
+                         " --jobs 2 --methods ohd,ghd,khd --sweep gate=5,15,40 --folds group --no-report");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto sweep = lines_of(read_file(out + "/sweep.csv"));
+  ASSERT_EQ(sweep.size(), 1u + 3u * 3u);  // 3 values x 1 dataset x 3 methods
+  EXPECT_EQ(sweep[0].rfind("gate,dataset,method,walks,mean_m", 0), 0u) << sweep[0];
+  const auto summary = nlohmann::json::parse(read_file(out + "/summary.json"));
+  const auto& cv = summary["sweep"]["cross_validation"];
+  EXPECT_EQ(cv["folds"], "group");
+  ASSERT_EQ(cv["methods"]["khd"]["folds"].size(), 3u);  // 4th, 3rd, 5th
+  EXPECT_TRUE(cv["methods"]["khd"]["datasets"]["simulated"].contains("cross_validated_m"));
+  const std::string md = read_file(out + "/summary.md");
+  EXPECT_NE(md.find("Cross-validation (leave one group out)"), std::string::npos) << md;
+  EXPECT_FALSE(std::filesystem::exists(out + "/report.html"));
+}
+
+TEST(CliEvaluate, ABadRowIsReportedByItsLineAndTheOthersRun) {
+  TempDir dir;
+  const std::string broken = write_file(dir.file("broken.txt"), "ACCE;0.01;100;0;0;9.8;3\nACCE;0.02;100.02;x;0;9.8;3\n");
+  const std::string manifest = write_file(dir.file("walks.csv"), "recording,group,plan\n" + kSamples +
+                                                                     "/sessi-4th-floor/walk.txt,a," + kSamples +
+                                                                     "/sessi-4th-floor/plan.json\nmissing.txt,b,\n" + broken + ",c,\n");
+  const auto r = run_cli("evaluate " + manifest + " --out " + dir.file("out") + " --no-report");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("walks.csv:3: error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("walks.csv:4: error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("broken.txt:2: error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 of 3 walks evaluated"), std::string::npos) << r.output;
+  const std::string csv = read_file(dir.file("out/walks.csv"));
+  EXPECT_NE(csv.find("sessi-4th-floor/walk.txt,ghd,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("failed:"), std::string::npos) << csv;
+}
+
+TEST(CliEvaluate, UsageErrorsExitWith2) {
+  TempDir dir;
+  const std::string no_column = write_file(dir.file("a.csv"), "path,group\nx.txt,g\n");
+  EXPECT_EQ(run_cli("evaluate " + no_column + " --out " + dir.file("o")).status, 2);
+  const std::string manifest = sample_manifest(dir);
+  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --methods ohd,xyz").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep gate").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep nosuch=1,2").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep gate=5,x").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep format=1").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + dir.file("nonexistent.csv") + " --out " + dir.file("o")).status, 2);
+  EXPECT_EQ(run_cli("evaluate " + manifest).status, 2);
+}
+
+TEST(CliEvaluate, TheBenchmarkSet) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string out = dir.file("out");
+  const auto r = run_cli("evaluate " + data + "/bench/walks.csv --out " + out + " --jobs 2 --no-report");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("30 of 30 walks evaluated"), std::string::npos) << r.output;
+  const auto summary = nlohmann::json::parse(read_file(out + "/summary.json"));
+  ASSERT_EQ(summary["datasets"].size(), 3u);  // two datasets and "all"
+  EXPECT_EQ(summary["datasets"][0]["dataset"], "ipin2023-t3");
+  EXPECT_EQ(summary["datasets"][0]["walks"], 11);
+  EXPECT_EQ(summary["datasets"][1]["dataset"], "msilc2020");
+  EXPECT_EQ(summary["datasets"][1]["walks"], 19);
+  for (int d = 0; d < 2; ++d) {
+    for (const char* m : {"ohd", "ghd", "lhd", "khd", "rkhd"}) {
+      const double mean = summary["datasets"][d]["methods"][m]["mean_of_walk_means_m"].get<double>();
+      EXPECT_GT(mean, 0.3) << m;  // real walks: no method is perfect
+      EXPECT_LT(mean, 15.0) << m;
+    }
+  }
+}

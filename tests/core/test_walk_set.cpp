@@ -1,0 +1,190 @@
+// The walk-set evaluation's numerics: the manifest, the group bootstrap, leave-one-group-out
+// cross-validation, the CDF and the pooled p75, on small cases whose answer is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "headway/base/diagnostics.hpp"
+#include "headway/evaluation/set_statistics.hpp"
+#include "headway/evaluation/set_summary.hpp"
+#include "headway/evaluation/walk_manifest.hpp"
+
+using namespace headway;
+
+TEST(WalkManifest, QuotesBothListSeparatorsCommentsAndRelativePaths) {
+  const std::string text =
+      "# a comment line\n"
+      "recording,dataset,group,directions_deg,declination_deg,notes,extra\n"
+      "walks/a.txt,ds,g1,\"0, 90,180,270\",4,\"with, a comma\",x\n"
+      "\n"
+      "\"../b.txt\",ds,g2,10 100 190 280,,\"says \"\"hi\"\"\",\n"
+      "/abs/c.txt,,,,,,\n";
+  const auto w = parse_walk_manifest(text, "/data/set/walks.csv");
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_EQ(w[0].recording, "/data/set/walks/a.txt");
+  EXPECT_EQ(w[0].line, 3u);
+  ASSERT_TRUE(w[0].directions_deg);
+  EXPECT_EQ(*w[0].directions_deg, (std::vector<double>{0, 90, 180, 270}));
+  EXPECT_EQ(w[0].declination_deg, 4.0);
+  EXPECT_EQ(w[0].notes, "with, a comma");
+  EXPECT_EQ(w[0].other_columns.at("extra"), "x");
+  EXPECT_EQ(w[1].recording, "/data/b.txt");
+  EXPECT_EQ(*w[1].directions_deg, (std::vector<double>{10, 100, 190, 280}));
+  EXPECT_FALSE(w[1].declination_deg);
+  EXPECT_EQ(w[1].notes, "says \"hi\"");
+  EXPECT_EQ(w[1].line, 5u);
+  EXPECT_EQ(w[2].recording, "/abs/c.txt");
+  EXPECT_EQ(w[2].group, "abs");  // no group: the recording's folder
+  EXPECT_NE(w[0].name, w[1].name);
+}
+
+TEST(WalkManifest, ABadRowNamesItsLine) {
+  try {
+    parse_walk_manifest("recording,declination_deg\na.txt,4\nb.txt,four\n", "set.csv");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostic().line, 3u);
+    EXPECT_NE(std::string(e.what()).find("set.csv:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("declination_deg"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_walk_manifest("dataset,group\nx,y\n", "m.csv"), InputError);               // no recording column
+  EXPECT_THROW(parse_walk_manifest("recording,dataset\n,x\n", "m.csv"), InputError);            // no recording in a row
+  EXPECT_THROW(parse_walk_manifest("recording,directions_deg\na,\"1 2\n", "m.csv"), InputError);  // unterminated quote
+  EXPECT_THROW(parse_walk_manifest("recording\na,b\n", "m.csv"), InputError);                   // ragged
+  EXPECT_THROW(parse_walk_manifest("recording,directions_deg\na,\"1 x\"\n", "m.csv"), InputError);
+  EXPECT_THROW(parse_walk_manifest("", "m.csv"), InputError);
+}
+
+TEST(WalkManifest, NamesAreUniqueAndSafe) {
+  std::vector<WalkEntry> w(3);
+  w[0].recording = "/x/a b.txt";
+  w[0].dataset = "d";
+  w[1].recording = "/y/a b.txt";
+  w[1].dataset = "d";
+  w[2].recording = "/z/phyphox-folder";
+  name_walks(w);
+  EXPECT_EQ(w[0].name, "d_a_b");
+  EXPECT_EQ(w[1].name, "d_a_b_2");
+  EXPECT_EQ(w[2].name, "phyphox-folder");
+}
+
+TEST(SetStatistics, MedianAndCdf) {
+  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2.0);
+  EXPECT_DOUBLE_EQ(median({4, 1, 2, 3}), 2.5);
+  EXPECT_TRUE(std::isnan(median({})));
+  const Cdf c = empirical_cdf({2.0, 1.0, 4.0, 3.0});
+  EXPECT_EQ(c.value, (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(c.fraction, (std::vector<double>{0.25, 0.5, 0.75, 1.0}));
+}
+
+TEST(SetStatistics, BootstrapOfAConstantDifferenceHasNoWidth) {
+  const std::vector<double> v{-0.5, -0.5, -0.5, -0.5};
+  const std::vector<std::string> g{"a", "a", "b", "c"};
+  const MeanInterval m = bootstrap_group_mean(v, g, 2000, 7);
+  EXPECT_DOUBLE_EQ(m.mean, -0.5);
+  EXPECT_NEAR(m.low, -0.5, 1e-12);
+  EXPECT_NEAR(m.high, -0.5, 1e-12);
+}
+
+TEST(SetStatistics, BootstrapResamplesWholeGroupsAndIsSeeded) {
+  // Two groups: a at 0 (three walks), b at 1 (one walk). Resampling groups, a mean is 0 (aa),
+  // 1 (bb) or 1/4 (ab or ba: 1 of 4 walks): the interval spans [0, 1]; walks resampled alone
+  // would almost never reach 1.
+  const std::vector<double> v{0, 0, 0, 1};
+  const std::vector<std::string> g{"a", "a", "a", "b"};
+  const MeanInterval m = bootstrap_group_mean(v, g, 10000, 3);
+  EXPECT_DOUBLE_EQ(m.mean, 0.25);
+  EXPECT_DOUBLE_EQ(m.low, 0.0);
+  EXPECT_DOUBLE_EQ(m.high, 1.0);
+  const MeanInterval again = bootstrap_group_mean(v, g, 10000, 3);
+  EXPECT_EQ(again.low, m.low);
+  EXPECT_EQ(again.high, m.high);
+  EXPECT_THROW(bootstrap_group_mean(v, std::vector<std::string>{"a"}, 10, 1), std::invalid_argument);
+}
+
+TEST(SetStatistics, BootstrapIntervalOfNoisyDifferencesCoversTheirMean) {
+  std::vector<double> v;
+  std::vector<std::string> g;
+  for (int k = 0; k < 40; ++k) {
+    v.push_back(-1.0 + 0.5 * std::sin(1.7 * k));
+    g.push_back("g" + std::to_string(k / 2));
+  }
+  const MeanInterval m = bootstrap_group_mean(v, g);
+  EXPECT_LT(m.low, m.mean);
+  EXPECT_GT(m.high, m.mean);
+  EXPECT_LT(m.high, 0.0);  // clearly below zero
+  EXPECT_EQ(m.resamples, 10000u);
+}
+
+TEST(SetStatistics, CrossValidationChoosesOnTheOtherGroups) {
+  // Three groups, two candidates. Candidate 0 is better on g1 and g2, candidate 1 on g3.
+  // Holding out g3, candidate 0 is chosen (best on g1, g2) and scores g3 badly: the
+  // cross-validated figure is worse than the in-sample best's.
+  const std::vector<std::string> groups{"g1", "g1", "g2", "g3"};
+  const std::vector<std::string> datasets{"d", "d", "d", "d"};
+  const std::vector<std::vector<double>> score{{1.0, 1.0, 1.0, 5.0}, {2.0, 2.0, 2.0, 1.0}};
+  const CrossValidation cv = leave_one_group_out(score, groups, datasets);
+  ASSERT_EQ(cv.folds.size(), 3u);
+  EXPECT_EQ(cv.folds[0].group, "g1");
+  // Without g1: candidate 0 = (1+5)/2 = 3, candidate 1 = 1.5: candidate 1.
+  EXPECT_EQ(cv.folds[0].chosen, 1u);
+  EXPECT_EQ(cv.folds[1].chosen, 1u);  // without g2: c0 (1+1+5)/3 = 2.33, c1 (2+2+1)/3 = 1.67
+  EXPECT_EQ(cv.folds[2].chosen, 0u);  // without g3: c0 1, c1 2
+  EXPECT_EQ(cv.walk_score, (std::vector<double>{2.0, 2.0, 2.0, 5.0}));
+  // In sample: c0 = 2, c1 = 1.75: candidate 1.
+  EXPECT_EQ(cv.in_sample_best, 1u);
+  EXPECT_DOUBLE_EQ(cv.criterion[0], 2.0);
+  EXPECT_DOUBLE_EQ(cv.criterion[1], 1.75);
+  EXPECT_EQ(cv.in_sample_walk_score, score[1]);
+}
+
+TEST(SetStatistics, CrossValidationBalancesDatasets) {
+  // Dataset A has three walks that prefer candidate 0 a little; dataset B one walk that prefers
+  // candidate 1 a lot. Balanced over datasets, candidate 1 wins although most walks prefer 0.
+  const std::vector<std::string> datasets{"A", "A", "A", "B"};
+  const std::vector<bool> all(4, true);
+  const std::vector<double> c0{1.0, 1.0, 1.0, 4.0}, c1{1.2, 1.2, 1.2, 1.0};
+  EXPECT_DOUBLE_EQ(balanced_mean(c0, datasets, all), 2.5);
+  EXPECT_DOUBLE_EQ(balanced_mean(c1, datasets, all), 1.1);
+  std::vector<double> with_nan = c0;
+  with_nan[0] = std::nan("");
+  EXPECT_DOUBLE_EQ(balanced_mean(with_nan, datasets, all), 2.5);
+  EXPECT_TRUE(std::isnan(balanced_mean(c0, datasets, std::vector<bool>(4, false))));
+}
+
+TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
+  std::vector<WalkEntry> walks(3);
+  walks[0].dataset = walks[1].dataset = "A";
+  walks[2].dataset = "B";
+  walks[0].group = "a1";
+  walks[1].group = "a2";
+  walks[2].group = "b1";
+  std::vector<WalkScore> scores(3);
+  auto set = [](WalkScore& s, Method m, std::vector<double> errors) {
+    s.ok = true;
+    s.has_methods = true;
+    s.methods[static_cast<std::size_t>(m)].position_errors_m = errors;
+    s.methods[static_cast<std::size_t>(m)].position_m = error_stats(errors);
+  };
+  for (int w = 0; w < 3; ++w) {
+    set(scores[w], Method::ohd, {2.0, 4.0});               // mean 3
+    set(scores[w], Method::ghd, {1.0, 1.0 + w});           // means 1, 1.5, 2
+    for (Method m : {Method::lhd, Method::khd, Method::rkhd}) set(scores[w], m, {10.0});
+  }
+  const auto f = summarise_walk_set(walks, scores, {Method::ohd, Method::ghd, Method::rkhd}, Method::ghd, 1000);
+  ASSERT_EQ(f.size(), 3u);  // A, B, all
+  EXPECT_EQ(f[0].dataset, "A");
+  EXPECT_EQ(f[2].dataset, "all");
+  const MethodSetFigures& ohd = f[0].methods[0];
+  EXPECT_DOUBLE_EQ(ohd.mean_of_means_m, 3.0);
+  EXPECT_EQ(ohd.pooled_errors_m.size(), 4u);
+  EXPECT_DOUBLE_EQ(ohd.pooled_p75_m, 4.0);  // of {2, 2, 4, 4}: rank 2.25, between 4 and 4
+  EXPECT_EQ(ohd.best_on, 0u);
+  EXPECT_DOUBLE_EQ(ohd.minus_baseline_m->mean, 3.0 - 1.25);
+  const MethodSetFigures& ghd = f[0].methods[1];
+  EXPECT_DOUBLE_EQ(ghd.mean_of_means_m, 1.25);
+  EXPECT_EQ(ghd.best_on, 2u);
+  EXPECT_FALSE(ghd.minus_baseline_m);
+  const MethodSetFigures& rkhd = f[2].methods[2];
+  EXPECT_EQ(rkhd.worse_than_ohd_ghd, 3u);  // 10 m against 1 to 2 m
+}

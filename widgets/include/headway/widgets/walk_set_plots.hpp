@@ -1,0 +1,48 @@
+#pragma once
+// The plots of a walk-set evaluation (QCustomPlot): the cumulative distribution of the
+// reference-point errors per method (the figure indoor-positioning papers show), each walk's mean
+// error per method, and a sweep's sensitivity. The GUI's Set tab and `headway-cli evaluate`'s
+// report draw the same widgets.
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+#include <qcustomplot.h>
+
+#include "headway/evaluation/set_summary.hpp"
+
+namespace headway::widgets {
+
+/// Error CDF of one dataset: x the position error (m), y the fraction of reference points at or
+/// below it, one line per method in its colour; the legend gives each method's p75.
+class ErrorCdfPlot : public QCustomPlot {
+ public:
+  using QCustomPlot::QCustomPlot;
+  void show_figures(const DatasetFigures& d);
+};
+
+/// Each walk's mean position error (y, m) per method, walks along x (labelled below).
+class WalkErrorsPlot : public QCustomPlot {
+ public:
+  using QCustomPlot::QCustomPlot;
+  /// `walks` are the indices (into `entries`/`scores`) of the walks to show, in order.
+  void show_walks(const QString& title, const std::vector<WalkEntry>& entries, const std::vector<WalkScore>& scores,
+                  const std::vector<std::size_t>& walks, const std::vector<Method>& methods);
+};
+
+/// A sweep's sensitivity: the mean of the walks' mean errors (y) against the swept value (x) for
+/// each method, one dataset.
+class SweepPlot : public QCustomPlot {
+ public:
+  using QCustomPlot::QCustomPlot;
+  /// `x` the value of each grid point (or its index), `labels` their text when several options
+  /// are swept together (empty: numeric axis); `y[k][i]` method k at grid point i.
+  void show_sweep(const QString& title, const QString& x_title, const std::vector<double>& x, const QStringList& labels,
+                  const std::vector<Method>& methods, const std::vector<std::vector<double>>& y);
+};
+
+/// The PNG of any plot at a size (device pixels = logical).
+QByteArray plot_png(QCustomPlot& plot, int width_px, int height_px);
+
+}  // namespace headway::widgets
