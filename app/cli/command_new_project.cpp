@@ -16,11 +16,11 @@ namespace headway::cli {
 namespace fs = std::filesystem;
 
 int command_new_project(const std::vector<std::string>& args) {
-  std::set<std::string> value_options = {"out", "plan", "declination", "lesson"};
+  std::set<std::string> value_options = {"out", "plan", "declination", "lesson", "step-k"};
   value_options.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   const Arguments a(args, value_options, {"help"});
   constexpr const char* usage =
-      "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--declination DEG]\n"
+      "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--declination DEG] [--step-k K]\n"
       "                            [--lesson LESSON.json] [method options] --out FILE.headway\n";
   if (a.has("help")) {
     std::cout << usage;
@@ -35,6 +35,10 @@ int command_new_project(const std::vector<std::string>& args) {
   p.directions_deg = directions_option(a);
   p.directions_from_walk = a.get("directions") == std::optional<std::string>("walk");
   if (auto d = a.number("declination")) p.pdr.declination_deg = *d;
+  if (auto k = a.number("step-k")) {
+    if (*k <= 0) throw UsageError("--step-k must be positive");
+    p.pdr.step_k = *k;
+  }
   if (auto plan_path = a.get("plan")) {
     p.plan = read_plan(*plan_path);
     if (p.plan->image && !p.plan->image->path.empty()) {

@@ -19,7 +19,7 @@ const char* const kRunOptionsHelp =
     "  --heading-source S    device | compass | fused (default: device where the log has it, else fused)\n"
     "  --declination DEG     magnetic declination added to headings, degrees east (default 0)\n"
     "  --fusion-weight W     eq. 6 weight of the compass per IMU sample (default 0.02)\n"
-    "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.45)\n"
+    "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.37)\n"
     "  --start X,Y           start position, metres (default: the first truth point)\n"
     "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n"
     "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n"

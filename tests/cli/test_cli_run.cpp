@@ -36,7 +36,7 @@ TEST(CliRun, WritesStepsAndSummaryForARealRecording) {
   const auto summary = nlohmann::json::parse(read_file(out.file("summary.json")));
   EXPECT_EQ(summary["recording"]["format"], "phyphox");
   EXPECT_EQ(summary["pdr"]["steps"].get<std::size_t>(), lines.size() - 1);
-  EXPECT_GT(summary["pdr"]["distance_m"].get<double>(), 100.0);
+  EXPECT_GT(summary["pdr"]["distance_m"].get<double>(), 85.0);  // 116 m walked; 94 m with the default K (its walker's K is 0.46)
   EXPECT_TRUE(summary["warnings"].is_array());
 }
 
@@ -98,8 +98,9 @@ TEST(CliRun, UsageErrorsExitWith2) {
 TEST(CliRun, HeadingMethodsOnARealRecording) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir out;
+  // Issue 8's result was measured with K = 0.45, the default then.
   const Result r = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " +
-                           out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4");
+                           out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto lines = lines_of(read_file(out.file("steps.csv")));
   EXPECT_EQ(lines[0],
@@ -129,7 +130,7 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   EXPECT_TRUE(s["rkhd"]["options"]["gyro_propagation"].get<bool>());
   TempDir off;
   ASSERT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                    " --directions 339.264,69.264,159.264,249.264 --declination 4 --rkhd-gyro off")
+                    " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-gyro off")
                 .status,
             0);
   const auto s_off = nlohmann::json::parse(read_file(off.file("summary.json")));
@@ -196,7 +197,7 @@ TEST(CliCalibrate, FitsAProfileThatRunUses) {
   ASSERT_EQ(r.status, 0) << r.output;
   const auto profile = nlohmann::json::parse(read_file(dir.file("walker.json")));
   EXPECT_EQ(profile["format"], "headway-walker");
-  EXPECT_NEAR(profile["step_k"].get<double>(), 0.45, 0.03);  // the sample walker's own K
+  EXPECT_NEAR(profile["step_k"].get<double>(), 0.45, 0.03);  // the simulated walker's own K (SimScenario::weinberg_k)
   r = run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --out " + dir.file("out"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --step-k 0.5 --out " + dir.file("o2")).status, 2);

@@ -34,7 +34,7 @@ TEST(SampleData, EveryScenarioIsWhatTheGeneratorProduces) {
     TempDir dir;
     ASSERT_EQ(run("simulate --scenario " + name + " --out " + dir.str()), 0) << name;
     ASSERT_EQ(run("plan-image " + dir.file("plan.json") + " --out " + dir.file("floor.png")), 0) << name;
-    ASSERT_EQ(run("new-project " + dir.file("walk.txt") + " --plan " + dir.file("plan.json") + " --out " +
+    ASSERT_EQ(run("new-project " + dir.file("walk.txt") + " --plan " + dir.file("plan.json") + " --step-k 0.45 --out " +
                   dir.file("project.headway")),
               0)
         << name;
@@ -101,7 +101,7 @@ TEST(SampleData, LessonsAreWhatTheGeneratorProduces) {
   for (const auto& l : lessons) {
     const std::string out = dir.file(l[0] + ".headway");
     ASSERT_EQ(run("new-project " + l[1] + "/walk.txt --plan " + l[1] + "/plan.json --lesson " + std::string(HEADWAY_SOURCE_DIR) +
-                  "/resources/lessons/" + l[0] + ".json " + l[2] + " --out " + out),
+                  "/resources/lessons/" + l[0] + ".json --step-k 0.45 " + l[2] + " --out " + out),
               0)
         << l[0];
     const std::string committed = kSamples + "/lessons/" + l[0] + "/lesson.headway";

@@ -26,14 +26,16 @@ TEST(Simulator, DetectedStepsEqualSimulatedSteps) {
 TEST(Simulator, StepLengthsFollowTheWalkersK) {
   SimScenario s = scenario_by_name("rectangle-3rd-floor");
   const SimResult sim = simulate_walk(s);
-  const PdrResult pdr = run_pdr(read_ipin_log(sim.ipin_log, "sim"));
+  PdrOptions own;
+  own.step_k = s.weinberg_k;  // the simulated walker's own K
+  const PdrResult pdr = run_pdr(read_ipin_log(sim.ipin_log, "sim"), own);
   double detected = 0.0;
   for (const auto& st : pdr.steps) detected += st.length_m;
   double truth = 0.0;
   for (std::size_t i = 1; i < sim.trajectory.size(); ++i) {
     truth += std::hypot(sim.trajectory[i].x_m - sim.trajectory[i - 1].x_m, sim.trajectory[i].y_m - sim.trajectory[i - 1].y_m);
   }
-  EXPECT_NEAR(detected, truth, 0.03 * truth);  // the walker's K equals the default: lengths agree
+  EXPECT_NEAR(detected, truth, 0.03 * truth);  // with the walker's own K, lengths agree
 }
 
 TEST(Simulator, SameSeedSameBytesOtherSeedOtherBytes) {

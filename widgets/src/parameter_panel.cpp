@@ -35,7 +35,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   heading_source_->addItem(tr("device orientation"), QStringLiteral("device"));
   heading_source_->addItem(tr("tilt-compensated compass"), QStringLiteral("compass"));
   heading_source_->addItem(tr("fused (eq. 6)"), QStringLiteral("fused"));
-  step_k_ = spin(0.05, 2.0, 3, 0.01, tr(" m/(m/s²)^¼"), tr("Weinberg K: L = K·(amax − amin)^¼. Default 0.45."));
+  step_k_ = spin(0.05, 2.0, 3, 0.01, tr(" m/(m/s²)^¼"), tr("Weinberg K: L = K·(amax − amin)^¼. Default 0.37."));
   declination_ = spin(-180, 180, 2, 0.5, tr(" °"), tr("Magnetic declination, east positive. Default 0."));
   fusion_weight_ = spin(0, 1, 3, 0.005, QString(), tr("W of eq. 6, per IMU sample. Default 0.02."));
   directions_ = new QLineEdit;

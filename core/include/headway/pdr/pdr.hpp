@@ -10,8 +10,11 @@
 
 namespace headway {
 
-/// Weinberg K chosen on the shared recordings (see README, "Step length"), m per (m/s²)^(1/4).
-inline constexpr double kDefaultWeinbergK = 0.45;
+/// Weinberg K, m per (m/s²)^(1/4), chosen by leave-one-group-out cross-validation on the 30 real
+/// walks of the benchmark set (`evaluate --sweep step-k=0.33,...,0.45 --folds group`: every fold
+/// chose 0.37 for OHD, LHD, KHD and RKHD, 0.39 for GHD; docs/methods.md, "Step length"). It was 0.45,
+/// chosen on one phyphox walk, 18 % too long for the MS walkers and 10 % for the IPIN one.
+inline constexpr double kDefaultWeinbergK = 0.37;
 
 struct PdrOptions {
   double step_k = kDefaultWeinbergK;            ///< Weinberg K: L = K · (amax − amin)^(1/4)
