@@ -3,6 +3,14 @@
 add_library(headway_widgets STATIC
   src/plan_painter.cpp
   src/method_style.cpp
+  src/plot_drawing.cpp
+  src/analysis_plot.cpp
+  src/trajectory_plot.cpp
+  src/heading_plot.cpp
+  src/kalman_plots.cpp
+  src/correction_plot.cpp
+  src/position_error_plot.cpp
+  src/signals_plot.cpp
   src/analysis_plots.cpp
   src/figure_export.cpp
   src/html_report.cpp
@@ -19,6 +27,7 @@ add_library(headway_widgets STATIC
   include/headway/widgets/parameter_panel.hpp
   include/headway/widgets/playback_bar.hpp
   include/headway/widgets/pipeline_panel.hpp
+  include/headway/widgets/analysis_plot.hpp
 )
 set_target_properties(headway_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(headway_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

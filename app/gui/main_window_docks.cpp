@@ -1,0 +1,88 @@
+// The main window's docks: the plots in tabs, the corridors with their draw and delete actions,
+// the parameters, the metrics and the log.
+#include <QAction>
+#include <QDockWidget>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "headway/widgets/analysis_plots.hpp"
+#include "headway/widgets/corridor_table.hpp"
+#include "headway/widgets/map_view.hpp"
+#include "headway/widgets/metrics_table.hpp"
+#include "headway/widgets/parameter_panel.hpp"
+#include "main_window.hpp"
+
+namespace headway::gui {
+
+void MainWindow::build_docks() {
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+  auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    addDockWidget(area, d);
+    return d;
+  };
+  plot_tabs_ = new QTabWidget;
+  const QStringList names = {tr("Headings"), tr("Kalman P"), tr("Kalman A…E"), tr("Corrections δ"), tr("Position error"), tr("Signals")};
+  auto made = widgets::make_all_plots();
+  for (std::size_t i = 1; i < made.size(); ++i) {  // the map is the central widget
+    widgets::AnalysisPlot* p = made[i].release();
+    plots_.push_back(p);
+    plot_tabs_->addTab(p, names[static_cast<int>(i - 1)]);
+    p->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(p, &QWidget::customContextMenuRequested, this, [this, p] { export_plot(p); });
+  }
+  made[0].reset();
+  auto* plots_dock = dock(tr("Plots"), QStringLiteral("plots"), plot_tabs_, Qt::BottomDockWidgetArea);
+  plots_dock->setMinimumHeight(300);
+
+  auto* corridor_box = new QWidget;
+  auto* cl = new QVBoxLayout(corridor_box);
+  corridors_ = new widgets::CorridorTable;
+  cl->addWidget(corridors_);
+  auto* draw_button = new QPushButton(tr("Draw a corridor on the map"));
+  draw_button->setCheckable(true);
+  cl->addWidget(draw_button);
+  auto* delete_button = new QPushButton(tr("Delete the selected corridor"));
+  cl->addWidget(delete_button);
+  dock(tr("Corridors"), QStringLiteral("corridors"), corridor_box, Qt::RightDockWidgetArea);
+
+  parameters_ = new widgets::ParameterPanel;
+  auto* parameter_scroll = new QScrollArea;  // the panel is long: it scrolls rather than squeezing the map
+  parameter_scroll->setWidget(parameters_);
+  parameter_scroll->setWidgetResizable(true);
+  parameter_scroll->setFrameShape(QFrame::NoFrame);
+  parameter_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  parameter_scroll->setMinimumWidth(parameters_->sizeHint().width() +
+                                    parameter_scroll->verticalScrollBar()->sizeHint().width());
+  dock(tr("Parameters"), QStringLiteral("parameters"), parameter_scroll, Qt::RightDockWidgetArea);
+  metrics_ = new widgets::MetricsTable;
+  dock(tr("Metrics (position error at the reference points)"), QStringLiteral("metrics"), metrics_, Qt::RightDockWidgetArea);
+  log_ = new QPlainTextEdit;
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  auto* log_dock = dock(tr("Log"), QStringLiteral("log"), log_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(plots_dock, log_dock);
+  plots_dock->raise();
+
+  draw_ = new QAction(tr("&Draw corridor"), this);
+  draw_->setCheckable(true);
+  draw_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+  connect(draw_, &QAction::toggled, map_, &widgets::MapView::set_draw_mode);
+  connect(draw_, &QAction::toggled, draw_button, &QPushButton::setChecked);
+  connect(draw_button, &QPushButton::toggled, draw_, &QAction::setChecked);
+  delete_ = new QAction(tr("De&lete corridor"), this);
+  delete_->setShortcut(QKeySequence::Delete);
+  delete_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  connect(delete_, &QAction::triggered, this, [this] {
+    if (auto s = map_->selected_corridor()) session_.delete_corridor(*s);
+  });
+  connect(delete_button, &QPushButton::clicked, delete_, &QAction::trigger);
+}
+
+}  // namespace headway::gui

@@ -1,0 +1,74 @@
+#include "headway/widgets/kalman_plots.hpp"
+
+#include <algorithm>
+
+#include "plot_drawing.hpp"
+
+namespace headway::widgets {
+namespace {
+
+constexpr std::size_t kMaxMarkedUpdates = 300;  // beyond this, markers and segment lines are clutter
+
+void mark_segments(QCustomPlot* plot, const HeadingMethodsResult& r) {
+  if (r.kf_trace.size() > kMaxMarkedUpdates) return;
+  for (std::size_t k = 1; k < r.kf_trace.size(); ++k) {
+    if (r.kf_trace[k].segment == r.kf_trace[k - 1].segment) continue;
+    auto* l = new QCPItemStraightLine(plot);
+    l->point1->setCoords(static_cast<double>(k) + 0.5, 0.0);
+    l->point2->setCoords(static_cast<double>(k) + 0.5, 1.0);
+    l->setPen(QPen(QColor(150, 150, 150), 1.0, Qt::DotLine));
+  }
+}
+const QColor kCoefficientColors[5] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189}};
+const char* const kCoefficientNames[5] = {"A", "B", "C", "D", "E"};
+
+}  // namespace
+
+// One graph per coefficient over the Kalman updates; `value(row, j)` picks what is drawn.
+// Fills the update → step map of the shared cursor.
+template <class Value>
+void KalmanPlot::add_kalman_graphs(const HeadingMethodsResult& r, const Value& value, const QString& name_pattern) {
+  const auto& tr = r.kf_trace;
+  step_axis_ = true;
+  for (const KalmanTraceRow& row : tr) x_to_step_.push_back(static_cast<int>(row.step));
+  for (int j = 0; j < 5; ++j) {
+    QVector<double> x, y;
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      x.push_back(static_cast<double>(k + 1));
+      y.push_back(value(tr[k], j));
+    }
+    QCPGraph* g = addGraph();
+    g->setData(x, y, true);
+    g->setPen(line_pen(kCoefficientColors[j], 1.5, tr.size() > kMaxMarkedUpdates ? 100000 : 0));
+    if (tr.size() <= kMaxMarkedUpdates) g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
+    g->setName(name_pattern.arg(QString::fromLatin1(kCoefficientNames[j])));
+  }
+  mark_segments(this, r);
+  rescaleAxes();
+  xAxis->setRange(0.5, static_cast<double>(tr.size()) + 0.5);
+}
+
+void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": Kalman covariance (paper Fig. 6)"));
+  set_axis_titles(QStringLiteral("Kalman update (training steps of the fitted segments in order)"),
+                  QStringLiteral("diagonal of P (deg²), log scale"));
+  yAxis->setScaleType(QCPAxis::stLogarithmic);
+  yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+  yAxis->setNumberFormat(QStringLiteral("eb"));
+  yAxis->setNumberPrecision(0);
+  if (!a.methods || a.methods->kf_trace.empty()) return;
+  add_kalman_graphs(*a.methods, [](const KalmanTraceRow& row, int j) { return std::max(1e-12, row.p_diagonal(j)); },
+                    QStringLiteral("P[%1,%1]"));
+  yAxis->setRange(yAxis->range().lower / 2.0, yAxis->range().upper * 2.0);  // a margin in log scale
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
+}
+
+void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  reset(ctx.title + QStringLiteral(": Kalman state A…E (paper Fig. 7)"));
+  set_axis_titles(QStringLiteral("Kalman update (training steps of the fitted segments in order)"),
+                  QStringLiteral("coefficient (°)"));
+  if (!a.methods || a.methods->kf_trace.empty()) return;
+  add_kalman_graphs(*a.methods, [](const KalmanTraceRow& row, int j) { return row.x.x(j); }, QStringLiteral("%1"));
+}
+
+}  // namespace headway::widgets

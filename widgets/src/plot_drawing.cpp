@@ -1,0 +1,124 @@
+// Drawing helpers shared by the analysis plots (plot_drawing.hpp).
+#include "plot_drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace headway::widgets {
+
+QVector<double> qvec(const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); }
+
+// A long, uniformly sampled series reduced to its min/max envelope in `buckets` buckets (each keeps
+// its extremes in time order), so that a one-hour recording draws as fast as a minute and looks
+// the same at any screen resolution. Short series pass unchanged; NaN gaps are kept.
+void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double>& xo, QVector<double>& yo,
+              qsizetype buckets) {
+  if (x.size() <= 2 * buckets) {
+    xo = x;
+    yo = y;
+    return;
+  }
+  xo.clear();
+  yo.clear();
+  const qsizetype per = (x.size() + buckets - 1) / buckets;
+  for (qsizetype b = 0; b < x.size(); b += per) {
+    const qsizetype e = std::min(x.size(), b + per);
+    qsizetype lo = b, hi = b;
+    bool gap = false;
+    for (qsizetype i = b; i < e; ++i) {
+      if (std::isnan(y[i])) {
+        gap = true;
+        continue;
+      }
+      if (std::isnan(y[lo]) || y[i] < y[lo]) lo = i;
+      if (std::isnan(y[hi]) || y[i] > y[hi]) hi = i;
+    }
+    const qsizetype first = std::min(lo, hi), second = std::max(lo, hi);
+    xo.push_back(x[first]);
+    yo.push_back(y[first]);
+    if (gap) {
+      xo.push_back(x[first]);
+      yo.push_back(std::nan(""));
+    }
+    if (second != first) {
+      xo.push_back(x[second]);
+      yo.push_back(y[second]);
+    }
+  }
+}
+
+
+// A gap (NaN) wherever an angle series jumps by more than half a turn: it wrapped across north
+// (or, for a banded series, folded back into its band).
+void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVector<double>& xs, QVector<double>& ys) {
+  xs.clear();
+  ys.clear();
+  xs.reserve(x.size() + 16);
+  ys.reserve(y.size() + 16);
+  for (qsizetype i = 0; i < x.size(); ++i) {
+    if (i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
+      xs.push_back(0.5 * (x[i] + x[i - 1]));
+      ys.push_back(std::nan(""));
+    }
+    xs.push_back(x[i]);
+    ys.push_back(y[i]);
+  }
+}
+
+// Azimuths plotted in [0, 360) with a gap where the series wraps across north.
+void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                       const QString& name, QCPAxis* key, QCPAxis* value) {
+  QVector<double> xs, ys;
+  insert_wrap_gaps(x, y, xs, ys);
+  QVector<double> xd, yd;
+  decimate(xs, ys, xd, yd);
+  QCPGraph* g = plot->addGraph(key, value);
+  g->setData(xd, yd, true);
+  g->setPen(pen);
+  g->setName(name);
+}
+
+QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                    const QString& name) {
+  auto* c = new QCPCurve(plot->xAxis, plot->yAxis);
+  QVector<double> t(x.size());
+  for (qsizetype i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i);
+  c->setData(t, x, y, true);
+  c->setPen(pen);
+  c->setName(name);
+  return c;
+}
+
+void style_axis_rect(QCPAxisRect* r) {
+  for (QCPAxis* ax : r->axes()) {
+    ax->grid()->setSubGridVisible(false);
+    ax->grid()->setPen(QPen(QColor(220, 220, 220), 0, Qt::DotLine));
+  }
+}
+
+// Pens wider than 1 px go through Qt's general stroker, which is slow on thousands of spiky
+// segments; at 1 px Qt uses its fast cosmetic stroker. Long series get the thin pen.
+QPen line_pen(const QColor& c, double width, qsizetype points) { return QPen(c, points > 1500 ? 1.0 : width); }
+
+// An x range shaded across the whole value range, behind the grid and the lines. The colour is
+// opaque on purpose: Qt's raster engine blends translucent fills slowly (a hundred translucent
+// windows took 40 ms to draw on a one-hour walk, opaque ones 1 ms), and on the white background
+// a pale opaque colour looks the same. Rectangles stay vector in PDF and SVG.
+void add_window(QCustomPlot* plot, double x0, double x1, double lo, double hi, const QColor& colour) {
+  auto* r = new QCPItemRect(plot);
+  r->topLeft->setCoords(x0, hi);
+  r->bottomRight->setCoords(x1, lo);
+  r->setPen(Qt::NoPen);
+  r->setBrush(colour);
+  r->setLayer(QStringLiteral("background"));
+  r->setSelectable(false);
+}
+
+// Step indices to x values of a per-step series.
+QVector<double> step_axis(std::size_t n) {
+  QVector<double> x(static_cast<qsizetype>(n));
+  for (qsizetype i = 0; i < x.size(); ++i) x[i] = static_cast<double>(i);
+  return x;
+}
+
+}  // namespace headway::widgets

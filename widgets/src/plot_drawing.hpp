@@ -1,0 +1,40 @@
+#pragma once
+// Drawing helpers shared by the analysis plots: long series decimated, angle series cut where they
+// wrap, curves, pens, shaded windows. Private to headway_widgets.
+#include <vector>
+
+#include <qcustomplot.h>
+
+namespace headway::widgets {
+
+QVector<double> qvec(const std::vector<double>& v);
+
+/// A long, uniformly sampled series reduced to its min/max envelope in `buckets` buckets (each
+/// keeps its extremes in time order); short series pass unchanged; NaN gaps are kept.
+void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double>& xo, QVector<double>& yo,
+              qsizetype buckets = 4000);
+
+/// A gap (NaN) wherever an angle series jumps by more than half a turn.
+void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVector<double>& xs, QVector<double>& ys);
+
+/// Azimuths plotted in [0, 360) with a gap where the series wraps across north.
+void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                       const QString& name, QCPAxis* key = nullptr, QCPAxis* value = nullptr);
+
+/// A parametric curve (x, y) in the order given.
+QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                    const QString& name);
+
+/// Pale dotted grid lines, no sub-grid.
+void style_axis_rect(QCPAxisRect* r);
+
+/// The pen for a series of `points` points: 1 px beyond 1500 (Qt's fast cosmetic stroker).
+QPen line_pen(const QColor& c, double width, qsizetype points);
+
+/// An x range shaded across the whole value range, behind the grid and the lines (opaque).
+void add_window(QCustomPlot* plot, double x0, double x1, double lo, double hi, const QColor& colour);
+
+/// Step indices to x values of a per-step series.
+QVector<double> step_axis(std::size_t n);
+
+}  // namespace headway::widgets

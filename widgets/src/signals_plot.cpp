@@ -1,0 +1,103 @@
+#include "headway/widgets/signals_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "plot_drawing.hpp"
+
+namespace headway::widgets {
+
+void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  if (!gyro_rect_) {
+    gyro_rect_ = new QCPAxisRect(this);
+    heading_rect_ = new QCPAxisRect(this);
+    plotLayout()->addElement(2, 0, gyro_rect_);
+    plotLayout()->addElement(3, 0, heading_rect_);
+    auto* group = new QCPMarginGroup(this);
+    for (QCPAxisRect* r : {axisRect(), gyro_rect_, heading_rect_}) {
+      r->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+      style_axis_rect(r);
+    }
+    // One time axis: zooming or panning the acceleration moves the other two.
+    for (QCPAxisRect* r : {gyro_rect_, heading_rect_}) {
+      connect(xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), r->axis(QCPAxis::atBottom),
+              qOverload<const QCPRange&>(&QCPAxis::setRange));
+    }
+  }
+  reset(ctx.title + QStringLiteral(": signals and detected steps"));
+  const PdrSignals& s = a.pdr().series;
+  const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
+  for (const Step& st : a.pdr().steps) step_times_.push_back(st.t_s - t0);
+  QVector<double> t;
+  for (double v : s.t_s) t.push_back(v - t0);
+  xAxis->setLabel(QString());
+  yAxis->setLabel(QStringLiteral("|a| − g (m/s²)"));
+  QVector<double> dx, dy;
+  decimate(t, qvec(s.acc_dynamic_mps2), dx, dy);
+  QCPGraph* raw = addGraph();
+  raw->setData(dx, dy, true);
+  raw->setPen(QPen(QColor(190, 190, 190), 0.8));
+  raw->setName(QStringLiteral("|a| − g"));
+  decimate(t, qvec(s.acc_filtered_mps2), dx, dy);
+  QCPGraph* filt = addGraph();
+  filt->setData(dx, dy, true);
+  filt->setPen(line_pen(QColor(31, 119, 180), 1.3, dx.size()));
+  filt->setName(QStringLiteral("FIR low-pass"));
+  QVector<double> vx, vy, px, py;
+  auto value_at = [&](double time) {
+    const auto i = static_cast<qsizetype>(std::llround((time - t0) * s.rate_hz));
+    return s.acc_filtered_mps2[static_cast<std::size_t>(std::clamp<qsizetype>(i, 0, t.size() - 1))];
+  };
+  for (const Step& st : a.pdr().steps) {
+    vx.push_back(st.t_start_s - t0);
+    vy.push_back(value_at(st.t_start_s));
+    px.push_back(st.t_peak_s - t0);
+    py.push_back(value_at(st.t_peak_s));
+  }
+  if (!a.pdr().steps.empty()) {
+    vx.push_back(a.pdr().steps.back().t_s - t0);
+    vy.push_back(value_at(a.pdr().steps.back().t_s));
+  }
+  if (a.pdr().steps.size() > 2000) {  // markers of thousands of steps are a smear: the count stays in the legend
+    vx.clear();
+    vy.clear();
+    px.clear();
+    py.clear();
+  }
+  QCPGraph* valleys = addGraph();
+  valleys->setData(vx, vy, true);
+  valleys->setLineStyle(QCPGraph::lsNone);
+  valleys->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangleInverted, QColor(214, 39, 40), 6));
+  valleys->setName(QStringLiteral("valleys"));
+  QCPGraph* peaks = addGraph();
+  peaks->setData(px, py, true);
+  peaks->setLineStyle(QCPGraph::lsNone);
+  peaks->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QColor(44, 160, 44), 6));
+  peaks->setName(QStringLiteral("peaks (%1 steps)").arg(a.pdr().steps.size()));
+  rescaleAxes();
+
+  QCPAxis* gx = gyro_rect_->axis(QCPAxis::atBottom);
+  QCPAxis* gy = gyro_rect_->axis(QCPAxis::atLeft);
+  gy->setLabel(QStringLiteral("yaw rate (°/s, clockwise)"));
+  decimate(t, qvec(s.yaw_rate_cw_dps), dx, dy);
+  QCPGraph* gyro = addGraph(gx, gy);
+  gyro->setData(dx, dy, true);
+  gyro->setPen(QPen(QColor(255, 127, 14), 1.0));
+  gyro->removeFromLegend();
+  gyro->rescaleAxes();
+
+  QCPAxis* hx = heading_rect_->axis(QCPAxis::atBottom);
+  QCPAxis* hy = heading_rect_->axis(QCPAxis::atLeft);
+  hx->setLabel(QStringLiteral("time since the log's first sample (s)"));
+  hy->setLabel(QStringLiteral("heading (°) [%1]").arg(QString::fromLatin1(to_string(a.pdr().heading_source))));
+  add_azimuth_graph(this, t, qvec(s.heading_deg), QPen(QColor(148, 103, 189), 1.0), QString(), hx, hy);
+  graph(graphCount() - 1)->removeFromLegend();
+  hx->setRange(xAxis->range());
+  gx->setRange(xAxis->range());
+  hy->setRange(0.0, 360.0);
+  QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+  ticker->setTickStep(90.0);
+  hy->setTicker(ticker);
+}
+
+}  // namespace headway::widgets
