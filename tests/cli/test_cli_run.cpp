@@ -121,7 +121,7 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   EXPECT_EQ(s["options"]["train_steps"], 10);
   EXPECT_GT(s["rkhd"]["updates"].get<int>(), 20);
   EXPECT_GT(s["rkhd"]["nis_mean"].get<double>(), 0.0);
-  // The measured result of issue 8 on this walk (README, "Beyond the paper"): RKHD below GHD and
+  // The measured result of issue 8 on this walk (docs/results.md, "Beyond the paper: RKHD measured"): RKHD below GHD and
   // at most half the raw heading's error; without the gyro carrying its heading it is not.
   const auto mean = [](const nlohmann::json& j, const char* m) { return j["methods"][m]["position_error_m"]["mean"].get<double>(); };
   EXPECT_LT(mean(s, "rkhd"), mean(s, "ghd"));

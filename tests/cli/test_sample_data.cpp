@@ -48,14 +48,14 @@ TEST(SampleData, EveryScenarioIsWhatTheGeneratorProduces) {
   EXPECT_EQ(scenarios, 5);
 }
 
-TEST(SampleData, ReproductionTablesAreUpToDateInSampleDataAndReadme) {
+TEST(SampleData, ReproductionTablesAreUpToDateInSampleDataAndDocs) {
   TempDir dir;
   ASSERT_EQ(run("reproduce --out " + dir.file("r.md")), 0);
   const std::string generated = read_file(dir.file("r.md"));
   EXPECT_EQ(read_file(kSamples + "/paper-reproduction.md"), generated) << "run scripts/make-sample-data";
-  const std::string readme = read_file(std::string(HEADWAY_SOURCE_DIR) + "/README.md");
-  EXPECT_NE(readme.find("<!-- reproduction:begin -->\n" + generated + "<!-- reproduction:end -->"), std::string::npos)
-      << "the README's reproduction section is stale: run scripts/make-sample-data";
+  const std::string results = read_file(std::string(HEADWAY_SOURCE_DIR) + "/docs/results.md");
+  EXPECT_NE(results.find("<!-- reproduction:begin -->\n" + generated + "<!-- reproduction:end -->"), std::string::npos)
+      << "the reproduction section of docs/results.md is stale: run scripts/make-sample-data";
 }
 
 TEST(SampleData, DemoWalkRunsWithItsPlan) {

@@ -91,6 +91,6 @@ inline CommandResult run_cli_without_display(const std::string& args) {
   const auto var##_opt = ::headway::test::shared_data_dir();                                        \
   if (!var##_opt) {                                                                                 \
     if (::headway::test::running_in_ci()) FAIL() << "CI=true but shared data is missing at " HEADWAY_SHARED_DATA_DIR; \
-    GTEST_SKIP() << "shared recordings not found at " HEADWAY_SHARED_DATA_DIR " (see README, Tests)"; \
+    GTEST_SKIP() << "shared recordings not found at " HEADWAY_SHARED_DATA_DIR " (see docs/tests.md)"; \
   }                                                                                                 \
   const std::string var = *var##_opt
