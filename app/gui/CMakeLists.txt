@@ -3,7 +3,7 @@ add_library(headway_gui STATIC
   session.cpp session.hpp
   edit_commands.cpp
   main_window.cpp main_window.hpp
-  main_window_docks.cpp main_window_menus.cpp main_window_files.cpp main_window_plan.cpp
+  main_window_docks.cpp main_window_menus.cpp main_window_files.cpp main_window_plan.cpp main_window_walks.cpp
   main_window_teaching.cpp
 )
 set_target_properties(headway_gui PROPERTIES AUTOMOC ON)

@@ -1,5 +1,5 @@
 // headway: the desktop application. Thin: it parses the command line and opens the main window.
-//   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--explain SECTION] [--screenshot OUT.png]
+//   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--explain SECTION] [--walk-set SET] [--screenshot OUT.png]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "headway/widgets/pipeline_panel.hpp"
+#include "headway/widgets/walk_set_panel.hpp"
 #include "main_window.hpp"
 
 int main(int argc, char** argv) {
@@ -33,6 +34,10 @@ int main(int argc, char** argv) {
                                    QStringLiteral("Keep a section of the step explanation in view (detection, turn, segment, "
                                                   "kalman, correction, position)."),
                                    QStringLiteral("SECTION"));
+  const QCommandLineOption walk_set(QStringLiteral("walk-set"),
+                                    QStringLiteral("Open a walk set (a manifest or a folder) in the Walks panel."),
+                                    QStringLiteral("SET"));
+  parser.addOption(walk_set);
   parser.addOption(project);
   parser.addOption(teaching);
   parser.addOption(explain);
@@ -46,6 +51,7 @@ int main(int argc, char** argv) {
   QString file = parser.value(project);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
   if (!file.isEmpty()) window.open_path(file);
+  if (parser.isSet(walk_set)) window.open_walk_set(parser.value(walk_set));
   if (parser.isSet(teaching)) window.set_teaching(true);
   if (parser.isSet(tab)) window.show_plot_tab(parser.value(tab));
   if (parser.isSet(explain)) window.pipeline()->follow_section(parser.value(explain));
@@ -71,7 +77,12 @@ int main(int argc, char** argv) {
   };
   QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window,
                    [&] { QTimer::singleShot(300, &window, shoot); });
-  if (file.isEmpty()) QTimer::singleShot(300, &window, shoot);
+  if (parser.isSet(walk_set)) {  // the set's evaluation is what there is to see
+    QObject::connect(window.walk_set(), &headway::widgets::WalkSetPanel::evaluated, &window,
+                     [&] { QTimer::singleShot(300, &window, shoot); });
+  } else if (file.isEmpty()) {
+    QTimer::singleShot(300, &window, shoot);
+  }
   QTimer::singleShot(30000, &window, shoot);  // a safety net: never hang
   QApplication::exec();
   return status;

@@ -6,6 +6,7 @@
 #include <array>
 #include <vector>
 
+#include "headway/evaluation/walk_manifest.hpp"
 #include "headway/plan/plan_import.hpp"
 #include "session.hpp"
 
@@ -27,6 +28,7 @@ class MetricsTable;
 class ParameterPanel;
 class PipelinePanel;
 class PlaybackBar;
+class WalkSetPanel;
 }  // namespace headway::widgets
 
 namespace headway::gui {
@@ -63,6 +65,12 @@ class MainWindow : public QMainWindow {
   static QStringList lesson_paths();
 
   void open_path(const QString& path);  ///< a recording, or a project (.headway)
+  /// A walk set (a manifest or a folder) in the Walks dock, evaluated with the current parameters;
+  /// false (and a message) when it cannot be read.
+  bool open_walk_set(const QString& path);
+  /// Opens one walk of a set with its row's directions, declination and plan.
+  void open_walk(const WalkEntry& walk);
+  widgets::WalkSetPanel* walk_set() const { return walk_set_; }
   bool save_to(const QString& path);
 
   // The plan tools (the menu's dialogs call these; tests too).
@@ -84,6 +92,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void build_menus();
+  void build_walk_set(QMenu* file);  // main_window_walks.cpp
   void build_docks();
   void refresh_views(bool new_analysis);
   void refresh_title();
@@ -125,6 +134,9 @@ class MainWindow : public QMainWindow {
   QDockWidget *pipeline_dock_ = nullptr, *lesson_dock_ = nullptr;
   QAction* teaching_ = nullptr;
   bool lesson_just_opened_ = false;
+  widgets::WalkSetPanel* walk_set_ = nullptr;
+  QDockWidget* walk_set_dock_ = nullptr;
+  std::string walk_set_key_;  ///< the options the walk set was last evaluated with
 };
 
 }  // namespace headway::gui

@@ -37,6 +37,7 @@ void MainWindow::build_menus() {
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuild_recent_menu();
   file->addAction(tr("Open &plan…"), this, &MainWindow::open_plan);
+  build_walk_set(file);
   file->addSeparator();
   file->addAction(tr("&Save project"), QKeySequence::Save, this, [this] {
     if (session_.project_path().isEmpty()) {

@@ -16,6 +16,8 @@
 #include "headway/widgets/parameter_panel.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
 #include "headway/widgets/playback_bar.hpp"
+#include "headway/widgets/walk_set_panel.hpp"
+#include <QTableWidget>
 #include "headway/teaching/step_explanation.hpp"
 #include <QTextBrowser>
 #include "headway/base/angles.hpp"
@@ -502,6 +504,64 @@ class MainWindowTest : public QObject {
       }
       QVERIFY(w.session().analysis()->methods.has_value());
     }
+  }
+
+  void a_walk_set_evaluates_sorts_and_opens_a_walk() {
+    QTemporaryDir dir;
+    const QString samples = QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data");
+    QFile manifest(dir.filePath(QStringLiteral("walks.csv")));
+    QVERIFY(manifest.open(QIODevice::WriteOnly));
+    manifest.write(QStringLiteral("recording,dataset,group,plan,directions_deg\n"
+                                  "%1/sessi-4th-floor/walk.txt,sim,4th,%1/sessi-4th-floor/plan.json,\n"
+                                  "%1/rectangle-3rd-floor/walk.txt,sim,3rd,,\"0 90 180 270\"\n"
+                                  "%1/b-to-c-5th-floor/walk.txt,sim,5th,%1/b-to-c-5th-floor/plan.json,\n")
+                       .arg(samples)
+                       .toUtf8());
+    manifest.close();
+    MainWindow w(false);
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy evaluated(w.walk_set(), &headway::widgets::WalkSetPanel::evaluated);
+    QVERIFY(w.open_walk_set(manifest.fileName()));
+    QVERIFY(evaluated.wait(30000));
+    QTableWidget* table = w.walk_set()->table();
+    QCOMPARE(table->rowCount(), 3);
+    const int khd_column = 4 + 3;  // dataset, group, walk, steps, then ohd, ghd, lhd, khd, rkhd
+    for (int r = 0; r < 3; ++r) QVERIFY(table->item(r, khd_column)->data(Qt::DisplayRole).toDouble() > 0.0);
+    table->sortItems(khd_column, Qt::DescendingOrder);
+    for (int r = 0; r + 1 < 3; ++r) {
+      QVERIFY(table->item(r, khd_column)->data(Qt::DisplayRole).toDouble() >=
+              table->item(r + 1, khd_column)->data(Qt::DisplayRole).toDouble());
+    }
+    // A malformed set leaves the panel as it was.
+    QFile bad(dir.filePath(QStringLiteral("bad.csv")));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("path,group\nx,y\n");
+    bad.close();
+    QVERIFY(!w.open_walk_set(bad.fileName()));
+    QCOMPARE(table->rowCount(), 3);
+    // Double-clicking the rectangle's row opens it with the row's directions.
+    int row = -1;
+    for (int r = 0; r < 3; ++r) {
+      if (table->item(r, 2)->toolTip().contains(QStringLiteral("rectangle-3rd-floor"))) row = r;
+    }
+    QVERIFY(row >= 0);
+    QTRY_VERIFY(table->isVisible());
+    table->scrollToItem(table->item(row, 2));
+    const QRect cell = table->visualItemRect(table->item(row, 2));
+    QVERIFY2(table->viewport()->rect().contains(cell.center()), qPrintable(QStringLiteral("%1 %2").arg(cell.y()).arg(table->viewport()->height())));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    QTRY_VERIFY2_WITH_TIMEOUT(w.session().analysis() != nullptr &&
+                                 QString::fromStdString(w.session().project().recording_path).contains(QStringLiteral("rectangle-3rd-floor")) &&
+                                 w.session().analysis()->methods.has_value(),
+                             qPrintable(w.log_panel()->toPlainText().right(600)), 20000);
+    QCOMPARE(w.session().project().directions_deg, std::optional<std::vector<double>>(std::vector<double>{0, 90, 180, 270}));
+    // The set's report exports as evaluate writes it.
+    w.walk_set()->export_report(dir.path());
+    QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("report.html"))));
+    QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("walks.csv"))));
   }
 
   void autosaves_unsaved_changes() {

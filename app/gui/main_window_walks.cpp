@@ -1,0 +1,113 @@
+// The main window's walk set: File › Open walk set, the Walks dock, re-evaluation when the
+// parameters change, and opening a walk of the set with its row's options.
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QTimer>
+
+#include "headway/plan/plan.hpp"
+#include "headway/widgets/walk_set_panel.hpp"
+#include "main_window.hpp"
+
+namespace headway::gui {
+namespace {
+
+// The options a walk set is evaluated with: the project's PDR and method options; the corridors
+// and the plan are each walk's own (its row, or a plan beside it).
+AnalysisOptions set_options(const Project& p) {
+  AnalysisOptions o = analysis_options(p);
+  o.plan.reset();
+  o.directions_deg.reset();
+  o.directions_from_walk = false;
+  return o;
+}
+
+std::string options_key(const Project& p) {
+  Project key;
+  key.pdr = p.pdr;
+  key.methods = p.methods;
+  key.robust = p.robust;
+  return project_to_json(key);
+}
+
+}  // namespace
+
+void MainWindow::build_walk_set(QMenu* file) {
+  walk_set_ = new widgets::WalkSetPanel;
+  walk_set_dock_ = new QDockWidget(tr("Walks"), this);
+  walk_set_dock_->setObjectName(QStringLiteral("walks"));
+  walk_set_dock_->setWidget(walk_set_);
+  addDockWidget(Qt::BottomDockWidgetArea, walk_set_dock_);
+  walk_set_dock_->hide();  // shown, beside the plots, when a set is opened
+  file->addAction(tr("Open &walk set (manifest)…"), this, [this] {
+    QSettings s;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a walk set"), s.value(QStringLiteral("paths/last")).toString(),
+                                                      tr("Walk manifests (*.csv);;All files (*)"));
+    if (!path.isEmpty()) open_walk_set(path);
+  });
+  file->addAction(tr("Open walk set &folder…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a folder of recordings as a walk set"));
+    if (!dir.isEmpty()) open_walk_set(dir);
+  });
+  auto* debounce = new QTimer(this);
+  debounce->setSingleShot(true);
+  debounce->setInterval(300);
+  connect(debounce, &QTimer::timeout, this, [this] {
+    if (!walk_set_->has_set()) return;
+    const std::string key = options_key(session_.project());
+    if (key == walk_set_key_) return;
+    walk_set_key_ = key;
+    walk_set_->evaluate(set_options(session_.project()));
+  });
+  connect(&session_, &Session::projectChanged, debounce, qOverload<>(&QTimer::start));
+  connect(walk_set_, &widgets::WalkSetPanel::openWalk, this, &MainWindow::open_walk);
+  connect(walk_set_, &widgets::WalkSetPanel::evaluated, this, [this] {
+    log(tr("Walk set evaluated: %1 walks").arg(walk_set_->walks().size()), false);
+  });
+}
+
+bool MainWindow::open_walk_set(const QString& path) {
+  try {
+    walk_set_->open_set(path);
+  } catch (const std::exception& e) {
+    log(QString::fromStdString(e.what()), true);
+    if (interactive_) QMessageBox::warning(this, tr("Cannot open the walk set"), QString::fromStdString(e.what()));
+    return false;
+  }
+  if (!walk_set_dock_->isVisible()) {
+    if (auto* plots = findChild<QDockWidget*>(QStringLiteral("plots"))) tabifyDockWidget(plots, walk_set_dock_);
+    walk_set_dock_->show();
+  }
+  walk_set_dock_->raise();
+  QTimer::singleShot(0, walk_set_dock_, &QDockWidget::raise);  // again once the window is laid out
+  walk_set_key_ = options_key(session_.project());
+  walk_set_->evaluate(set_options(session_.project()));
+  log(tr("Walk set %1: %2 walks, evaluating with the current parameters").arg(path).arg(walk_set_->walks().size()), false);
+  return true;
+}
+
+void MainWindow::open_walk(const WalkEntry& walk) {
+  if (!maybe_save()) return;
+  session_.open_recording(QString::fromStdString(walk.recording));
+  // The row's options, as `evaluate` applies them: its directions and declination, then its plan.
+  PdrOptions pdr = session_.project().pdr;
+  if (walk.declination_deg) pdr.declination_deg = *walk.declination_deg;
+  if (walk.directions_deg || walk.declination_deg) {
+    session_.set_options(pdr, session_.project().methods, session_.project().robust,
+                         walk.directions_deg ? walk.directions_deg : session_.project().directions_deg,
+                         session_.project().directions_from_walk);
+  }
+  if (walk.plan) {
+    try {
+      session_.set_plan(read_plan(*walk.plan), tr("Plan of the walk set's row"));
+    } catch (const std::exception& e) {
+      log(QString::fromStdString(e.what()), true);
+    }
+  }
+  walk_set_key_ = options_key(session_.project());  // opening a walk is not a parameter change of the set
+  log(tr("Opened %1 from the walk set").arg(QString::fromStdString(walk.name)), false);
+}
+
+}  // namespace headway::gui
