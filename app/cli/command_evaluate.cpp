@@ -361,6 +361,8 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   }
   write_file_atomically(*out + "/summary.json", summary.dump(2) + "\n");
   write_file_atomically(*out + "/summary.md", md);
+  write_file_atomically(*out + "/headline.md",
+                        headline_md(figures, baseline, std::find(methods.begin(), methods.end(), Method::rkhd) != methods.end() ? Method::rkhd : methods.back()));
   if (report) {
     widgets::WalkSetReport r;
     r.title = QObject::tr("Headway: %1 walks").arg(walks.size());

@@ -149,3 +149,30 @@ TEST(CliEvaluate, TheBenchmarkSet) {
     }
   }
 }
+
+TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string set = data + "/bench/walks.csv";
+  ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2").status, 0);
+  ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("step-k") +
+                    " --no-report --jobs 2 --sweep step-k=0.33,0.35,0.37,0.39,0.41,0.43,0.45 --folds group")
+                .status,
+            0);
+  // The block scripts/make-results writes.
+  const std::string sweep = read_file(dir.file("step-k/summary.md"));
+  const auto cv_begin = sweep.find("## Cross-validation");
+  const auto cv_end = sweep.find("## Sweep");
+  ASSERT_NE(cv_begin, std::string::npos);
+  ASSERT_NE(cv_end, std::string::npos);
+  const std::string block = read_file(dir.file("default/summary.md")) +
+                            "Step length, cross-validated (`--sweep step-k=0.33,0.35,...,0.45 --folds group`):\n\n" +
+                            sweep.substr(cv_begin, cv_end - cv_begin);
+  const std::string results = read_file(std::string(HEADWAY_SOURCE_DIR) + "/docs/results.md");
+  EXPECT_NE(results.find("<!-- bench:begin -->\n" + block + "<!-- bench:end -->"), std::string::npos)
+      << "docs/results.md's benchmark section is stale: run scripts/make-results";
+  const std::string readme = read_file(std::string(HEADWAY_SOURCE_DIR) + "/README.md");
+  EXPECT_NE(readme.find("<!-- headline:begin -->\n" + read_file(dir.file("default/headline.md")) + "<!-- headline:end -->"),
+            std::string::npos)
+      << "the README's headline table is stale: run scripts/make-results";
+}

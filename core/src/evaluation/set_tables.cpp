@@ -1,6 +1,7 @@
 #include "headway/evaluation/set_tables.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -165,6 +166,40 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
       md += " |\n";
     }
     md += "\n";
+  }
+  return md;
+}
+
+std::string headline_md(const std::vector<DatasetFigures>& figures, Method baseline, Method highlight) {
+  if (figures.empty()) return {};
+  std::string md = "| walks |";
+  for (const MethodSetFigures& f : figures.front().methods) {
+    std::string name = to_string(f.method);
+    for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    md += " " + name + " |";
+  }
+  std::string h = to_string(highlight), b = to_string(baseline);
+  for (char& c : h) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (char& c : b) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  md += " " + h + " − " + b + " (95 % CI) |\n| --- |";
+  for (std::size_t k = 0; k < figures.front().methods.size(); ++k) md += " --- |";
+  md += " --- |\n";
+  for (const DatasetFigures& d : figures) {
+    md += "| " + d.dataset + " (" + std::to_string(d.walks) + ") |";
+    double best = 1e300;
+    for (const MethodSetFigures& f : d.methods) {
+      if (f.walks) best = std::min(best, f.mean_of_means_m);
+    }
+    std::string ci = "–";
+    for (const MethodSetFigures& f : d.methods) {
+      const std::string v = f.walks ? format_fixed(f.mean_of_means_m, 2) : std::string("–");
+      md += " " + (f.walks && format_fixed(f.mean_of_means_m, 2) == format_fixed(best, 2) ? "**" + v + "**" : v) + " |";
+      if (f.method == highlight && f.minus_baseline_m) {
+        ci = signed_num(f.minus_baseline_m->mean, 2) + " (" + signed_num(f.minus_baseline_m->low, 2) + " … " +
+             signed_num(f.minus_baseline_m->high, 2) + ")";
+      }
+    }
+    md += " " + ci + " |\n";
   }
   return md;
 }

@@ -28,6 +28,11 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
 nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method baseline);
 std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseline, const std::string& title);
 
+/// One table for a front page: a row per dataset, the mean of the walks' mean errors per method
+/// (the best in bold), and each method's paired difference to the baseline with its 95 % interval
+/// for `highlight`.
+std::string headline_md(const std::vector<DatasetFigures>& figures, Method baseline, Method highlight);
+
 /// sweep.csv: one row per grid point, dataset and method.
 std::string sweep_csv(const std::vector<SweepPoint>& grid, const std::vector<std::vector<DatasetFigures>>& figures);
 
