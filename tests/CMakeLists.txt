@@ -23,6 +23,7 @@ headway_test(headway_numerics_tests
   core/test_simulator.cpp
   core/test_plan_import.cpp
   core/test_robust_heading.cpp
+  core/test_rkhd_filter.cpp
   core/test_step_explanation.cpp
   core/test_project.cpp
 )

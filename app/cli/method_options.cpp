@@ -99,7 +99,10 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
             {"disturbance_run", o.disturbance_run}, {"inflation", o.inflation},
             {"corridor_sd_deg", o.corridor_sd_deg}, {"gyro_propagation", o.gyro_propagation},
             {"gyro_sd_per_step_deg", o.gyro_sd_per_step_deg}, {"gyro_scale_sd", o.gyro_scale_sd},
-            {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}, {"estimate_jitter", o.estimate_jitter}}}};
+            {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}, {"estimate_jitter", o.estimate_jitter},
+            {"model", o.model == RkhdModel::filter ? "filter" : "rules"}, {"smoother", o.smoother},
+            {"pause_after_s", o.pause_after_s}, {"pause_sd_deg", o.pause_sd_deg},
+            {"association_passes", o.association_passes}}}};
 }
 
 std::string kf_trace_csv(const HeadingMethodsResult& r) {

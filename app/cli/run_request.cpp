@@ -9,7 +9,8 @@ namespace headway::cli {
 std::set<std::string> run_value_options() {
   std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k",
                              "start",  "start-time",     "plan",        "trajectory-format", "profile",
-                             "rkhd-gyro"};
+                             "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
+                             "rkhd-pause-sd", "rkhd-nis-gate"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   return s;
 }
@@ -26,7 +27,13 @@ const char* const kRunOptionsHelp =
     "  --trajectory-format tum  also write each method's trajectory in the TUM format\n"
     "  --profile WALKER.json a walker profile from `calibrate`: its K, and its heading offset added to the declination\n"
     "  --directions walk     without a plan: the dominant axes of the raw walk itself as the corridor directions\n"
-    "  --rkhd-gyro on|off    RKHD carries the heading from step to step by the gyro (default on; off: the compass alone)\n";
+    "  --rkhd-gyro on|off    RKHD carries the heading from step to step by the gyro (default on; off: the compass alone)\n"
+    "  --rkhd-model M        filter (one Kalman filter of heading and compass model, default) | rules (issue 8's)\n"
+    "  --rkhd-smoother on|off  filter: forward-backward with corridors assigned leg by leg (default on; off: real time)\n"
+    "  --rkhd-gate DEG       RKHD: largest |corridor - heading| for a corridor to be taken (default 25)\n"
+    "  --rkhd-corridor-sd DEG  RKHD: walkers' deviation from a corridor's axis (default 2)\n"
+    "  --rkhd-nis-gate X     RKHD: largest normalised innovation squared of a measurement (default 9)\n"
+    "  --rkhd-pause-sd DEG   filter: heading sd added per square-root second of a pause (default 2)\n";
 
 RunRequest run_request(const Arguments& a) {
   RunRequest r;
@@ -67,6 +74,28 @@ RunRequest run_request(const Arguments& a) {
   if (auto g = a.get("rkhd-gyro")) {
     if (*g != "on" && *g != "off") throw UsageError("--rkhd-gyro must be on or off, not '" + *g + "'");
     r.options.robust.gyro_propagation = *g == "on";
+  }
+  RobustHeadingOptions& rk = r.options.robust;
+  if (auto m = a.get("rkhd-model")) {
+    if (*m != "filter" && *m != "rules") throw UsageError("--rkhd-model must be filter or rules, not '" + *m + "'");
+    rk.model = *m == "filter" ? RkhdModel::filter : RkhdModel::rules;
+  }
+  if (auto g = a.get("rkhd-smoother")) {
+    if (*g != "on" && *g != "off") throw UsageError("--rkhd-smoother must be on or off, not '" + *g + "'");
+    rk.smoother = *g == "on";
+  }
+  const auto positive = [&](const char* name, double& field) {
+    if (auto v = a.number(name)) {
+      if (!(*v > 0)) throw UsageError(std::string("--") + name + " must be positive");
+      field = *v;
+    }
+  };
+  positive("rkhd-gate", rk.gate_deg);
+  positive("rkhd-corridor-sd", rk.corridor_sd_deg);
+  positive("rkhd-nis-gate", rk.nis_gate);
+  if (auto v = a.number("rkhd-pause-sd")) {
+    if (!(*v >= 0)) throw UsageError("--rkhd-pause-sd must be zero or positive");
+    rk.pause_sd_deg = *v;
   }
   if (auto t = a.get("trajectory-format")) {
     if (*t != "tum") throw UsageError("--trajectory-format must be tum, not '" + *t + "'");

@@ -7,6 +7,7 @@
 #include "headway/base/angles.hpp"
 #include "headway/heading/heading_kalman.hpp"
 #include "headway/heading/heading_methods.hpp"
+#include "headway/heading/heading_smoother.hpp"
 
 namespace headway {
 namespace {
@@ -41,7 +42,8 @@ std::vector<bool> robust_turning_steps(std::span<const double> s, const RobustHe
 
 RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<const double> sgyr,
                                        std::span<const double> directions, const RobustHeadingOptions& o,
-                                       std::span<const double> yaw) {
+                                       std::span<const double> yaw, std::span<const double> t) {
+  if (o.model == RkhdModel::filter) return run_rkhd_filter(xi, sgyr, directions, o, yaw, t);
   validate_directions(directions);
   if (xi.size() != sgyr.size()) throw std::invalid_argument("headings and gyro sums differ in length");
   if (!yaw.empty() && yaw.size() != xi.size()) throw std::invalid_argument("headings and gyro yaws differ in length");

@@ -55,11 +55,12 @@ void run_methods(Analysis& a, const AnalysisOptions& o) {
   const PdrResult& pdr = a.pdr();
   a.method_options = o.methods;
   a.robust_options = o.robust;
-  std::vector<double> raw(pdr.steps.size()), sgyr(pdr.steps.size()), yaw(pdr.steps.size());
+  std::vector<double> raw(pdr.steps.size()), sgyr(pdr.steps.size()), yaw(pdr.steps.size()), t(pdr.steps.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
     raw[i] = pdr.steps[i].heading_raw_deg;
     sgyr[i] = pdr.steps[i].gyro_z_sum_deg;
     yaw[i] = pdr.steps[i].gyro_yaw_deg;
+    t[i] = pdr.steps[i].t_s;
   }
   a.raw_track = dead_reckon(pdr.steps, raw, pdr.start_x_m, pdr.start_y_m);
   a.directions_deg.clear();
@@ -73,7 +74,7 @@ void run_methods(Analysis& a, const AnalysisOptions& o) {
   fill(a.ghd, a.methods->ghd_deg, a);
   fill(a.lhd, a.methods->lhd_deg, a);
   fill(a.khd, a.methods->khd_deg, a);
-  a.robust = run_robust_heading(raw, sgyr, a.directions_deg, o.robust, yaw);
+  a.robust = run_robust_heading(raw, sgyr, a.directions_deg, o.robust, yaw, t);
   fill(a.rkhd, a.robust->heading_deg, a);
 }
 

@@ -34,7 +34,16 @@
 
 namespace headway {
 
+/// RKHD's two forms: `rules`, the rule-based filter described above (issue 8), and `filter`, the
+/// single model of heading_smoother.hpp (issue 13), the default.
+enum class RkhdModel { rules, filter };
+
 struct RobustHeadingOptions {
+  RkhdModel model = RkhdModel::filter;
+  bool smoother = true;              ///< filter: forward-backward (RTS) with leg-wise corridors; off: real time
+  double pause_after_s = 1.5;        ///< filter: a step interval beyond this is a pause …
+  double pause_sd_deg = 2.0;         ///< … adding pause_sd² per second of it to the heading's variance, deg²/s
+  int association_passes = 5;       ///< filter: at most this many re-assignments of the corridors
   int turn_window_steps = 3;         ///< the gyro is summed over steps i−w … i+w
   double turn_on_deg = 30.0;         ///< a turn begins when |Σ SGyr| over the window exceeds this
   double turn_off_deg = 15.0;        ///< and ends when it falls below this
@@ -80,9 +89,10 @@ struct RobustHeadingResult {
 /// `gyro_yaw_deg`, when given, is the gyro's integrated yaw at each step (Step::gyro_yaw_deg): its
 /// differences carry the heading from step to step. Without it the rotation between two steps is
 /// taken as half of each one's SGyr (which misses any turn between steps that are not contiguous).
+/// `step_t_s`, when given, is each step's time (the filter's pause rule).
 RobustHeadingResult run_robust_heading(std::span<const double> raw_heading_deg, std::span<const double> gyro_z_sum_deg,
                                        std::span<const double> directions_deg, const RobustHeadingOptions& options = {},
-                                       std::span<const double> gyro_yaw_deg = {});
+                                       std::span<const double> gyro_yaw_deg = {}, std::span<const double> step_t_s = {});
 
 /// The turning steps of RKHD alone (point 1), for tests and plots.
 std::vector<bool> robust_turning_steps(std::span<const double> gyro_z_sum_deg, const RobustHeadingOptions& options = {});

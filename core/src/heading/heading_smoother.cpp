@@ -1,0 +1,292 @@
+#include "headway/heading/heading_smoother.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "headway/base/angles.hpp"
+#include "headway/heading/heading_methods.hpp"
+
+namespace headway {
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Row6 = Eigen::Matrix<double, 1, 6>;
+
+// What the passes share: per step, the gyro's rotation since the last step, the heading's process
+// variance, whether the compass is a measurement, and the compass's variance.
+struct StepInputs {
+  std::vector<double> rotation_deg, process_var, compass_var;
+  std::vector<bool> compass_ok;
+  std::size_t pauses = 0, disturbed = 0;
+};
+
+struct Pass {
+  std::vector<Vec6> x_pred, x_filt, x_smooth;
+  std::vector<Mat6> p_pred, p_filt, p_smooth;
+  std::vector<bool> matched;
+  std::size_t compass_updates = 0, corridor_updates = 0, downweighted = 0;
+  double nis_sum = 0.0;
+};
+
+// A scalar measurement update (Joseph form); returns ν²/S before it. With `robust`, a ν²/S above
+// the gate is down-weighted (S scaled up) until it sits on the gate.
+double update(Vec6& x, Mat6& p, const Row6& h, double nu, double r, double gate, bool robust, bool* downweighted) {
+  const double s0 = (h * p * h.transpose())(0, 0) + r;
+  const double nis = nu * nu / s0;
+  if (robust && nis > gate) {
+    r = nu * nu / gate - (s0 - r);
+    *downweighted = true;
+  }
+  const double s = (h * p * h.transpose())(0, 0) + r;
+  const Vec6 k = p * h.transpose() / s;
+  x += k * nu;
+  const Mat6 a = Mat6::Identity() - k * h;
+  p = a * p * a.transpose() + r * k * k.transpose();
+  return nis;
+}
+
+Row6 compass_row(double xi_deg) {
+  Row6 h;
+  h(0) = 1.0;
+  h.tail<5>() = -heading_model_row(xi_deg);
+  return h;
+}
+
+Row6 heading_row() {
+  Row6 h = Row6::Zero();
+  h(0) = 1.0;
+  return h;
+}
+
+StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr, std::span<const double> yaw,
+                       std::span<const double> t, const std::vector<bool>& turning, const RobustHeadingOptions& o) {
+  const std::size_t n = xi.size();
+  StepInputs in;
+  in.rotation_deg.assign(n, 0.0);
+  in.process_var.assign(n, 0.0);
+  in.compass_var.assign(n, o.jitter_sd_deg * o.jitter_sd_deg);
+  in.compass_ok.assign(n, false);
+  const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
+  std::vector<double> samples, scratch;
+  std::size_t next = 0;
+  double rr = o.jitter_sd_deg * o.jitter_sd_deg;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) {
+      const double rot = yaw.empty() ? 0.5 * (sgyr[i - 1] + sgyr[i]) : yaw[i] - yaw[i - 1];
+      in.rotation_deg[i] = rot;
+      double var = o.gyro_sd_per_step_deg * o.gyro_sd_per_step_deg + std::pow(o.gyro_scale_sd * rot, 2);
+      if (!t.empty()) {
+        const double idle_s = t[i] - t[i - 1] - o.pause_after_s;
+        if (idle_s > 0.0) {
+          var += o.pause_sd_deg * o.pause_sd_deg * idle_s;
+          ++in.pauses;
+        }
+      }
+      in.process_var[i] = var;
+    }
+    // The compass's jitter from the walk so far: its change from step to step against the gyro's.
+    if (o.estimate_jitter && i > 0 && !turning[i] && !turning[i - 1]) {
+      const double d = std::abs(angle_diff(xi[i], xi[i - 1]) - in.rotation_deg[i]);
+      const auto cap = static_cast<std::size_t>(std::max(10, o.jitter_window_steps));
+      if (samples.size() < cap) samples.push_back(d);
+      else samples[next++ % cap] = d;
+      if (samples.size() >= 10) {
+        scratch = samples;
+        std::nth_element(scratch.begin(), scratch.begin() + static_cast<long>(scratch.size() / 2), scratch.end());
+        rr = std::pow(std::clamp(1.4826 * scratch[scratch.size() / 2] / std::sqrt(2.0), o.jitter_floor_deg, 10.0), 2);
+      }
+    }
+    in.compass_var[i] = rr;
+    bool disturbed = false;
+    if (i >= window) {
+      double gyro = 0.0;
+      for (std::size_t k = i + 1 - window; k <= i; ++k) gyro += sgyr[k];
+      disturbed = std::abs(angle_diff(xi[i], xi[i - window]) - gyro) > o.consistency_deg;
+    }
+    if (!turning[i] && disturbed) ++in.disturbed;
+    in.compass_ok[i] = !turning[i] && !disturbed;
+  }
+  return in;
+}
+
+// The forward filter. `assigned` holds each step's corridor (offline), or is empty (real time: a
+// straight step is matched on the predicted heading).
+Pass forward(std::span<const double> xi, std::span<const double> directions, const std::vector<bool>& turning,
+             const StepInputs& in, const std::vector<std::optional<double>>& assigned, const RobustHeadingOptions& o) {
+  const std::size_t n = xi.size();
+  Pass f;
+  f.x_pred.resize(n);
+  f.x_filt.resize(n);
+  f.p_pred.resize(n);
+  f.p_filt.resize(n);
+  f.matched.assign(n, false);
+  Vec6 x = Vec6::Zero();
+  x(0) = wrap360(xi.empty() ? 0.0 : xi[0]);
+  Mat6 p = Mat6::Zero();
+  p(0, 0) = 180.0 * 180.0;  // nothing is known of the heading before the first compass reading
+  p(1, 1) = o.prior_sd_offset_deg * o.prior_sd_offset_deg;
+  for (int j = 2; j < 6; ++j) p(j, j) = o.prior_sd_trig_deg * o.prior_sd_trig_deg;
+  const double q = o.process_sd_deg * o.process_sd_deg;
+  const double c2 = std::max(1e-6, o.corridor_sd_deg * o.corridor_sd_deg);
+  bool compass_seen = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    x(0) += in.rotation_deg[i];
+    p(0, 0) += in.process_var[i];
+    for (int j = 1; j < 6; ++j) p(j, j) += q;
+    f.x_pred[i] = x;
+    f.p_pred[i] = p;
+    if (in.compass_ok[i]) {
+      const double raw = wrap360(xi[i]);
+      const Row6 h = compass_row(raw);
+      const double nu = angle_diff(raw, (h * x)(0, 0));
+      bool down = false;
+      f.nis_sum += update(x, p, h, nu, in.compass_var[i], o.nis_gate, compass_seen, &down);
+      f.downweighted += down ? 1 : 0;
+      ++f.compass_updates;
+      compass_seen = true;
+    }
+    std::optional<double> d;
+    if (!assigned.empty()) {
+      d = assigned[i];
+    } else if (!turning[i] && compass_seen) {
+      const double near = nearest_direction_deg(directions, wrap360(x(0)));
+      const double nu = angle_diff(near, x(0));
+      if (std::abs(nu) < o.gate_deg && nu * nu / (p(0, 0) + c2) < o.nis_gate) d = near;
+    }
+    if (d) {
+      bool down = false;
+      f.nis_sum += update(x, p, heading_row(), angle_diff(*d, x(0)), c2, o.nis_gate, false, &down);
+      ++f.corridor_updates;
+      f.matched[i] = true;
+    }
+    f.x_filt[i] = x;
+    f.p_filt[i] = p;
+  }
+  return f;
+}
+
+// Rauch–Tung–Striebel: the transition is the identity (the gyro's rotation is a known input).
+void smooth(Pass& f) {
+  const std::size_t n = f.x_filt.size();
+  f.x_smooth = f.x_filt;
+  f.p_smooth = f.p_filt;
+  for (std::size_t k = n; k-- > 1;) {
+    const std::size_t i = k - 1;
+    const Mat6 g = f.p_filt[i] * f.p_pred[k].ldlt().solve(Mat6::Identity());
+    f.x_smooth[i] = f.x_filt[i] + g * (f.x_smooth[k] - f.x_pred[k]);
+    f.p_smooth[i] = f.p_filt[i] + g * (f.p_smooth[k] - f.p_pred[k]) * g.transpose();
+  }
+}
+
+// The legs (runs of straight steps) and the corridor each one takes from a smoothed pass.
+std::vector<std::optional<double>> assign(const Pass& s, const std::vector<bool>& turning,
+                                          std::span<const double> directions, const RobustHeadingOptions& o,
+                                          std::size_t* legs_rejected) {
+  const std::size_t n = turning.size();
+  std::vector<std::optional<double>> out(n);
+  const double c2 = std::max(1e-6, o.corridor_sd_deg * o.corridor_sd_deg);
+  const double vague = 1.0 / (o.prior_sd_offset_deg * o.prior_sd_offset_deg + 4.0 * o.prior_sd_trig_deg * o.prior_sd_trig_deg);
+  *legs_rejected = 0;
+  for (std::size_t a = 0; a < n;) {
+    if (turning[a]) {
+      ++a;
+      continue;
+    }
+    std::size_t b = a;
+    while (b + 1 < n && !turning[b + 1]) ++b;
+    std::vector<double> h;
+    std::size_t matched = 0;
+    for (std::size_t i = a; i <= b; ++i) {
+      h.push_back(s.x_smooth[i](0));
+      matched += s.matched[i] ? 1 : 0;
+    }
+    const double mean = circular_mean(h);
+    const double d = nearest_direction_deg(directions, mean);
+    double nu = 0.0;
+    for (double v : h) nu += angle_diff(d, v);
+    nu /= static_cast<double>(h.size());
+    // The cavity: the leg's own corridor evidence (matched/c² at its middle) divided out.
+    const double p_mid = s.p_smooth[(a + b) / 2](0, 0);
+    const double lambda = 1.0 / p_mid - static_cast<double>(matched) / c2;
+    bool ok = false;
+    if (lambda > vague) {
+      const double nu_cav = nu / (lambda * p_mid);
+      ok = std::abs(nu_cav) < o.gate_deg && nu_cav * nu_cav / (1.0 / lambda + c2) < o.nis_gate;
+    } else {  // nothing but the leg itself knows its heading: the gate alone
+      ok = std::abs(nu) < o.gate_deg;
+    }
+    if (ok) {
+      for (std::size_t i = a; i <= b; ++i) out[i] = d;
+    } else {
+      ++*legs_rejected;
+    }
+    a = b + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const double> sgyr,
+                                    std::span<const double> directions, const RobustHeadingOptions& o,
+                                    std::span<const double> yaw, std::span<const double> t) {
+  validate_directions(directions);
+  if (xi.size() != sgyr.size()) throw std::invalid_argument("headings and gyro sums differ in length");
+  if (!yaw.empty() && yaw.size() != xi.size()) throw std::invalid_argument("headings and gyro yaws differ in length");
+  if (!t.empty() && t.size() != xi.size()) throw std::invalid_argument("headings and step times differ in length");
+  if (!(o.pause_sd_deg >= 0.0) || !(o.pause_after_s >= 0.0) || o.association_passes < 1) {
+    throw std::invalid_argument("RKHD filter options out of range");
+  }
+  const std::size_t n = xi.size();
+  RobustHeadingResult r;
+  r.turning = robust_turning_steps(sgyr, o);
+  if (!o.gyro_propagation) yaw = {};
+  StepInputs in = step_inputs(xi, sgyr, yaw, t, r.turning, o);
+  if (!o.gyro_propagation) {  // the compass alone: the heading is free to move from step to step
+    for (double& v : in.rotation_deg) v = 0.0;
+    for (double& v : in.process_var) v = 180.0 * 180.0;
+  }
+  Pass f;
+  std::size_t legs_rejected = 0;
+  if (o.smoother) {
+    std::vector<std::optional<double>> assigned(n);
+    for (int pass = 0; pass <= o.association_passes; ++pass) {
+      f = forward(xi, directions, r.turning, in, assigned, o);
+      smooth(f);
+      if (pass == o.association_passes) break;
+      auto next = assign(f, r.turning, directions, o, &legs_rejected);
+      if (next == assigned) break;
+      assigned = std::move(next);
+    }
+  } else {
+    f = forward(xi, directions, r.turning, in, {}, o);
+    f.x_smooth = f.x_filt;
+    f.p_smooth = f.p_filt;
+  }
+  r.heading_deg.resize(n);
+  r.delta_deg.assign(n, std::nullopt);
+  r.measured = f.matched;
+  r.predicted_sd_deg.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double raw = wrap360(xi[i]);
+    r.heading_deg[i] = wrap360(f.x_smooth[i](0));
+    r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);
+    const ModelRow h = heading_model_row(raw);
+    r.predicted_sd_deg[i] = std::sqrt(std::max(0.0, (h * f.p_smooth[i].bottomRightCorner<5, 5>() * h.transpose())(0, 0)));
+  }
+  r.updates = f.corridor_updates;
+  r.rejected = f.downweighted + legs_rejected;
+  r.inflations = in.pauses;
+  r.disturbed = in.disturbed;
+  const std::size_t all = f.compass_updates + f.corridor_updates;
+  r.nis_mean = all > 0 ? f.nis_sum / static_cast<double>(all) : 0.0;
+  r.jitter_sd_deg = n > 0 ? std::sqrt(in.compass_var.back()) : o.jitter_sd_deg;
+  if (n > 0) r.final_state.x = f.x_smooth.back().tail<5>();
+  return r;
+}
+
+}  // namespace headway
