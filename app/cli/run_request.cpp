@@ -28,7 +28,7 @@ const char* const kRunOptionsHelp =
     "  --profile WALKER.json a walker profile from `calibrate`: its K, and its heading offset added to the declination\n"
     "  --directions walk     without a plan: the dominant axes of the raw walk itself as the corridor directions\n"
     "  --rkhd-gyro on|off    RKHD carries the heading from step to step by the gyro (default on; off: the compass alone)\n"
-    "  --rkhd-model M        filter (one Kalman filter of heading and compass model, default) | rules (issue 8's)\n"
+    "  --rkhd-model M        rules (issue 8's, default) | filter (one Kalman filter of heading and compass model)\n"
     "  --rkhd-smoother on|off  filter: forward-backward with corridors assigned leg by leg (default on; off: real time)\n"
     "  --rkhd-gate DEG       RKHD: largest |corridor - heading| for a corridor to be taken (default 25)\n"
     "  --rkhd-corridor-sd DEG  RKHD: walkers' deviation from a corridor's axis (default 2)\n"

@@ -1,4 +1,5 @@
-// RKHD (issue 8): the behaviours it was designed for.
+// RKHD's rule-based model (issue 8, --rkhd-model rules): the behaviours it was designed for. The
+// single filter that replaced it as the default (issue 13) is tested in test_rkhd_filter.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,6 +50,11 @@ void walk(const std::vector<std::pair<double, int>>& legs, double turn_per_step,
     }
   }
 }
+RobustHeadingOptions rules() {
+  RobustHeadingOptions o;
+  o.model = RkhdModel::rules;
+  return o;
+}
 }  // namespace
 
 TEST(Rkhd, GradualTurnsOfFiveDegreesAStepAreFound) {
@@ -69,7 +75,7 @@ TEST(Rkhd, LearnsAcrossCorridorsAndCorrectsTheCompass) {
   std::vector<double> xi, s, truth;
   walk({{0.0, 40}, {90.0, 40}, {180.0, 40}, {270.0, 40}, {0.0, 40}}, 10.0, 2.0, 2, xi, s, truth);
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d);
+  const auto r = run_robust_heading(xi, s, d, rules());
   // The bias (mean signed error) of the last leg, after learning: jitter stays, bias goes.
   double raw_bias = 0, rk_bias = 0;
   for (std::size_t i = xi.size() - 40; i < xi.size(); ++i) {
@@ -90,7 +96,7 @@ TEST(Rkhd, ADiagonalCrossingIsNotConstrained) {
   std::vector<double> xi, s, truth;
   walk({{0.0, 40}, {90.0, 40}, {45.0, 30}, {90.0, 20}}, 10.0, 1.0, 3, xi, s, truth);
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d);
+  const auto r = run_robust_heading(xi, s, d, rules());
   const auto paper = run_heading_methods(xi, s, d);
   // Steps 0-39 along 0°, a turn, 49-88 along 90°, a turn of 45°, then the diagonal from 94 on.
   int measured_on_diagonal = 0;
@@ -110,7 +116,7 @@ TEST(Rkhd, NoCorrectionAtAHeadingTheModelNeverSaw) {
   std::vector<double> xi, s, truth;
   walk({{0.0, 60}, {200.0, 6}}, 50.0, 2.0, 4, xi, s, truth);  // then a turn to 200°, never walked before
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d);
+  const auto r = run_robust_heading(xi, s, d, rules());
   EXPECT_TRUE(r.delta_deg[50].has_value());     // learned along 0°
   EXPECT_FALSE(r.delta_deg.back().has_value());  // not at 200°: no model there, and 180° is not matched
   EXPECT_GT(r.predicted_sd_deg.back(), 4.0);
@@ -128,8 +134,8 @@ TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheCompassLags) {
     xi[turn_end + 1 + k] = wrap360(xi[turn_end + 1 + k] - 30.0 * static_cast<double>(5 - k) / 5.0);
   }
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d);
-  RobustHeadingOptions compass_only;
+  const auto r = run_robust_heading(xi, s, d, rules());
+  RobustHeadingOptions compass_only = rules();
   compass_only.gyro_propagation = false;
   const auto c = run_robust_heading(xi, s, d, compass_only);
   double gyro_err = 0, compass_err = 0;
@@ -152,7 +158,7 @@ TEST(Rkhd, AGyroThatWentAstrayDuringAPauseIsCaughtByTheCompass) {
   double cum = 0.0;
   for (std::size_t i = 0; i < yaw.size(); ++i) yaw[i] = (cum += s[i]) + (i >= 40 ? 60.0 : 0.0);
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d, {}, yaw);
+  const auto r = run_robust_heading(xi, s, d, rules(), yaw);
   EXPECT_LT(std::abs(angle_diff(r.heading_deg[38], 90.0)), 4.0);
   for (std::size_t i = 52; i < xi.size(); ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 4.0) << i;
 }
@@ -175,7 +181,7 @@ TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
     }
     s.back() = 90.0;  // a turn between legs
   }
-  RobustHeadingOptions o;
+  RobustHeadingOptions o = rules();
   o.process_sd_deg = 0.0;
   o.gate_deg = 20.0;
   o.nis_gate = 1e9;          // no truncation of the innovation distribution

@@ -182,7 +182,7 @@ void smooth(Pass& f) {
   }
 }
 
-// The legs (runs of straight steps) and the corridor each one takes from a smoothed pass.
+// The legs (runs of straight steps, unwrapped heading within leg_bend_deg of the first) and the corridor each one takes from a smoothed pass.
 std::vector<std::optional<double>> assign(const Pass& s, const std::vector<bool>& turning,
                                           std::span<const double> directions, const RobustHeadingOptions& o,
                                           std::size_t* legs_rejected) {
@@ -196,8 +196,10 @@ std::vector<std::optional<double>> assign(const Pass& s, const std::vector<bool>
       ++a;
       continue;
     }
+    // A leg also ends where its heading bends away from where it began by more than leg_bend_deg
+    // (a gentle bend onto a diagonal is below the turn detector's threshold).
     std::size_t b = a;
-    while (b + 1 < n && !turning[b + 1]) ++b;
+    while (b + 1 < n && !turning[b + 1] && std::abs(s.x_smooth[b + 1](0) - s.x_smooth[a](0)) < o.leg_bend_deg) ++b;
     std::vector<double> h;
     std::size_t matched = 0;
     for (std::size_t i = a; i <= b; ++i) {

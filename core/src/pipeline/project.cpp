@@ -34,7 +34,10 @@ std::string project_to_json(const Project& p) {
                   {"kf_q", p.methods.kf_q},                             {"kf_r", p.methods.kf_r}};
   j["rkhd"] = {{"gyro_propagation", p.robust.gyro_propagation},
                {"gate_deg", p.robust.gate_deg},
-               {"corridor_sd_deg", p.robust.corridor_sd_deg}};
+               {"corridor_sd_deg", p.robust.corridor_sd_deg},
+               {"model", p.robust.model == RkhdModel::filter ? "filter" : "rules"},
+               {"smoother", p.robust.smoother},
+               {"pause_sd_deg", p.robust.pause_sd_deg}};
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
   return j.dump(2) + "\n";
@@ -148,6 +151,17 @@ Project project_from_json(const std::string& text, const std::string& path) {
     if (!rk["gyro_propagation"].is_boolean()) throw InputError(path, 0, "rkhd.gyro_propagation must be true or false");
     p.robust.gyro_propagation = rk["gyro_propagation"].get<bool>();
   }
+  if (rk.contains("smoother")) {
+    if (!rk["smoother"].is_boolean()) throw InputError(path, 0, "rkhd.smoother must be true or false");
+    p.robust.smoother = rk["smoother"].get<bool>();
+  }
+  if (rk.contains("model")) {
+    const json& model = rk["model"];
+    if (!model.is_string() || (model != "filter" && model != "rules")) throw InputError(path, 0, "rkhd.model must be \"filter\" or \"rules\"");
+    p.robust.model = model == "filter" ? RkhdModel::filter : RkhdModel::rules;
+  }
+  p.robust.pause_sd_deg = number(rk, "pause_sd_deg", p.robust.pause_sd_deg, path);
+  if (!(p.robust.pause_sd_deg >= 0.0)) throw InputError(path, 0, "rkhd.pause_sd_deg must not be negative");
   p.robust.gate_deg = number(rk, "gate_deg", p.robust.gate_deg, path);
   p.robust.corridor_sd_deg = number(rk, "corridor_sd_deg", p.robust.corridor_sd_deg, path);
   if (!(p.robust.gate_deg > 0.0) || !(p.robust.corridor_sd_deg > 0.0)) {

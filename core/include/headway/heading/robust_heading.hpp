@@ -34,16 +34,17 @@
 
 namespace headway {
 
-/// RKHD's two forms: `rules`, the rule-based filter described above (issue 8), and `filter`, the
-/// single model of heading_smoother.hpp (issue 13), the default.
+/// RKHD's two forms: `rules`, the rule-based filter described above (issue 8), the default, and
+/// `filter`, the single model of heading_smoother.hpp (issue 13; not yet the default: see docs/rkhd.md).
 enum class RkhdModel { rules, filter };
 
 struct RobustHeadingOptions {
-  RkhdModel model = RkhdModel::filter;
+  RkhdModel model = RkhdModel::rules;
   bool smoother = true;              ///< filter: forward-backward (RTS) with leg-wise corridors; off: real time
   double pause_after_s = 1.5;        ///< filter: a step interval beyond this is a pause …
   double pause_sd_deg = 2.0;         ///< … adding pause_sd² per second of it to the heading's variance, deg²/s
-  int association_passes = 5;       ///< filter: at most this many re-assignments of the corridors
+  int association_passes = 5;        ///< filter: at most this many re-assignments of the corridors
+  double leg_bend_deg = 10.0;        ///< filter: a leg ends where its heading has bent this far from its start
   int turn_window_steps = 3;         ///< the gyro is summed over steps i−w … i+w
   double turn_on_deg = 30.0;         ///< a turn begins when |Σ SGyr| over the window exceeds this
   double turn_off_deg = 15.0;        ///< and ends when it falls below this
