@@ -52,6 +52,18 @@ foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_o
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()
 
+# The main window at 1440×900: axis titles, the metrics table, the map's legend (issue 15's polish).
+add_executable(headway_gui_polish_tests gui/test_window_polish.cpp)
+set_target_properties(headway_gui_polish_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_polish_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_polish_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+foreach(fn the_heading_axis_title_fits_inside_the_plot the_metrics_table_shows_every_row_without_scrolling
+           the_map_legend_leaves_the_ipin_trajectories_free)
+  add_test(NAME gui.${fn} COMMAND headway_gui_polish_tests ${fn})
+  set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+endforeach()
+
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"

@@ -4,6 +4,8 @@ add_library(headway_widgets STATIC
   src/plan_painter.cpp
   src/method_style.cpp
   src/plot_drawing.cpp
+  src/axis_titles.cpp
+  src/legend_placement.cpp
   src/analysis_plot.cpp
   src/trajectory_plot.cpp
   src/heading_plot.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "axis_titles.hpp"
 #include "plot_drawing.hpp"
 
 namespace headway::widgets {
@@ -26,6 +27,8 @@ AnalysisPlot::AnalysisPlot(QWidget* parent) : QCustomPlot(parent) {
   // Spiky polylines of thousands of points (signals, filter traces) stroke slowly as one path.
   setPlottingHint(QCP::phFastPolylines, true);
   style_axis_rect(axisRect());
+  // Before each redraw, long axis titles are shortened to what the plot's height leaves room for.
+  connect(this, &QCustomPlot::beforeReplot, this, [this] { fit_axis_titles(*this, width(), height()); });
 }
 
 void AnalysisPlot::reset(const QString& title) {

@@ -9,6 +9,8 @@
 #include <QSvgGenerator>
 #include <stdexcept>
 
+#include "axis_titles.hpp"
+
 namespace headway::widgets {
 
 namespace {
@@ -30,6 +32,7 @@ void save_plot(AnalysisPlot& plot, const QString& path, int width_px, int height
   const double scale = std::max(0.25, dpi / 96.0);
   const int w = static_cast<int>(std::lround(width_px / scale)), h = static_cast<int>(std::lround(height_px / scale));
   plot.resize(w, h);
+  fit_axis_titles(plot, w, h);
   plot.prepare_for_size(w, h);
   const QString ext = QFileInfo(path).suffix().toLower();
   bool ok = false;
@@ -69,6 +72,7 @@ std::vector<ExportedFigure> export_figures(const Analysis& a, const PlotContext&
     const double scale = std::max(0.25, o.dpi / 96.0);
     const int w = static_cast<int>(std::lround(o.width_px / scale)), h = static_cast<int>(std::lround(o.height_px / scale));
     plot->resize(w, h);
+    fit_axis_titles(*plot, w, h);
     plot->prepare_for_size(w, h);
     f.png_bytes = render_png(*plot, w, h, scale, o.dpi);
     for (const QString& format : o.formats) {

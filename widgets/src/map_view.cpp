@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "headway/widgets/method_style.hpp"
+#include "legend_placement.hpp"
 
 namespace headway::widgets {
 
@@ -23,6 +24,7 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   if (view_set_) {  // keep the user's zoom and pan across recomputations
     xAxis->setRange(xr);
     yAxis->setRange(yr);
+    place_legend_off_the_data(*this);
   }
   view_set_ = true;
   walkers_.clear();

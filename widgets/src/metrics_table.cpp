@@ -17,6 +17,10 @@ MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(7, static_cast<int>(k
   horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   setEditTriggers(QAbstractItemView::NoEditTriggers);
   for (int c = 0; c < static_cast<int>(kMethodCount); ++c) horizontalHeaderItem(c)->setForeground(method_color(kMethods[c]));
+  // Every row in view without scrolling: however the docks share the height out, the table is
+  // never lower than its header and its seven rows.
+  setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  setMinimumHeight(horizontalHeader()->sizeHint().height() + verticalHeader()->length() + 2 * frameWidth());
 }
 
 void MetricsTable::show_analysis(const Analysis& a) {

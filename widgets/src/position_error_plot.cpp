@@ -1,6 +1,5 @@
 #include "headway/widgets/position_error_plot.hpp"
 
-
 #include "headway/widgets/method_style.hpp"
 #include "plot_drawing.hpp"
 

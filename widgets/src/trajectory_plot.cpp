@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "headway/widgets/method_style.hpp"
+#include "legend_placement.hpp"
 #include "plot_drawing.hpp"
 
 namespace headway::widgets {
@@ -93,6 +94,8 @@ void TrajectoryPlot::prepare_for_size(int width, int height) {
   const double mx = xAxis->range().size() / r.width(), my = yAxis->range().size() / r.height();
   if (mx > my) yAxis->setRange(yAxis->range().center(), mx * r.height(), Qt::AlignCenter);
   else xAxis->setRange(xAxis->range().center(), my * r.width(), Qt::AlignCenter);
+  make_room_for_legend(*this);
+  place_legend_off_the_data(*this);
 }
 
 }  // namespace headway::widgets
