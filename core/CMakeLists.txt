@@ -27,6 +27,8 @@ add_library(headway_core STATIC
   src/plan/plan.cpp
   src/plan/plan_frame.cpp
   src/plan/plan_import.cpp
+  src/plan/plan_beside.cpp
+  src/plan/georeference_cal.cpp
   src/simulation/simulator.cpp
   src/metrics/metrics.cpp
   src/metrics/walker_calibration.cpp

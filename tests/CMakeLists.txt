@@ -22,6 +22,7 @@ headway_test(headway_numerics_tests
   core/test_plan.cpp
   core/test_simulator.cpp
   core/test_plan_import.cpp
+  core/test_plan_beside.cpp
   core/test_robust_heading.cpp
   core/test_step_explanation.cpp
   core/test_project.cpp
@@ -29,7 +30,7 @@ headway_test(headway_numerics_tests
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
-headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp)
+headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_auto_plan.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
 target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui)
 add_dependencies(headway_cli_tests headway-cli)
@@ -49,6 +50,18 @@ foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_o
            every_lesson_opens_with_its_text_and_methods rkhd_options_change_rkhd_alone_and_are_saved
            a_walk_without_a_plan_takes_its_own_axes)
   add_test(NAME gui.${fn} COMMAND headway_gui_tests ${fn})
+  set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+endforeach()
+
+# Plans found beside recordings, on open (the shared recordings' floor files and .cal).
+add_executable(headway_gui_plan_tests gui/test_plan_on_open.cpp)
+set_target_properties(headway_gui_plan_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_plan_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_plan_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+foreach(fn a_bench_ms_trace_opens_with_its_floor_plan the_datasets_own_layout_finds_the_floor_above_the_trace
+           an_ipin_cal_sets_the_plans_north nothing_beside_a_recording_proposes_the_walks_axes_applied_by_one_click)
+  add_test(NAME gui.${fn} COMMAND headway_gui_plan_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()
 

@@ -28,6 +28,7 @@ struct Job {
   std::string path, name;
   bool ok = false;
   std::string error;
+  std::vector<std::string> notes;  ///< the plan found beside it, files found but unusable
   std::size_t steps = 0;
   double distance_m = 0.0;
   std::array<std::optional<ErrorStats>, kMethodCount> errors;
@@ -81,9 +82,9 @@ std::string md_cell(const std::optional<ErrorStats>& e, double ErrorStats::*fiel
 int command_batch(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "jobs"});
-  const Arguments a(args, value_options, {"help"});
+  const Arguments a(args, value_options, run_flags());
   const std::string usage = std::string("usage: headway-cli batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]\n"
-                                        "  a plan.json beside a recording is used when neither --plan nor --directions is given\n") +
+                                        "  without --plan or --directions, the plan beside each recording is used (see --no-auto-plan)\n") +
                             kRunOptionsHelp;
   if (a.has("help")) {
     std::cout << usage << kMethodOptionsHelp;
@@ -131,14 +132,11 @@ int command_batch(const std::vector<std::string>& args) {
       Job& job = jobs[i];
       try {
         AnalysisOptions o = req.options;
-        std::string plan_path = req.plan_path.value_or("");
-        const fs::path beside = fs::path(job.path).parent_path() / "plan.json";
-        if (!o.plan && !o.directions_deg && fs::exists(beside)) {
-          o.plan = read_plan(beside.string());
-          plan_path = beside.string();
-        }
-        const Analysis an = analyse(read_recording(job.path, req.format), o);
-        const auto summary = write_run_outputs(an, o, *out + "/" + job.name, {req.tum, plan_path});
+        std::string plan_path = req.plan_path.value_or(""), plan_source;
+        Recording rec = read_recording(job.path, req.format);
+        job.notes = take_plan_beside(req, job.path, rec, o, plan_path, plan_source);
+        const Analysis an = analyse(std::move(rec), o);
+        const auto summary = write_run_outputs(an, o, *out + "/" + job.name, {req.tum, plan_path, plan_source});
         job.steps = an.pdr().steps.size();
         job.distance_m = summary["pdr"]["distance_m"].get<double>();
         if (an.methods) {
@@ -150,6 +148,7 @@ int command_batch(const std::vector<std::string>& args) {
       }
       const std::lock_guard lock(io);
       ++done;
+      for (const auto& n : job.notes) std::cerr << (terminal ? "\r\033[K" : "") << n << '\n';
       if (!job.ok) std::cerr << (terminal ? "\r\033[K" : "") << "failed: " << job.error << '\n';
       if (terminal) std::cerr << "\r\033[K[" << done << "/" << jobs.size() << "] " << job.name << std::flush;
       else std::cerr << "[" << done << "/" << jobs.size() << "] " << job.name << (job.ok ? "" : " (failed)") << '\n';

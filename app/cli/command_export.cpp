@@ -63,7 +63,7 @@ QImage floor_image(const std::optional<Plan>& plan, const std::string& relative_
 int command_export(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "project", "formats", "size", "dpi"});
-  const Arguments a(args, value_options, {"help"});
+  const Arguments a(args, value_options, run_flags());
   const std::string usage = std::string(
                                 "usage: headway-cli export (--project FILE | LOG [run options]) --out DIR\n"
                                 "         [--formats png,pdf,svg] [--size WxH] [--dpi N]\n") +
@@ -77,8 +77,9 @@ int command_export(const std::vector<std::string>& args) {
   const widgets::ExportOptions eo = export_options(a);
 
   AnalysisOptions options;
-  std::string log, plan_file;
+  std::string log, plan_file, plan_source;
   std::optional<RecordingFormat> format;
+  std::optional<RunRequest> req;  // when a LOG is given
   bool tum = false;
   if (auto project = a.get("project")) {
     if (!a.positional().empty()) throw UsageError("export takes --project FILE or a LOG, not both");
@@ -89,15 +90,19 @@ int command_export(const std::vector<std::string>& args) {
     plan_file = *project;  // an embedded plan's image is relative to the project
   } else {
     if (a.positional().size() != 1) throw UsageError("export needs --project FILE or one LOG\n" + usage);
-    const RunRequest req = run_request(a);
+    req = run_request(a);
     log = a.positional()[0];
-    format = req.format;
-    options = req.options;
-    plan_file = req.plan_path.value_or("");
-    tum = req.tum;
+    format = req->format;
+    options = req->options;
+    plan_file = req->plan_path.value_or("");
+    tum = req->tum;
   }
-  const Analysis an = analyse(read_recording(log, format), options);
-  const auto summary = write_run_outputs(an, options, *out, {tum, plan_file});
+  Recording rec = read_recording(log, format);
+  if (req) {
+    for (const auto& line : take_plan_beside(*req, log, rec, options, plan_file, plan_source)) std::cerr << line << '\n';
+  }
+  const Analysis an = analyse(std::move(rec), options);
+  const auto summary = write_run_outputs(an, options, *out, {tum, plan_file, plan_source});
 
   widgets::PlotContext ctx;
   ctx.title = QString::fromStdString(std::filesystem::path(log).filename().string());

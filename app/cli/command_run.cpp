@@ -13,7 +13,7 @@ namespace headway::cli {
 int command_run(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert("out");
-  const Arguments a(args, value_options, {"help"});
+  const Arguments a(args, value_options, run_flags());
   const std::string usage = std::string("usage: headway-cli run LOG --out DIR [options]\n") + kRunOptionsHelp;
   if (a.has("help")) {
     std::cout << usage << kMethodOptionsHelp;
@@ -23,8 +23,12 @@ int command_run(const std::vector<std::string>& args) {
   const auto out_dir = a.get("out");
   if (!out_dir) throw UsageError("run needs --out DIR\n" + usage);
   const RunRequest req = run_request(a);
-  const Analysis an = analyse(read_recording(a.positional()[0], req.format), req.options);
-  const auto summary = write_run_outputs(an, req.options, *out_dir, {req.tum, req.plan_path.value_or("")});
+  Recording rec = read_recording(a.positional()[0], req.format);
+  AnalysisOptions options = req.options;
+  std::string plan_path = req.plan_path.value_or(""), plan_source;
+  for (const auto& line : take_plan_beside(req, a.positional()[0], rec, options, plan_path, plan_source)) std::cerr << line << '\n';
+  const Analysis an = analyse(std::move(rec), options);
+  const auto summary = write_run_outputs(an, options, *out_dir, {req.tum, plan_path, plan_source});
   for (const auto& w : summary["warnings"]) std::cerr << w.get<std::string>() << '\n';
   std::cerr << run_outcome_line(an, summary) << " -> " << *out_dir << '\n';
   return 0;

@@ -41,6 +41,7 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
   if (options.plan) {
     summary["plan"] = {{"path", out.plan_path}, {"name", options.plan->name},
                        {"up_azimuth_deg", options.plan->up_azimuth_deg}};
+    if (!out.plan_source.empty()) summary["plan"]["found_beside_the_recording"] = out.plan_source;
   }
   nlohmann::json warnings = describe_warnings(a.recording(), a.pdr());
   if (a.methods) {

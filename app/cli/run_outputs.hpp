@@ -11,6 +11,7 @@ namespace headway::cli {
 struct RunOutputOptions {
   bool tum = false;
   std::string plan_path;  ///< for the summary, empty when none
+  std::string plan_source;  ///< where a plan found beside the recording came from, empty otherwise
 };
 
 /// Writes the files into `dir` (created) and returns the summary that went into summary.json.

@@ -1,6 +1,7 @@
 #include "run_request.hpp"
 
 #include "headway/plan/plan.hpp"
+#include "headway/plan/plan_beside.hpp"
 #include "headway/metrics/walker_calibration.hpp"
 #include "method_options.hpp"
 
@@ -14,6 +15,8 @@ std::set<std::string> run_value_options() {
   return s;
 }
 
+std::set<std::string> run_flags() { return {"help", "no-auto-plan"}; }
+
 const char* const kRunOptionsHelp =
     "  --format F            ipin | msilc | phyphox | sensor-logger | csv (default: detected)\n"
     "  --heading-source S    device | compass | fused (default: device where the log has it, else fused)\n"
@@ -26,6 +29,9 @@ const char* const kRunOptionsHelp =
     "  --trajectory-format tum  also write each method's trajectory in the TUM format\n"
     "  --profile WALKER.json a walker profile from `calibrate`: its K, and its heading offset added to the declination\n"
     "  --directions walk     without a plan: the dominant axes of the raw walk itself as the corridor directions\n"
+    "  --no-auto-plan        without --plan or --directions, do not take the plan found beside the recording\n"
+    "                        (plan.json; MS ILC geojson_map.json, floor_image.png, floor_info.json beside the\n"
+    "                        trace or in the folder above; an IPIN .cal beside the logfile)\n"
     "  --rkhd-gyro on|off    RKHD carries the heading from step to step by the gyro (default on; off: the compass alone)\n";
 
 RunRequest run_request(const Arguments& a) {
@@ -68,11 +74,27 @@ RunRequest run_request(const Arguments& a) {
     if (*g != "on" && *g != "off") throw UsageError("--rkhd-gyro must be on or off, not '" + *g + "'");
     r.options.robust.gyro_propagation = *g == "on";
   }
+  r.auto_plan = !a.has("no-auto-plan");
   if (auto t = a.get("trajectory-format")) {
     if (*t != "tum") throw UsageError("--trajectory-format must be tum, not '" + *t + "'");
     r.tum = true;
   }
   return r;
+}
+
+std::vector<std::string> take_plan_beside(const RunRequest& req, const std::string& recording_path, const Recording& rec,
+                                          AnalysisOptions& options, std::string& plan_path, std::string& plan_source) {
+  std::vector<std::string> lines;
+  if (!req.auto_plan || options.plan || options.directions_deg || options.directions_from_walk) return lines;
+  const PlanBeside found = find_plan_beside(recording_path, rec);
+  for (const Diagnostic& d : found.warnings) lines.push_back(d.to_string());
+  if (!found.plan) return lines;
+  options.plan = found.plan;
+  plan_path = found.files.empty() ? std::string() : found.files.front();
+  plan_source = found.source;
+  lines.push_back(recording_path + ": warning: no --plan or --directions: using " + found.source +
+                  " (--no-auto-plan turns this off)");
+  return lines;
 }
 
 }  // namespace headway::cli

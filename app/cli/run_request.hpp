@@ -3,6 +3,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "arguments.hpp"
 #include "headway/pipeline/analysis.hpp"
@@ -15,12 +16,22 @@ struct RunRequest {
   AnalysisOptions options;
   std::optional<std::string> plan_path;
   bool tum = false;  ///< --trajectory-format tum
+  bool auto_plan = true;  ///< false with --no-auto-plan
 };
 
 /// The option names of `run` (with values), for Arguments.
 std::set<std::string> run_value_options();
+/// Its flags (no value): help, no-auto-plan.
+std::set<std::string> run_flags();
 extern const char* const kRunOptionsHelp;
 
 RunRequest run_request(const Arguments& a);
+
+/// Without --plan, --directions (a list or walk) and --no-auto-plan: the plan found beside the
+/// recording (find_plan_beside: plan.json, MS ILC floor files, an IPIN .cal) goes into `options`
+/// and its first file into `plan_path`. Returns the lines to show: the plan's source as a warning,
+/// and the files found but unusable.
+std::vector<std::string> take_plan_beside(const RunRequest& req, const std::string& recording_path, const Recording& rec,
+                                          AnalysisOptions& options, std::string& plan_path, std::string& plan_source);
 
 }  // namespace headway::cli

@@ -303,9 +303,11 @@ void MainWindow::refresh_views(bool new_analysis) {
                 .arg(a->khd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->rkhd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->robust->updates > 0 ? tr("NIS %1").arg(a->robust->nis_mean, 0, 'f', 2) : tr("no RKHD updates"));
-  } else if (!a->methods) {
+  } else if (!a->methods && session_.plan_status().isEmpty()) {
     line += tr("; no corridor directions yet: draw corridors or type directions");
   }
+  if (!session_.plan_status().isEmpty()) line += QStringLiteral("; ") + session_.plan_status();
+  parameters_->propose_walk_axes(session_.proposed_directions());
   status_->setText(line);
   // The views were drawn anew: the cursor (and the explanation) too. A new analysis goes to the
   // playback, which keeps its time (a what-if continues where it was) and puts the cursor on its step.

@@ -7,10 +7,12 @@
 #include <QtConcurrent/QtConcurrent>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include "edit_commands.hpp"
 #include "headway/base/angles.hpp"
 #include "headway/io/read_recording.hpp"
+#include "headway/plan/plan_beside.hpp"
 
 namespace headway::gui {
 namespace {
@@ -18,6 +20,7 @@ namespace {
 struct LoadResult {
   int generation = 0;
   std::shared_ptr<const Recording> recording;
+  std::optional<PlanBeside> plan_beside;  ///< when asked for
   QString error;
 };
 struct ComputeResult {
@@ -46,25 +49,36 @@ QString Session::recording_path() const {
 void Session::open_recording(const QString& path) {
   Project p;
   p.recording_path = QFileInfo(path).absoluteFilePath().toStdString();
-  const QString beside = QFileInfo(path).absoluteDir().filePath(QStringLiteral("plan.json"));
-  if (QFileInfo::exists(beside) && !QFileInfo(path).isDir()) {
-    try {
-      p.plan = read_plan(beside.toStdString());
-      Q_EMIT message(tr("Using the plan beside the recording: %1").arg(beside), false);
-    } catch (const std::exception& e) {
-      Q_EMIT message(QString::fromStdString(e.what()), true);
-    }
-  }
   undo_.clear();
   project_ = p;
   project_path_.clear();
   unsaved_new_ = true;
-  if (project_.plan && project_.plan->image) {  // the plan's image is relative to the plan file
-    project_.plan->image->path = QDir(QFileInfo(beside).absolutePath()).filePath(QString::fromStdString(project_.plan->image->path)).toStdString();
-  }
+  plan_source_.clear();
+  find_plan_on_load_ = true;
   load_floor_image();
   Q_EMIT projectChanged();
   start_load();
+}
+
+QString Session::plan_status() const {
+  if (project_.plan && !plan_source_.isEmpty()) return tr("plan from %1").arg(plan_source_);
+  if (!proposed_directions_.empty()) {
+    QStringList d;
+    for (double v : proposed_directions_) d << QString::number(v, 'f', 1);
+    return tr("no plan or directions: the walk's own axes %1° are proposed (Parameters: \"Use the walk's axes\")")
+        .arg(d.join(QStringLiteral("°, ")));
+  }
+  return {};
+}
+
+void Session::apply_plan_beside(const PlanBeside& found) {
+  for (const Diagnostic& d : found.warnings) Q_EMIT message(QString::fromStdString(d.to_string()), false);
+  if (!found.plan || project_.plan || project_.directions_deg || project_.directions_from_walk) return;
+  plan_source_ = QString::fromStdString(found.source);
+  Project after = project_;
+  after.plan = found.plan;
+  undo_.push(new ProjectEditCommand(this, project_, after, tr("Plan found beside the recording")));
+  Q_EMIT message(tr("Using %1").arg(plan_source_), false);
 }
 
 bool Session::open_project(const QString& path) {
@@ -172,6 +186,7 @@ void Session::start_load() {
   Q_EMIT busyChanged(true);
   Q_EMIT message(tr("Loading %1 …").arg(path), false);
   const std::optional<RecordingFormat> format = project_.format;
+  const bool find_plan = std::exchange(find_plan_on_load_, false);
   auto* watcher = new QFutureWatcher<LoadResult>(this);
   connect(watcher, &QFutureWatcher<LoadResult>::finished, this, [this, watcher] {
     const LoadResult r = watcher->result();
@@ -194,13 +209,16 @@ void Session::start_load() {
                        .arg(recording_->accel.size())
                        .arg(recording_->truth.size()),
                    false);
+    if (r.plan_beside) apply_plan_beside(*r.plan_beside);
+    debounce_.stop();  // the plan's edit scheduled a recomputation: this one includes it
     start_recompute();
   });
-  watcher->setFuture(QtConcurrent::run([generation, path, format] {
+  watcher->setFuture(QtConcurrent::run([generation, path, format, find_plan] {
     LoadResult r;
     r.generation = generation;
     try {
       r.recording = std::make_shared<const Recording>(read_recording(path.toStdString(), format));
+      if (find_plan) r.plan_beside = find_plan_beside(path.toStdString(), *r.recording);
     } catch (const std::exception& e) {
       r.error = QString::fromStdString(e.what());
     }
@@ -241,6 +259,8 @@ void Session::start_recompute() {
     if (r.analysis) {
       analysis_ = r.analysis;
       analysis_options_ = options;
+      proposed_directions_.clear();
+      if (!analysis_->methods) proposed_directions_ = directions_from_walk(analysis_->pdr(), analysis_->raw_track);
     }
     else Q_EMIT message(r.error, true);
     if (recompute_pending_) {

@@ -11,6 +11,7 @@
 
 #include "headway/pipeline/analysis.hpp"
 #include "headway/pipeline/project.hpp"
+#include "headway/plan/plan_beside.hpp"
 
 namespace headway::gui {
 
@@ -30,8 +31,15 @@ class Session : public QObject {
   const QImage& floor_image() const { return floor_image_; }
   bool busy() const { return loading_ || computing_; }
 
-  /// A new project on a recording (a plan.json beside it is taken). Loads in the background.
+  /// A new project on a recording. Loads in the background; then the plan found beside it
+  /// (find_plan_beside: a plan.json, the MS ILC floor files, an IPIN .cal) is applied as one
+  /// undoable step, and plan_status() says where it came from.
   void open_recording(const QString& path);
+  /// For the status line: where the project's plan came from, or, with no plan and no
+  /// directions, the walk's own axes proposed (proposed_directions()); empty otherwise.
+  QString plan_status() const;
+  /// The walk's own axes (directions_from_walk) when the latest analysis had no directions.
+  const std::vector<double>& proposed_directions() const { return proposed_directions_; }
   /// Opens a project file; false (and a message) when it cannot be read.
   bool open_project(const QString& path);
   /// The project's recording moved: point it at `path` (undoable) and load it.
@@ -69,6 +77,7 @@ class Session : public QObject {
   void schedule_recompute();
   void start_recompute();
   void load_floor_image();
+  void apply_plan_beside(const PlanBeside& found);
 
   Project project_;
   QString project_path_;
@@ -79,6 +88,9 @@ class Session : public QObject {
   AnalysisOptions analysis_options_;  ///< what analysis_ was computed with
   QImage floor_image_;
   QString floor_image_path_;  ///< the path floor_image_ was read from
+  QString plan_source_;  ///< where the plan found on open came from; empty when none was found
+  bool find_plan_on_load_ = false;  ///< open_recording: look for a plan once the recording is read
+  std::vector<double> proposed_directions_;
   QTimer debounce_;
   bool loading_ = false, computing_ = false, recompute_pending_ = false;
   int load_generation_ = 0, compute_generation_ = 0;

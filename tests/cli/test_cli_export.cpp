@@ -97,7 +97,9 @@ TEST(CliBatch, SharedRecordingsSampleDataAndABrokenFile) {
   EXPECT_NE(csv.find("\nsessi-4th-floor_walk,ok,314,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nmean,"), std::string::npos) << csv;
   const std::string md = read_file(dir.file("out/batch.md"));
-  EXPECT_NE(md.find("| **mean of 6** |"), std::string::npos) << md;  // the sample walks (and the lesson walk) have plans beside
+  // The sample walks (and the lesson walk) have plans beside, the IPIN log its .cal and the MS trace
+  // its floor files: all but the phyphox loop have directions.
+  EXPECT_NE(md.find("| **mean of 8** |"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/sessi-4th-floor_walk/summary.json")));
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/ipin2023-t3_IPIN2023_T3_TrainingTrial22_repetition01/steps.csv")));
 }

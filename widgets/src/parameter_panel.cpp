@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QMessageBox>
 #include <QLineEdit>
 #include <QPushButton>
@@ -55,7 +56,19 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Weinberg K"), step_k_);
   form->addRow(tr("Declination"), declination_);
   form->addRow(tr("Fusion weight W"), fusion_weight_);
-  form->addRow(tr("Directions"), directions_);
+  use_walk_axes_ = new QPushButton(tr("Use the walk's axes"));
+  use_walk_axes_->setToolTip(tr("No plan and no directions: take the dominant axes of the walk itself (\"walk\")."));
+  use_walk_axes_->setVisible(false);
+  connect(use_walk_axes_, &QPushButton::clicked, this, [this] {
+    directions_->setText(QStringLiteral("walk"));
+    emit_edited();
+  });
+  auto* directions_row = new QWidget;
+  auto* directions_layout = new QHBoxLayout(directions_row);
+  directions_layout->setContentsMargins(0, 0, 0, 0);
+  directions_layout->addWidget(directions_, 1);
+  directions_layout->addWidget(use_walk_axes_);
+  form->addRow(tr("Directions"), directions_row);
   form->addRow(tr("Turn threshold T"), turn_threshold_);
   form->addRow(tr("Training steps N"), train_steps_);
   form->addRow(tr("Gate G"), gate_);
@@ -171,6 +184,14 @@ HeadingMethodOptions ParameterPanel::method_options() const {
   o.kf_q = q_->value();
   o.kf_r = r_->value();
   return o;
+}
+
+void ParameterPanel::propose_walk_axes(const std::vector<double>& d) {
+  QStringList text;
+  for (double v : d) text << QString::number(v, 'f', 1);
+  directions_->setPlaceholderText(d.empty() ? tr("from the plan's corridors")
+                                            : tr("proposed: the walk's own axes %1").arg(text.join(QStringLiteral(", "))));
+  use_walk_axes_->setVisible(!d.empty());
 }
 
 bool ParameterPanel::directions_from_walk() const {

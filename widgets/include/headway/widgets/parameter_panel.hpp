@@ -9,6 +9,7 @@ class QDoubleSpinBox;
 class QSpinBox;
 class QComboBox;
 class QLineEdit;
+class QPushButton;
 
 namespace headway::widgets {
 
@@ -28,6 +29,10 @@ class ParameterPanel : public QWidget {
   /// "walk" typed as the directions: the walk's own dominant axes.
   bool directions_from_walk() const;
   QLineEdit* directions() const { return directions_; }
+  /// Without a plan or directions: the walk's own axes shown in the Directions field (as its
+  /// placeholder) and a button beside it that applies them ("walk") in one click. Empty: hidden.
+  void propose_walk_axes(const std::vector<double>& directions_deg);
+  QPushButton* use_walk_axes() const { return use_walk_axes_; }
 
   // The editors, for tests and teaching.
   QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }
@@ -51,6 +56,7 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_;
   QComboBox* heading_source_;
   QLineEdit* directions_;
+  QPushButton* use_walk_axes_;
 };
 
 }  // namespace headway::widgets
