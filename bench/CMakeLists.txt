@@ -8,3 +8,7 @@ target_link_libraries(headway_bench_export PRIVATE headway_widgets benchmark::be
 add_executable(headway_bench_gui bench_gui.cpp)
 target_compile_definitions(headway_bench_gui PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(headway_bench_gui PRIVATE headway_gui Qt6::Test benchmark::benchmark)
+add_executable(headway_make_long_log make_long_log.cpp)
+target_compile_definitions(headway_make_long_log PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(headway_bench_readers PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(headway_bench_pipeline PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

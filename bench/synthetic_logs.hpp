@@ -1,9 +1,14 @@
 #pragma once
 // Long synthetic logs for the benchmarks, in the IPIN and MS formats, with realistic record mix
 // and number widths (values are a plausible walk, not a simulation).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <string_view>
 
 namespace headway::bench {
 
@@ -61,6 +66,93 @@ inline std::string synthetic_msilc_trace(double duration_s) {
     }
   }
   return out;
+}
+
+/// A long IPIN log made by repeating a real one (IPIN 2023 trial 22 in the benchmarks) until it
+/// covers duration_s: the comment header once, then the records again and again, each repetition's
+/// AppTs (field 2) and sensor timestamp (field 3 of the records that have one) shifted by the
+/// repetition's start, and POSI's counter continued. Every repetition keeps the original's bytes
+/// otherwise, so the record mix, widths and WiFi/BLE/GNSS noise are the real ones.
+inline std::string repeated_ipin_log(std::string_view trial, double duration_s) {
+  std::string_view header, body = trial;
+  while (body.starts_with("%") || body.starts_with("\n") || body.starts_with("\r")) {
+    const std::size_t nl = body.find('\n');
+    if (nl == std::string_view::npos) break;
+    body.remove_prefix(nl + 1);
+  }
+  header = trial.substr(0, trial.size() - body.size());
+  double first_s = -1.0, last_s = 0.0;
+  int truth_count = 0;
+  for (std::size_t pos = 0; pos < body.size();) {
+    std::size_t nl = body.find('\n', pos);
+    if (nl == std::string_view::npos) nl = body.size();
+    const std::string_view line = body.substr(pos, nl - pos);
+    if (line.size() > 5 && line[4] == ';') {
+      const double t = std::strtod(std::string(line.substr(5, 24)).c_str(), nullptr);
+      if (first_s < 0.0) first_s = t;
+      last_s = std::max(last_s, t);
+      if (line.starts_with("POSI")) ++truth_count;
+    }
+    pos = nl + 1;
+  }
+  const double period_s = std::ceil(last_s + 1.0);  // one repetition, rounded up to whole seconds
+  std::string out(header);
+  out.reserve(static_cast<std::size_t>(static_cast<double>(body.size()) * (duration_s / period_s + 1.0)) + header.size());
+  char number[32];
+  const auto shifted = [&](std::string_view field, double shift) {
+    const double v = std::strtod(std::string(field).c_str(), nullptr) + shift;
+    std::snprintf(number, sizeof number, "%.4f", v);
+    out += number;
+  };
+  for (int k = 0; k * period_s < duration_s; ++k) {
+    const double shift_s = k * period_s;
+    for (std::size_t pos = 0; pos < body.size();) {
+      std::size_t nl = body.find('\n', pos);
+      if (nl == std::string_view::npos) nl = body.size();
+      const std::string_view line = body.substr(pos, nl - pos);
+      pos = nl + 1;
+      if (line.size() < 6 || line[4] != ';' || k == 0) {
+        out += line;
+        out += '\n';
+        continue;
+      }
+      const std::string_view type = line.substr(0, 4);
+      const bool sensor_clock = type != "POSI" && type != "BLE4" && type != "BLUE" && type != "SOUN";
+      std::size_t f1 = line.find(';', 5);
+      if (f1 == std::string_view::npos) f1 = line.size();
+      const double app_s = std::strtod(std::string(line.substr(5, f1 - 5)).c_str(), nullptr) + shift_s;
+      if (app_s >= duration_s) continue;  // the log ends at duration_s exactly
+      out += line.substr(0, 5);
+      std::snprintf(number, sizeof number, "%.4f", app_s);
+      out += number;
+      if (f1 == line.size()) {
+        out += '\n';
+        continue;
+      }
+      std::size_t f2 = line.find(';', f1 + 1);
+      if (f2 == std::string_view::npos) f2 = line.size();
+      out += ';';
+      if (sensor_clock) {
+        shifted(line.substr(f1 + 1, f2 - f1 - 1), shift_s);
+      } else if (type == "POSI") {
+        out += std::to_string(std::atoi(std::string(line.substr(f1 + 1, f2 - f1 - 1)).c_str()) + k * truth_count);
+      } else {
+        out += line.substr(f1 + 1, f2 - f1 - 1);
+      }
+      out += line.substr(f2);
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+/// The shared IPIN 2023 trial 22 (../shared/data beside the source tree), or "" when absent.
+inline std::string read_trial22(const std::string& source_dir) {
+  std::ifstream in(source_dir + "/../shared/data/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt",
+                   std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace headway::bench

@@ -6,6 +6,7 @@ add_library(headway_core STATIC
   src/base/angles.cpp
   src/base/diagnostics.cpp
   src/io/text_scan.cpp
+  src/io/mapped_file.cpp
   src/io/record_fields.cpp
   src/io/csv_table.cpp
   src/io/orientation_math.cpp

@@ -75,6 +75,10 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
     progress_->setVisible(busy);
     cancel_->setVisible(busy);
   });
+  connect(&session_, &Session::loadProgress, this, [this](int percent) {
+    progress_->setRange(0, percent < 0 ? 0 : 100);  // 0, 0: busy without a known end
+    progress_->setValue(std::max(percent, 0));
+  });
   connect(map_, &widgets::MapView::corridorDrawn, this, [this](double x0, double y0, double x1, double y1) {
     Corridor c;
     c.name = "corridor " + std::to_string((session_.project().plan ? session_.project().plan->corridors.size() : 0) + 1);

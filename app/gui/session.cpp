@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QPointer>
 #include <QSaveFile>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrent>
@@ -19,7 +20,10 @@ struct LoadResult {
   int generation = 0;
   std::shared_ptr<const Recording> recording;
   QString error;
+  bool cancelled = false;
 };
+// Thrown from the reader's progress callback when the load was cancelled: the reader stops there.
+struct LoadCancelled {};
 struct ComputeResult {
   int generation = 0;
   std::shared_ptr<const Analysis> analysis;
@@ -153,6 +157,7 @@ void Session::autosave() {
 }
 
 void Session::cancel() {
+  if (load_cancelled_) load_cancelled_->store(true);
   ++load_generation_;
   ++compute_generation_;
   recompute_pending_ = false;
@@ -172,12 +177,16 @@ void Session::start_load() {
   Q_EMIT busyChanged(true);
   Q_EMIT message(tr("Loading %1 …").arg(path), false);
   const std::optional<RecordingFormat> format = project_.format;
+  if (load_cancelled_) load_cancelled_->store(true);  // a load still running stops: it is superseded
+  load_cancelled_ = std::make_shared<std::atomic<bool>>(false);
+  Q_EMIT loadProgress(-1);
   auto* watcher = new QFutureWatcher<LoadResult>(this);
   connect(watcher, &QFutureWatcher<LoadResult>::finished, this, [this, watcher] {
     const LoadResult r = watcher->result();
     watcher->deleteLater();
-    if (r.generation != load_generation_) return;  // superseded or cancelled
+    if (r.generation != load_generation_ || r.cancelled) return;  // superseded or cancelled
     loading_ = false;
+    Q_EMIT loadProgress(-1);
     if (!r.recording) {
       recording_.reset();
       analysis_.reset();
@@ -196,11 +205,24 @@ void Session::start_load() {
                    false);
     start_recompute();
   });
-  watcher->setFuture(QtConcurrent::run([generation, path, format] {
+  // The reader reports every few megabytes: the percentage goes to the GUI thread, and a cancelled
+  // load stops there (before, the reader went on to the end of a long log after Cancel).
+  QPointer<Session> self(this);
+  const std::shared_ptr<std::atomic<bool>> cancelled = load_cancelled_;
+  const ReadProgress progress = [self, cancelled, generation](std::size_t done, std::size_t total) {
+    if (cancelled->load()) throw LoadCancelled{};
+    const int percent = total > 0 ? static_cast<int>(100.0 * static_cast<double>(done) / static_cast<double>(total)) : 0;
+    QMetaObject::invokeMethod(self, [self, generation, percent] {
+      if (self && self->load_generation_ == generation && self->loading_) Q_EMIT self->loadProgress(percent);
+    }, Qt::QueuedConnection);
+  };
+  watcher->setFuture(QtConcurrent::run([generation, path, format, progress] {
     LoadResult r;
     r.generation = generation;
     try {
-      r.recording = std::make_shared<const Recording>(read_recording(path.toStdString(), format));
+      r.recording = std::make_shared<const Recording>(read_recording(path.toStdString(), format, progress));
+    } catch (const LoadCancelled&) {
+      r.cancelled = true;
     } catch (const std::exception& e) {
       r.error = QString::fromStdString(e.what());
     }

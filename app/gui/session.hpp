@@ -7,6 +7,7 @@
 #include <QObject>
 #include <QTimer>
 #include <QUndoStack>
+#include <atomic>
 #include <memory>
 
 #include "headway/pipeline/analysis.hpp"
@@ -62,6 +63,7 @@ class Session : public QObject {
   void projectChanged();               ///< the project's content changed (plan, options, path)
   void analysisReady();                ///< a new analysis() is there
   void busyChanged(bool busy);
+  void loadProgress(int percent);      ///< how far the recording's reader is; -1: not known (or not loading)
   void message(const QString& text, bool error);  ///< for the log panel
 
  private:
@@ -82,6 +84,7 @@ class Session : public QObject {
   QTimer debounce_;
   bool loading_ = false, computing_ = false, recompute_pending_ = false;
   int load_generation_ = 0, compute_generation_ = 0;
+  std::shared_ptr<std::atomic<bool>> load_cancelled_;  ///< set to stop the load under way
 };
 
 }  // namespace headway::gui

@@ -129,3 +129,42 @@ TEST(PlainCsvReader, StreamsAtDifferentRatesAndTruth) {
   EXPECT_DOUBLE_EQ(r.truth[1].x_m, 2.0);
   EXPECT_DOUBLE_EQ(r.truth[1].y_m, 3.0);
 }
+
+// A long log read from its file (mapped, its pages handed back as the reader goes, progress
+// reported) gives exactly what the reader gives from memory, and a progress callback that throws
+// stops the read.
+TEST(IpinReader, LongFileMappedEqualsFromMemoryAndProgressIsReported) {
+  std::string text = "% LogFile created by the 'GetSensorData' App for Android.\n";
+  char line[160];
+  for (int i = 0; i < 120000; ++i) {  // 20 minutes at 100 Hz: about 9 MB
+    const double t = i * 0.01;
+    std::snprintf(line, sizeof line, "GYRO;%.4f;%.4f;%.5f;0.01;-0.02;3\n", t + 0.003, 500.0 + t, 0.001 * (i % 97));
+    text += line;
+    if (i % 2 == 0) {
+      std::snprintf(line, sizeof line, "ACCE;%.4f;%.4f;0.1;%.5f;9.81;3\nMAGN;%.4f;%.4f;20;-5;-40;3\n", t + 0.004,
+                    500.0 + t, 0.01 * (i % 13), t + 0.004, 500.0 + t);
+      text += line;
+    }
+    if (i % 7 == 0) text += "WIFI;1.0;500.0;eduroam;00:11:22:33:44:55;2412;-70\n";
+  }
+  TempDir dir;
+  const auto path = write_file(dir.file("long.txt"), text);
+  std::vector<std::size_t> done;
+  const Recording from_file = read_recording(path, std::nullopt, [&](std::size_t d, std::size_t total) {
+    EXPECT_EQ(total, text.size());
+    done.push_back(d);
+  });
+  const Recording from_memory = read_ipin_log(text, path);
+  ASSERT_EQ(from_file.accel.size(), 60000u);
+  ASSERT_EQ(from_file.gyro.size(), from_memory.gyro.size());
+  ASSERT_EQ(from_file.mag.size(), from_memory.mag.size());
+  for (std::size_t i = 0; i < from_file.gyro.size(); ++i) {
+    ASSERT_EQ(from_file.gyro[i].t_s, from_memory.gyro[i].t_s);
+    ASSERT_EQ(from_file.gyro[i].x, from_memory.gyro[i].x);
+  }
+  for (std::size_t i = 0; i < from_file.accel.size(); ++i) ASSERT_EQ(from_file.accel[i].y, from_memory.accel[i].y);
+  EXPECT_NEAR(from_file.accel.front().t_s, 0.004, 1e-9);  // app clock: SensorTs + median(AppTs - SensorTs)
+  EXPECT_GE(done.size(), 2u);
+  EXPECT_THROW(read_recording(path, std::nullopt, [](std::size_t, std::size_t) { throw std::runtime_error("cancel"); }),
+               std::runtime_error);
+}

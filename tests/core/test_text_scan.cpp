@@ -78,3 +78,60 @@ TEST(TextScan, FastPathAgreesWithFromCharsBitForBit) {
     ASSERT_EQ(fast, slow) << buf;
   }
 }
+
+TEST(TextScan, SimpleNumberFieldsInOnePassAgreeWithParseNumber) {
+  // Every field either reads in the one-pass scan with parse_number's value, or leaves the
+  // cursor in place for next() and parse_number (blanks, quotes, exponents, long mantissas, text).
+  const std::string line = "0.0291;-82183.7920;+3;;1.5E-1; 2 ;\"4\";1234567890123456;abc;007.50;-;.5;5.";
+  FieldCursor fast(line, ';'), plain(line, ';');
+  std::string_view field;
+  int simple = 0;
+  for (;;) {
+    double v = 0.0;
+    const FieldCursor::Simple s = fast.next_simple_number(v);
+    const bool more = plain.next(field);
+    if (s == FieldCursor::Simple::no_field) {
+      EXPECT_FALSE(more);
+      break;
+    }
+    ASSERT_TRUE(more);
+    double expected = 0.0;
+    if (s == FieldCursor::Simple::ok) {
+      ++simple;
+      ASSERT_EQ(parse_number(field, expected), NumberStatus::ok) << field;
+      EXPECT_EQ(std::memcmp(&v, &expected, sizeof v), 0) << field;
+    } else {
+      std::string_view again;
+      ASSERT_TRUE(fast.next(again));
+      EXPECT_EQ(again, field);
+    }
+  }
+  EXPECT_EQ(simple, 6);  // 0.0291, -82183.7920, +3, 007.50, .5 and 5.
+}
+
+TEST(TextScan, LineCursorReportsProgressEveryFewBytes) {
+  std::string text;
+  for (int i = 0; i < 1000; ++i) text += "line of twenty chars\n";  // 21 bytes a line
+  std::vector<std::size_t> done;
+  LineCursor c(text, [&](std::size_t d, std::size_t total) {
+    EXPECT_EQ(total, text.size());
+    done.push_back(d);
+  }, 1000);
+  std::string_view l;
+  std::size_t lines = 0;
+  while (c.next(l)) ++lines;
+  EXPECT_EQ(lines, 1000u);
+  ASSERT_EQ(done.size(), 20u);  // 21,000 bytes, a report once 1,000 more are behind the cursor
+  for (std::size_t i = 0; i < done.size(); ++i) {
+    EXPECT_EQ(done[i] % 21, 0u);  // at a line's start
+    if (i > 0) EXPECT_GE(done[i], done[i - 1] + 1000);
+  }
+}
+
+TEST(TextScan, ProgressMayStopTheReader) {
+  const std::string text(100000, '\n');
+  LineCursor c(text, [](std::size_t d, std::size_t) { if (d > 50000) throw std::runtime_error("stop"); }, 4096);
+  std::string_view l;
+  EXPECT_THROW(while (c.next(l)) {}, std::runtime_error);
+  EXPECT_LT(c.line_number(), 60000u);
+}

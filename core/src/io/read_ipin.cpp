@@ -7,6 +7,7 @@
 // they keep the sensor's even spacing and share the clock of the ground truth.
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstring>
 
 #include "headway/base/angles.hpp"
@@ -17,12 +18,6 @@
 namespace headway {
 namespace {
 
-struct TimedVec3 {
-  double t_s = 0.0;  // sensor clock while reading
-  double app_t_s = 0.0;
-  double x = 0.0, y = 0.0, z = 0.0;
-};
-
 double median_offset(std::vector<double>& offsets) {
   if (offsets.empty()) return 0.0;
   auto mid = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
@@ -30,15 +25,68 @@ double median_offset(std::vector<double>& offsets) {
   return *mid;
 }
 
-std::vector<Vec3Sample> to_app_clock(std::vector<TimedVec3> in) {
-  std::vector<double> offsets;
-  offsets.reserve(in.size());
-  for (const auto& s : in) offsets.push_back(s.app_t_s - s.t_s);
-  const double offset = median_offset(offsets);
-  std::vector<Vec3Sample> out;
-  out.reserve(in.size());
-  for (const auto& s : in) out.push_back({s.t_s + offset, s.x, s.y, s.z});
-  return out;
+// A sensor stream read on its own clock (SensorTs), with AppTs − SensorTs of every sample kept
+// beside it: finish() moves the samples to the app clock in place, by the median offset (which
+// does not depend on the samples' order, so a reordered stream needs no reordered offsets).
+template <class Sample>
+struct ClockedStream {
+  ClockedStream(const char* name, const std::string& path, DiagnosticSink& sink) : samples(name, path, sink) {}
+  void reserve(std::size_t n) {
+    samples.reserve(n);
+    offsets_s.reserve(n);
+  }
+  void add(const Sample& s, double app_t_s, std::size_t line) {
+    samples.add(s, line);
+    offsets_s.push_back(app_t_s - s.t_s);
+  }
+  std::vector<Sample> finish() {
+    std::vector<Sample> out = samples.finish();
+    const double offset = median_offset(offsets_s);
+    for (auto& s : out) s.t_s += offset;
+    offsets_s = {};
+    return out;
+  }
+  SampleStream<Sample> samples;
+  std::vector<double> offsets_s;
+};
+
+constexpr std::uint32_t tag(const char (&t)[5]) {
+  return static_cast<std::uint32_t>(static_cast<unsigned char>(t[0])) |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(t[1])) << 8 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(t[2])) << 16 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(t[3])) << 24;
+}
+std::uint32_t tag_of(std::string_view line) {  // line.size() >= 4
+  return static_cast<std::uint32_t>(static_cast<unsigned char>(line[0])) |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(line[1])) << 8 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(line[2])) << 16 |
+         static_cast<std::uint32_t>(static_cast<unsigned char>(line[3])) << 24;
+}
+
+// Expected records of each used type, from the mix in the first megabyte scaled to the whole text
+// (with a margin): the streams are reserved once instead of growing by copies.
+struct RecordCounts {
+  std::size_t acce = 0, gyro = 0, magn = 0, ahrs = 0;
+};
+RecordCounts estimate_counts(std::string_view text) {
+  const std::string_view sample = text.substr(0, std::size_t{1} << 20);
+  RecordCounts c;
+  for (std::size_t pos = 0; pos + 5 < sample.size();) {
+    const std::string_view rest = sample.substr(pos);
+    if (rest[4] == ';') {
+      const std::uint32_t t = tag_of(rest);
+      c.acce += t == tag("ACCE");
+      c.gyro += t == tag("GYRO");
+      c.magn += t == tag("MAGN");
+      c.ahrs += t == tag("AHRS");
+    }
+    const std::size_t nl = rest.find('\n');
+    if (nl == std::string_view::npos) break;
+    pos += nl + 1;
+  }
+  const double scale = 1.05 * static_cast<double>(text.size()) / static_cast<double>(std::max<std::size_t>(sample.size(), 1));
+  const auto scaled = [&](std::size_t n) { return static_cast<std::size_t>(static_cast<double>(n) * scale) + 64; };
+  return {scaled(c.acce), scaled(c.gyro), scaled(c.magn), scaled(c.ahrs)};
 }
 
 void read_metadata_comment(std::string_view line, Recording& rec) {
@@ -57,23 +105,23 @@ void read_metadata_comment(std::string_view line, Recording& rec) {
 
 }  // namespace
 
-Recording read_ipin_log(std::string_view text, const std::string& path) {
+Recording read_ipin_log(std::string_view text, const std::string& path, const ReadProgress& progress) {
   Recording rec;
   rec.format = RecordingFormat::ipin;
   rec.source_path = path;
   DiagnosticSink sink;
-  SampleStream<TimedVec3> acc("ACCE", path, sink), gyr("GYRO", path, sink), mag("MAGN", path, sink);
-  SampleStream<OrientationSample> ahrs("AHRS", path, sink);
-  acc.reserve(text.size() / 200);
-  gyr.reserve(text.size() / 100);
-  mag.reserve(text.size() / 200);
-  ahrs.reserve(text.size() / 200);
+  ClockedStream<Vec3Sample> acc("ACCE", path, sink), gyr("GYRO", path, sink), mag("MAGN", path, sink);
+  ClockedStream<OrientationSample> ahrs("AHRS", path, sink);
+  const RecordCounts expected = estimate_counts(text);
+  acc.reserve(expected.acce);
+  gyr.reserve(expected.gyro);
+  mag.reserve(expected.magn);
+  ahrs.reserve(expected.ahrs);
 
-  LineCursor lines(text);
+  LineCursor lines(text, progress);
   std::string_view line;
   std::string problem;
   std::size_t records = 0;
-  std::vector<double> ahrs_offsets;
   while (lines.next(line)) {
     if (line.empty()) continue;
     if (line.front() == '%') {
@@ -89,18 +137,16 @@ Recording read_ipin_log(std::string_view text, const std::string& path) {
                                                       std::string(line.substr(0, 40)) + "'");
     }
     const std::string_view type = line.substr(0, 4);
+    const std::uint32_t t = tag_of(line);
     FieldCursor fields(line.substr(5), ';');
     bool missing = false;
     bool ok = true;
     ++records;
-    if (type == "ACCE" || type == "GYRO" || type == "MAGN") {
+    if (t == tag("ACCE") || t == tag("GYRO") || t == tag("MAGN")) {
       std::array<double, 5> v{};
       ok = read_number_fields(fields, v, type, problem, missing);
-      if (ok) {
-        const TimedVec3 s{v[1], v[0], v[2], v[3], v[4]};
-        (type == "ACCE" ? acc : type == "GYRO" ? gyr : mag).add(s, lines.line_number());
-      }
-    } else if (type == "AHRS") {
+      if (ok) (t == tag("ACCE") ? acc : t == tag("GYRO") ? gyr : mag).add({v[1], v[2], v[3], v[4]}, v[0], lines.line_number());
+    } else if (t == tag("AHRS")) {
       std::array<double, 5> v{};  // AppTs, SensorTs, pitch, roll, yaw
       ok = read_number_fields(fields, v, type, problem, missing);
       if (ok) {
@@ -108,10 +154,9 @@ Recording read_ipin_log(std::string_view text, const std::string& path) {
         // right-handed): measured on IPIN 2023 trial 22, it turns opposite to the z-gyro and to the
         // tilt-compensated compass, and its negation matches the surveyed corridor bearings.
         // The azimuth (clockwise from magnetic north) is therefore -YawZ.
-        ahrs.add({v[1], wrap360(-v[4]), v[2], v[3]}, lines.line_number());
-        ahrs_offsets.push_back(v[0] - v[1]);
+        ahrs.add({v[1], wrap360(-v[4]), v[2], v[3]}, v[0], lines.line_number());
       }
-    } else if (type == "POSI") {
+    } else if (t == tag("POSI")) {
       std::array<double, 4> v{};  // AppTs, counter, lat, lon
       ok = read_number_fields(fields, v, type, problem, missing);
       if (ok) {
@@ -144,12 +189,10 @@ Recording read_ipin_log(std::string_view text, const std::string& path) {
     throw InputError(path, 0, text.empty() ? "file is empty" : "no ACCE/GYRO/MAGN/AHRS/POSI records found");
   }
 
-  rec.accel = to_app_clock(acc.finish());
-  rec.gyro = to_app_clock(gyr.finish());
-  rec.mag = to_app_clock(mag.finish());
+  rec.accel = acc.finish();
+  rec.gyro = gyr.finish();
+  rec.mag = mag.finish();
   rec.orientation = ahrs.finish();
-  const double ahrs_offset = median_offset(ahrs_offsets);
-  for (auto& o : rec.orientation) o.t_s += ahrs_offset;
   if (!rec.truth.empty()) rec.truth_frame = TruthFrame::geodetic;
   rec.warnings = sink.take();
   finish_recording(rec);

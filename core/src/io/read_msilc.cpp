@@ -30,7 +30,7 @@ void read_header_metadata(std::string_view line, Recording& rec) {
 
 }  // namespace
 
-Recording read_msilc_trace(std::string_view text, const std::string& path) {
+Recording read_msilc_trace(std::string_view text, const std::string& path, const ReadProgress& progress) {
   Recording rec;
   rec.format = RecordingFormat::msilc;
   rec.source_path = path;
@@ -39,7 +39,7 @@ Recording read_msilc_trace(std::string_view text, const std::string& path) {
       mag("TYPE_MAGNETIC_FIELD", path, sink);
   SampleStream<OrientationSample> rot("TYPE_ROTATION_VECTOR", path, sink);
 
-  LineCursor lines(text);
+  LineCursor lines(text, progress);
   std::string_view line;
   std::string problem;
   std::size_t records = 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "headway/io/mapped_file.hpp"
 #include "headway/io/text_scan.hpp"
 
 namespace headway {
@@ -71,17 +72,22 @@ RecordingFormat detect_recording_format(const std::string& path) {
                             "or a Headway CSV (header with t_s, acc_x, ...); use --format to force one");
 }
 
-Recording read_recording(const std::string& path, std::optional<RecordingFormat> format) {
+Recording read_recording(const std::string& path, std::optional<RecordingFormat> format, const ReadProgress& progress) {
   const RecordingFormat f = format ? *format : detect_recording_format(path);
   if (f == RecordingFormat::phyphox) return read_phyphox_folder(path);
   if (f == RecordingFormat::sensor_logger) return read_sensor_logger_folder(path);
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path, 0, std::string("a folder, not a ") + to_string(f) + " file");
-  const std::string text = read_text_file(path);
+  MappedFile file(path);
+  // The pages behind the reader are handed back as it goes: the text never sits in memory whole.
+  const ReadProgress release = [&file, &progress](std::size_t done, std::size_t total) {
+    file.release_before(done);
+    if (progress) progress(done, total);
+  };
   switch (f) {
-    case RecordingFormat::ipin: return read_ipin_log(text, path);
-    case RecordingFormat::msilc: return read_msilc_trace(text, path);
-    default: return read_plain_csv(text, path);
+    case RecordingFormat::ipin: return read_ipin_log(file.text(), path, release);
+    case RecordingFormat::msilc: return read_msilc_trace(file.text(), path, release);
+    default: return read_plain_csv(file.text(), path);
   }
 }
 

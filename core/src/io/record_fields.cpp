@@ -7,6 +7,7 @@ bool read_number_fields(FieldCursor& fields, std::span<double> out, std::string_
   missing = false;
   std::string_view f;
   for (std::size_t i = 0; i < out.size(); ++i) {
+    if (fields.next_simple_number(out[i]) == FieldCursor::Simple::ok) continue;
     if (!fields.next(f)) {
       missing = true;
       problem = std::string(record) + " record ends after " + std::to_string(i) + " of " +

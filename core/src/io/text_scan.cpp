@@ -8,19 +8,28 @@
 #include <cstring>
 #include <memory>
 
+#include <sys/stat.h>
+
 #include "headway/base/diagnostics.hpp"
 
 namespace headway {
+namespace {
+const char* scan_simple_decimal(const char* p, const char* end, char point, char stop, double& out);
+}  // namespace
 
 std::string read_text_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw InputError(path, 0, std::string("cannot open file: ") + std::strerror(errno));
   std::string data;
-  std::array<char, 1 << 16> chunk{};
-  for (;;) {
-    const std::size_t n = std::fread(chunk.data(), 1, chunk.size(), f.get());
+  struct stat st {};
+  if (::fstat(::fileno(f.get()), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    data.resize(static_cast<std::size_t>(st.st_size));
+    data.resize(std::fread(data.data(), 1, data.size(), f.get()));
+  }
+  std::array<char, 1 << 16> chunk{};  // the rest: a file that grew, a pipe, a device
+  for (std::size_t n = chunk.size(); n == chunk.size() && !std::feof(f.get());) {
+    n = std::fread(chunk.data(), 1, chunk.size(), f.get());
     data.append(chunk.data(), n);
-    if (n < chunk.size()) break;
   }
   if (std::ferror(f.get())) throw InputError(path, 0, "read error");
   return data;
@@ -28,6 +37,10 @@ std::string read_text_file(const std::string& path) {
 
 bool LineCursor::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;
+  if (pos_ >= next_report_ && progress_) {
+    progress_(pos_, text_.size());
+    next_report_ = pos_ + every_bytes_;
+  }
   const char* begin = text_.data() + pos_;
   const std::size_t remaining = text_.size() - pos_;
   const void* nl = std::memchr(begin, '\n', remaining);
@@ -60,6 +73,21 @@ bool FieldCursor::next(std::string_view& field) {
   return true;
 }
 
+FieldCursor::Simple FieldCursor::next_simple_number(double& out) {
+  if (done_) return Simple::no_field;
+  const char* begin = rest_.data();
+  const char* end = begin + rest_.size();
+  const char* stop = scan_simple_decimal(begin, end, '.', sep_, out);
+  if (!stop) return Simple::other;
+  if (stop == end) {
+    rest_ = {};
+    done_ = true;
+  } else {
+    rest_.remove_prefix(static_cast<std::size_t>(stop - begin) + 1);
+  }
+  return Simple::ok;
+}
+
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '"')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '"' || s.back() == '\r'))
@@ -79,33 +107,39 @@ namespace {
 
 // Clinger's fast path: "[-]digits[.digits]" with at most 15 significant digits is an exact integer
 // divided by an exact power of ten, so one correctly rounded division gives the correctly rounded
-// result, the same as from_chars. Anything else (exponents, long mantissas) takes from_chars.
-bool parse_simple_decimal(std::string_view s, char point, double& out) {
+// result, the same as from_chars. Scans from p to the first `stop` character or `end`; returns where
+// it stopped, or nullptr when the text is not such a number (exponents, long mantissas, blanks...),
+// which then takes from_chars.
+const char* scan_simple_decimal(const char* p, const char* end, char point, char stop, double& out) {
   static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  std::size_t i = 0;
   bool negative = false;
-  if (i < s.size() && (s[i] == '-' || s[i] == '+')) negative = s[i++] == '-';
+  if (p < end && (*p == '-' || *p == '+')) negative = *p++ == '-';
   std::uint64_t mantissa = 0;
   int digits = 0, fraction_digits = 0;
   bool any = false, seen_point = false;
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
+  for (; p < end && *p != stop; ++p) {
+    const char c = *p;
     if (c >= '0' && c <= '9') {
       any = true;
       if (mantissa == 0 && c == '0' && !seen_point) continue;  // leading zeros
-      if (++digits > 15) return false;
+      if (++digits > 15) return nullptr;
       mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
       if (seen_point) ++fraction_digits;
     } else if (c == point && !seen_point) {
       seen_point = true;
     } else {
-      return false;
+      return nullptr;
     }
   }
-  if (!any) return false;
+  if (!any) return nullptr;
   const double v = static_cast<double>(mantissa) / kPow10[fraction_digits];
   out = negative ? -v : v;
-  return true;
+  return p;
+}
+
+bool parse_simple_decimal(std::string_view s, char point, double& out) {
+  const char* end = s.data() + s.size();
+  return scan_simple_decimal(s.data(), end, point, '\0', out) == end;
 }
 
 }  // namespace

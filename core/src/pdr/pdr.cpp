@@ -30,8 +30,8 @@ Track dead_reckon(const std::vector<Step>& steps, const std::vector<double>& hea
 PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   DiagnosticSink sink;
   PdrResult r;
-  const ImuGrid grid = make_imu_grid(rec, sink);
-  const Attitude att = estimate_attitude(grid, o.gravity_window_s);
+  ImuGrid grid = make_imu_grid(rec, sink);
+  Attitude att = estimate_attitude(grid, o.gravity_window_s);
 
   r.heading_source = o.heading_source.value_or(rec.orientation.empty() ? HeadingSource::fused : HeadingSource::device);
   std::vector<double> heading;
@@ -87,11 +87,11 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   if (r.steps.empty()) sink.warn(rec.source_path, 0, "no steps detected");
 
   r.series.rate_hz = grid.rate_hz;
-  r.series.t_s = grid.t_s;
-  r.series.acc_dynamic_mps2 = att.acc_dynamic_mps2;
+  r.series.t_s = std::move(grid.t_s);  // moved, not copied: the grid and attitude end here
+  r.series.acc_dynamic_mps2 = std::move(att.acc_dynamic_mps2);
   r.series.acc_filtered_mps2 = std::move(det.filtered_mps2);
   r.series.heading_deg = std::move(heading);
-  r.series.yaw_rate_cw_dps = att.yaw_rate_cw_dps;
+  r.series.yaw_rate_cw_dps = std::move(att.yaw_rate_cw_dps);
   r.warnings = sink.take();
   return r;
 }

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "headway/io/recording.hpp"
+#include "headway/io/text_scan.hpp"
 
 namespace headway {
 
@@ -12,12 +13,15 @@ namespace headway {
 RecordingFormat detect_recording_format(const std::string& path);
 
 /// Reads a recording (file or folder). Throws InputError on bad input; warnings end up in
-/// Recording::warnings.
-Recording read_recording(const std::string& path, std::optional<RecordingFormat> format = std::nullopt);
+/// Recording::warnings. A text file is mapped, not copied, and parsed in place; `progress` hears
+/// how far the IPIN and MS readers are (and may throw to stop them).
+Recording read_recording(const std::string& path, std::optional<RecordingFormat> format = std::nullopt,
+                         const ReadProgress& progress = {});
 
-// The individual readers. Text readers take the file content and its path (for messages).
-Recording read_ipin_log(std::string_view text, const std::string& path);
-Recording read_msilc_trace(std::string_view text, const std::string& path);
+// The individual readers. Text readers take the file content and its path (for messages);
+// `progress` is called every few megabytes with how far the reader is.
+Recording read_ipin_log(std::string_view text, const std::string& path, const ReadProgress& progress = {});
+Recording read_msilc_trace(std::string_view text, const std::string& path, const ReadProgress& progress = {});
 Recording read_plain_csv(std::string_view text, const std::string& path);
 Recording read_phyphox_folder(const std::string& folder);
 Recording read_sensor_logger_folder(const std::string& folder);

@@ -1,18 +1,26 @@
 #pragma once
 // Allocation-free scanning of text logs: lines, separated fields and numbers (std::from_chars).
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
 
 namespace headway {
 
-/// Reads a whole file into memory. Throws InputError naming the file if it cannot be read.
+/// Reads a whole file into memory (one read, sized from the file). Throws InputError naming the file if it cannot be read.
 std::string read_text_file(const std::string& path);
+
+/// Told how far a reader has come through its text, every few megabytes: the `done` bytes of
+/// `total` before the line about to be read are behind it. May throw to stop the read.
+using ReadProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 /// Iterates the lines of a buffer; handles \n and \r\n; counts 1-based line numbers.
 class LineCursor {
  public:
   explicit LineCursor(std::string_view text) : text_(text) {}
+  /// With `progress` called about every `every_bytes` of text (and not at all when empty).
+  LineCursor(std::string_view text, ReadProgress progress, std::size_t every_bytes = std::size_t{4} << 20)
+      : text_(text), progress_(std::move(progress)), every_bytes_(every_bytes), next_report_(every_bytes) {}
   /// Next line without its terminator; false at the end.
   bool next(std::string_view& line);
   std::size_t line_number() const { return line_number_; }
@@ -24,6 +32,8 @@ class LineCursor {
   std::size_t pos_ = 0;
   std::size_t line_number_ = 0;
   bool unterminated_ = false;
+  ReadProgress progress_;
+  std::size_t every_bytes_ = 0, next_report_ = static_cast<std::size_t>(-1);
 };
 
 /// Splits a line into fields at a separator character, without copying.
@@ -33,6 +43,11 @@ class FieldCursor {
   /// Next field; false when no field is left.
   bool next(std::string_view& field);
   bool done() const { return done_; }
+  /// The next field read as a plain decimal ("[-]digits[.digits]", at most 15 digits) in one pass,
+  /// the value parse_number gives. `other` leaves the cursor where it was, for next() and
+  /// parse_number (blanks, quotes, exponents, bad text); `no_field` when no field is left.
+  enum class Simple { ok, other, no_field };
+  Simple next_simple_number(double& out);
 
  private:
   std::string_view rest_;
