@@ -124,7 +124,9 @@ TEST(TextScan, LineCursorReportsProgressEveryFewBytes) {
   ASSERT_EQ(done.size(), 20u);  // 21,000 bytes, a report once 1,000 more are behind the cursor
   for (std::size_t i = 0; i < done.size(); ++i) {
     EXPECT_EQ(done[i] % 21, 0u);  // at a line's start
-    if (i > 0) EXPECT_GE(done[i], done[i - 1] + 1000);
+    if (i > 0) {
+      EXPECT_GE(done[i], done[i - 1] + 1000);
+    }
   }
 }
 
