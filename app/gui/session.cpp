@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QPointer>
 #include <QSaveFile>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrent>
@@ -22,7 +23,10 @@ struct LoadResult {
   std::shared_ptr<const Recording> recording;
   std::optional<PlanBeside> plan_beside;  ///< when asked for
   QString error;
+  bool cancelled = false;
 };
+// Thrown from the reader's progress callback when the load was cancelled: the reader stops there.
+struct LoadCancelled {};
 struct ComputeResult {
   int generation = 0;
   std::shared_ptr<const Analysis> analysis;
@@ -167,6 +171,7 @@ void Session::autosave() {
 }
 
 void Session::cancel() {
+  if (load_cancelled_) load_cancelled_->store(true);
   ++load_generation_;
   ++compute_generation_;
   recompute_pending_ = false;
@@ -187,12 +192,16 @@ void Session::start_load() {
   Q_EMIT message(tr("Loading %1 …").arg(path), false);
   const std::optional<RecordingFormat> format = project_.format;
   const bool find_plan = std::exchange(find_plan_on_load_, false);
+  if (load_cancelled_) load_cancelled_->store(true);  // a load still running stops: it is superseded
+  load_cancelled_ = std::make_shared<std::atomic<bool>>(false);
+  Q_EMIT loadProgress(-1);
   auto* watcher = new QFutureWatcher<LoadResult>(this);
   connect(watcher, &QFutureWatcher<LoadResult>::finished, this, [this, watcher] {
     const LoadResult r = watcher->result();
     watcher->deleteLater();
-    if (r.generation != load_generation_) return;  // superseded or cancelled
+    if (r.generation != load_generation_ || r.cancelled) return;  // superseded or cancelled
     loading_ = false;
+    Q_EMIT loadProgress(-1);
     if (!r.recording) {
       recording_.reset();
       analysis_.reset();
@@ -213,12 +222,25 @@ void Session::start_load() {
     debounce_.stop();  // the plan's edit scheduled a recomputation: this one includes it
     start_recompute();
   });
-  watcher->setFuture(QtConcurrent::run([generation, path, format, find_plan] {
+  // The reader reports every few megabytes: the percentage goes to the GUI thread, and a cancelled
+  // load stops there (before, the reader went on to the end of a long log after Cancel).
+  QPointer<Session> self(this);
+  const std::shared_ptr<std::atomic<bool>> cancelled = load_cancelled_;
+  const ReadProgress progress = [self, cancelled, generation](std::size_t done, std::size_t total) {
+    if (cancelled->load()) throw LoadCancelled{};
+    const int percent = total > 0 ? static_cast<int>(100.0 * static_cast<double>(done) / static_cast<double>(total)) : 0;
+    QMetaObject::invokeMethod(self, [self, generation, percent] {
+      if (self && self->load_generation_ == generation && self->loading_) Q_EMIT self->loadProgress(percent);
+    }, Qt::QueuedConnection);
+  };
+  watcher->setFuture(QtConcurrent::run([generation, path, format, progress, find_plan] {
     LoadResult r;
     r.generation = generation;
     try {
-      r.recording = std::make_shared<const Recording>(read_recording(path.toStdString(), format));
+      r.recording = std::make_shared<const Recording>(read_recording(path.toStdString(), format, progress));
       if (find_plan) r.plan_beside = find_plan_beside(path.toStdString(), *r.recording);
+    } catch (const LoadCancelled&) {
+      r.cancelled = true;
     } catch (const std::exception& e) {
       r.error = QString::fromStdString(e.what());
     }
