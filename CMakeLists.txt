@@ -17,6 +17,7 @@ include(HeadwayWarnings)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GeographicLib REQUIRED)
+find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Geometry's R-tree (map matching)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test Concurrent)
 find_package(QCustomPlotQt6 REQUIRED)
 

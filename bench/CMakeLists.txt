@@ -8,3 +8,6 @@ target_link_libraries(headway_bench_export PRIVATE headway_widgets benchmark::be
 add_executable(headway_bench_gui bench_gui.cpp)
 target_compile_definitions(headway_bench_gui PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(headway_bench_gui PRIVATE headway_gui Qt6::Test benchmark::benchmark)
+# A measuring program (not a benchmark): MPF against the other methods on the MS ILC traces.
+add_executable(headway_measure_mpf_msilc measure_mpf_msilc.cpp)
+target_link_libraries(headway_measure_mpf_msilc PRIVATE headway_core)

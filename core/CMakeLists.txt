@@ -1,6 +1,6 @@
 # headway_core: the library. C++20 + Eigen, no Qt. One folder per stage of the pipeline, in the
 # order of HEADWAY_CORE_STAGES (core/README.md): a stage includes only itself and the stages before it.
-set(HEADWAY_CORE_STAGES base io pdr heading plan simulation metrics pipeline evaluation teaching
+set(HEADWAY_CORE_STAGES base io pdr heading plan mapmatching simulation metrics pipeline evaluation teaching
     CACHE INTERNAL "core stages, earliest first")
 add_library(headway_core STATIC
   src/base/angles.cpp
@@ -27,6 +27,9 @@ add_library(headway_core STATIC
   src/plan/plan.cpp
   src/plan/plan_frame.cpp
   src/plan/plan_import.cpp
+  src/mapmatching/wall_index.cpp
+  src/mapmatching/seeded_random.cpp
+  src/mapmatching/particle_filter.cpp
   src/simulation/simulator.cpp
   src/metrics/metrics.cpp
   src/metrics/walker_calibration.cpp
@@ -37,7 +40,7 @@ add_library(headway_core STATIC
   src/teaching/step_explanation.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 target_link_libraries(headway_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json headway_warnings
   PRIVATE ${GeographicLib_LIBRARIES})

@@ -25,6 +25,7 @@ headway_test(headway_numerics_tests
   core/test_robust_heading.cpp
   core/test_step_explanation.cpp
   core/test_project.cpp
+  core/test_map_matching.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)

@@ -1,0 +1,118 @@
+#pragma once
+// MPF, Headway's map-matched particle filter (a sixth method, after the paper's four and RKHD).
+// Each particle is a walker hypothesis: a position, a heading offset (what the heading source gets
+// wrong slowly: the map's north against the compass's, a residual bias) and a step-length scale
+// (what Weinberg's K gets wrong for this walker). Per step every live particle moves by the step's
+// length × its scale × (1 + length noise), along the step's heading + its offset + the gait jitter;
+// its offset and scale drift by a small random walk. A particle whose step touches or crosses a wall
+// dies (weight 0). When the effective sample size (1 / Σw², weights normalised) falls below half of
+// the particles, the live ones are resampled systematically. The step's estimate is the weighted
+// mean of the live particles, or, when they form separate clusters (occupied cells of a grid,
+// connected through their 8 neighbours), the weighted mean of the heaviest cluster.
+// When every particle dies, the step is tried again from the previous step's survivors with the
+// noise widened (×2, ×4, ×8); when that fails too, the survivors move ignoring the walls (the plan
+// lacks a door, or the walk left it) and the result says so.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "headway/base/diagnostics.hpp"
+#include "headway/mapmatching/seeded_random.hpp"
+#include "headway/mapmatching/wall_index.hpp"
+
+namespace headway {
+
+struct MapMatchingOptions {
+  std::size_t particle_count = 1000;
+  std::uint64_t seed = 1;
+  double start_sd_m = 0.5;             ///< spread of the start: the first truth mark's own uncertainty
+  double heading_jitter_sd_deg = 3.0;  ///< per-step heading noise (not carried over); the pipeline sets
+                                       ///< RKHD's estimate of the walk's gait jitter here
+  double heading_offset_sd_deg = 5.0;  ///< prior sd of a particle's constant heading offset
+  double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
+  double length_scale_sd = 0.2;        ///< prior sd of the step-length scale (Weinberg's K between walkers)
+  double length_scale_drift = 0.005;   ///< random walk of the scale per step
+  double length_jitter = 0.05;         ///< per-step length noise, a fraction of the step (stride variability)
+  double cluster_cell_m = 2.0;         ///< grid cell for the clusters: under the depth of the shops
+                                       ///< that separate parallel corridors
+  double resample_below = 0.5;         ///< resample when ESS < this × particle count
+};
+
+struct Particle {
+  double x_m = 0.0, y_m = 0.0;
+  double offset_deg = 0.0;  ///< added to the step's heading
+  double scale = 1.0;       ///< multiplies the step's length
+  double weight = 0.0;      ///< 0 for a dead particle
+};
+
+/// What happened at one step, for the teaching mode and the warnings.
+struct MapMatchingStepInfo {
+  std::uint32_t alive_before = 0;  ///< live particles entering the step
+  std::uint32_t died = 0;          ///< of those, killed by a wall at this step (the first attempt)
+  std::uint32_t alive_after = 0;   ///< live after the step, before resampling
+  double ess = 0.0;                ///< effective sample size after the step, before resampling
+  bool resampled = false;
+  int recovery = 0;                ///< 0: no; 1–3: every particle died, this widening (×2^k) saved it;
+                                   ///< 4: every attempt died, the survivors moved ignoring the walls
+  std::uint32_t clusters = 1;      ///< separate clusters of the live particles
+  double spread_m = 0.0;           ///< weighted sd of the live particles' distance to the estimate
+};
+
+struct MapMatchingResult {
+  std::vector<double> x_m, y_m;      ///< the estimate after each step (the start for steps not integrated)
+  std::vector<double> heading_deg;   ///< weighted circular mean of the live particles' step headings, [0, 360)
+  std::vector<MapMatchingStepInfo> steps;
+  std::size_t recovered_steps = 0;   ///< steps where every particle died and widening saved the cloud
+  std::size_t walls_ignored_steps = 0;  ///< steps where nothing could be saved: moved ignoring the walls
+  std::vector<Diagnostic> warnings;
+};
+
+/// The filter one step at a time (the teaching mode replays it to the cursor's step).
+class MapMatchingFilter {
+ public:
+  /// `length_m`, `heading_deg` (plan frame) and `integrated` per step; the walls must outlive the filter.
+  MapMatchingFilter(const WallIndex& walls, std::span<const double> length_m, std::span<const double> heading_deg,
+                    std::vector<bool> integrated, double start_x_m, double start_y_m,
+                    const MapMatchingOptions& options);
+  std::size_t step_index() const { return next_; }  ///< the step advance() will do next
+  bool done() const { return next_ >= length_m_.size(); }
+  /// One step: move, kill, recover, estimate, resample. Returns what happened.
+  MapMatchingStepInfo advance();
+  const std::vector<Particle>& particles() const { return particles_; }
+  /// The particles as they were before the last step's move (positions the moves started from).
+  const std::vector<Particle>& previous_particles() const { return before_; }
+  /// The last step's killed particles: where each was heading when it hit a wall (start and end).
+  const std::vector<std::array<double, 4>>& killed_moves() const { return killed_; }
+  double estimate_x_m() const { return est_x_; }
+  double estimate_y_m() const { return est_y_; }
+  double estimate_heading_deg() const { return est_heading_; }
+
+ private:
+  std::uint32_t move_all(double widen, bool ignore_walls);
+  void estimate(MapMatchingStepInfo& info);
+  void resample();
+
+  const WallIndex& walls_;
+  std::span<const double> length_m_, heading_deg_;
+  std::vector<bool> integrated_;
+  double start_x_ = 0.0, start_y_ = 0.0;
+  MapMatchingOptions o_;
+  SeededRandom rng_;
+  std::vector<Particle> particles_, before_, scratch_;
+  std::vector<double> step_heading_;
+  std::vector<std::array<double, 4>> killed_;
+  std::vector<int> cell_label_;
+  std::size_t next_ = 0;
+  double est_x_ = 0.0, est_y_ = 0.0, est_heading_ = 0.0;
+};
+
+/// The whole walk. A plan without walls gives an empty result and a warning (never throws for that);
+/// throws std::invalid_argument when the per-step inputs differ in length or the options are not usable.
+MapMatchingResult run_map_matching(const WallIndex& walls, std::span<const double> length_m,
+                                   std::span<const double> heading_deg, const std::vector<bool>& integrated,
+                                   double start_x_m, double start_y_m, const MapMatchingOptions& options = {});
+
+}  // namespace headway

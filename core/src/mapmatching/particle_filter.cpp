@@ -1,0 +1,294 @@
+#include "headway/mapmatching/particle_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "headway/base/angles.hpp"
+
+namespace headway {
+
+namespace {
+constexpr int kWidenings = 3;              // ×2, ×4, ×8
+constexpr std::size_t kMaxGridCells = 1u << 16;
+constexpr double kMinScale = 0.3, kMaxScale = 2.0;
+}  // namespace
+
+MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const double> length_m,
+                                     std::span<const double> heading_deg, std::vector<bool> integrated,
+                                     double start_x_m, double start_y_m, const MapMatchingOptions& options)
+    : walls_(walls), length_m_(length_m), heading_deg_(heading_deg), integrated_(std::move(integrated)),
+      start_x_(start_x_m), start_y_(start_y_m), o_(options), rng_(options.seed) {
+  if (length_m_.size() != heading_deg_.size() || integrated_.size() != length_m_.size()) {
+    throw std::invalid_argument("map matching: step lengths, headings and flags differ in number");
+  }
+  if (o_.particle_count == 0) throw std::invalid_argument("map matching: the particle count must be at least 1");
+  if (!(o_.cluster_cell_m > 0.0)) throw std::invalid_argument("map matching: the cluster cell must be positive");
+  particles_.resize(o_.particle_count);
+  const double w = 1.0 / static_cast<double>(o_.particle_count);
+  for (Particle& p : particles_) {
+    // A start drawn across a wall from the start point is drawn again (the walker is not in the shop).
+    p.x_m = start_x_;
+    p.y_m = start_y_;
+    for (int attempt = 0; attempt < 10; ++attempt) {
+      const double x = start_x_ + o_.start_sd_m * rng_.normal(), y = start_y_ + o_.start_sd_m * rng_.normal();
+      if (!walls_.crosses(start_x_, start_y_, x, y)) {
+        p.x_m = x;
+        p.y_m = y;
+        break;
+      }
+    }
+    p.offset_deg = o_.heading_offset_sd_deg * rng_.normal();
+    p.scale = std::clamp(1.0 + o_.length_scale_sd * rng_.normal(), kMinScale, kMaxScale);
+    p.weight = w;
+  }
+  est_x_ = start_x_;
+  est_y_ = start_y_;
+  step_heading_.assign(particles_.size(), 0.0);
+}
+
+std::uint32_t MapMatchingFilter::move_all(double widen, bool ignore_walls) {
+  const double length = length_m_[next_], heading = heading_deg_[next_];
+  const double jitter = widen * o_.heading_jitter_sd_deg, drift = widen * o_.heading_drift_sd_deg;
+  const double length_jitter = widen * o_.length_jitter, scale_drift = widen * o_.length_scale_drift;
+  std::uint32_t died = 0;
+  killed_.clear();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const Particle& from = before_[i];
+    Particle& p = particles_[i];
+    p = from;
+    if (!(from.weight > 0.0)) continue;
+    p.offset_deg += drift * rng_.normal();
+    p.scale = std::clamp(p.scale + scale_drift * rng_.normal(), kMinScale, kMaxScale);
+    const double h = heading + p.offset_deg + jitter * rng_.normal();
+    const double l = std::max(0.0, length * p.scale * (1.0 + length_jitter * rng_.normal()));
+    const double hr = deg_to_rad(h);
+    const double x = from.x_m + l * std::sin(hr), y = from.y_m + l * std::cos(hr);
+    step_heading_[i] = h;
+    if (!ignore_walls && walls_.crosses(from.x_m, from.y_m, x, y)) {
+      p.weight = 0.0;
+      killed_.push_back({from.x_m, from.y_m, x, y});
+      ++died;
+      continue;
+    }
+    p.x_m = x;
+    p.y_m = y;
+  }
+  return died;
+}
+
+MapMatchingStepInfo MapMatchingFilter::advance() {
+  MapMatchingStepInfo info;
+  if (done()) return info;
+  before_ = particles_;
+  for (const Particle& p : particles_) info.alive_before += p.weight > 0.0 ? 1u : 0u;
+  if (!integrated_[next_]) {  // before the start time: the walker is at the start
+    killed_.clear();
+    est_x_ = start_x_;
+    est_y_ = start_y_;
+    double s = 0.0, s2 = 0.0;
+    for (const Particle& p : particles_) {
+      s += p.weight;
+      s2 += p.weight * p.weight;
+    }
+    info.alive_after = info.alive_before;
+    info.ess = s2 > 0.0 ? s * s / s2 : 0.0;
+    ++next_;
+    return info;
+  }
+  info.died = move_all(1.0, false);
+  if (info.died == info.alive_before) {
+    // Every particle died: the step again from the survivors of the previous step, noise widened.
+    for (int k = 1; k <= kWidenings + 1; ++k) {
+      const bool last = k == kWidenings + 1;
+      const std::uint32_t died = move_all(last ? 1.0 : std::ldexp(1.0, k), last);
+      info.recovery = k;
+      if (died < info.alive_before) break;
+    }
+  }
+  info.alive_after = 0;
+  for (const Particle& p : particles_) info.alive_after += p.weight > 0.0 ? 1u : 0u;
+  estimate(info);
+  if (info.ess < o_.resample_below * static_cast<double>(particles_.size())) {
+    resample();
+    info.resampled = true;
+  }
+  ++next_;
+  return info;
+}
+
+void MapMatchingFilter::estimate(MapMatchingStepInfo& info) {
+  double total = 0.0, sq = 0.0;
+  double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
+  for (const Particle& p : particles_) {
+    if (!(p.weight > 0.0)) continue;
+    total += p.weight;
+    lo_x = std::min(lo_x, p.x_m);
+    hi_x = std::max(hi_x, p.x_m);
+    lo_y = std::min(lo_y, p.y_m);
+    hi_y = std::max(hi_y, p.y_m);
+  }
+  for (Particle& p : particles_) {
+    p.weight /= total;
+    sq += p.weight * p.weight;
+  }
+  info.ess = 1.0 / sq;
+  // Clusters: occupied cells of a grid over the live particles, connected through their 8 neighbours.
+  double cell = o_.cluster_cell_m;
+  int heaviest = 0;
+  info.clusters = 1;
+  const bool one_block = hi_x - lo_x < cell && hi_y - lo_y < cell;  // within 2 × 2 cells: connected
+  std::size_t nx = 1, ny = 1;
+  if (!one_block) {
+    auto cells = [&](double c) {
+      nx = static_cast<std::size_t>((hi_x - lo_x) / c) + 1;
+      ny = static_cast<std::size_t>((hi_y - lo_y) / c) + 1;
+    };
+    cells(cell);
+    while (nx * ny > kMaxGridCells) {
+      cell *= 2.0;
+      cells(cell);
+    }
+    cell_label_.assign(nx * ny, -1);  // -1 empty, -2 occupied and not labelled, ≥ 0 the cluster
+    auto cell_of = [&](const Particle& p) {
+      const auto cx = std::min(nx - 1, static_cast<std::size_t>((p.x_m - lo_x) / cell));
+      const auto cy = std::min(ny - 1, static_cast<std::size_t>((p.y_m - lo_y) / cell));
+      return cy * nx + cx;
+    };
+    for (const Particle& p : particles_)
+      if (p.weight > 0.0) cell_label_[cell_of(p)] = -2;
+    int label = 0;
+    std::vector<std::size_t> stack;
+    for (std::size_t c0 = 0; c0 < cell_label_.size(); ++c0) {
+      if (cell_label_[c0] != -2) continue;
+      cell_label_[c0] = label;
+      stack.assign(1, c0);
+      while (!stack.empty()) {
+        const std::size_t c = stack.back();
+        stack.pop_back();
+        const auto cx = static_cast<long>(c % nx), cy = static_cast<long>(c / nx);
+        for (long dy = -1; dy <= 1; ++dy)
+          for (long dx = -1; dx <= 1; ++dx) {
+            const long x = cx + dx, y = cy + dy;
+            if (x < 0 || y < 0 || x >= static_cast<long>(nx) || y >= static_cast<long>(ny)) continue;
+            const auto n = static_cast<std::size_t>(y) * nx + static_cast<std::size_t>(x);
+            if (cell_label_[n] == -2) {
+              cell_label_[n] = label;
+              stack.push_back(n);
+            }
+          }
+      }
+      ++label;
+    }
+    info.clusters = static_cast<std::uint32_t>(label);
+    if (label > 1) {
+      std::vector<double> weight(static_cast<std::size_t>(label), 0.0);
+      for (const Particle& p : particles_)
+        if (p.weight > 0.0) weight[static_cast<std::size_t>(cell_label_[cell_of(p)])] += p.weight;
+      heaviest = static_cast<int>(std::max_element(weight.begin(), weight.end()) - weight.begin());
+    }
+    // Keep the cell of each particle for the mean below.
+    double sx = 0.0, sy = 0.0, ss = 0.0, sc = 0.0, sw = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      const Particle& p = particles_[i];
+      if (!(p.weight > 0.0) || (label > 1 && cell_label_[cell_of(p)] != heaviest)) continue;
+      sx += p.weight * p.x_m;
+      sy += p.weight * p.y_m;
+      ss += p.weight * std::sin(deg_to_rad(step_heading_[i]));
+      sc += p.weight * std::cos(deg_to_rad(step_heading_[i]));
+      sw += p.weight;
+    }
+    est_x_ = sx / sw;
+    est_y_ = sy / sw;
+    est_heading_ = wrap360(rad_to_deg(std::atan2(ss, sc)));
+  } else {
+    double sx = 0.0, sy = 0.0, ss = 0.0, sc = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      const Particle& p = particles_[i];
+      if (!(p.weight > 0.0)) continue;
+      sx += p.weight * p.x_m;
+      sy += p.weight * p.y_m;
+      ss += p.weight * std::sin(deg_to_rad(step_heading_[i]));
+      sc += p.weight * std::cos(deg_to_rad(step_heading_[i]));
+    }
+    est_x_ = sx;
+    est_y_ = sy;
+    est_heading_ = wrap360(rad_to_deg(std::atan2(ss, sc)));
+  }
+  double spread = 0.0;
+  for (const Particle& p : particles_) {
+    if (p.weight > 0.0) spread += p.weight * ((p.x_m - est_x_) * (p.x_m - est_x_) + (p.y_m - est_y_) * (p.y_m - est_y_));
+  }
+  info.spread_m = std::sqrt(spread);
+}
+
+void MapMatchingFilter::resample() {
+  const std::size_t n = particles_.size();
+  scratch_.resize(n);
+  const double step = 1.0 / static_cast<double>(n);
+  double u = rng_.uniform() * step, cumulative = 0.0;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    cumulative += particles_[i].weight;
+    while (j < n && u < cumulative) {
+      scratch_[j] = particles_[i];
+      scratch_[j].weight = step;
+      u += step;
+      ++j;
+    }
+  }
+  for (; j < n; ++j) {  // rounding left the last few: the last live particle
+    auto last = std::find_if(particles_.rbegin(), particles_.rend(), [](const Particle& p) { return p.weight > 0.0; });
+    scratch_[j] = *last;
+    scratch_[j].weight = step;
+  }
+  particles_.swap(scratch_);
+}
+
+MapMatchingResult run_map_matching(const WallIndex& walls, std::span<const double> length_m,
+                                   std::span<const double> heading_deg, const std::vector<bool>& integrated,
+                                   double start_x_m, double start_y_m, const MapMatchingOptions& options) {
+  MapMatchingResult r;
+  if (walls.empty()) {
+    r.warnings.push_back({Severity::warning, {}, 0, "MPF: the plan has no outlines (walls), so there is no map matching"});
+    return r;
+  }
+  MapMatchingFilter f(walls, length_m, heading_deg, integrated, start_x_m, start_y_m, options);
+  const std::size_t n = length_m.size();
+  r.x_m.reserve(n);
+  r.y_m.reserve(n);
+  r.heading_deg.reserve(n);
+  r.steps.reserve(n);
+  std::size_t first_recovery = n, first_ignored = n;
+  while (!f.done()) {
+    const std::size_t i = f.step_index();
+    const MapMatchingStepInfo info = f.advance();
+    if (info.recovery > 0 && info.recovery <= kWidenings) {
+      ++r.recovered_steps;
+      first_recovery = std::min(first_recovery, i);
+    } else if (info.recovery > kWidenings) {
+      ++r.walls_ignored_steps;
+      first_ignored = std::min(first_ignored, i);
+    }
+    r.steps.push_back(info);
+    r.x_m.push_back(f.estimate_x_m());
+    r.y_m.push_back(f.estimate_y_m());
+    r.heading_deg.push_back(integrated[i] ? f.estimate_heading_deg() : wrap360(heading_deg[i]));
+  }
+  if (r.recovered_steps > 0) {
+    r.warnings.push_back({Severity::warning, {}, 0,
+                          "MPF: every particle hit a wall at " + std::to_string(r.recovered_steps) +
+                              " step(s) (the first: step " + std::to_string(first_recovery + 1) +
+                              "); recovered from the previous step's survivors with widened noise"});
+  }
+  if (r.walls_ignored_steps > 0) {
+    r.warnings.push_back({Severity::warning, {}, 0,
+                          "MPF: at " + std::to_string(r.walls_ignored_steps) + " step(s) (the first: step " +
+                              std::to_string(first_ignored + 1) +
+                              ") no widening saved a particle; the survivors moved ignoring the walls (a door missing "
+                              "from the plan, or the walk leaves it)"});
+  }
+  return r;
+}
+
+}  // namespace headway

@@ -1,0 +1,221 @@
+// MPF, the map-matched particle filter: the walls' index, the seeded random source, the filter.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "headway/base/angles.hpp"
+#include "headway/mapmatching/particle_filter.hpp"
+#include "headway/mapmatching/seeded_random.hpp"
+#include "headway/mapmatching/wall_index.hpp"
+
+using namespace headway;
+
+namespace {
+
+// A corridor along +y from y = -1 to y = length, `half_width` either side of x = 0, closed at both ends.
+std::vector<PlanOutline> corridor(double half_width, double length) {
+  PlanOutline o;
+  o.points_m = {{-half_width, -1.0}, {half_width, -1.0}, {half_width, length}, {-half_width, length}, {-half_width, -1.0}};
+  return {o};
+}
+
+struct Walk {
+  std::vector<double> length_m, heading_deg;
+  std::vector<bool> integrated;
+};
+Walk straight(std::size_t steps, double length_m, double heading_deg) {
+  return {std::vector<double>(steps, length_m), std::vector<double>(steps, heading_deg), std::vector<bool>(steps, true)};
+}
+
+}  // namespace
+
+TEST(WallIndex, FindsTheEdgesAStepCrosses) {
+  EXPECT_TRUE(segments_intersect(0, 0, 2, 2, 0, 2, 2, 0));
+  EXPECT_FALSE(segments_intersect(0, 0, 1, 1, 2, 0, 3, 1));
+  EXPECT_TRUE(segments_intersect(0, 0, 1, 0, 1, -1, 1, 1));   // an end on the other: touching counts
+  EXPECT_TRUE(segments_intersect(0, 0, 2, 0, 1, 0, 3, 0));    // collinear, overlapping
+  EXPECT_FALSE(segments_intersect(0, 0, 1, 0, 2, 0, 3, 0));   // collinear, apart
+  const WallIndex walls(corridor(2.0, 50.0));
+  EXPECT_EQ(walls.size(), 4u);
+  EXPECT_FALSE(walls.crosses(0, 0, 1.5, 10));
+  EXPECT_TRUE(walls.crosses(1.5, 10, 2.5, 10.5));  // through the east wall
+  EXPECT_TRUE(walls.crosses(0, 49, 0, 51));        // through the far end
+  EXPECT_FALSE(walls.crosses(3, 0, 3, 60));        // outside, along the wall
+  const WallIndex none(std::vector<PlanOutline>{});
+  EXPECT_TRUE(none.empty());
+  EXPECT_FALSE(none.crosses(0, 0, 10, 10));
+}
+
+TEST(SeededRandom, NormalsHaveTheRightMomentsAndTails) {
+  SeededRandom r(42);
+  const int n = 200000;
+  double s = 0, s2 = 0;
+  int beyond3 = 0, beyond1 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double v = r.normal();
+    s += v;
+    s2 += v * v;
+    beyond1 += std::abs(v) > 1.0;
+    beyond3 += std::abs(v) > 3.0;
+  }
+  EXPECT_NEAR(s / n, 0.0, 0.01);
+  EXPECT_NEAR(std::sqrt(s2 / n), 1.0, 0.01);
+  EXPECT_NEAR(beyond1 / double(n), 0.3173, 0.005);
+  EXPECT_NEAR(beyond3 / double(n), 0.0027, 0.0006);
+  SeededRandom a(7), b(7), c(8);
+  EXPECT_EQ(a.next_u64(), b.next_u64());
+  EXPECT_NE(a.next_u64(), c.next_u64());
+  for (int i = 0; i < 1000; ++i) {
+    const double u = a.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+  }
+}
+
+TEST(MapMatching, AStraightCorridorWalkWithAHeadingBiasStaysInTheCorridor) {
+  // 100 steps of 0.7 m due north in a 4 m wide corridor, but the heading source says 6°: dead
+  // reckoning ends 7.3 m east of the axis, through the wall. The filter keeps the walk inside.
+  const WallIndex walls(corridor(2.0, 120.0));
+  const Walk w = straight(100, 0.7, 6.0);
+  MapMatchingOptions o;
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  ASSERT_EQ(r.x_m.size(), 100u);
+  for (std::size_t i = 0; i < r.x_m.size(); ++i) {
+    ASSERT_LT(std::abs(r.x_m[i]), 2.0) << "step " << i;
+  }
+  EXPECT_NEAR(r.y_m.back(), 70.0, 7.0);
+  EXPECT_EQ(r.walls_ignored_steps, 0u);
+  const double dead_reckoned_x = 70.0 * std::sin(6.0 * 3.14159265358979 / 180.0);
+  EXPECT_GT(dead_reckoned_x, 2.0);
+  // The particles that survive are those whose offset cancels the bias: the heading estimate turns north.
+  EXPECT_LT(std::abs(angle_diff(r.heading_deg.back(), 0.0)), 4.0);
+}
+
+TEST(MapMatching, AParticleWhoseStepCrossesAWallDies) {
+  // A wall ahead of the east half of the start: without noise, the particles east of x = 0 walk into it.
+  const WallIndex walls(std::vector<std::array<double, 4>>{{0.0, 1.0, 10.0, 1.0}});
+  MapMatchingOptions o;
+  o.particle_count = 400;
+  o.heading_jitter_sd_deg = o.heading_offset_sd_deg = o.heading_drift_sd_deg = 0.0;
+  o.length_scale_sd = o.length_scale_drift = o.length_jitter = 0.0;
+  const Walk w = straight(1, 2.0, 0.0);
+  MapMatchingFilter f(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  const MapMatchingStepInfo info = f.advance();
+  EXPECT_EQ(info.alive_before, 400u);
+  EXPECT_GT(info.died, 120u);  // about half
+  EXPECT_LT(info.died, 280u);
+  EXPECT_EQ(info.alive_after, 400u - info.died);
+  EXPECT_EQ(f.killed_moves().size(), info.died);
+  for (const auto& k : f.killed_moves()) EXPECT_GE(k[0], 0.0);  // every killed one started east of x = 0
+  EXPECT_EQ(info.recovery, 0);
+  EXPECT_NEAR(info.ess, info.alive_after, 1e-6);  // equal weights: the ESS is the number alive
+  EXPECT_TRUE(info.resampled == (info.alive_after < 200u));
+  // After the step every particle (resampled or not) that lives is west of the wall's end, or
+  // started more than a step south of it.
+  for (const Particle& p : f.particles()) {
+    if (p.weight > 0.0) {
+      EXPECT_TRUE(p.x_m < 0.0 || p.y_m < 1.0) << p.x_m << ", " << p.y_m;
+    }
+  }
+  EXPECT_LT(f.estimate_x_m(), 0.0);
+}
+
+TEST(MapMatching, WhenEveryParticleDiesTheFilterRecoversAndSaysSo) {
+  // A 1.2 m wall 0.5 m ahead of a cloud that starts at one point: with 10° of jitter every step hits
+  // it (it covers ±50°), with the jitter doubled about 1 % pass beside it.
+  const WallIndex walls(std::vector<std::array<double, 4>>{{-0.6, 0.5, 0.6, 0.5}});
+  MapMatchingOptions o;
+  o.start_sd_m = 0.0;
+  o.heading_jitter_sd_deg = 10.0;
+  o.heading_offset_sd_deg = o.heading_drift_sd_deg = 0.0;
+  o.length_scale_sd = o.length_scale_drift = o.length_jitter = 0.0;  // every step reaches the wall
+  const Walk w = straight(3, 1.0, 0.0);
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  ASSERT_EQ(r.steps.size(), 3u);
+  EXPECT_EQ(r.steps[0].died, r.steps[0].alive_before);
+  EXPECT_EQ(r.steps[0].recovery, 1);
+  EXPECT_GT(r.steps[0].alive_after, 0u);
+  EXPECT_TRUE(r.steps[0].resampled);
+  EXPECT_EQ(r.recovered_steps, 1u);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].message.find("recovered"), std::string::npos) << r.warnings[0].message;
+  EXPECT_EQ(r.steps[1].recovery, 0);
+
+  // A wall across the whole way (a door the plan lacks): nothing saves a particle, the survivors
+  // move ignoring the wall, and the warning says so; the walk goes on. (Without noise: with it, the
+  // particles that step short or sideways survive the widening and the cloud stalls at the wall.)
+  const WallIndex door(std::vector<std::array<double, 4>>{{-50.0, 3.2, 50.0, 3.2}});
+  MapMatchingOptions exact;
+  exact.length_scale_sd = exact.length_scale_drift = exact.length_jitter = 0.0;
+  exact.start_sd_m = exact.heading_jitter_sd_deg = exact.heading_offset_sd_deg = exact.heading_drift_sd_deg = 0.0;
+  const MapMatchingResult d = run_map_matching(door, std::vector<double>(10, 0.7), std::vector<double>(10, 0.0),
+                                               std::vector<bool>(10, true), 0.0, 0.0, exact);
+  EXPECT_GE(d.walls_ignored_steps, 1u);
+  EXPECT_GT(d.y_m.back(), 5.0);
+  bool said = false;
+  for (const auto& m : d.warnings) said = said || m.message.find("ignoring the walls") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+TEST(MapMatching, TheSameSeedGivesTheSameOutput) {
+  const WallIndex walls(corridor(2.0, 120.0));
+  const Walk w = straight(80, 0.7, 4.0);
+  MapMatchingOptions o;
+  o.seed = 12345;
+  const MapMatchingResult a = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  const MapMatchingResult b = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  EXPECT_EQ(a.x_m, b.x_m);
+  EXPECT_EQ(a.y_m, b.y_m);
+  EXPECT_EQ(a.heading_deg, b.heading_deg);
+  o.seed = 54321;
+  const MapMatchingResult c = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  EXPECT_NE(a.x_m, c.x_m);
+}
+
+TEST(MapMatching, APlanWithoutOutlinesIsRefusedWithAWarning) {
+  Plan plan;
+  plan.corridors.push_back({"a", 0, 0, 0, 10, true});
+  const WallIndex walls(plan.outlines);
+  const Walk w = straight(5, 0.7, 0.0);
+  MapMatchingResult r;
+  ASSERT_NO_THROW(r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0));
+  EXPECT_TRUE(r.x_m.empty());
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].message.find("no outlines"), std::string::npos);
+}
+
+TEST(MapMatching, StepsBeforeTheStartKeepTheStartAndBadInputsThrow) {
+  const WallIndex walls(corridor(2.0, 50.0));
+  Walk w = straight(6, 0.7, 0.0);
+  w.integrated[0] = w.integrated[1] = false;
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0);
+  EXPECT_EQ(r.x_m[1], 0.0);
+  EXPECT_EQ(r.y_m[1], 0.0);
+  EXPECT_GT(r.y_m[5], 2.0);
+  EXPECT_THROW(run_map_matching(walls, std::vector<double>(3, 0.7), std::vector<double>(2, 0.0), std::vector<bool>(3, true), 0, 0),
+               std::invalid_argument);
+  MapMatchingOptions o;
+  o.particle_count = 0;
+  EXPECT_THROW(run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0, 0, o), std::invalid_argument);
+}
+
+TEST(MapMatching, ACloudSplitByAWallIsEstimatedByItsHeavierCluster) {
+  // A 6 m block ahead, in a wide hall, splits the cloud: the particles that start west of it (9 %)
+  // and east of it (25 %) walk on either side; those ahead of it die. The weighted mean of the whole
+  // cloud would lie inside the block; the heavier cluster's mean lies east of it.
+  PlanOutline hall;
+  hall.points_m = {{-20, -10}, {20, -10}, {20, 60}, {-20, 60}, {-20, -10}};
+  PlanOutline block;
+  block.points_m = {{-3, 3}, {3, 3}, {3, 60}, {-3, 60}, {-3, 3}};
+  const WallIndex walls(std::vector<PlanOutline>{hall, block});
+  MapMatchingOptions o;
+  o.start_sd_m = 3.0;
+  o.heading_offset_sd_deg = 0.0;
+  const Walk w = straight(30, 0.7, 0.0);
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 1.0, -2.0, o);
+  EXPECT_GE(r.steps.back().clusters, 2u);
+  EXPECT_GT(r.x_m.back(), 3.0);
+  EXPECT_GT(r.y_m.back(), 10.0);
+}
