@@ -11,3 +11,5 @@ target_link_libraries(headway_bench_gui PRIVATE headway_gui Qt6::Test benchmark:
 # A measuring program (not a benchmark): MPF against the other methods on the MS ILC traces.
 add_executable(headway_measure_mpf_msilc measure_mpf_msilc.cpp)
 target_link_libraries(headway_measure_mpf_msilc PRIVATE headway_core)
+add_executable(headway_bench_map_matching bench_map_matching.cpp)
+target_link_libraries(headway_bench_map_matching PRIVATE headway_core benchmark::benchmark)

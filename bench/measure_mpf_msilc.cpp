@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -129,8 +130,24 @@ int main(int argc, char** argv) {
     const std::string label = trace.parent_path().filename().string() + "/" + trace.filename().string();
     std::printf("%-44s", label.c_str());
     for (double v : e) std::printf(" %6.2f", v);
-    std::printf("  %5.2f°  %5.1f  %9zu  %9zu  %7zu\n", a.robust->jitter_sd_deg, 100.0 * died / std::max<std::size_t>(1, before),
+    std::printf("  %5.2f°  %5.1f  %9zu  %9zu  %7zu\n", a.robust->jitter_sd_deg, 100.0 * static_cast<double>(died) / static_cast<double>(std::max<std::size_t>(1, before)),
                 resampled, r.recovered_steps, r.walls_ignored_steps);
+    if (const char* dump = std::getenv("MPF_DUMP_DIR")) {  // for looking at a trace: walls, tracks, truth
+      const std::string stem = std::string(dump) + "/" + trace.stem().string();
+      std::FILE* out = std::fopen((stem + ".csv").c_str(), "w");
+      for (const auto& ol : o.plan->outlines) {
+        std::fprintf(out, "W");
+        for (const auto& [x, y] : ol.points_m) std::fprintf(out, ",%.2f,%.2f", x, y);
+        std::fprintf(out, "\n");
+      }
+      for (const auto& tp : a.recording().truth) std::fprintf(out, "T,%.2f,%.2f,%.2f\n", tp.t_s, tp.x_m, tp.y_m);
+      for (std::size_t i = 0; i < r.x_m.size(); ++i) {
+        std::fprintf(out, "S,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%u,%d,%.1f,%.1f\n", i, a.pdr().steps[i].t_s, a.rkhd.track.x_m[i],
+                     a.rkhd.track.y_m[i], r.x_m[i], r.y_m[i], r.steps[i].alive_after, r.steps[i].recovery, a.rkhd.heading_deg[i],
+                     r.heading_deg[i]);
+      }
+      std::fclose(out);
+    }
     for (std::size_t k = 0; k < e.size(); ++k) sums[k] += e[k];
     ++traces;
     if (mpf_mean < *std::min_element(e.begin(), e.end() - 1)) ++mpf_best;

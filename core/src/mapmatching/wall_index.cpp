@@ -81,6 +81,13 @@ WallIndex& WallIndex::operator=(WallIndex&&) noexcept = default;
 
 std::size_t WallIndex::size() const { return tree_->segments.size(); }
 
+void WallIndex::edges_near(double lo_x, double lo_y, double hi_x, double hi_y, std::vector<std::array<double, 4>>& out) const {
+  const Box box(Point(lo_x, lo_y), Point(hi_x, hi_y));
+  for (auto it = tree_->rtree.qbegin(bgi::intersects(box)); it != tree_->rtree.qend(); ++it) {
+    out.push_back(tree_->segments[it->second]);
+  }
+}
+
 bool WallIndex::crosses(double x0, double y0, double x1, double y1) const {
   const Box step(Point(std::min(x0, x1), std::min(y0, y1)), Point(std::max(x0, x1), std::max(y0, y1)));
   const auto& segs = tree_->segments;

@@ -31,7 +31,8 @@ struct MapMatchingOptions {
   double start_sd_m = 0.5;             ///< spread of the start: the first truth mark's own uncertainty
   double heading_jitter_sd_deg = 3.0;  ///< per-step heading noise (not carried over); the pipeline sets
                                        ///< RKHD's estimate of the walk's gait jitter here
-  double heading_offset_sd_deg = 5.0;  ///< prior sd of a particle's constant heading offset
+  double heading_offset_sd_deg = 10.0; ///< prior sd of a particle's heading offset: the error of a compass that
+                                       ///< nothing corrected yet (RKHD's compass_sd_unsupported_deg)
   double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
   double length_scale_sd = 0.2;        ///< prior sd of the step-length scale (Weinberg's K between walkers)
   double length_scale_drift = 0.005;   ///< random walk of the scale per step
@@ -103,7 +104,7 @@ class MapMatchingFilter {
   SeededRandom rng_;
   std::vector<Particle> particles_, before_, scratch_;
   std::vector<double> step_heading_;
-  std::vector<std::array<double, 4>> killed_;
+  std::vector<std::array<double, 4>> killed_, moves_, near_;
   std::vector<int> cell_label_;
   std::size_t next_ = 0;
   double est_x_ = 0.0, est_y_ = 0.0, est_heading_ = 0.0;

@@ -26,6 +26,9 @@ class WallIndex {
   /// True when the segment from (x0, y0) to (x1, y1) touches or crosses a wall edge.
   bool crosses(double x0_m, double y0_m, double x1_m, double y1_m) const;
 
+  /// The edges whose bounding boxes meet the box [x0, x1] × [y0, y1] (one R-tree query), appended to `out`.
+  void edges_near(double lo_x, double lo_y, double hi_x, double hi_y, std::vector<std::array<double, 4>>& out) const;
+
   struct Tree;  ///< the R-tree and the edges, defined where Boost is included (wall_index.cpp)
 
  private:
