@@ -15,3 +15,8 @@ add_executable(headway_make_long_log make_long_log.cpp)
 target_compile_definitions(headway_make_long_log PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(headway_bench_readers PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(headway_bench_pipeline PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A measuring program (not a benchmark): MPF against the other methods on the MS ILC traces.
+add_executable(headway_measure_mpf_msilc measure_mpf_msilc.cpp)
+target_link_libraries(headway_measure_mpf_msilc PRIVATE headway_core)
+add_executable(headway_bench_map_matching bench_map_matching.cpp)
+target_link_libraries(headway_bench_map_matching PRIVATE headway_core benchmark::benchmark)
