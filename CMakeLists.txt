@@ -13,6 +13,7 @@ option(HEADWAY_BUILD_TESTS "Build the tests" ON)
 option(HEADWAY_BUILD_BENCH "Build the benchmarks" ON)
 
 include(HeadwayWarnings)
+include(HeadwayVersion)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -27,6 +28,8 @@ set(HEADWAY_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE P
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+include(HeadwayInstall)
+include(HeadwayPackage)
 
 if(HEADWAY_BUILD_TESTS)
   enable_testing()

@@ -31,7 +31,7 @@ headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
-target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui)
+target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui headway_version)
 add_dependencies(headway_cli_tests headway-cli)
 
 # GUI tests: QTest on the offscreen platform, one ctest entry per test function.
@@ -56,3 +56,38 @@ endforeach()
 add_test(NAME core.layering
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)
+
+# Install and package (issue 19): the version, the data folders, the man pages, the bash completion.
+headway_test(headway_install_tests install/test_version.cpp install/test_data_paths.cpp install/test_completion.cpp)
+target_compile_definitions(headway_install_tests PRIVATE
+  HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>" HEADWAY_GUI_PATH="$<TARGET_FILE:headway>"
+  HEADWAY_PROJECT_VERSION="${PROJECT_VERSION}" HEADWAY_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  HEADWAY_COMPLETION_PATH="${PROJECT_SOURCE_DIR}/resources/headway-cli.bash-completion")
+target_link_libraries(headway_install_tests PRIVATE headway_gui headway_version nlohmann_json::nlohmann_json)
+add_dependencies(headway_install_tests headway-cli headway)
+
+foreach(page headway headway-cli)
+  add_test(NAME install.man_page.${page}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${page}> -DNAME=${page} -DVERSION=${PROJECT_VERSION}
+            -DOUT=${PROJECT_SOURCE_DIR}/docs/man/${page}.1 -DCHECK=ON -P ${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake)
+  set_tests_properties(install.man_page.${page} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
+
+# The Debian package: made by CPack from this build tree (no second build), unpacked with dpkg -x
+# once by the fixture install.package_setup, then every package test runs the programs from there.
+# The package is a release artefact: not made from a sanitizer build.
+if(NOT HEADWAY_SANITIZE)
+  set(package_test_dir "${PROJECT_BINARY_DIR}/package-test")
+  add_test(NAME install.package_setup
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/install/make_package_root.sh ${CMAKE_CPACK_COMMAND} ${PROJECT_BINARY_DIR}
+            ${package_test_dir})
+  set_tests_properties(install.package_setup PROPERTIES FIXTURES_SETUP debian_package TIMEOUT 300)
+  add_test(NAME install.package_cleanup COMMAND ${CMAKE_COMMAND} -E rm -rf ${package_test_dir})
+  set_tests_properties(install.package_cleanup PROPERTIES FIXTURES_CLEANUP debian_package)
+  add_executable(headway_package_tests install/test_package.cpp)
+  target_compile_definitions(headway_package_tests PRIVATE HEADWAY_PACKAGE_TEST_DIR="${package_test_dir}")
+  target_link_libraries(headway_package_tests PRIVATE headway_test_support headway_version headway_warnings
+                        nlohmann_json::nlohmann_json GTest::gtest_main)
+  gtest_discover_tests(headway_package_tests TEST_PREFIX install. DISCOVERY_TIMEOUT 60
+                       PROPERTIES FIXTURES_REQUIRED debian_package ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+endif()

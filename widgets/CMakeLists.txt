@@ -24,4 +24,4 @@ set_target_properties(headway_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(headway_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(headway_widgets
   PUBLIC headway_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
-  PRIVATE headway_warnings)
+  PRIVATE headway_version headway_warnings)

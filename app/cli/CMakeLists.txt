@@ -15,4 +15,4 @@ add_executable(headway-cli
   run_request.cpp
   run_outputs.cpp
 )
-target_link_libraries(headway-cli PRIVATE headway_core headway_widgets headway_warnings)
+target_link_libraries(headway-cli PRIVATE headway_core headway_widgets headway_version headway_warnings)

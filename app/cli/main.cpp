@@ -7,6 +7,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "headway/base/diagnostics.hpp"
+#include "headway/version.hpp"
 
 namespace {
 constexpr const char* kUsage =
@@ -27,7 +28,8 @@ constexpr const char* kUsage =
     "  new-project LOG [--plan PLAN.json] --out FILE.headway\n"
     "                          a project file for the desktop application\n"
     "  calibrate LOG --out PROFILE.json\n"
-    "                          fits the walker's Weinberg K and heading offset on a recording with truth\n";
+    "                          fits the walker's Weinberg K and heading offset on a recording with truth\n"
+    "  --version               the version and the git commit of this build\n";
 }
 
 int main(int argc, char** argv) {
@@ -35,6 +37,10 @@ int main(int argc, char** argv) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << "headway-cli " << headway::kVersionLine << '\n';
+    return 0;
   }
   const std::string command = args[0];
   args.erase(args.begin());

@@ -4,6 +4,7 @@
 
 #include "headway/io/file_output.hpp"
 #include "headway/pipeline/trajectory_io.hpp"
+#include "headway/version.hpp"
 #include "method_options.hpp"
 #include "output_files.hpp"
 
@@ -36,6 +37,7 @@ std::string steps_csv(const Analysis& a) {
 nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& options, const std::string& dir,
                                  const RunOutputOptions& out) {
   nlohmann::json summary;
+  summary["headway"] = {{"version", kVersion}, {"commit", kGitCommit}};  // the build that wrote these files
   summary["recording"] = describe_recording(a.recording());
   summary["pdr"] = describe_pdr(a.pdr());
   if (options.plan) {

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "headway/version.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
 #include "main_window.hpp"
 
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("Headway"));
   QApplication::setOrganizationName(QStringLiteral("Headway"));
-  QApplication::setApplicationVersion(QStringLiteral(HEADWAY_VERSION));
+  QApplication::setApplicationVersion(QString::fromLatin1(headway::kVersionLine));
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral("Headway: pedestrian dead reckoning studio"));
   parser.addHelpOption();
@@ -43,6 +44,11 @@ int main(int argc, char** argv) {
 
   const bool shooting = parser.isSet(screenshot);
   headway::gui::MainWindow window(/*interactive=*/!shooting);
+  if (shooting) {  // no one sees the log panel: its errors go to stderr
+    QObject::connect(&window.session(), &headway::gui::Session::message, [](const QString& text, bool error) {
+      if (error) std::cerr << "headway: error: " << text.toStdString() << '\n';
+    });
+  }
   QString file = parser.value(project);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
   if (!file.isEmpty()) window.open_path(file);

@@ -30,6 +30,7 @@
 #include <QVBoxLayout>
 
 #include "headway/base/angles.hpp"
+#include "headway/version.hpp"
 #include "headway/widgets/analysis_plots.hpp"
 #include "headway/widgets/corridor_table.hpp"
 #include "headway/widgets/figure_export.hpp"
@@ -260,8 +261,9 @@ void MainWindow::build_menus() {
                           "<p>It implements the heading estimation of <i>A heading estimation method with real-time "
                           "compensation based on Kalman filter</i> (KHD; ISPRS Int. J. Geo-Inf. 2016, 5, 98): a Kalman "
                           "filter learns the five coefficients of the compass error model from the corridor directions "
-                          "of a building, beside the raw (OHD), map-snapped (GHD) and least-squares (LHD) headings.</p>")
-                           .arg(QApplication::applicationVersion()));
+                          "of a building, beside the raw (OHD), map-snapped (GHD) and least-squares (LHD) headings.</p>"
+                          "<p><small>Built from git commit %2.</small></p>")
+                           .arg(QApplication::applicationVersion(), QString::fromLatin1(kGitCommit)));
   });
 
   QToolBar* tb = addToolBar(tr("Main"));

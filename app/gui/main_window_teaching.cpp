@@ -15,6 +15,7 @@
 #include "headway/widgets/method_style.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
 #include "headway/widgets/playback_bar.hpp"
+#include "data_paths.hpp"
 #include "main_window.hpp"
 
 namespace headway::gui {
@@ -109,19 +110,7 @@ void MainWindow::show_lesson() {
 }
 
 QStringList MainWindow::lesson_paths() {
-  const QStringList roots = {QCoreApplication::applicationDirPath() + QStringLiteral("/../share/headway/lessons"),
-                             QStringLiteral(HEADWAY_LESSONS_DIR)};
-  for (const QString& root : roots) {
-    QDir dir(root);
-    if (!dir.exists()) continue;
-    QStringList out;
-    for (const QString& sub : dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
-      const QString p = dir.filePath(sub + QStringLiteral("/lesson.headway"));
-      if (QFileInfo::exists(p)) out << QFileInfo(p).absoluteFilePath();
-    }
-    if (!out.isEmpty()) return out;
-  }
-  return {};
+  return lesson_paths_in(data_dirs(QCoreApplication::applicationDirPath()));
 }
 
 void MainWindow::build_lessons_menu(QMenu* menu) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "headway/version.hpp"
 #include "test_support.hpp"
 
 using headway::test::read_file;
@@ -57,6 +58,8 @@ TEST(CliExport, EveryFigureInEveryFormatWithoutADisplay) {
   EXPECT_NE(html.find("Position error at the reference points"), std::string::npos);
   EXPECT_NE(html.find("Heading error per corridor direction"), std::string::npos);
   EXPECT_GE(count(html, "<table"), 3u);
+  EXPECT_NE(html.find(std::string("Made by Headway ") + headway::kVersionLine + ", commit " + headway::kGitCommit),
+            std::string::npos);  // the build that made the report
   EXPECT_TRUE(std::filesystem::exists(out.file("summary.json")));  // and everything run writes
   EXPECT_TRUE(std::filesystem::exists(out.file("trajectories.geojson")));
 }

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "headway/base/angles.hpp"
+#include "headway/version.hpp"
 #include "headway/widgets/method_style.hpp"
 
 namespace headway::widgets {
@@ -103,8 +104,9 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
     h += QStringLiteral("<h3>") + esc(f.name) + QStringLiteral("</h3>\n<img alt=\"") + esc(f.name) +
          QStringLiteral("\" src=\"data:image/png;base64,") + QString::fromLatin1(f.png_bytes.toBase64()) + "\">\n";
   }
-  h += QStringLiteral("<p><small>Made by Headway. Methods: OHD, GHD, LHD and KHD of Kalman-filter heading "
-                      "compensation (ISPRS Int. J. Geo-Inf. 2016, 5, 98).</small></p>\n</body></html>\n");
+  h += QStringLiteral("<p><small>Made by Headway %1, commit %2. Methods: OHD, GHD, LHD and KHD of Kalman-filter "
+                      "heading compensation (ISPRS Int. J. Geo-Inf. 2016, 5, 98).</small></p>\n</body></html>\n")
+           .arg(esc(QString::fromLatin1(kVersionLine)), esc(QString::fromLatin1(kGitCommit)));
   return h;
 }
 
