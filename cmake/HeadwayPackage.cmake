@@ -10,8 +10,8 @@ set(CPACK_PACKAGE_DESCRIPTION
     "headings) and corrects the compass heading with the corridors of the building:\n"
     "OHD, GHD, LHD, the Kalman-filter heading compensation KHD and its robust\n"
     "variant RKHD. The desktop application draws the walk on the plan and explains\n"
-    "every step, with guided lessons for teaching; headway-cli runs the same\n"
-    "analyses, simulations and figure exports from the command line.")
+    "every step, with guided lessons for teaching. The command line, headway-cli,\n"
+    "runs the same analyses, simulations and figure exports.")
 string(REPLACE ";" "" CPACK_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
 set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_STRIP_FILES ON)  # Debian ships stripped programs; the debug info stays in build/release

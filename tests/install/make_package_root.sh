@@ -7,7 +7,8 @@ cpack=$1 build=$2 dest=$3
 rm -rf "$dest"
 mkdir -p "$dest"
 start=$(date +%s)
-if ! "$cpack" --config "$build/CPackConfig.cmake" -B "$dest" > "$dest/cpack.log" 2>&1; then
+# gzip rather than the package's xz: the same files, packed in a few seconds on a busy machine.
+if ! "$cpack" --config "$build/CPackConfig.cmake" -B "$dest" -D CPACK_DEBIAN_COMPRESSION_TYPE=gzip > "$dest/cpack.log" 2>&1; then
   cat "$dest/cpack.log"
   echo "make_package_root: error: cpack failed" >&2
   exit 1
