@@ -7,6 +7,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "headway/base/diagnostics.hpp"
+#include "headway/version.hpp"
 
 namespace {
 constexpr const char* kUsage =
@@ -29,7 +30,8 @@ constexpr const char* kUsage =
     "  evaluate SET... --out DIR [run options] [--sweep OPTION=V1,V2,...] [--folds group]\n"
     "                          every method on a set of walks: tables, a paired bootstrap, cross-validated sweeps\n"
     "  calibrate LOG --out PROFILE.json\n"
-    "                          fits the walker's Weinberg K and heading offset on a recording with truth\n";
+    "                          fits the walker's Weinberg K and heading offset on a recording with truth\n"
+    "  --version               the version and the git commit of this build\n";
 }
 
 int main(int argc, char** argv) {
@@ -37,6 +39,10 @@ int main(int argc, char** argv) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;
     return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << "headway-cli " << headway::kVersionLine << '\n';
+    return 0;
   }
   const std::string command = args[0];
   args.erase(args.begin());
