@@ -34,7 +34,7 @@ const char* const kRunOptionsHelp =
     "                        (plan.json; MS ILC geojson_map.json, floor_image.png, floor_info.json beside the\n"
     "                        trace or in the folder above; an IPIN .cal beside the logfile)\n"
     "  --rkhd-gyro on|off    RKHD carries the heading from step to step by the gyro (default on; off: the compass alone)\n"
-    "  --rkhd-model M        rules (issue 8's, default) | filter (one Kalman filter of heading and compass model)\n"
+    "  --rkhd-model M        filter (default: one Kalman filter of heading and compass model) | rules (issue 8's)\n"
     "  --rkhd-smoother on|off  filter: forward-backward with corridors assigned leg by leg (default on; off: real time)\n"
     "  --rkhd-gate DEG       RKHD: largest |corridor - heading| for a corridor to be taken (default 25)\n"
     "  --rkhd-corridor-sd DEG  RKHD: walkers' deviation from a corridor's axis (default 2)\n"

@@ -34,12 +34,14 @@
 
 namespace headway {
 
-/// RKHD's two forms: `rules`, the rule-based filter described above (issue 8), the default, and
-/// `filter`, the single model of heading_smoother.hpp (issue 13; not yet the default: see docs/rkhd.md).
+/// RKHD's two forms: `rules`, the rule-based filter described above (issue 8), and `filter`, the
+/// single model of heading_smoother.hpp (issue 13), the default: chosen by leave-one-group-out
+/// cross-validation on the 30 benchmark walks (all 15 folds chose it; IPIN 3.49 → 3.27 m, MS
+/// 4.41 → 3.70 m, mean of the walks' mean errors; docs/rkhd.md).
 enum class RkhdModel { rules, filter };
 
 struct RobustHeadingOptions {
-  RkhdModel model = RkhdModel::rules;
+  RkhdModel model = RkhdModel::filter;
   bool smoother = true;              ///< filter: forward-backward (RTS) with leg-wise corridors; off: real time
   double pause_after_s = 1.5;        ///< filter: a step interval beyond this is a pause …
   double pause_sd_deg = 2.0;         ///< … adding pause_sd² per second of it to the heading's variance, deg²/s
