@@ -193,38 +193,22 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   }
   const std::optional<std::string> folds = a.get("folds");
 
-  // Option variants: the command line's, then every grid point of the sweep.
-  // The run options alone, without evaluate's own (run_request knows only run's).
-  std::vector<std::string> run_args;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    const bool own = s == "--out" || s == "--jobs" || s == "--methods" || s == "--folds" || s == "--baseline";
-    if (own) {
-      ++i;
-      continue;
-    }
-    if (s.starts_with("--out=") || s.starts_with("--jobs=") || s.starts_with("--methods=") || s.starts_with("--folds=") ||
-        s.starts_with("--baseline=") || s == "--no-report" || !s.starts_with("--")) {
-      continue;
-    }
-    run_args.push_back(s);
-    if (i + 1 < args.size() && value_options.count(s.substr(2))) run_args.push_back(args[++i]);
-  }
-  auto request = [&](const std::vector<std::string>& ra) { return run_request(Arguments(ra, run_value_options(), {})); };
-  const RunRequest base = request(run_args);
+  // Option variants: the command line's, then every grid point of the sweep (the command line with
+  // the swept options set; run_request reads only run's options from it).
+  const RunRequest base = run_request(a);
   std::vector<AnalysisOptions> variants{base.options};
   std::vector<SweepPoint> grid;
   if (!sweeps.empty()) {
     std::vector<std::size_t> index(sweeps.size(), 0);
     while (true) {
       SweepPoint p;
-      std::vector<std::string> ra = run_args;
+      std::vector<std::string> ra = args;
       for (std::size_t k = 0; k < sweeps.size(); ++k) {
         const double v = sweeps[k].values[index[k]];
         p.values.emplace_back(sweeps[k].option, v);
         ra = with_option(ra, sweeps[k].option, v);
       }
-      variants.push_back(request(ra).options);
+      variants.push_back(run_request(Arguments(ra, value_options, {"help", "no-report"})).options);
       grid.push_back(std::move(p));
       std::size_t k = 0;
       while (k < sweeps.size() && ++index[k] == sweeps[k].values.size()) index[k++] = 0;
@@ -243,7 +227,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   };
   progress.first_variant = [&](std::size_t index, const Analysis& an, const AnalysisOptions& o) {
     const WalkEntry& w = walks[index];
-    write_run_outputs(an, o, *out + "/walks/" + w.name, {false, w.plan.value_or("")});
+    write_run_outputs(an, o, *out + "/walks/" + w.name, {false, w.plan.value_or(""), {}});
     if (!report) return;
     const std::lock_guard guard(thumbs.lock);
     thumbs.items.push_back({index, std::make_shared<const Analysis>(an), o});
