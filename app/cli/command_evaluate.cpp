@@ -359,9 +359,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
     r.sweep_pngs = sweep_pngs;
     r.walk_pngs = walk_pngs;
     for (const WalkEntry& w : walks) r.walk_links.push_back(QStringLiteral("walks/%1/summary.json").arg(QString::fromStdString(w.name)));
-    const std::vector<widgets::SetFigure> set_figures = widgets::walk_set_figures(r);
-    for (const widgets::SetFigure& f : set_figures) write_file_atomically(*out + "/" + f.name.toStdString() + ".png", f.png.toStdString());
-    write_file_atomically(*out + "/report.html", widgets::walk_set_report_html(r, set_figures).toStdString());
+    widgets::write_walk_set_report(*out, r);
   }
   std::cerr << walks.size() - failed << " of " << walks.size() << " walks evaluated";
   if (!grid.empty()) std::cerr << " under " << grid.size() << " sweep points";

@@ -246,9 +246,7 @@ void WalkSetPanel::export_report(const QString& folder) const {
   r.methods = kAll;
   r.figures = figures_;
   r.tables_md = QString::fromStdString(md);
-  const std::vector<SetFigure> figures = walk_set_figures(r);
-  for (const SetFigure& f : figures) write_file_atomically(dir + "/" + f.name.toStdString() + ".png", f.png.toStdString());
-  write_file_atomically(dir + "/report.html", walk_set_report_html(r, figures).toStdString());
+  write_walk_set_report(dir, r);
 }
 
 }  // namespace headway::widgets

@@ -3,6 +3,7 @@
 #include <QStringList>
 #include <cmath>
 
+#include "headway/io/file_output.hpp"
 #include "headway/widgets/method_style.hpp"
 #include "headway/widgets/walk_set_plots.hpp"
 
@@ -118,6 +119,12 @@ QString walk_set_report_html(const WalkSetReport& r, const std::vector<SetFigure
              ".walks{display:flex;flex-wrap:wrap}figure{margin:6px;font-size:11px;width:300px}.fail{color:#b00}"
              "</style></head><body>\n%2</body></html>\n")
       .arg(r.title.toHtmlEscaped(), body);
+}
+
+void write_walk_set_report(const std::string& dir, const WalkSetReport& r) {
+  const std::vector<SetFigure> figures = walk_set_figures(r);
+  for (const SetFigure& f : figures) write_file_atomically(dir + "/" + f.name.toStdString() + ".png", f.png.toStdString());
+  write_file_atomically(dir + "/report.html", walk_set_report_html(r, figures).toStdString());
 }
 
 }  // namespace headway::widgets

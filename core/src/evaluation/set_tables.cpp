@@ -22,6 +22,11 @@ std::string csv_text(std::string s) {
 
 std::string md_num(double v, int decimals) { return std::isnan(v) ? std::string("–") : format_fixed(v, decimals); }
 
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
 std::string signed_num(double v, int decimals) { return (v > 0 ? "+" : "") + format_fixed(v, decimals); }
 
 nlohmann::json number_or_null(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
@@ -174,14 +179,9 @@ std::string headline_md(const std::vector<DatasetFigures>& figures, Method basel
   if (figures.empty()) return {};
   std::string md = "| walks |";
   for (const MethodSetFigures& f : figures.front().methods) {
-    std::string name = to_string(f.method);
-    for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    md += " " + name + " |";
+    md += " " + upper(to_string(f.method)) + " |";
   }
-  std::string h = to_string(highlight), b = to_string(baseline);
-  for (char& c : h) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  for (char& c : b) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  md += " " + h + " − " + b + " (95 % CI) |\n| --- |";
+  md += " " + upper(to_string(highlight)) + " − " + upper(to_string(baseline)) + " (95 % CI) |\n| --- |";
   for (std::size_t k = 0; k < figures.front().methods.size(); ++k) md += " --- |";
   md += " --- |\n";
   for (const DatasetFigures& d : figures) {

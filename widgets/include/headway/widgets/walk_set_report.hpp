@@ -4,6 +4,7 @@
 // linked to the walk's own outputs). `headway-cli evaluate` and the GUI's Walks panel write it.
 #include <QByteArray>
 #include <QString>
+#include <string>
 #include <vector>
 
 #include "headway/evaluation/set_summary.hpp"
@@ -34,6 +35,10 @@ std::vector<SetFigure> walk_set_figures(const WalkSetReport& r);
 
 /// Composes the page around the figures (from walk_set_figures).
 QString walk_set_report_html(const WalkSetReport& r, const std::vector<SetFigure>& figures);
+
+/// Writes the set's figures (DIR/NAME.png) and DIR/report.html, atomically; throws
+/// std::runtime_error naming the file on failure. `headway-cli evaluate` and the Walks panel call it.
+void write_walk_set_report(const std::string& dir, const WalkSetReport& r);
 
 /// Markdown headings, paragraphs and pipe tables as HTML (what summary.md holds).
 QString markdown_tables_to_html(const QString& md);
