@@ -11,12 +11,21 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" "/usr/share/cm
 option(HEADWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEADWAY_BUILD_TESTS "Build the tests" ON)
 option(HEADWAY_BUILD_BENCH "Build the benchmarks" ON)
+option(HEADWAY_BUILD_FUZZ "Build only core and the libFuzzer targets in fuzz/ (clang; no Qt, tests or GUI)" OFF)
 
 include(HeadwayWarnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GeographicLib REQUIRED)
+
+if(HEADWAY_BUILD_FUZZ)
+  # scripts/fuzz: core instrumented for libFuzzer, one executable per parser; nothing else.
+  add_subdirectory(core)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test Concurrent)
 find_package(QCustomPlotQt6 REQUIRED)
 

@@ -15,6 +15,7 @@ add_library(headway_core STATIC
   src/io/read_plain_csv.cpp
   src/io/read_recording.cpp
   src/io/file_output.cpp
+  src/io/heading_steps_csv.cpp
   src/pdr/signal.cpp
   src/pdr/imu_grid.cpp
   src/pdr/heading_sources.cpp

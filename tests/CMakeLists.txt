@@ -29,7 +29,7 @@ headway_test(headway_numerics_tests
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
-headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp)
+headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
 target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui)
 add_dependencies(headway_cli_tests headway-cli)
@@ -56,3 +56,29 @@ endforeach()
 add_test(NAME core.layering
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)
+
+# Reliability (issue 14): crash safety, odd but legal input, the fuzzers' findings.
+add_executable(headway_save_loop support/save_loop.cpp)
+target_include_directories(headway_save_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(headway_save_loop PRIVATE headway_core headway_warnings)
+headway_test(headway_reliability_tests core/test_output_angles.cpp core/test_crash_safety.cpp core/test_odd_input.cpp core/test_fuzz_regressions.cpp)
+target_compile_definitions(headway_reliability_tests PRIVATE HEADWAY_SAVE_LOOP_PATH="$<TARGET_FILE:headway_save_loop>")
+add_dependencies(headway_reliability_tests headway_save_loop)
+target_include_directories(headway_reliability_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+
+# The GUI's crash and malformed-input tests, with the helper that crashes after an edit.
+add_executable(headway_gui_crash_helper gui/gui_crash_helper.cpp)
+target_link_libraries(headway_gui_crash_helper PRIVATE headway_gui Qt6::Test headway_warnings)
+add_executable(headway_gui_reliability_tests gui/test_reliability_gui.cpp)
+set_target_properties(headway_gui_reliability_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_reliability_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_GUI_CRASH_HELPER="$<TARGET_FILE:headway_gui_crash_helper>")
+target_include_directories(headway_gui_reliability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(headway_gui_reliability_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+add_dependencies(headway_gui_reliability_tests headway_gui_crash_helper)
+foreach(fn the_autosave_after_a_crash_is_offered_and_restores_the_edit declining_the_autosave_opens_the_saved_project
+           a_save_to_a_read_only_folder_says_so_and_keeps_the_edit a_save_to_a_full_disk_says_so_and_keeps_the_edit
+           a_malformed_project_plan_or_geojson_leaves_the_window_as_it_was)
+  add_test(NAME gui.reliability.${fn} COMMAND headway_gui_reliability_tests ${fn})
+  set_tests_properties(gui.reliability.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endforeach()

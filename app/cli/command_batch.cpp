@@ -142,7 +142,11 @@ int command_batch(const std::vector<std::string>& args) {
         job.steps = an.pdr().steps.size();
         job.distance_m = summary["pdr"]["distance_m"].get<double>();
         if (an.methods) {
-          for (Method m : kMethods) job.errors[static_cast<std::size_t>(m)] = an.result(m).position_error_m;
+          for (Method m : kMethods) {
+            // A walk without a truth point after the start has no error to average: a blank, not 0.
+            const auto& e = an.result(m).position_error_m;
+            if (e && e->count > 0) job.errors[static_cast<std::size_t>(m)] = e;
+          }
         }
         job.ok = true;
       } catch (const std::exception& e) {

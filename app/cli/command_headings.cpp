@@ -5,7 +5,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "headway/io/csv_table.hpp"
+#include "headway/io/heading_steps_csv.hpp"
 #include "headway/io/file_output.hpp"
 #include "headway/heading/robust_heading.hpp"
 #include "headway/io/text_scan.hpp"
@@ -37,30 +37,18 @@ int command_headings(const std::vector<std::string>& args) {
   const HeadingMethodOptions options = method_options(a);
 
   const std::string& path = a.positional()[0];
-  const std::string text = read_text_file(path);
-  const CsvLayout layout = read_csv_layout(text, path);
-  const auto heading_col = find_column(layout, {"heading_deg", "heading_raw_deg"});
-  const auto gyro_col = find_column(layout, {"gyro_z_sum_deg"});
-  const auto length_col = find_column(layout, {"length_m"});
-  if (!heading_col) throw InputError(path, layout.header_line, "no 'heading_deg' column in the header");
-  if (!gyro_col) throw InputError(path, layout.header_line, "no 'gyro_z_sum_deg' column in the header");
-  std::vector<CsvColumn> cols{{*heading_col, true}, {*gyro_col, true}};
-  if (length_col) cols.push_back({*length_col, true});
-  std::vector<double> xi, sgyr;
+  const HeadingStepsTable table = read_heading_steps_csv(read_text_file(path), path);
+  for (const auto& w : table.warnings) std::cerr << w.to_string() << '\n';
+  const std::vector<double>& xi = table.heading_deg;
+  const std::vector<double>& sgyr = table.gyro_z_sum_deg;
+  const bool with_length = table.has_length;
   std::vector<Step> steps;
-  DiagnosticSink sink;
-  for_each_csv_row(text, path, layout, cols, sink, [&](std::span<const double> v, std::size_t) {
-    xi.push_back(v[0]);
-    sgyr.push_back(v[1]);
-    if (length_col) {
-      Step s;
-      s.length_m = v[2];
-      s.integrated = true;
-      steps.push_back(s);
-    }
-  });
-  for (const auto& w : sink.take()) std::cerr << w.to_string() << '\n';
-  if (xi.empty()) throw InputError(path, 0, "no steps in the file");
+  for (double length_m : table.length_m) {
+    Step s;
+    s.length_m = length_m;
+    s.integrated = true;
+    steps.push_back(s);
+  }
 
   const HeadingMethodsResult r = run_heading_methods(xi, sgyr, *directions, options);
   const RobustHeadingResult robust = run_robust_heading(xi, sgyr, *directions);
@@ -68,18 +56,18 @@ int command_headings(const std::vector<std::string>& args) {
   std::string csv = "step," + method_heading_header();
   std::array<Track, 4> positions;
   const MethodTracks tracks{&positions[0], &positions[1], &positions[2], &positions[3]};
-  if (length_col) {
+  if (with_length) {
     positions = {dead_reckon(steps, r.ohd_deg, 0, 0), dead_reckon(steps, r.ghd_deg, 0, 0),
                  dead_reckon(steps, r.lhd_deg, 0, 0), dead_reckon(steps, r.khd_deg, 0, 0)};
     robust_positions = dead_reckon(steps, robust.heading_deg, 0, 0);
     csv += ',' + method_position_header();
   }
-  csv += ',' + rkhd_header(length_col.has_value());
+  csv += ',' + rkhd_header(with_length);
   csv += '\n';
   for (std::size_t i = 0; i < xi.size(); ++i) {
     csv += std::to_string(i) + ',' + method_heading_cells(r, i);
-    if (length_col) csv += ',' + method_position_cells(tracks, i);
-    csv += ',' + rkhd_cells(robust, length_col ? &robust_positions : nullptr, i);
+    if (with_length) csv += ',' + method_position_cells(tracks, i);
+    csv += ',' + rkhd_cells(robust, with_length ? &robust_positions : nullptr, i);
     csv += '\n';
   }
   const auto parent = std::filesystem::path(*out).parent_path();

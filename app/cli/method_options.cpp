@@ -53,8 +53,8 @@ std::string method_heading_header() { return "turning,ohd_deg,ghd_deg,lhd_deg,kh
 
 std::string method_heading_cells(const HeadingMethodsResult& r, std::size_t i) {
   auto opt = [](const std::optional<double>& v) { return v ? format_fixed(*v, 4) : std::string(); };
-  return std::string(r.turning[i] ? "1" : "0") + ',' + format_fixed(r.ohd_deg[i], 4) + ',' +
-         format_fixed(r.ghd_deg[i], 4) + ',' + format_fixed(r.lhd_deg[i], 4) + ',' + format_fixed(r.khd_deg[i], 4) +
+  return std::string(r.turning[i] ? "1" : "0") + ',' + format_azimuth(r.ohd_deg[i], 4) + ',' +
+         format_azimuth(r.ghd_deg[i], 4) + ',' + format_azimuth(r.lhd_deg[i], 4) + ',' + format_azimuth(r.khd_deg[i], 4) +
          ',' + opt(r.lhd_delta_deg[i]) + ',' + opt(r.khd_delta_deg[i]);
 }
 
@@ -74,7 +74,7 @@ std::string rkhd_header(bool with_positions) {
 }
 
 std::string rkhd_cells(const RobustHeadingResult& r, const Track* positions, std::size_t i) {
-  std::string out = format_fixed(r.heading_deg[i], 4) + ',' + (r.delta_deg[i] ? format_fixed(*r.delta_deg[i], 4) : std::string());
+  std::string out = format_azimuth(r.heading_deg[i], 4) + ',' + (r.delta_deg[i] ? format_fixed(*r.delta_deg[i], 4) : std::string());
   if (positions) out += ',' + format_fixed(positions->x_m[i], 4) + ',' + format_fixed(positions->y_m[i], 4);
   return out;
 }
@@ -122,6 +122,10 @@ std::string kf_trace_csv(const HeadingMethodsResult& r) {
 
 namespace {
 nlohmann::json stats_json(const ErrorStats& s) {
+  if (s.count == 0) {  // nothing to average: no number at all rather than a 0 that reads like a result
+    return {{"count", 0},      {"min", nullptr},  {"mean", nullptr}, {"max", nullptr}, {"std", nullptr},
+            {"rmse", nullptr}, {"p75", nullptr},  {"note", kNothingToAverage}};
+  }
   return {{"count", s.count}, {"min", s.min}, {"mean", s.mean}, {"max", s.max},
           {"std", s.std},     {"rmse", s.rmse}, {"p75", s.p75}};
 }

@@ -42,6 +42,10 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
 /// kf_trace.csv: one row per Kalman update.
 std::string kf_trace_csv(const HeadingMethodsResult& r);
 
+/// What summary.json and the command line say where an error statistic has no value to average
+/// (no truth point after the start), instead of a 0.00 that would read like a result.
+inline constexpr const char* kNothingToAverage = "no truth point after the start: nothing to average";
+
 /// summary.json's "methods" (position errors against the truth, heading errors per segment and
 /// per direction) and "segments".
 nlohmann::json describe_methods(const Analysis& a);

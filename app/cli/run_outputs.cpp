@@ -20,7 +20,7 @@ std::string steps_csv(const Analysis& a) {
   for (std::size_t i = 0; i < pdr.steps.size(); ++i) {
     const Step& s = pdr.steps[i];
     out += std::to_string(i) + ',' + format_fixed(s.t_s, 4) + ',' + format_fixed(s.length_m, 4) + ',' +
-           format_fixed(s.heading_raw_deg, 4) + ',' + format_fixed(s.gyro_z_sum_deg, 4) + ',' +
+           format_azimuth(s.heading_raw_deg, 4) + ',' + format_fixed(s.gyro_z_sum_deg, 4) + ',' +
            format_fixed(a.raw_track.x_m[i], 4) + ',' + format_fixed(a.raw_track.y_m[i], 4);
     if (a.methods) {
       out += ',' + method_heading_cells(*a.methods, i) + ',' + method_position_cells(tracks, i) + ',' +
@@ -78,6 +78,8 @@ std::string run_outcome_line(const Analysis& a, const nlohmann::json& summary) {
   std::string line = std::to_string(a.pdr().steps.size()) + " steps, " +
                      format_fixed(summary["pdr"]["distance_m"].get<double>(), 1) + " m";
   if (a.methods && !a.recording().truth.empty()) {
+    const auto& first = a.result(kMethods[0]).position_error_m;
+    if (!first || first->count == 0) return line + "; position error: " + kNothingToAverage;
     line += "; mean position error";
     for (Method m : kMethods) line += std::string(" ") + to_string(m) + ' ' + format_fixed(a.result(m).position_error_m->mean, 2);
     line += " m";

@@ -3,6 +3,8 @@
 #include <QHeaderView>
 #include <cmath>
 
+#include "headway/io/file_output.hpp"
+
 namespace headway::widgets {
 
 CorridorTable::CorridorTable(QWidget* parent) : QTableWidget(0, 4, parent) {
@@ -38,7 +40,7 @@ void CorridorTable::show_plan(const std::optional<Plan>& plan) {
     cell(0, c.name.empty() ? tr("corridor %1").arg(r + 1) : QString::fromStdString(c.name), false);
     cell(1, QStringLiteral("%1, %2").arg(c.x0_m, 0, 'f', 2).arg(c.y0_m, 0, 'f', 2), false);
     cell(2, QStringLiteral("%1, %2").arg(c.x1_m, 0, 'f', 2).arg(c.y1_m, 0, 'f', 2), false);
-    cell(3, QString::number(c.direction_deg(), 'f', 2), true);
+    cell(3, QString::number(azimuth_for_output(c.direction_deg(), 2), 'f', 2), true);
   }
   if (selected >= 0 && selected < rowCount()) selectRow(selected);
   filling_ = false;

@@ -5,6 +5,7 @@
 
 #include "headway/base/angles.hpp"
 #include "headway/heading/heading_error_model.hpp"
+#include "headway/io/file_output.hpp"
 #include "headway/widgets/method_style.hpp"
 
 namespace headway::widgets {
@@ -16,6 +17,8 @@ QString num(double v, int decimals = 2) {
   return QString::number(v, 'f', decimals);
 }
 QString deg(double v, int decimals = 1) { return num(v, decimals) + QStringLiteral("°"); }
+// An azimuth: rounded, then wrapped, so that it reads 0.0°, never 360.0°.
+QString azimuth(double v, int decimals = 1) { return deg(azimuth_for_output(v, decimals), decimals); }
 QString sci(double v) { return std::abs(v) >= 0.01 || v == 0.0 ? num(v, 3) : QString::number(v, 'e', 2); }
 
 // Each section has an anchor (the panel's links jump to them): detection, length, turn, segment,
@@ -77,13 +80,13 @@ QString segment_html(const StepExplanation& e) {
     body += para(verdict(false, tr("Fewer than N straight steps so far: no corridor is chosen, no correction yet.")));
   } else {
     body += para(tr("Mean heading of the training steps m = %1; nearest corridor direction d = %2; |d − m| = %3, gate G = %4.")
-                     .arg(deg(*s.mean_heading_deg), deg(*s.direction_deg), deg(*s.mismatch_deg), deg(s.gate_deg)));
+                     .arg(azimuth(*s.mean_heading_deg), azimuth(*s.direction_deg), deg(*s.mismatch_deg), deg(s.gate_deg)));
     body += para(s.fitted ? verdict(true, tr("|d − m| &lt; G: the segment follows that corridor; LHD and KHD are fitted to it."))
                           : verdict(false, tr("|d − m| ≥ G: no corridor is close enough; LHD and KHD keep the raw heading.")));
   }
   if (e.ghd_direction_deg) {
     body += para(tr("GHD (section 3.1): ξ = %1 snaps to the nearest corridor direction, <b>%2</b>.")
-                     .arg(deg(e.raw_heading_deg), deg(*e.ghd_direction_deg)));
+                     .arg(azimuth(e.raw_heading_deg), azimuth(*e.ghd_direction_deg)));
   }
   return section(QStringLiteral("segment"), tr("4 · Segment and corridor"), body);
 }
@@ -127,11 +130,11 @@ QString correction_html(const StepExplanation& e) {
     body += para(tr("KHD's coefficients for this segment: A = %1, B = %2, C = %3, D = %4, E = %5.")
                      .arg(sci(x(0)), sci(x(1)), sci(x(2)), sci(x(3)), sci(x(4))));
     body += para(tr("At ξ = %1: δ = <b>%2</b>, so KHD's heading is ξ + δ = <b>%3</b>.")
-                     .arg(deg(e.raw_heading_deg), deg(*khd->delta_deg, 2), deg(khd->heading_deg)));
+                     .arg(azimuth(e.raw_heading_deg), deg(*khd->delta_deg, 2), azimuth(khd->heading_deg)));
     if (lhd && lhd->delta_deg) body += para(tr("LHD (least squares on the same steps): δ = %1.").arg(deg(*lhd->delta_deg, 2)));
   } else {
     body += para(tr("No correction at this step: it is turning, still training, or its segment matched no corridor. "
-                    "KHD keeps the raw heading ξ = %1.").arg(deg(e.raw_heading_deg)));
+                    "KHD keeps the raw heading ξ = %1.").arg(azimuth(e.raw_heading_deg)));
   }
   return section(QStringLiteral("correction"), tr("6 · Heading correction"), body);
 }
@@ -147,7 +150,7 @@ QString position_html(const StepExplanation& e) {
     if (!at) continue;
     table += QStringLiteral("<tr><td><span style=\"color:%1\">■</span> %2</td><td align=\"right\">%3</td>"
                             "<td align=\"right\">%4</td><td align=\"right\">%5</td><td align=\"right\">%6</td></tr>")
-                 .arg(method_color(m).name(), method_label(m), deg(at->heading_deg),
+                 .arg(method_color(m).name(), method_label(m), azimuth(at->heading_deg),
                       at->delta_deg ? deg(*at->delta_deg, 2) : QStringLiteral("–"), num(at->x_m), num(at->y_m));
   }
   body += table + QStringLiteral("</table>");
@@ -174,7 +177,7 @@ QString robust_html(const RobustAtStep& r) {
 
 QString step_explanation_html(const StepExplanation& e) {
   QString html = QStringLiteral("<h3 style=\"margin:0\">%1</h3>")
-                     .arg(tr("Step %1 of %2 · raw heading ξ = %3").arg(e.step + 1).arg(e.step_count).arg(deg(e.raw_heading_deg)));
+                     .arg(tr("Step %1 of %2 · raw heading ξ = %3").arg(e.step + 1).arg(e.step_count).arg(azimuth(e.raw_heading_deg)));
   html += QStringLiteral("<p style=\"margin:2px 0\"><a href=\"#detection\">%1</a> · <a href=\"#turn\">%2</a> · "
                          "<a href=\"#segment\">%3</a> · <a href=\"#kalman\">%4</a> · <a href=\"#correction\">%5</a> · "
                          "<a href=\"#position\">%6</a></p>")

@@ -6,8 +6,12 @@
 #include "headway/io/text_scan.hpp"
 
 namespace headway {
+namespace {
+constexpr std::size_t kMaxCsvColumns = 10000;  // more is no table of samples
+}  // namespace
 
 CsvLayout read_csv_layout(std::string_view text, const std::string& path) {
+  reject_utf16(text, path);
   LineCursor lines(text);
   std::string_view header;
   while (lines.next(header) && trim(header).empty()) {
@@ -31,6 +35,13 @@ CsvLayout read_csv_layout(std::string_view text, const std::string& path) {
   else layout.separator = ',';
   layout.decimal_comma = layout.separator != ',';
 
+  // A header line of millions of fields (a binary file, a log with no line ends) is no table: stop
+  // before keeping a name for each.
+  const std::size_t separators = layout.separator == '\t' ? tabs : layout.separator == ';' ? semicolons : commas;
+  if (separators >= kMaxCsvColumns) {
+    throw InputError(path, layout.header_line, "the header has " + std::to_string(separators + 1) + " columns (at most " +
+                                                   std::to_string(kMaxCsvColumns) + "): not a table of samples");
+  }
   FieldCursor fields(header, layout.separator);
   std::string_view f;
   while (fields.next(f)) layout.columns.emplace_back(trim(f));

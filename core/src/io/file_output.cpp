@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "headway/base/angles.hpp"
+
 namespace headway {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
@@ -36,6 +38,35 @@ std::string format_fixed(double value, int decimals) {
     return std::string(buf + 1);  // no "-0.0000"
   }
   return buf;
+}
+
+namespace {
+double round_to(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(v * scale) / scale;
+}
+}  // namespace
+
+double azimuth_for_output(double azimuth_deg, int decimals) {
+  if (!std::isfinite(azimuth_deg)) return azimuth_deg;
+  double r = round_to(wrap360(azimuth_deg), decimals);
+  if (r >= 360.0) r -= 360.0;
+  return r == 0.0 ? 0.0 : r;  // no -0
+}
+
+double angle_diff_for_output(double diff_deg, int decimals) {
+  if (!std::isfinite(diff_deg)) return diff_deg;
+  double r = round_to(wrap180(diff_deg), decimals);
+  if (r <= -180.0) r += 360.0;
+  return r == 0.0 ? 0.0 : r;
+}
+
+std::string format_azimuth(double azimuth_deg, int decimals) {
+  return format_fixed(azimuth_for_output(azimuth_deg, decimals), decimals);
+}
+
+std::string format_angle_diff(double diff_deg, int decimals) {
+  return format_fixed(angle_diff_for_output(diff_deg, decimals), decimals);
 }
 
 }  // namespace headway

@@ -58,6 +58,7 @@ void read_metadata_comment(std::string_view line, Recording& rec) {
 }  // namespace
 
 Recording read_ipin_log(std::string_view text, const std::string& path) {
+  reject_utf16(text, path);
   Recording rec;
   rec.format = RecordingFormat::ipin;
   rec.source_path = path;

@@ -31,6 +31,7 @@ void read_header_metadata(std::string_view line, Recording& rec) {
 }  // namespace
 
 Recording read_msilc_trace(std::string_view text, const std::string& path) {
+  reject_utf16(text, path);
   Recording rec;
   rec.format = RecordingFormat::msilc;
   rec.source_path = path;

@@ -58,6 +58,7 @@ RecordingFormat detect_recording_format(const std::string& path) {
   }
   const std::string head = read_head(path, 8192);
   if (head.empty()) throw InputError(path, 0, "file is empty");
+  reject_utf16(head, path);
   if (head.find("\tTYPE_") != std::string::npos) return RecordingFormat::msilc;
   for (const char* tag : {"ACCE;", "GYRO;", "MAGN;", "AHRS;", "POSI;"}) {
     if (head.starts_with(tag) || head.find(std::string("\n") + tag) != std::string::npos) return RecordingFormat::ipin;

@@ -1,5 +1,6 @@
 #include "headway/io/text_scan.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <charconv>
@@ -58,6 +59,23 @@ bool FieldCursor::next(std::string_view& field) {
     rest_.remove_prefix(p + 1);
   }
   return true;
+}
+
+void reject_utf16(std::string_view text, const std::string& path) {
+  const char* which = nullptr;
+  if (text.starts_with("\xFF\xFE")) which = "UTF-16 little-endian";
+  else if (text.starts_with("\xFE\xFF")) which = "UTF-16 big-endian";
+  else if (text.size() >= 8) {  // no BOM: ASCII as UTF-16 has a zero byte in every other place
+    const std::size_t n = std::min<std::size_t>(text.size() & ~std::size_t{1}, 512);
+    std::size_t zero_even = 0, zero_odd = 0;
+    for (std::size_t i = 0; i < n; ++i) (i % 2 ? zero_odd : zero_even) += text[i] == '\0';
+    if (zero_odd * 10 >= n / 2 * 9 && zero_even == 0) which = "UTF-16 little-endian";
+    else if (zero_even * 10 >= n / 2 * 9 && zero_odd == 0) which = "UTF-16 big-endian";
+  }
+  if (which) {
+    throw InputError(path, 1, std::string("the file is ") + which +
+                                  " text; Headway reads UTF-8 (or ASCII): save or export it as UTF-8");
+  }
 }
 
 std::string_view trim(std::string_view s) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "headway/base/angles.hpp"
 
@@ -84,7 +85,12 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
     s.integrated = s.t_s > r.start_time_s;
     r.steps.push_back(s);
   }
-  if (r.steps.empty()) sink.warn(rec.source_path, 0, "no steps detected");
+  if (r.steps.empty()) {
+    char span[32];
+    std::snprintf(span, sizeof span, "%.1f", grid.t_s.empty() ? 0.0 : grid.t_s.back() - grid.t_s.front());
+    sink.warn(rec.source_path, 0, std::string("no steps detected in ") + span +
+                                      " s: the accelerometer never showed a step (was the phone carried while walking?)");
+  }
 
   r.series.rate_hz = grid.rate_hz;
   r.series.t_s = grid.t_s;

@@ -8,6 +8,7 @@
 #include "headway/io/file_output.hpp"
 #include "headway/io/read_recording.hpp"
 #include "headway/io/text_scan.hpp"
+#include "headway/plan/json_fields.hpp"
 
 namespace headway {
 using nlohmann::json;
@@ -85,13 +86,14 @@ std::optional<double> optional_number(const json& obj, const char* key, const st
 }  // namespace
 
 Project project_from_json(const std::string& text, const std::string& path) {
+  reject_utf16(text, path);
   json j;
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != "headway-project") {
+  if (!j.is_object() || json_string(j, "format", "", path) != "headway-project") {
     throw InputError(path, 0, "not a Headway project (\"format\": \"headway-project\" missing)");
   }
   Project p;

@@ -8,6 +8,7 @@
 #include "headway/base/diagnostics.hpp"
 #include "headway/io/file_output.hpp"
 #include "headway/io/text_scan.hpp"
+#include "headway/plan/json_fields.hpp"
 
 namespace headway {
 using nlohmann::json;
@@ -81,17 +82,18 @@ std::pair<double, double> point(const json& v, const std::string& path, const st
 }  // namespace
 
 Plan plan_from_json(const std::string& text, const std::string& path) {
+  reject_utf16(text, path);
   json j;
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != "headway-plan") {
+  if (!j.is_object() || json_string(j, "format", "", path) != "headway-plan") {
     throw InputError(path, 0, "not a Headway plan (\"format\": \"headway-plan\" missing)");
   }
   Plan p;
-  p.name = j.value("name", "");
+  p.name = json_string(j, "name", "", path);
   if (j.contains("up_azimuth_deg")) p.up_azimuth_deg = finite_number(j["up_azimuth_deg"], path, "up_azimuth_deg");
   if (j.contains("corridors")) {
     if (!j["corridors"].is_array()) throw InputError(path, 0, "corridors must be a list");
@@ -100,11 +102,11 @@ Plan plan_from_json(const std::string& text, const std::string& path) {
       const std::string where = "corridors[" + std::to_string(k) + "]";
       if (!c.is_object()) throw InputError(path, 0, where + " must be an object");
       Corridor cor;
-      cor.name = c.value("name", "");
+      cor.name = json_string(c, "name", "", path, where + ".");
       std::tie(cor.x0_m, cor.y0_m) = point(c.value("from_m", json()), path, where + ".from_m");
       std::tie(cor.x1_m, cor.y1_m) = point(c.value("to_m", json()), path, where + ".to_m");
       if (cor.x0_m == cor.x1_m && cor.y0_m == cor.y1_m) throw InputError(path, 0, where + " has zero length");
-      cor.both_ways = c.value("both_ways", true);
+      cor.both_ways = json_bool(c, "both_ways", true, path, where + ".");
       p.corridors.push_back(cor);
     }
   }
@@ -125,8 +127,9 @@ Plan plan_from_json(const std::string& text, const std::string& path) {
   }
   if (j.contains("image") && !j["image"].is_null()) {
     const json& im = j["image"];
+    if (!im.is_object()) throw InputError(path, 0, "image must be an object");
     FloorImage f;
-    f.path = im.value("path", "");
+    f.path = json_string(im, "path", "", path, "image.");
     f.metres_per_pixel = finite_number(im.value("metres_per_pixel", json(0.05)), path, "image.metres_per_pixel");
     if (f.metres_per_pixel <= 0) throw InputError(path, 0, "image.metres_per_pixel must be positive");
     std::tie(f.origin_x_px, f.origin_y_px) = point(im.value("origin_px", json::array({0, 0})), path, "image.origin_px");

@@ -9,6 +9,8 @@
 
 #include "headway/base/angles.hpp"
 #include "headway/base/diagnostics.hpp"
+#include "headway/io/text_scan.hpp"
+#include "headway/plan/json_fields.hpp"
 
 namespace headway {
 using nlohmann::json;
@@ -19,7 +21,7 @@ using LonLatRing = std::vector<std::pair<double, double>>;
 
 void collect_rings(const json& geometry, std::vector<LonLatRing>& out, const std::string& path) {
   if (!geometry.is_object()) return;
-  const std::string type = geometry.value("type", "");
+  const std::string type = json_string(geometry, "type", "", path, "geometry.");
   const json& c = geometry.contains("coordinates") ? geometry["coordinates"] : json();
   auto ring = [&](const json& pts) {
     LonLatRing r;
@@ -50,6 +52,7 @@ void collect_rings(const json& geometry, std::vector<LonLatRing>& out, const std
 
 GeoJsonPlan import_geojson_plan(const std::string& text, const std::string& path,
                                 std::optional<std::pair<double, double>> origin) {
+  reject_utf16(text, path);
   json j;
   try {
     j = json::parse(text);
@@ -57,10 +60,11 @@ GeoJsonPlan import_geojson_plan(const std::string& text, const std::string& path
     throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
   }
   std::vector<LonLatRing> rings;
-  if (j.value("type", "") == "FeatureCollection") {
-    for (const json& f : j.value("features", json::array())) collect_rings(f.value("geometry", json()), rings, path);
-  } else if (j.value("type", "") == "Feature") {
-    collect_rings(j.value("geometry", json()), rings, path);
+  const std::string type = json_string(j, "type", "", path);
+  if (type == "FeatureCollection") {
+    for (const json& f : json_field(j, "features", json::array())) collect_rings(json_field(f, "geometry", json()), rings, path);
+  } else if (type == "Feature") {
+    collect_rings(json_field(j, "geometry", json()), rings, path);
   } else {
     collect_rings(j, rings, path);
   }

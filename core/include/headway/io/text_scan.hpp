@@ -9,10 +9,11 @@ namespace headway {
 /// Reads a whole file into memory. Throws InputError naming the file if it cannot be read.
 std::string read_text_file(const std::string& path);
 
-/// Iterates the lines of a buffer; handles \n and \r\n; counts 1-based line numbers.
+/// Iterates the lines of a buffer; handles \n and \r\n; counts 1-based line numbers. A UTF-8
+/// byte-order mark at the start of the buffer is skipped.
 class LineCursor {
  public:
-  explicit LineCursor(std::string_view text) : text_(text) {}
+  explicit LineCursor(std::string_view text) : text_(text), pos_(text.starts_with("\xEF\xBB\xBF") ? 3 : 0) {}
   /// Next line without its terminator; false at the end.
   bool next(std::string_view& line);
   std::size_t line_number() const { return line_number_; }
@@ -48,6 +49,10 @@ NumberStatus parse_number(std::string_view text, double& out, bool decimal_comma
 
 /// A short human description of a bad number status for error messages ("not a number: 'abc'").
 std::string describe_number_problem(NumberStatus status, std::string_view text);
+
+/// Throws InputError naming the encoding when `text` is UTF-16 (a byte-order mark, or the zero
+/// bytes of ASCII written as UTF-16 without one): Headway reads UTF-8 (with or without a BOM).
+void reject_utf16(std::string_view text, const std::string& path);
 
 std::string_view trim(std::string_view s);
 /// Lower-case ASCII copy.

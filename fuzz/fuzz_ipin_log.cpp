@@ -1,0 +1,7 @@
+// libFuzzer target: IPIN / GetSensorData logfile reader, from memory.
+#include "fuzz_targets.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  headway::fuzz::expect_only_input_errors([&] { headway::fuzz::ipin_log(headway::fuzz::as_text(data, size)); });
+  return 0;
+}

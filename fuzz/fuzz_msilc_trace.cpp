@@ -1,0 +1,7 @@
+// libFuzzer target: Microsoft Indoor Location trace reader, from memory.
+#include "fuzz_targets.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  headway::fuzz::expect_only_input_errors([&] { headway::fuzz::msilc_trace(headway::fuzz::as_text(data, size)); });
+  return 0;
+}

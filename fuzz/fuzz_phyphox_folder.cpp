@@ -1,0 +1,7 @@
+// libFuzzer target: A phyphox export folder (the input cut at form feeds into its files).
+#include "fuzz_targets.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  headway::fuzz::expect_only_input_errors([&] { headway::fuzz::phyphox_folder(headway::fuzz::as_text(data, size)); });
+  return 0;
+}
