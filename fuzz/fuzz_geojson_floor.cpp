@@ -1,5 +1,5 @@
 // libFuzzer target: The GeoJSON floor import and the directions its shapes suggest.
-#include "fuzz_targets.hpp"
+#include "fuzz_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   headway::fuzz::expect_only_input_errors([&] { headway::fuzz::geojson_floor(headway::fuzz::as_text(data, size)); });

@@ -1,5 +1,5 @@
 // libFuzzer target: The steps table of `headway-cli headings`, from memory.
-#include "fuzz_targets.hpp"
+#include "fuzz_readers.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   headway::fuzz::expect_only_input_errors([&] { headway::fuzz::heading_steps_csv(headway::fuzz::as_text(data, size)); });

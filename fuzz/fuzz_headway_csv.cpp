@@ -1,5 +1,5 @@
 // libFuzzer target: Headway's plain CSV recording (t_s, acc_x, ...), from memory.
-#include "fuzz_targets.hpp"
+#include "fuzz_readers.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   headway::fuzz::expect_only_input_errors([&] { headway::fuzz::headway_csv(headway::fuzz::as_text(data, size)); });

@@ -1,5 +1,5 @@
 // libFuzzer target: Microsoft Indoor Location trace reader, from memory.
-#include "fuzz_targets.hpp"
+#include "fuzz_readers.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   headway::fuzz::expect_only_input_errors([&] { headway::fuzz::msilc_trace(headway::fuzz::as_text(data, size)); });

@@ -1,0 +1,42 @@
+#pragma once
+// What the recording readers' fuzz targets do with one input (light: no Eigen, no JSON), shared
+// by the libFuzzer executables and the regression test (tests/core/test_fuzz_regressions.cpp).
+#include <string>
+#include <string_view>
+
+#include "fuzz_support.hpp"
+#include "headway/io/heading_steps_csv.hpp"
+#include "headway/io/read_recording.hpp"
+
+namespace headway::fuzz {
+
+inline void ipin_log(std::string_view in) { read_ipin_log(in, "fuzz.txt"); }
+inline void msilc_trace(std::string_view in) { read_msilc_trace(in, "fuzz.txt"); }
+inline void headway_csv(std::string_view in) { read_plain_csv(in, "fuzz.csv"); }
+inline void heading_steps_csv(std::string_view in) { read_heading_steps_csv(in, "steps.csv"); }
+
+inline void phyphox_folder(std::string_view in) {
+  static ScratchFolder folder;
+  folder.clear();
+  write_folder_parts(folder, in, {"Accelerometer.csv", "Gyroscope.csv", "Magnetometer.csv"});
+  read_phyphox_folder(folder.path().string());
+}
+
+/// Both ways of giving Sensor Logger's acceleration are reachable: TotalAcceleration.csv, or
+/// Accelerometer.csv with Gravity.csv.
+inline void sensor_logger_folder(std::string_view in) {
+  static ScratchFolder folder;
+  folder.clear();
+  write_folder_parts(folder, in, {"TotalAcceleration.csv", "Gyroscope.csv", "Magnetometer.csv", "Orientation.csv",
+                                  "Accelerometer.csv", "Gravity.csv"});
+  read_sensor_logger_folder(folder.path().string());
+}
+
+inline void format_detector(std::string_view in) {
+  static ScratchFolder folder;
+  const std::string path = folder.write("recording", in);
+  detect_recording_format(path);
+  read_recording(path);
+}
+
+}  // namespace headway::fuzz
