@@ -7,6 +7,7 @@
 // they keep the sensor's even spacing and share the clock of the ground truth.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 
 #include "headway/base/angles.hpp"
@@ -126,7 +127,14 @@ Recording read_ipin_log(std::string_view text, const std::string& path) {
         std::string_view floor_field;
         double floor = 0.0;
         if (fields.next(floor_field) && parse_number(floor_field, floor) == NumberStatus::ok) {
-          p.floor = static_cast<int>(floor);
+          // A floor is a small whole number; anything else (found by fuzzing: 1.75e16 overflowed
+          // the conversion to int) is not one.
+          if (std::abs(floor) <= 1000.0 && floor == std::floor(floor)) {
+            p.floor = static_cast<int>(floor);
+          } else {
+            sink.warn(path, lines.line_number(), "POSI floor '" + std::string(trim(floor_field).substr(0, 40)) +
+                                                     "' is not a floor number; ignored", "posi-floor");
+          }
         }
         rec.truth.push_back(p);
       }
