@@ -37,6 +37,11 @@ pid_t spawn_save_loop(const std::string& path) {
   return pid;
 }
 
+ino_t inode(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? st.st_ino : 0;
+}
+
 std::size_t leftover_temporaries(const std::string& dir) {
   std::size_t n = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) n += e.path().filename().string().find(".tmp-") != std::string::npos;
@@ -56,8 +61,17 @@ TEST(CrashSafety, AKilledSaveLeavesTheOldOrTheNewFileComplete) {
   std::uniform_int_distribution<int> delay_us(0, 150000);
   std::size_t saw_old = 0, saw_new = 0, with_temporary = 0;
   for (int round = 0; round < 100; ++round) {
+    // Each round starts from the old version; the loop's first completed save replaces the file
+    // (a new inode, as a rename does), and from then on it saves without pause.
+    write_project(path, headway::test::crash_test_project(0));
+    const ino_t before = inode(path);
     const pid_t pid = spawn_save_loop(path);
     ASSERT_GT(pid, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (inode(path) == before && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+    ASSERT_NE(inode(path), before) << "the save loop saved nothing in 60 s";
     std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
     int status = 0;
@@ -74,7 +88,7 @@ TEST(CrashSafety, AKilledSaveLeavesTheOldOrTheNewFileComplete) {
       if (e.path() != std::filesystem::path(path)) std::filesystem::remove(e.path());
     }
   }
-  // Both versions were seen, so kills landed before, between and during saves.
+  // Both versions were seen: kills landed at every moment of the saves.
   EXPECT_GT(saw_old, 0u);
   EXPECT_GT(saw_new, 0u);
   std::printf("100 kills: old %zu, new %zu, a temporary left beside it %zu times\n", saw_old, saw_new, with_temporary);

@@ -1,5 +1,5 @@
 // Test helper for the crash test (tests/core/test_crash_safety.cpp): saves a project to PATH over
-// and over, alternating two versions, until it is killed.
+// and over, alternating two versions (the new one first), until it is killed.
 // Usage: headway_save_loop PATH
 #include <cstdio>
 #include <string>
@@ -13,5 +13,5 @@ int main(int argc, char** argv) {
     return 2;
   }
   const headway::Project versions[2] = {headway::test::crash_test_project(0), headway::test::crash_test_project(1)};
-  for (unsigned long k = 0;; ++k) headway::write_project(argv[1], versions[k % 2]);
+  for (unsigned long k = 1;; ++k) headway::write_project(argv[1], versions[k % 2]);
 }

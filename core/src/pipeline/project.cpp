@@ -90,7 +90,7 @@ Project project_from_json(const std::string& text, const std::string& path) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number too large (fuzzing)
     throw InputError(path, 0, std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object() || json_string(j, "format", "", path) != "headway-project") {
