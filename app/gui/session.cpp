@@ -3,7 +3,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QPointer>
-#include <QSaveFile>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrent>
 #include <cmath>
@@ -138,10 +137,12 @@ bool Session::save(const QString& path) {
     const QString img = QString::fromStdString(resolve_project_path(base, p.plan->image->path));
     p.plan->image->path = dir.relativeFilePath(img).toStdString();
   }
-  QSaveFile f(path);
-  const QByteArray bytes = QByteArray::fromStdString(project_to_json(p));
-  if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-    Q_EMIT message(tr("%1: cannot save: %2").arg(path, f.errorString()), true);
+  // Core's atomic write, not QSaveFile: Qt 6.4's QSaveFile commits a truncated file after a
+  // write fails with EFBIG (a full disk or a file size limit); tests/gui/test_reliability_gui.cpp.
+  try {
+    write_project(path.toStdString(), p);
+  } catch (const std::exception& e) {
+    Q_EMIT message(tr("%1: cannot save: %2").arg(path, QString::fromStdString(e.what())), true);
     return false;
   }
   project_ = p;
@@ -165,9 +166,11 @@ void Session::autosave() {
   QDir().mkpath(QFileInfo(autosave_path()).absolutePath());
   Project p = project_;
   p.recording_path = recording_path().toStdString();  // absolute: the autosave may live elsewhere
-  QSaveFile f(autosave_path());
-  const QByteArray bytes = QByteArray::fromStdString(project_to_json(p));
-  if (f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size()) f.commit();
+  try {
+    write_project(autosave_path().toStdString(), p);
+  } catch (const std::exception& e) {  // the edit is still in memory; say why the autosave is missing
+    Q_EMIT message(tr("autosave failed: %1").arg(QString::fromStdString(e.what())), true);
+  }
 }
 
 void Session::cancel() {

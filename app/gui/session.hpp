@@ -47,7 +47,7 @@ class Session : public QObject {
   void relocate_recording(const QString& path);
   /// Replaces the plan (undoable).
   void set_plan(const Plan& plan, const QString& label);
-  /// Atomically (QSaveFile); false and a message on failure.
+  /// Atomically (core's write_project); false and a message on failure.
   bool save(const QString& path);
   /// Writes the autosave file beside the project (or in the app data folder when untitled).
   void autosave();

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 
 #include "headway/base/angles.hpp"
@@ -106,6 +107,7 @@ void read_metadata_comment(std::string_view line, Recording& rec) {
 }  // namespace
 
 Recording read_ipin_log(std::string_view text, const std::string& path, const ReadProgress& progress) {
+  reject_utf16(text, path);
   Recording rec;
   rec.format = RecordingFormat::ipin;
   rec.source_path = path;
@@ -170,7 +172,14 @@ Recording read_ipin_log(std::string_view text, const std::string& path, const Re
         std::string_view floor_field;
         double floor = 0.0;
         if (fields.next(floor_field) && parse_number(floor_field, floor) == NumberStatus::ok) {
-          p.floor = static_cast<int>(floor);
+          // A floor is a small whole number; anything else (found by fuzzing: 1.75e16 overflowed
+          // the conversion to int) is not one.
+          if (std::abs(floor) <= 1000.0 && floor == std::floor(floor)) {
+            p.floor = static_cast<int>(floor);
+          } else {
+            sink.warn(path, lines.line_number(), "POSI floor '" + std::string(trim(floor_field).substr(0, 40)) +
+                                                     "' is not a floor number; ignored", "posi-floor");
+          }
         }
         rec.truth.push_back(p);
       }

@@ -65,7 +65,11 @@ double median_interval_s(std::span<const Vec3Sample> s) {
   if (s.size() < 2) return 0.0;
   std::vector<double> dt;
   dt.reserve(s.size() - 1);
-  for (std::size_t i = 1; i < s.size(); ++i) dt.push_back(s[i].t_s - s[i - 1].t_s);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double d = s[i].t_s - s[i - 1].t_s;
+    if (d > 0.0) dt.push_back(d);  // a repeated timestamp (a logger repeating its sample) is no spacing
+  }
+  if (dt.empty()) return 0.0;
   auto mid = dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2);
   std::nth_element(dt.begin(), mid, dt.end());
   return *mid;

@@ -14,13 +14,15 @@ std::string read_text_file(const std::string& path);
 /// `total` before the line about to be read are behind it. May throw to stop the read.
 using ReadProgress = std::function<void(std::size_t done, std::size_t total)>;
 
-/// Iterates the lines of a buffer; handles \n and \r\n; counts 1-based line numbers.
+/// Iterates the lines of a buffer; handles \n and \r\n; counts 1-based line numbers. A UTF-8
+/// byte-order mark at the start of the buffer is skipped.
 class LineCursor {
  public:
-  explicit LineCursor(std::string_view text) : text_(text) {}
+  explicit LineCursor(std::string_view text) : text_(text), pos_(bom_length(text)) {}
   /// With `progress` called about every `every_bytes` of text (and not at all when empty).
   LineCursor(std::string_view text, ReadProgress progress, std::size_t every_bytes = std::size_t{4} << 20)
-      : text_(text), progress_(std::move(progress)), every_bytes_(every_bytes), next_report_(every_bytes) {}
+      : text_(text), pos_(bom_length(text)), progress_(std::move(progress)), every_bytes_(every_bytes),
+        next_report_(every_bytes) {}
   /// Next line without its terminator; false at the end.
   bool next(std::string_view& line);
   std::size_t line_number() const { return line_number_; }
@@ -28,6 +30,7 @@ class LineCursor {
   bool last_line_unterminated() const { return unterminated_; }
 
  private:
+  static std::size_t bom_length(std::string_view t) { return t.starts_with("\xEF\xBB\xBF") ? 3 : 0; }
   std::string_view text_;
   std::size_t pos_ = 0;
   std::size_t line_number_ = 0;
@@ -63,6 +66,10 @@ NumberStatus parse_number(std::string_view text, double& out, bool decimal_comma
 
 /// A short human description of a bad number status for error messages ("not a number: 'abc'").
 std::string describe_number_problem(NumberStatus status, std::string_view text);
+
+/// Throws InputError naming the encoding when `text` is UTF-16 (a byte-order mark, or the zero
+/// bytes of ASCII written as UTF-16 without one): Headway reads UTF-8 (with or without a BOM).
+void reject_utf16(std::string_view text, const std::string& path);
 
 std::string_view trim(std::string_view s);
 /// Lower-case ASCII copy.

@@ -18,7 +18,8 @@ std::vector<double> filter_centred(std::span<const double> x, std::span<const do
 /// Centred moving average over `window` samples (odd), edges use the available samples.
 std::vector<double> moving_average(std::span<const double> x, std::size_t window);
 
-/// Median sample interval of a stream, in seconds (0 when fewer than two samples).
+/// Median of the positive sample intervals of a stream, in seconds (0 when there are none):
+/// repeated timestamps do not count as a spacing.
 double median_interval_s(std::span<const Vec3Sample> s);
 
 /// Linear interpolation of a stream at the given times; times outside take the end values.
