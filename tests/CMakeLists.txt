@@ -65,7 +65,7 @@ target_compile_definitions(headway_gui_polish_tests PRIVATE HEADWAY_SOURCE_DIR="
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_polish_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn the_heading_axis_title_fits_inside_the_plot the_metrics_table_shows_every_row_without_scrolling
-           the_map_legend_leaves_the_ipin_trajectories_free)
+           the_map_legend_leaves_the_ipin_trajectories_free the_kalman_tabs_show_rkhds_filter_when_chosen)
   add_test(NAME gui.${fn} COMMAND headway_gui_polish_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()

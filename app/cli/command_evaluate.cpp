@@ -39,7 +39,8 @@ constexpr const char* kUsage =
     "  --jobs N              walks evaluated in parallel (default: the cores)\n"
     "  --sweep OPTION=V,...  evaluate every value of a numeric run option (repeat for a grid)\n"
     "  --folds COLUMN        with --sweep: leave-one-COLUMN-out cross-validation (group, dataset, ...)\n"
-    "  --no-report           skip report.html and the trajectory figures\n";
+    "  --no-report           skip report.html and the trajectory figures\n"
+    "  --no-auto-plan        a row without plan or directions does not take the plan found beside its recording\n";
 
 struct Sweep {
   std::string option;
@@ -168,7 +169,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   }
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "jobs", "methods", "folds", "baseline"});
-  const Arguments a(args, value_options, {"help", "no-report"});
+  const Arguments a(args, value_options, {"help", "no-report", "no-auto-plan"});
   if (a.has("help")) {
     std::cout << kUsage << kRunOptionsHelp << kMethodOptionsHelp;
     return 0;
@@ -208,7 +209,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
         p.values.emplace_back(sweeps[k].option, v);
         ra = with_option(ra, sweeps[k].option, v);
       }
-      variants.push_back(run_request(Arguments(ra, value_options, {"help", "no-report"})).options);
+      variants.push_back(run_request(Arguments(ra, value_options, {"help", "no-report", "no-auto-plan"})).options);
       grid.push_back(std::move(p));
       std::size_t k = 0;
       while (k < sweeps.size() && ++index[k] == sweeps[k].values.size()) index[k++] = 0;
@@ -235,7 +236,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   };
   WalkSetResult result;
   std::thread runner([&] {
-    result = evaluate_walk_set(walks, variants, jobs, progress);
+    result = evaluate_walk_set(walks, variants, jobs, progress, base.auto_plan);
     const std::lock_guard guard(thumbs.lock);
     thumbs.finished = true;
     thumbs.ready.notify_one();
@@ -262,6 +263,10 @@ int command_evaluate(const std::vector<std::string>& all_args) {
 
   std::size_t failed = 0;
   for (std::size_t w = 0; w < walks.size(); ++w) {
+    if (!result.scores[0][w].plan_source.empty()) {
+      std::cerr << walks[w].recording << ": warning: no plan or directions in the row: using "
+                << result.scores[0][w].plan_source << " (--no-auto-plan turns this off)\n";
+    }
     if (result.scores[0][w].ok) continue;
     ++failed;
     std::cerr << failure_line(walks[w], result.scores[0][w].error) << '\n';

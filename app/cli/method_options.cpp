@@ -123,6 +123,22 @@ std::string kf_trace_csv(const HeadingMethodsResult& r) {
   return out;
 }
 
+std::string rkhd_trace_csv(const RobustHeadingResult& r) {
+  std::string out = "step,h_deg,a_deg,b_deg,c_deg,d_deg,e_deg,p_h,p_a,p_b,p_c,p_d,p_e\n";
+  char buf[64];
+  auto num = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return std::string(buf);
+  };
+  for (std::size_t i = 0; i < r.state_deg.size(); ++i) {
+    out += std::to_string(i) + ',' + format_azimuth(r.state_deg[i][0], 4);
+    for (std::size_t j = 1; j < 6; ++j) out += ',' + num(r.state_deg[i][j]);
+    for (std::size_t j = 0; j < 6; ++j) out += ',' + num(r.variance_deg2[i][j]);
+    out += '\n';
+  }
+  return out;
+}
+
 namespace {
 nlohmann::json stats_json(const ErrorStats& s) {
   if (s.count == 0) {  // nothing to average: no number at all rather than a 0 that reads like a result

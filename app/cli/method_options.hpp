@@ -41,6 +41,8 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
 
 /// kf_trace.csv: one row per Kalman update.
 std::string kf_trace_csv(const HeadingMethodsResult& r);
+/// rkhd_trace.csv: RKHD's single filter at every step, its state [h, A…E] and the diagonal of P.
+std::string rkhd_trace_csv(const RobustHeadingResult& r);
 
 /// What summary.json and the command line say where an error statistic has no value to average
 /// (no truth point after the start), instead of a 0.00 that would read like a result.

@@ -59,6 +59,7 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
   std::filesystem::create_directories(dir);
   write_file_atomically(dir + "/steps.csv", steps_csv(a));
   if (a.methods) write_file_atomically(dir + "/kf_trace.csv", kf_trace_csv(*a.methods));
+  if (a.robust && !a.robust->state_deg.empty()) write_file_atomically(dir + "/rkhd_trace.csv", rkhd_trace_csv(*a.robust));
   write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
   write_file_atomically(dir + "/trajectories.geojson", trajectories_geojson(a));
   if (out.tum) {

@@ -11,6 +11,7 @@
 #include "session.hpp"
 
 class QAction;
+class QComboBox;
 class QDockWidget;
 class QLabel;
 class QTextBrowser;
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   widgets::MetricsTable* metrics_table() const { return metrics_; }
   QPlainTextEdit* log_panel() const { return log_; }
   const std::vector<widgets::AnalysisPlot*>& plots() const { return plots_; }
+  QComboBox* kalman_source() const { return kalman_source_; }
   QAction* undo_action() const { return undo_; }
   QAction* redo_action() const { return redo_; }
   QAction* draw_action() const { return draw_; }
@@ -120,6 +122,7 @@ class MainWindow : public QMainWindow {
   widgets::MetricsTable* metrics_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QTabWidget* plot_tabs_ = nullptr;
+  QComboBox* kalman_source_ = nullptr;  ///< KHD's or RKHD's filter in the Kalman tabs
   std::vector<widgets::AnalysisPlot*> plots_;
   QAction *undo_ = nullptr, *redo_ = nullptr, *draw_ = nullptr, *delete_ = nullptr;
   std::array<QAction*, kMethodCount> method_visible_{};

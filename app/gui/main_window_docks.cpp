@@ -1,6 +1,7 @@
 // The main window's docks: the plots in tabs, the corridors with their draw and delete actions,
 // the parameters, the metrics and the log.
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -38,6 +39,29 @@ void MainWindow::build_docks() {
     connect(p, &QWidget::customContextMenuRequested, this, [this, p] { export_plot(p); });
   }
   made[0].reset();
+  // Whose Kalman filter the two Kalman tabs draw: KHD's (the paper's) or RKHD's single filter.
+  kalman_source_ = new QComboBox;
+  kalman_source_->addItem(tr("KHD (paper)"));
+  kalman_source_->addItem(tr("RKHD filter"));
+  kalman_source_->setToolTip(tr("Whose Kalman filter the Kalman tabs show: KHD's over its updates, or RKHD's over every step"));
+  plot_tabs_->setCornerWidget(kalman_source_, Qt::TopRightCorner);
+  auto kalman_tab = [this](int index) { return dynamic_cast<widgets::KalmanPlot*>(plot_tabs_->widget(index)) != nullptr; };
+  kalman_source_->setVisible(kalman_tab(plot_tabs_->currentIndex()));
+  connect(plot_tabs_, &QTabWidget::currentChanged, this, [this, kalman_tab](int i) { kalman_source_->setVisible(kalman_tab(i)); });
+  connect(kalman_source_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    const auto source = i == 1 ? widgets::KalmanFilterSource::rkhd : widgets::KalmanFilterSource::khd;
+    const auto a = session_.analysis();
+    for (widgets::AnalysisPlot* p : plots_) {
+      auto* k = dynamic_cast<widgets::KalmanPlot*>(p);
+      if (!k) continue;
+      k->set_source(source);
+      if (a) {
+        k->show_analysis(*a, plot_context());
+        k->set_cursor_step(k->cursor_step());
+        k->replot(QCustomPlot::rpQueuedReplot);
+      }
+    }
+  });
   auto* plots_dock = dock(tr("Plots"), QStringLiteral("plots"), plot_tabs_, Qt::BottomDockWidgetArea);
   plots_dock->setMinimumHeight(300);
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "headway/base/angles.hpp"
 #include "test_support.hpp"
@@ -93,4 +94,36 @@ TEST(CliAutoPlan, BatchUsesEachFloorAndACalBesideTheIpinLog) {
   ASSERT_EQ(off.status, 0) << off.output;
   EXPECT_EQ(off.output.find("warning: no --plan"), std::string::npos) << off.output;
   EXPECT_EQ(read_file(dir.file("off/batch.md")).find("mean of"), std::string::npos);  // no directions: no metrics
+}
+
+TEST(CliAutoPlan, EvaluateTakesTheFloorForARowWithoutPlanOrDirections) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string trace = data + "/bench/msilc2020/site1-F1/5dd9e7c29191710006b57061.txt";
+  // One row with directions (used as given), one without (the floor beside the trace is used).
+  headway::test::write_file(dir.file("walks.csv"), "recording,dataset,group,directions_deg\n" + trace +
+                                                       ",ms,a,\"0 90 180 270\"\n" + trace + ",ms,b,\n");
+  const auto r = run_cli("evaluate " + dir.file("walks.csv") + " --no-report --out " + dir.file("out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string warning = trace + ": warning: no plan or directions in the row: using the MS ILC floor files in";
+  const auto first = r.output.find(warning);
+  ASSERT_NE(first, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << "only the row without directions: " << r.output;
+  // walks.csv: a row per walk and method; RKHD has a mean error on both walks.
+  std::istringstream walks(read_file(dir.file("out/walks.csv")));
+  std::string line;
+  std::getline(walks, line);
+  ASSERT_EQ(line.rfind("dataset,group,recording,method,steps,distance_m,truth_points,mean_m,", 0), 0u) << line;
+  std::size_t scored_rkhd = 0;
+  while (std::getline(walks, line)) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    if (cells.size() > 7 && cells[3] == "rkhd" && !cells[7].empty()) ++scored_rkhd;
+  }
+  EXPECT_EQ(scored_rkhd, 2u);  // both walks ran the methods
+
+  const auto off = run_cli("evaluate " + dir.file("walks.csv") + " --no-auto-plan --no-report --out " + dir.file("off"));
+  ASSERT_EQ(off.status, 0) << off.output;
+  EXPECT_EQ(off.output.find("MS ILC floor files"), std::string::npos) << off.output;
 }

@@ -21,7 +21,7 @@ using Result = headway::test::CommandResult;
 Result run_cli(const std::string& args) { return headway::test::run_cli_without_display(args); }
 const std::string kSamples = std::string(HEADWAY_SOURCE_DIR) + "/sample_data";
 const char* kFigures[] = {"trajectories", "headings", "kalman_covariance", "kalman_coefficients",
-                          "corrections", "position_error", "signals"};
+                          "corrections", "position_error", "signals", "rkhd_covariance", "rkhd_coefficients"};
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
@@ -54,7 +54,7 @@ TEST(CliExport, EveryFigureInEveryFormatWithoutADisplay) {
   }
   const std::string html = read_file(out.file("report.html"));
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  EXPECT_EQ(count(html, "data:image/png;base64,"), 7u);
+  EXPECT_EQ(count(html, "data:image/png;base64,"), 9u);
   EXPECT_NE(html.find("Position error at the reference points"), std::string::npos);
   EXPECT_NE(html.find("Heading error per corridor direction"), std::string::npos);
   EXPECT_GE(count(html, "<table"), 3u);

@@ -1,6 +1,8 @@
 // headway-cli end to end: run the real binary, check its files and exit status.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -93,6 +95,35 @@ TEST(CliRun, UsageErrorsExitWith2) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--step-k: not a number"), std::string::npos) << r.output;
   EXPECT_EQ(run_cli("run x.txt --out /tmp/x --bogus 1").status, 2);
+}
+
+TEST(CliRun, RkhdTraceHasTheFiltersStateAtEveryStep) {
+  TempDir out;
+  const std::string walk = std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt";
+  ASSERT_EQ(run_cli("run " + walk + " --directions 0,90,180,270 --out " + out.str()).status, 0);
+  const auto steps = lines_of(read_file(out.file("steps.csv")));
+  const auto trace = lines_of(read_file(out.file("rkhd_trace.csv")));
+  ASSERT_EQ(trace[0], "step,h_deg,a_deg,b_deg,c_deg,d_deg,e_deg,p_h,p_a,p_b,p_c,p_d,p_e");
+  ASSERT_EQ(trace.size(), steps.size());  // a header and a row per step in both
+  // The heading column is RKHD's heading (steps.csv's rkhd_deg); the variances are positive.
+  const auto column = [](const std::string& header, const std::string& name) {
+    std::size_t k = 0;
+    for (std::size_t p = 0; p < header.find(name); ++p) k += header[p] == ',';
+    return k;
+  };
+  const auto cell = [](const std::string& row, std::size_t k) {
+    std::size_t p = 0;
+    for (std::size_t i = 0; i < k; ++i) p = row.find(',', p) + 1;
+    return std::stod(row.substr(p, row.find(',', p) - p));
+  };
+  const std::size_t rkhd = column(steps[0], "rkhd_deg");
+  for (std::size_t i = 1; i < trace.size(); ++i) {
+    EXPECT_NEAR(cell(trace[i], 1), cell(steps[i], rkhd), 1e-3) << i;
+    for (std::size_t j = 7; j < 13; ++j) EXPECT_GT(cell(trace[i], j), 0.0) << i;
+  }
+  TempDir rules;  // the rules model has no single filter: no trace
+  ASSERT_EQ(run_cli("run " + walk + " --directions 0,90,180,270 --rkhd-model rules --out " + rules.str()).status, 0);
+  EXPECT_FALSE(std::filesystem::exists(rules.file("rkhd_trace.csv")));
 }
 
 TEST(CliRun, HeadingMethodsOnARealRecording) {

@@ -1,8 +1,9 @@
 // RKHD's single filter (issue 13, --rkhd-model filter): the walks its rules failed on, simulated.
-// NOT YET: the four DISABLED_ tests below state what the filter must do and fails today (measured:
-// 20°-off leg 16.6° mean error where 3 is asked; the corridor-less walk 5.0° against the raw
-// compass's 1.2°: the gyro-compass fusion itself is off, see docs/rkhd.md). They stay disabled
-// until the filter passes them; the filter is therefore not the default.
+// Three of these failed until the compass model's row was evaluated at the state's expected compass
+// heading instead of at the noisy reading (the filter fitted the reading's jitter as a slope of δ:
+// the corridor-less walk ended 5.0° off where the raw compass is 1.2°). NOT YET: the 20°-off leg
+// (DISABLED_) is still matched to its corridor (16.4° mean error there where 3 is asked): the
+// leg-wise test falls back to the gate alone; see docs/rkhd.md for the fix tried and why it is not in.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,7 +88,7 @@ TEST(RkhdFilter, DISABLED_ALegTwentyDegreesOffTheCorridorsKeepsItsOwnHeading) {
   EXPECT_LT(mean_abs_error(r.heading_deg, w.truth, 0, w.xi.size()), 2.0);
 }
 
-TEST(RkhdFilter, DISABLED_AWingRotatedAgainstTheListedDirectionsIsNotForcedOntoThem) {
+TEST(RkhdFilter, AWingRotatedAgainstTheListedDirectionsIsNotForcedOntoThem) {
   // The first half walks the listed corridors; then a wing whose corridors run 25° off them.
   const Walk w = walk({{0.0, 40}, {90.0, 40}, {180.0, 40}, {205.0, 40}, {295.0, 40}, {25.0, 40}}, offset(-5.0), 2);
   const auto r = run(w, kAxes);
@@ -113,7 +114,7 @@ TEST(RkhdFilter, AfterAPauseWithThePhoneHandledTheHeadingRecovers) {
   EXPECT_EQ(r.inflations, 1u);  // one pause seen
 }
 
-TEST(RkhdFilter, DISABLED_TheSmootherUsesTheCorridorSeenAfterATurn) {
+TEST(RkhdFilter, TheSmootherUsesTheCorridorSeenAfterATurn) {
   // The walk starts on a diagonal (never matched) with a compass 12° off; a corridor comes later.
   const Walk w = walk({{45.0, 40}, {90.0, 60}, {180.0, 40}}, offset(12.0), 4);
   RobustHeadingOptions realtime = filter();
@@ -126,7 +127,7 @@ TEST(RkhdFilter, DISABLED_TheSmootherUsesTheCorridorSeenAfterATurn) {
   EXPECT_LT(mean_abs_error(smoothed.heading_deg, w.truth, 0, w.xi.size()), 2.0);
 }
 
-TEST(RkhdFilter, DISABLED_WithoutCorridorsThatFitItIsTheGyroCarriedCompass) {
+TEST(RkhdFilter, WithoutCorridorsThatFitItIsTheGyroCarriedCompass) {
   // Every leg 45° off the listed directions: nothing is matched, the heading is the compass's
   // (offset included, which nothing can observe) carried by the gyro, with its jitter averaged.
   const Walk w = walk({{45.0, 40}, {135.0, 40}, {225.0, 40}}, offset(0.0), 5);

@@ -1,5 +1,6 @@
 // The main window at the size a new user meets it (1440×900, offscreen): axis titles that fit,
 // the metrics table without scrolling, the map's legend off the trajectories (issue 15's polish).
+#include <QComboBox>
 #include <QScrollBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -144,6 +145,36 @@ class WindowPolishTest : public QObject {
     QVERIFY2(!legend.intersects(data), qPrintable(QStringLiteral("legend %1,%2 %3×%4 over the trajectories %5,%6 %7×%8")
                                                      .arg(legend.x()).arg(legend.y()).arg(legend.width()).arg(legend.height())
                                                      .arg(data.x()).arg(data.y()).arg(data.width()).arg(data.height())));
+  }
+
+  void the_kalman_tabs_show_rkhds_filter_when_chosen() {
+    MainWindow w(false);
+    open_at_1440x900(w, kProject);
+    w.show_plot_tab(QStringLiteral("Kalman P"));
+    QTest::qWait(20);
+    QVERIFY(w.kalman_source()->isVisible());  // the chooser sits beside the Kalman tabs …
+    auto* covariance = plot_named(w, QStringLiteral("kalman_covariance"));
+    QVERIFY(covariance);
+    QCOMPARE(covariance->graphCount(), 5);  // KHD: A…E over its updates
+    const auto analysis = w.session().analysis();
+    QVERIFY(analysis && analysis->robust);
+    const auto steps = static_cast<int>(analysis->robust->state_deg.size());
+    QCOMPARE(steps, static_cast<int>(analysis->pdr().steps.size()));
+    w.kalman_source()->setCurrentIndex(1);
+    auto* rkhd = plot_named(w, QStringLiteral("rkhd_covariance"));
+    QVERIFY2(rkhd == covariance, "the same tab now draws RKHD's filter");
+    QCOMPARE(rkhd->graphCount(), 6);  // the heading and A…E over every step
+    QCOMPARE(rkhd->graph(1)->dataCount(), steps);
+    QCOMPARE(rkhd->graph(1)->data()->at(steps - 1)->value, analysis->robust->variance_deg2.back()[1]);
+    auto* coefficients = plot_named(w, QStringLiteral("rkhd_coefficients"));
+    QVERIFY(coefficients);
+    QCOMPARE(coefficients->graphCount(), 5);
+    QCOMPARE(coefficients->graph(4)->data()->at(0)->value, analysis->robust->state_deg.front()[5]);  // E
+    w.kalman_source()->setCurrentIndex(0);
+    QVERIFY(plot_named(w, QStringLiteral("kalman_covariance")));
+    w.show_plot_tab(QStringLiteral("Headings"));
+    QTest::qWait(20);
+    QVERIFY(!w.kalman_source()->isVisible());  // … and only there
   }
 };
 

@@ -15,4 +15,11 @@ std::vector<std::unique_ptr<AnalysisPlot>> make_all_plots() {
   return plots;
 }
 
+std::vector<std::unique_ptr<AnalysisPlot>> make_figure_plots() {
+  auto plots = make_all_plots();
+  plots.push_back(std::make_unique<CovariancePlot>(KalmanFilterSource::rkhd));
+  plots.push_back(std::make_unique<CoefficientPlot>(KalmanFilterSource::rkhd));
+  return plots;
+}
+
 }  // namespace headway::widgets

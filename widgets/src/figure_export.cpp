@@ -64,7 +64,12 @@ std::vector<ExportedFigure> export_figures(const Analysis& a, const PlotContext&
                                            const ExportOptions& o) {
   QDir().mkpath(dir);
   std::vector<ExportedFigure> out;
-  for (auto& plot : make_all_plots()) {
+  for (auto& plot : make_figure_plots()) {
+    // RKHD's filter figures only where it ran as the single filter.
+    if (auto* k = dynamic_cast<KalmanPlot*>(plot.get());
+        k && k->source() == KalmanFilterSource::rkhd && !(a.robust && !a.robust->state_deg.empty())) {
+      continue;
+    }
     plot->show_analysis(a, ctx);
     ExportedFigure f;
     f.name = plot->figure_name();

@@ -22,6 +22,13 @@ void mark_segments(QCustomPlot* plot, const HeadingMethodsResult& r) {
 const QColor kCoefficientColors[5] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189}};
 const char* const kCoefficientNames[5] = {"A", "B", "C", "D", "E"};
 
+bool has_rkhd_trace(const Analysis& a) { return a.robust && !a.robust->state_deg.empty(); }
+
+QString rkhd_title(const Analysis& a, const QString& what) {
+  const bool smoothed = a.robust_options.smoother;
+  return QStringLiteral("RKHD filter: ") + what + (smoothed ? QStringLiteral(" (smoothed)") : QStringLiteral(" (real time)"));
+}
+
 }  // namespace
 
 // One graph per coefficient over the Kalman updates; `value(row, j)` picks what is drawn.
@@ -48,7 +55,55 @@ void KalmanPlot::add_kalman_graphs(const HeadingMethodsResult& r, const Value& v
   xAxis->setRange(0.5, static_cast<double>(tr.size()) + 0.5);
 }
 
+template <class Value>
+void KalmanPlot::add_rkhd_graphs(std::size_t steps, const Value& value, int first, const QString& name_pattern) {
+  step_axis_ = true;
+  const QVector<double> x = step_axis(steps);
+  for (int j = first; j < 6; ++j) {
+    QVector<double> y(x.size());
+    for (qsizetype i = 0; i < y.size(); ++i) y[i] = value(static_cast<std::size_t>(i), j);
+    QCPGraph* g = addGraph();
+    g->setData(x, y, true);
+    if (j == 0) {
+      g->setPen(QPen(QColor(90, 90, 90), 1.0, Qt::DashLine));
+      g->setName(name_pattern.arg(QStringLiteral("h")));
+    } else {
+      g->setPen(line_pen(kCoefficientColors[j - 1], 1.5, y.size()));
+      g->setName(name_pattern.arg(QString::fromLatin1(kCoefficientNames[j - 1])));
+    }
+  }
+  rescaleAxes();
+  xAxis->setRange(-0.5, static_cast<double>(steps) - 0.5);
+}
+
+void KalmanPlot::note_empty(const QString& why) {
+  auto* text = new QCPItemText(this);
+  text->position->setType(QCPItemPosition::ptAxisRectRatio);
+  text->position->setCoords(0.5, 0.5);
+  text->setText(why);
+  text->setColor(QColor(110, 110, 110));
+}
+
 void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  if (source_ == KalmanFilterSource::rkhd) {
+    reset(ctx.title + QStringLiteral(": ") + rkhd_title(a, QStringLiteral("covariance")));
+    set_axis_titles(QStringLiteral("step"), QStringLiteral("diagonal of P (deg²), log scale"));
+    yAxis->setScaleType(QCPAxis::stLogarithmic);
+    yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    yAxis->setNumberFormat(QStringLiteral("eb"));
+    yAxis->setNumberPrecision(0);
+    if (!has_rkhd_trace(a)) {
+      note_empty(a.robust ? QStringLiteral("RKHD's rules model has no single filter (--rkhd-model filter has)")
+                          : QStringLiteral("no corridor directions: RKHD did not run"));
+      return;
+    }
+    const auto& var = a.robust->variance_deg2;
+    add_rkhd_graphs(var.size(), [&](std::size_t i, int j) { return std::max(1e-12, var[i][static_cast<std::size_t>(j)]); }, 0,
+                    QStringLiteral("P[%1,%1]"));
+    yAxis->setRange(yAxis->range().lower / 2.0, yAxis->range().upper * 2.0);
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    return;
+  }
   reset(ctx.title + QStringLiteral(": Kalman covariance (paper Fig. 6)"));
   set_axis_titles(QStringLiteral("Kalman update (training steps of the fitted segments in order)"),
                   QStringLiteral("diagonal of P (deg²), log scale"));
@@ -64,6 +119,18 @@ void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
 }
 
 void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
+  if (source_ == KalmanFilterSource::rkhd) {
+    reset(ctx.title + QStringLiteral(": ") + rkhd_title(a, QStringLiteral("compass model A…E")));
+    set_axis_titles(QStringLiteral("step"), QStringLiteral("coefficient (°)"));
+    if (!has_rkhd_trace(a)) {
+      note_empty(a.robust ? QStringLiteral("RKHD's rules model has no single filter (--rkhd-model filter has)")
+                          : QStringLiteral("no corridor directions: RKHD did not run"));
+      return;
+    }
+    const auto& x = a.robust->state_deg;
+    add_rkhd_graphs(x.size(), [&](std::size_t i, int j) { return x[i][static_cast<std::size_t>(j)]; }, 1, QStringLiteral("%1"));
+    return;
+  }
   reset(ctx.title + QStringLiteral(": Kalman state A…E (paper Fig. 7)"));
   set_axis_titles(QStringLiteral("Kalman update (training steps of the fitted segments in order)"),
                   QStringLiteral("coefficient (°)"));

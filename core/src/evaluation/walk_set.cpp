@@ -9,6 +9,7 @@
 #include "headway/io/read_recording.hpp"
 #include "headway/metrics/walker_calibration.hpp"
 #include "headway/plan/plan.hpp"
+#include "headway/plan/plan_beside.hpp"
 
 namespace headway {
 
@@ -50,17 +51,27 @@ namespace {
 
 // One walk under every variant; the PDR result is reused between variants with the same PDR inputs.
 std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, const std::vector<AnalysisOptions>& variants,
-                                     const WalkSetProgress& progress) {
+                                     const WalkSetProgress& progress, bool auto_plan) {
   std::vector<WalkScore> out(variants.size());
   try {
     const Recording recording = read_recording(walk.recording);
     std::optional<Analysis> previous;
     AnalysisOptions previous_options;
+    std::optional<PlanBeside> beside;  // looked for once, when a variant needs it
     for (std::size_t v = 0; v < variants.size(); ++v) {
       if (progress.cancel && progress.cancel->load()) break;
-      const AnalysisOptions o = options_for_walk(walk, variants[v]);
+      AnalysisOptions o = options_for_walk(walk, variants[v]);
+      std::string plan_source;
+      if (auto_plan && !o.plan && !o.directions_deg && !o.directions_from_walk) {
+        if (!beside) beside = find_plan_beside(walk.recording, recording);
+        if (beside->plan) {
+          o.plan = beside->plan;
+          plan_source = beside->source;
+        }
+      }
       Analysis a = previous && same_pdr_inputs(previous_options, o) ? reanalyse(*previous, o) : analyse(recording, o);
       out[v] = score_analysis(a);
+      out[v].plan_source = plan_source;
       if (v == 0 && progress.first_variant) progress.first_variant(index, a, o);
       previous = std::move(a);
       previous_options = o;
@@ -77,7 +88,7 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
 }  // namespace
 
 WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants, unsigned jobs,
-                                const WalkSetProgress& progress) {
+                                const WalkSetProgress& progress, bool auto_plan) {
   WalkSetResult r;
   r.walks = std::move(walks);
   r.scores.assign(variants.size(), std::vector<WalkScore>(r.walks.size()));
@@ -87,7 +98,7 @@ WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<
   auto worker = [&] {
     for (std::size_t i = next++; i < r.walks.size(); i = next++) {
       if (progress.cancel && progress.cancel->load()) return;
-      std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress);
+      std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress, auto_plan);
       const std::lock_guard guard(lock);
       for (std::size_t v = 0; v < variants.size(); ++v) r.scores[v][i] = std::move(s[v]);
       ++done;

@@ -49,11 +49,30 @@ double update(Vec6& x, Mat6& p, const Row6& h, double nu, double r, double gate,
   return nis;
 }
 
-Row6 compass_row(double xi_deg) {
+// The compass's measurement, linearised at the state: ξ = h − δ(ξ) is predicted with the model
+// evaluated at ξ̂ = h − δ(h), the compass heading the state expects, not at the reading itself.
+// Evaluated at the noisy reading (as KHD's eq. 8 does), the row carries the reading's jitter, and
+// the filter fits the jitter as a slope of δ: on a straight leg ξ − h is the jitter alone, and a
+// δ with slope −1 explains it all. Measured on a simulated walk, B…E grew to their prior's 3σ
+// within one leg and the heading ended 5° off where the raw compass was 1.2° (docs/rkhd.md).
+struct CompassPrediction {
   Row6 h;
-  h(0) = 1.0;
-  h.tail<5>() = -heading_model_row(xi_deg);
-  return h;
+  double xi_deg = 0.0;  ///< the compass reading the state predicts
+};
+CompassPrediction predict_compass(const Vec6& x) {
+  HeadingErrorCoefficients c;
+  c.x = x.tail<5>().transpose();
+  const double at_h = wrap360(x(0));
+  const double xi_hat = wrap360(at_h - heading_correction_deg(c, at_h));
+  const ModelRow row = heading_model_row(xi_hat);
+  // The heading's column is 1, not 1 − dδ/dξ: with the heading and A both vague (no corridor yet),
+  // the slope term tilts the h–A ridge that the compass leaves unobserved, and the state slid along
+  // it by 45° in 20 steps of a simulated walk. δ's slope is a few hundredths of a degree per degree.
+  CompassPrediction p;
+  p.h(0) = 1.0;
+  p.h.tail<5>() = -row;
+  p.xi_deg = wrap360(x(0) - row.dot(c.x.transpose()));
+  return p;
 }
 
 Row6 heading_row() {
@@ -140,11 +159,10 @@ Pass forward(std::span<const double> xi, std::span<const double> directions, con
     f.x_pred[i] = x;
     f.p_pred[i] = p;
     if (in.compass_ok[i]) {
-      const double raw = wrap360(xi[i]);
-      const Row6 h = compass_row(raw);
-      const double nu = angle_diff(raw, (h * x)(0, 0));
+      const CompassPrediction pred = predict_compass(x);
+      const double nu = angle_diff(wrap360(xi[i]), pred.xi_deg);
       bool down = false;
-      f.nis_sum += update(x, p, h, nu, in.compass_var[i], o.nis_gate, compass_seen, &down);
+      f.nis_sum += update(x, p, pred.h, nu, in.compass_var[i], o.nis_gate, compass_seen, &down);
       f.downweighted += down ? 1 : 0;
       ++f.compass_updates;
       compass_seen = true;
@@ -273,7 +291,14 @@ RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const 
   r.delta_deg.assign(n, std::nullopt);
   r.measured = f.matched;
   r.predicted_sd_deg.resize(n);
+  r.state_deg.resize(n);
+  r.variance_deg2.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      r.state_deg[i][static_cast<std::size_t>(j)] = f.x_smooth[i](j);
+      r.variance_deg2[i][static_cast<std::size_t>(j)] = f.p_smooth[i](j, j);
+    }
+    r.state_deg[i][0] = wrap360(f.x_smooth[i](0));
     const double raw = wrap360(xi[i]);
     r.heading_deg[i] = wrap360(f.x_smooth[i](0));
     r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);

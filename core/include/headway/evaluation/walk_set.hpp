@@ -32,6 +32,7 @@ struct WalkScore {
   double distance_m = 0.0;            ///< the steps' summed length
   std::size_t truth_points = 0;       ///< scored truth points (after the start)
   bool has_methods = false;           ///< false without corridor directions
+  std::string plan_source;            ///< where the plan found beside the recording came from, if one was used
   std::array<WalkMethodScore, kMethodCount> methods;
 
   /// The method's mean position error, NaN when it has none.
@@ -62,8 +63,10 @@ struct WalkSetResult {
 };
 
 /// Evaluates every walk under every variant on `jobs` threads. A walk that fails is reported in
-/// its WalkScore (the others still run); never throws for a bad recording.
+/// its WalkScore (the others still run); never throws for a bad recording. With `auto_plan`, a walk
+/// whose row and variant give neither a plan nor directions takes the plan found beside its
+/// recording (find_plan_beside: an MS ILC floor, a .cal), named in WalkScore::plan_source.
 WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants,
-                                unsigned jobs, const WalkSetProgress& progress = {});
+                                unsigned jobs, const WalkSetProgress& progress = {}, bool auto_plan = true);
 
 }  // namespace headway

@@ -26,6 +26,7 @@
 //      the matched corridor (variance corridor_sd²: on the shared recordings the corridor is the
 //      strongest evidence there is, GHD beats LHD and KHD on every one). Right after a turn the
 //      heading is the previous one plus the turn, not the lagging compass.
+#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -87,6 +88,10 @@ struct RobustHeadingResult {
   double nis_mean = 0.0;                        ///< over the accepted updates (≈ 1 when consistent)
   double jitter_sd_deg = 0.0;                   ///< √R at the end of the walk (estimated, or the option's)
   HeadingErrorCoefficients final_state;
+  /// The single filter's state [h, A, B, C, D, E] (degrees) and the diagonal of its covariance
+  /// (degrees²) at every step, smoothed when the smoother is on; empty for the rules model, whose
+  /// filters restart by segment. The GUI's Kalman plots and rkhd_trace.csv draw them.
+  std::vector<std::array<double, 6>> state_deg, variance_deg2;
 };
 
 /// `gyro_yaw_deg`, when given, is the gyro's integrated yaw at each step (Step::gyro_yaw_deg): its

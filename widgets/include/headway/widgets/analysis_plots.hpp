@@ -14,7 +14,10 @@
 
 namespace headway::widgets {
 
-/// One of each plot, in the order they are exported.
+/// One of each plot, in the window's order (the Kalman plots show KHD's filter).
 std::vector<std::unique_ptr<AnalysisPlot>> make_all_plots();
+
+/// Every exported figure, in order: the window's plots, then RKHD's Kalman covariance and coefficients.
+std::vector<std::unique_ptr<AnalysisPlot>> make_figure_plots();
 
 }  // namespace headway::widgets
