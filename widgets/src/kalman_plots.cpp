@@ -73,6 +73,10 @@ void KalmanPlot::add_rkhd_graphs(std::size_t steps, const Value& value, int firs
     }
   }
   rescaleAxes();
+  if (yAxis->scaleType() == QCPAxis::stLinear) {  // a margin, so that no line runs along the frame
+    const double pad = std::max(0.5, 0.06 * yAxis->range().size());
+    yAxis->setRange(yAxis->range().lower - pad, yAxis->range().upper + pad);
+  }
   xAxis->setRange(-0.5, static_cast<double>(steps) - 0.5);
 }
 
