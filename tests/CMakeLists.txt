@@ -77,7 +77,8 @@ target_compile_definitions(headway_gui_plan_tests PRIVATE HEADWAY_SOURCE_DIR="${
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_plan_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn a_bench_ms_trace_opens_with_its_floor_plan the_datasets_own_layout_finds_the_floor_above_the_trace
-           an_ipin_cal_sets_the_plans_north nothing_beside_a_recording_proposes_the_walks_axes_applied_by_one_click)
+           an_ipin_cal_sets_the_plans_north nothing_beside_a_recording_proposes_the_walks_axes_applied_by_one_click
+           opening_a_floor_folder_opens_its_traces_as_a_walk_set_with_the_floor)
   add_test(NAME gui.${fn} COMMAND headway_gui_plan_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()

@@ -7,6 +7,7 @@
 #include <QMimeData>
 #include <QSettings>
 
+#include "headway/io/find_recordings.hpp"
 #include "main_window.hpp"
 
 namespace headway::gui {
@@ -39,6 +40,10 @@ void MainWindow::open_path(const QString& path) {
         }
       }
     }
+  } else if (QFileInfo(path).isDir() && !is_recording(path.toStdString())) {
+    // A folder that is no recording itself (not phyphox, not Sensor Logger): a dataset's folder,
+    // e.g. an MS ILC SITE/FLOOR with its traces. Its recordings open as a walk set.
+    open_walk_set(path);
   } else {
     session_.open_recording(path);
     add_recent(path);

@@ -13,6 +13,7 @@
 
 #include "headway/base/angles.hpp"
 #include "headway/widgets/parameter_panel.hpp"
+#include "headway/widgets/walk_set_panel.hpp"
 #include "main_window.hpp"
 
 using headway::gui::MainWindow;
@@ -102,6 +103,32 @@ class PlanOnOpenTest : public QObject {
     QVERIFY(!w.session().floor_image().isNull());
     QVERIFY(has_axes(*plan, 40.0));
     QVERIFY(status_line(w).contains(QStringLiteral("site2/B1")));
+  }
+
+  void opening_a_floor_folder_opens_its_traces_as_a_walk_set_with_the_floor() {
+    REQUIRE_SHARED_DATA();
+    QTemporaryDir dir;  // the dataset's own layout: SITE/FLOOR/{floor files, path_data_files/ID.txt}
+    const QString floor = dir.filePath(QStringLiteral("site2/B1"));
+    QVERIFY(QDir().mkpath(floor + QStringLiteral("/path_data_files")));
+    const QString src = kData + QStringLiteral("/bench/msilc2020/site2-B1/");
+    for (const char* f : {"geojson_map.json", "floor_image.png", "floor_info.json"}) {
+      QVERIFY(QFile::copy(src + QLatin1String(f), floor + QLatin1Char('/') + QLatin1String(f)));
+    }
+    for (const char* id : {"5dd506b6d48f840006f1481a.txt", "5dd506b750e04e0006f56297.txt"}) {
+      QVERIFY(QFile::copy(src + QLatin1String(id), floor + QStringLiteral("/path_data_files/") + QLatin1String(id)));
+    }
+    MainWindow w(false);
+    w.resize(1400, 900);
+    w.show();
+    w.open_path(floor);
+    QCOMPARE(w.walk_set()->walks().size(), std::size_t(2));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.walk_set()->busy() && w.walk_set()->result().has_value(), 60000);
+    const auto& scores = w.walk_set()->result()->scores.front();
+    for (const auto& s : scores) {
+      QVERIFY2(s.ok, s.error.c_str());
+      QVERIFY(s.has_methods);  // the floor beside the traces gave them corridors
+      QVERIFY2(QString::fromStdString(s.plan_source).contains(QStringLiteral("MS ILC floor files")), s.plan_source.c_str());
+    }
   }
 
   void an_ipin_cal_sets_the_plans_north() {
