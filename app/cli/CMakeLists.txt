@@ -12,6 +12,7 @@ add_executable(headway-cli
   command_calibrate.cpp
   command_evaluate.cpp
   floor_image.cpp
+  huge_pages.cpp
   method_options.cpp
   output_files.cpp
   run_request.cpp

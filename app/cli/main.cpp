@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "headway/base/diagnostics.hpp"
 #include "headway/version.hpp"
+#include "huge_pages.hpp"
 
 namespace {
 constexpr const char* kUsage =
@@ -35,6 +36,7 @@ constexpr const char* kUsage =
 }
 
 int main(int argc, char** argv) {
+  headway::cli::use_huge_pages(argv);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;

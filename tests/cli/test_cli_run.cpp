@@ -97,6 +97,25 @@ TEST(CliRun, UsageErrorsExitWith2) {
   EXPECT_EQ(run_cli("run x.txt --out /tmp/x --bogus 1").status, 2);
 }
 
+TEST(CliRun, HugePagesChangeNoOutput) {
+  // headway-cli re-executes itself with glibc.malloc.hugetlb=1 (app/cli/huge_pages.hpp) unless
+  // HEADWAY_HUGE_PAGES=0: the outputs must be the same bytes either way.
+  const std::string walk = std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt";
+  TempDir on, off;
+  const auto a = headway::test::run_command("env -u HEADWAY_HUGE_PAGES " + std::string(HEADWAY_CLI_PATH) + " run " + walk +
+                                            " --directions 0,90,180,270 --out " + on.str());
+  const auto b = headway::test::run_command("env HEADWAY_HUGE_PAGES=0 " + std::string(HEADWAY_CLI_PATH) + " run " + walk +
+                                            " --directions 0,90,180,270 --out " + off.str());
+  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_EQ(a.output.substr(0, a.output.find(" -> ")), b.output.substr(0, b.output.find(" -> ")));
+  for (const char* f : {"steps.csv", "kf_trace.csv", "rkhd_trace.csv", "trajectories.geojson"}) {
+    EXPECT_EQ(read_file(on.file(f)), read_file(off.file(f))) << f;
+  }
+  // And the re-executed program still has its arguments: a usage error is still one.
+  EXPECT_EQ(run_cli("run --bogus 1").status, 2);
+}
+
 TEST(CliRun, RkhdTraceHasTheFiltersStateAtEveryStep) {
   TempDir out;
   const std::string walk = std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt";
