@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace headway::test {
@@ -28,16 +29,18 @@ inline bool running_in_ci() {
 /// A unique, empty temporary folder removed at the end of the test.
 class TempDir {
  public:
+  // mkdtemp: unique across processes, so two checkouts' suites (or ctest -j) never share a folder
+  // (std::rand() unseeded gave every process the same name, and one suite deleted the other's).
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string("headway-") + (info ? info->test_suite_name() : "t") + "-" +
-                       (info ? info->name() : "x") + "-" + std::to_string(std::rand());
+                       (info ? info->name() : "x") + "-XXXXXX";
     for (char& c : name) {
       if (c == '/') c = '_';
     }
-    path_ = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
+    std::string pattern = (std::filesystem::temp_directory_path() / name).string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    path_ = pattern;
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
   std::string file(const std::string& name) const { return (path_ / name).string(); }
