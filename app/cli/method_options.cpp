@@ -105,14 +105,18 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
             {"association_passes", o.association_passes}}}};
 }
 
+namespace {
+// The Kalman traces' numbers: ten significant digits, as the covariances span many decades.
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+}  // namespace
+
 std::string kf_trace_csv(const HeadingMethodsResult& r) {
   std::string out =
       "segment,step,update,p_a,p_b,p_c,p_d,p_e,innovation_deg,innovation_variance,a_deg,b_deg,c_deg,d_deg,e_deg\n";
-  char buf[64];
-  auto num = [&](double v) {
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return std::string(buf);
-  };
   for (const KalmanTraceRow& k : r.kf_trace) {
     out += std::to_string(k.segment) + ',' + std::to_string(k.step) + ',' + std::to_string(k.update);
     for (int j = 0; j < 5; ++j) out += ',' + num(k.p_diagonal(j));
@@ -125,11 +129,6 @@ std::string kf_trace_csv(const HeadingMethodsResult& r) {
 
 std::string rkhd_trace_csv(const RobustHeadingResult& r) {
   std::string out = "step,h_deg,a_deg,b_deg,c_deg,d_deg,e_deg,p_h,p_a,p_b,p_c,p_d,p_e\n";
-  char buf[64];
-  auto num = [&](double v) {
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return std::string(buf);
-  };
   for (std::size_t i = 0; i < r.state_deg.size(); ++i) {
     out += std::to_string(i) + ',' + format_azimuth(r.state_deg[i][0], 4);
     for (std::size_t j = 1; j < 6; ++j) out += ',' + num(r.state_deg[i][j]);

@@ -114,7 +114,7 @@ RunRequest run_request(const Arguments& a) {
 std::vector<std::string> take_plan_beside(const RunRequest& req, const std::string& recording_path, const Recording& rec,
                                           AnalysisOptions& options, std::string& plan_path, std::string& plan_source) {
   std::vector<std::string> lines;
-  if (!req.auto_plan || options.plan || options.directions_deg || options.directions_from_walk) return lines;
+  if (!req.auto_plan || names_corridors(options)) return lines;
   const PlanBeside found = find_plan_beside(recording_path, rec);
   for (const Diagnostic& d : found.warnings) lines.push_back(d.to_string());
   if (!found.plan) return lines;

@@ -24,6 +24,18 @@ const char* const kCoefficientNames[5] = {"A", "B", "C", "D", "E"};
 
 bool has_rkhd_trace(const Analysis& a) { return a.robust && !a.robust->state_deg.empty(); }
 
+QString why_no_rkhd_trace(const Analysis& a) {
+  return a.robust ? QStringLiteral("RKHD's rules model has no single filter (--rkhd-model filter has)")
+                  : QStringLiteral("no corridor directions: RKHD did not run");
+}
+
+void log_scale(QCPAxis* axis) {
+  axis->setScaleType(QCPAxis::stLogarithmic);
+  axis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+  axis->setNumberFormat(QStringLiteral("eb"));
+  axis->setNumberPrecision(0);
+}
+
 QString rkhd_title(const Analysis& a, const QString& what) {
   const bool smoothed = a.robust_options.smoother;
   return QStringLiteral("RKHD filter: ") + what + (smoothed ? QStringLiteral(" (smoothed)") : QStringLiteral(" (real time)"));
@@ -92,13 +104,9 @@ void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   if (source_ == KalmanFilterSource::rkhd) {
     reset(ctx.title + QStringLiteral(": ") + rkhd_title(a, QStringLiteral("covariance")));
     set_axis_titles(QStringLiteral("step"), QStringLiteral("diagonal of P (deg²), log scale"));
-    yAxis->setScaleType(QCPAxis::stLogarithmic);
-    yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
-    yAxis->setNumberFormat(QStringLiteral("eb"));
-    yAxis->setNumberPrecision(0);
+    log_scale(yAxis);
     if (!has_rkhd_trace(a)) {
-      note_empty(a.robust ? QStringLiteral("RKHD's rules model has no single filter (--rkhd-model filter has)")
-                          : QStringLiteral("no corridor directions: RKHD did not run"));
+      note_empty(why_no_rkhd_trace(a));
       return;
     }
     const auto& var = a.robust->variance_deg2;
@@ -111,10 +119,7 @@ void CovariancePlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   reset(ctx.title + QStringLiteral(": Kalman covariance (paper Fig. 6)"));
   set_axis_titles(QStringLiteral("Kalman update (training steps of the fitted segments in order)"),
                   QStringLiteral("diagonal of P (deg²), log scale"));
-  yAxis->setScaleType(QCPAxis::stLogarithmic);
-  yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
-  yAxis->setNumberFormat(QStringLiteral("eb"));
-  yAxis->setNumberPrecision(0);
+  log_scale(yAxis);
   if (!a.methods || a.methods->kf_trace.empty()) return;
   add_kalman_graphs(*a.methods, [](const KalmanTraceRow& row, int j) { return std::max(1e-12, row.p_diagonal(j)); },
                     QStringLiteral("P[%1,%1]"));
@@ -127,8 +132,7 @@ void CoefficientPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     reset(ctx.title + QStringLiteral(": ") + rkhd_title(a, QStringLiteral("compass model A…E")));
     set_axis_titles(QStringLiteral("step"), QStringLiteral("coefficient (°)"));
     if (!has_rkhd_trace(a)) {
-      note_empty(a.robust ? QStringLiteral("RKHD's rules model has no single filter (--rkhd-model filter has)")
-                          : QStringLiteral("no corridor directions: RKHD did not run"));
+      note_empty(why_no_rkhd_trace(a));
       return;
     }
     const auto& x = a.robust->state_deg;

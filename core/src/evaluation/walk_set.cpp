@@ -62,7 +62,7 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
       if (progress.cancel && progress.cancel->load()) break;
       AnalysisOptions o = options_for_walk(walk, variants[v]);
       std::string plan_source;
-      if (auto_plan && !o.plan && !o.directions_deg && !o.directions_from_walk) {
+      if (auto_plan && !names_corridors(o)) {
         if (!beside) beside = find_plan_beside(walk.recording, recording);
         if (beside->plan) {
           o.plan = beside->plan;

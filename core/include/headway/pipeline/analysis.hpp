@@ -33,6 +33,10 @@ struct AnalysisOptions {
   bool directions_from_walk = false;
 };
 
+/// True when the options name the corridors themselves (a plan, directions, or the walk's own
+/// axes); without them a plan found beside the recording may be taken (find_plan_beside).
+inline bool names_corridors(const AnalysisOptions& o) { return o.plan || o.directions_deg || o.directions_from_walk; }
+
 struct MethodResult {
   std::vector<double> heading_deg;
   Track track;
