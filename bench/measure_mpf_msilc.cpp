@@ -81,6 +81,17 @@ int main(int argc, char** argv) {
     if (a == "--step-k") base.pdr.step_k = std::stod(argv[i + 1]);
     else if (a == "--particles") mpf.particle_count = std::stoul(argv[i + 1]);
     else if (a == "--seed") mpf.seed = std::stoull(argv[i + 1]);
+    else if (a == "--smoother") mpf.smoother = std::stoi(argv[i + 1]) != 0;
+    else if (a == "--smoother-mean") mpf.smoother_mean = std::stoi(argv[i + 1]) != 0;
+    else if (a == "--start-sd") mpf.start_sd_m = std::stod(argv[i + 1]);
+    else if (a == "--offset-sd") mpf.heading_offset_sd_deg = std::stod(argv[i + 1]);
+    else if (a == "--drift-sd") mpf.heading_drift_sd_deg = std::stod(argv[i + 1]);
+    else if (a == "--scale-sd") mpf.length_scale_sd = std::stod(argv[i + 1]);
+    else if (a == "--scale-limit") mpf.scale_limit_sd = std::stod(argv[i + 1]);
+    else if (a == "--scale-drift") mpf.length_scale_drift = std::stod(argv[i + 1]);
+    else if (a == "--length-jitter") mpf.length_jitter = std::stod(argv[i + 1]);
+    else if (a == "--recovery-spread") mpf.recovery_spread_m = std::stod(argv[i + 1]);
+    else if (a == "--recovery-offset-sd") mpf.recovery_offset_sd_deg = std::stod(argv[i + 1]);
     else {
       std::cerr << "unknown option " << a << "\n";
       return 2;
@@ -142,9 +153,9 @@ int main(int argc, char** argv) {
       }
       for (const auto& tp : a.recording().truth) std::fprintf(out, "T,%.2f,%.2f,%.2f\n", tp.t_s, tp.x_m, tp.y_m);
       for (std::size_t i = 0; i < r.x_m.size(); ++i) {
-        std::fprintf(out, "S,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%u,%d,%.1f,%.1f\n", i, a.pdr().steps[i].t_s, a.rkhd.track.x_m[i],
+        std::fprintf(out, "S,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%u,%d,%.1f,%.1f,%.2f,%.2f\n", i, a.pdr().steps[i].t_s, a.rkhd.track.x_m[i],
                      a.rkhd.track.y_m[i], r.x_m[i], r.y_m[i], r.steps[i].alive_after, r.steps[i].recovery, a.rkhd.heading_deg[i],
-                     r.heading_deg[i]);
+                     r.heading_deg[i], r.filtered_x_m[i], r.filtered_y_m[i]);
       }
       std::fclose(out);
     }

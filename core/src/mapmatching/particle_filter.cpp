@@ -24,6 +24,12 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
   }
   if (o_.particle_count == 0) throw std::invalid_argument("map matching: the particle count must be at least 1");
   if (!(o_.cluster_cell_m > 0.0)) throw std::invalid_argument("map matching: the cluster cell must be positive");
+  // The scale's prior is a normal truncated at ±scale_limit_sd sd (within [0.3, 2]): a walker whose
+  // stride is half what Weinberg's K says is not a hypothesis, yet it is the one that best survives
+  // walls (it barely moves), so without the bound the cloud shrinks onto slow particles.
+  const double reach = o_.scale_limit_sd > 0.0 ? o_.scale_limit_sd * o_.length_scale_sd : INFINITY;
+  min_scale_ = std::max(kMinScale, 1.0 - reach);
+  max_scale_ = std::min(kMaxScale, 1.0 + reach);
   particles_.resize(o_.particle_count);
   const double w = 1.0 / static_cast<double>(o_.particle_count);
   for (Particle& p : particles_) {
@@ -39,15 +45,18 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
       }
     }
     p.offset_deg = o_.heading_offset_sd_deg * rng_.normal();
-    p.scale = std::clamp(1.0 + o_.length_scale_sd * rng_.normal(), kMinScale, kMaxScale);
+    p.scale = std::clamp(1.0 + o_.length_scale_sd * rng_.normal(), min_scale_, max_scale_);
     p.weight = w;
   }
   est_x_ = start_x_;
   est_y_ = start_y_;
   step_heading_.assign(particles_.size(), 0.0);
+  parent_.resize(particles_.size());
+  anchor_.resize(particles_.size());
+  in_estimate_.assign(particles_.size(), 1);
 }
 
-std::uint32_t MapMatchingFilter::move_all(double widen, bool ignore_walls) {
+std::uint32_t MapMatchingFilter::move_all(double widen, bool ignore_walls, bool from_anchor) {
   const double length = length_m_[next_], heading = heading_deg_[next_];
   const double jitter = widen * o_.heading_jitter_sd_deg, drift = widen * o_.heading_drift_sd_deg;
   const double length_jitter = widen * o_.length_jitter, scale_drift = widen * o_.length_scale_drift;
@@ -60,7 +69,7 @@ std::uint32_t MapMatchingFilter::move_all(double widen, bool ignore_walls) {
     p = from;
     if (!(from.weight > 0.0)) continue;
     p.offset_deg += drift * rng_.normal();
-    p.scale = std::clamp(p.scale + scale_drift * rng_.normal(), kMinScale, kMaxScale);
+    p.scale = std::clamp(p.scale + scale_drift * rng_.normal(), min_scale_, max_scale_);
     const double h = heading + p.offset_deg + jitter * rng_.normal();
     const double l = std::max(0.0, length * p.scale * (1.0 + length_jitter * rng_.normal()));
     const double hr = deg_to_rad(h);
@@ -101,6 +110,8 @@ std::uint32_t MapMatchingFilter::move_all(double widen, bool ignore_walls) {
       } else {
         hit = walls_.crosses(m[0], m[1], m[2], m[3]);
       }
+      // A re-seeded particle's lineage goes from its survivor straight to the step's end: that too.
+      if (!hit && from_anchor) hit = walls_.crosses(anchor_[i][0], anchor_[i][1], m[2], m[3]);
     }
     if (hit) {
       p.weight = 0.0;
@@ -130,17 +141,33 @@ MapMatchingStepInfo MapMatchingFilter::advance() {
     }
     info.alive_after = info.alive_before;
     info.ess = s2 > 0.0 ? s * s / s2 : 0.0;
+    for (std::size_t i = 0; i < parent_.size(); ++i) parent_[i] = static_cast<std::uint32_t>(i);
+    record();
     ++next_;
     return info;
   }
+  for (std::size_t i = 0; i < parent_.size(); ++i) parent_[i] = static_cast<std::uint32_t>(i);
   info.died = move_all(1.0, false);
   if (info.died == info.alive_before) {
-    // Every particle died: the step again from the survivors of the previous step, noise widened.
+    // Every particle died: the step again from a cloud drawn around the previous step's survivors
+    // (wider at each attempt), with the noise widened; at last the survivors move ignoring the walls.
+    survivors_ = before_;
     for (int k = 1; k <= kWidenings + 1; ++k) {
       const bool last = k == kWidenings + 1;
-      const std::uint32_t died = move_all(last ? 1.0 : std::ldexp(1.0, k), last);
+      const double grow = std::ldexp(1.0, k - 1);
+      const bool reseeding = !last && o_.recovery_spread_m > 0.0;
+      if (reseeding) {
+        reseed(o_.recovery_spread_m * grow, o_.recovery_offset_sd_deg * grow);
+      } else {
+        before_ = survivors_;
+        for (std::size_t i = 0; i < parent_.size(); ++i) parent_[i] = static_cast<std::uint32_t>(i);
+      }
+      const std::uint32_t died = move_all(last ? 1.0 : 2.0 * grow, last, reseeding);
       info.recovery = k;
-      if (died < info.alive_before) break;
+      if (died < static_cast<std::uint32_t>(particles_.size()) &&
+          std::any_of(particles_.begin(), particles_.end(), [](const Particle& p) { return p.weight > 0.0; })) {
+        break;
+      }
     }
   }
   info.alive_after = 0;
@@ -150,8 +177,154 @@ MapMatchingStepInfo MapMatchingFilter::advance() {
     resample();
     info.resampled = true;
   }
+  record();
   ++next_;
   return info;
+}
+
+void MapMatchingFilter::reseed(double spread_m, double offset_sd_deg) {
+  // Survivors drawn by weight (systematically), each moved by the spread unless that crosses a wall.
+  const std::size_t n = survivors_.size();
+  double total = 0.0;
+  for (const Particle& p : survivors_) total += p.weight > 0.0 ? p.weight : 0.0;
+  const double step = total / static_cast<double>(n);
+  double u = rng_.uniform() * step, cumulative = 0.0;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n && j < n; ++i) {
+    if (!(survivors_[i].weight > 0.0)) continue;
+    cumulative += survivors_[i].weight;
+    while (j < n && u < cumulative) {
+      Particle p = survivors_[i];
+      const double x = p.x_m + spread_m * rng_.normal(), y = p.y_m + spread_m * rng_.normal();
+      anchor_[j] = {p.x_m, p.y_m};
+      if (!walls_.crosses(p.x_m, p.y_m, x, y)) {
+        p.x_m = x;
+        p.y_m = y;
+      }
+      p.offset_deg += offset_sd_deg * rng_.normal();
+      p.weight = 1.0 / static_cast<double>(n);
+      before_[j] = p;
+      parent_[j] = static_cast<std::uint32_t>(i);
+      u += step;
+      ++j;
+    }
+  }
+  for (; j < n; ++j) {  // rounding: copies of the first
+    before_[j] = before_[0];
+    anchor_[j] = anchor_[0];
+    parent_[j] = parent_[0];
+  }
+}
+
+void MapMatchingFilter::record() {
+  if (!o_.smoother) return;
+  History h;
+  if (!spare_.empty()) {
+    h = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  const std::size_t n = particles_.size();
+  h.x.resize(n);
+  h.y.resize(n);
+  h.parent.assign(parent_.begin(), parent_.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    h.x[i] = static_cast<float>(particles_[i].x_m);
+    h.y[i] = static_cast<float>(particles_[i].y_m);
+  }
+  hist_.push_back(std::move(h));
+  if (hist_.size() >= 128 && hist_.size() % 64 == 0) prune();
+}
+
+void MapMatchingFilter::prune() {
+  // Trace the live slots' lineages back; once they meet in one slot, every step before is settled.
+  const std::size_t n = particles_.size();
+  std::vector<std::uint32_t> set, next;
+  std::vector<char> mark(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (particles_[i].weight > 0.0) set.push_back(static_cast<std::uint32_t>(i));
+  std::size_t k = hist_.size();  // set: slots of record k − 1
+  while (k > 1 && set.size() > 1) {
+    const History& h = hist_[k - 1];
+    next.clear();
+    for (std::uint32_t i : set) {
+      const std::uint32_t p = h.parent[i];
+      if (!mark[p]) {
+        mark[p] = 1;
+        next.push_back(p);
+      }
+    }
+    for (std::uint32_t p : next) mark[p] = 0;
+    set.swap(next);
+    --k;
+  }
+  if (set.size() != 1 || k < 2) return;
+  // Records [0, k − 1) are settled by the single slot set[0] of record k − 1 (the last one kept).
+  std::vector<double> x(k - 1), y(k - 1);
+  std::uint32_t s = hist_[k - 1].parent[set[0]];
+  for (std::size_t r = k - 1; r-- > 0;) {
+    x[r] = hist_[r].x[s];
+    y[r] = hist_[r].y[s];
+    s = hist_[r].parent[s];
+  }
+  settled_x_.insert(settled_x_.end(), x.begin(), x.end());
+  settled_y_.insert(settled_y_.end(), y.begin(), y.end());
+  for (std::size_t r = 0; r + 1 < k; ++r) {
+    spare_.push_back(std::move(hist_.front()));
+    hist_.pop_front();
+  }
+  if (spare_.size() > 8) spare_.resize(8);
+}
+
+void MapMatchingFilter::smoothed_track(std::vector<double>& x_m, std::vector<double>& y_m) const {
+  x_m.clear();
+  y_m.clear();
+  if (!o_.smoother) return;
+  const std::size_t n = particles_.size();
+  x_m = settled_x_;
+  y_m = settled_y_;
+  const std::size_t first = x_m.size();
+  x_m.resize(first + hist_.size());
+  y_m.resize(first + hist_.size());
+  if (!o_.smoother_mean) {
+    std::size_t best = n;
+    double best_d = INFINITY;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(particles_[i].weight > 0.0) || !in_estimate_[i]) continue;
+      const double d = std::hypot(particles_[i].x_m - est_x_, particles_[i].y_m - est_y_);
+      if (d < best_d) best_d = d, best = i;
+    }
+    if (best == n) best = 0;
+    std::uint32_t s = static_cast<std::uint32_t>(best);
+    for (std::size_t r = hist_.size(); r-- > 0;) {
+      x_m[first + r] = hist_[r].x[s];
+      y_m[first + r] = hist_[r].y[s];
+      s = hist_[r].parent[s];
+    }
+  } else {
+    std::vector<double> w(n, 0.0), prev(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (particles_[i].weight > 0.0 && in_estimate_[i]) w[i] = particles_[i].weight;
+    for (std::size_t r = hist_.size(); r-- > 0;) {
+      double sx = 0.0, sy = 0.0, sw = 0.0;
+      std::fill(prev.begin(), prev.end(), 0.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!(w[i] > 0.0)) continue;
+        sx += w[i] * hist_[r].x[i];
+        sy += w[i] * hist_[r].y[i];
+        sw += w[i];
+        prev[hist_[r].parent[i]] += w[i];
+      }
+      x_m[first + r] = sw > 0.0 ? sx / sw : est_x_;
+      y_m[first + r] = sw > 0.0 ? sy / sw : est_y_;
+      w.swap(prev);
+    }
+  }
+  for (std::size_t i = 0; i < x_m.size() && i < integrated_.size(); ++i) {
+    if (!integrated_[i]) {
+      x_m[i] = start_x_;
+      y_m[i] = start_y_;
+    }
+  }
 }
 
 void MapMatchingFilter::estimate(MapMatchingStepInfo& info) {
@@ -228,7 +401,8 @@ void MapMatchingFilter::estimate(MapMatchingStepInfo& info) {
     double sx = 0.0, sy = 0.0, ss = 0.0, sc = 0.0, sw = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
       const Particle& p = particles_[i];
-      if (!(p.weight > 0.0) || (label > 1 && cell_label_[cell_of(p)] != heaviest)) continue;
+      in_estimate_[i] = p.weight > 0.0 && !(label > 1 && cell_label_[cell_of(p)] != heaviest);
+      if (!in_estimate_[i]) continue;
       sx += p.weight * p.x_m;
       sy += p.weight * p.y_m;
       ss += p.weight * std::sin(deg_to_rad(step_heading_[i]));
@@ -242,6 +416,7 @@ void MapMatchingFilter::estimate(MapMatchingStepInfo& info) {
     double sx = 0.0, sy = 0.0, ss = 0.0, sc = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
       const Particle& p = particles_[i];
+      in_estimate_[i] = p.weight > 0.0;
       if (!(p.weight > 0.0)) continue;
       sx += p.weight * p.x_m;
       sy += p.weight * p.y_m;
@@ -262,6 +437,8 @@ void MapMatchingFilter::estimate(MapMatchingStepInfo& info) {
 void MapMatchingFilter::resample() {
   const std::size_t n = particles_.size();
   scratch_.resize(n);
+  scratch_parent_.resize(n);
+  scratch_flag_.resize(n);
   const double step = 1.0 / static_cast<double>(n);
   double u = rng_.uniform() * step, cumulative = 0.0;
   std::size_t j = 0;
@@ -270,6 +447,8 @@ void MapMatchingFilter::resample() {
     while (j < n && u < cumulative) {
       scratch_[j] = particles_[i];
       scratch_[j].weight = step;
+      scratch_parent_[j] = parent_[i];
+      scratch_flag_[j] = in_estimate_[i];
       u += step;
       ++j;
     }
@@ -278,8 +457,13 @@ void MapMatchingFilter::resample() {
     auto last = std::find_if(particles_.rbegin(), particles_.rend(), [](const Particle& p) { return p.weight > 0.0; });
     scratch_[j] = *last;
     scratch_[j].weight = step;
+    const auto i = static_cast<std::size_t>(particles_.rend() - last) - 1;
+    scratch_parent_[j] = parent_[i];
+    scratch_flag_[j] = in_estimate_[i];
   }
   particles_.swap(scratch_);
+  parent_.swap(scratch_parent_);
+  in_estimate_.swap(scratch_flag_);
 }
 
 MapMatchingResult run_map_matching(const WallIndex& walls, std::span<const double> length_m,
@@ -311,6 +495,23 @@ MapMatchingResult run_map_matching(const WallIndex& walls, std::span<const doubl
     r.x_m.push_back(f.estimate_x_m());
     r.y_m.push_back(f.estimate_y_m());
     r.heading_deg.push_back(integrated[i] ? f.estimate_heading_deg() : wrap360(heading_deg[i]));
+  }
+  r.filtered_x_m = r.x_m;
+  r.filtered_y_m = r.y_m;
+  if (options.smoother) {
+    std::vector<double> sx, sy;
+    f.smoothed_track(sx, sy);
+    if (sx.size() == n) {
+      // The smoothed heading: the direction of the lineage's own step (the filtered one where it stood still).
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!integrated[i]) continue;
+        const double px = i > 0 ? sx[i - 1] : start_x_m, py = i > 0 ? sy[i - 1] : start_y_m;
+        const double dx = sx[i] - px, dy = sy[i] - py;
+        if (dx * dx + dy * dy > 1e-6) r.heading_deg[i] = wrap360(rad_to_deg(std::atan2(dx, dy)));
+      }
+      r.x_m = std::move(sx);
+      r.y_m = std::move(sy);
+    }
   }
   if (r.recovered_steps > 0) {
     r.warnings.push_back({Severity::warning, {}, 0,

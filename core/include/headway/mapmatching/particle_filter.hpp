@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <span>
 #include <string>
 #include <vector>
@@ -36,10 +37,23 @@ struct MapMatchingOptions {
   double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
   double length_scale_sd = 0.2;        ///< prior sd of the step-length scale (Weinberg's K between walkers)
   double length_scale_drift = 0.005;   ///< random walk of the scale per step
+  double scale_limit_sd = 3.0;         ///< the scale stays within 1 ± this × length_scale_sd (0: only [0.3, 2])
   double length_jitter = 0.05;         ///< per-step length noise, a fraction of the step (stride variability)
   double cluster_cell_m = 2.0;         ///< grid cell for the clusters: under the depth of the shops
                                        ///< that separate parallel corridors
   double resample_below = 0.5;         ///< resample when ESS < this × particle count
+  /// Offline smoothing: the result's track is the ancestry of the final particles (each step's
+  /// positions and parents kept, float; the settled past is pruned to one path as lineages coalesce),
+  /// a path whose every step passed the wall test. Off: the forward (filtered) estimate, as in real time.
+  bool smoother = true;
+  /// With the smoother: the weight-averaged lineage of the final heaviest cluster (false: the one
+  /// lineage of the final particle nearest the estimate, which never crosses a wall).
+  bool smoother_mean = false;
+  /// When every particle dies: the cloud is drawn again around the previous step's survivors, a
+  /// position spread of this × 2^(k−1) at attempt k (never across a wall) and the offsets spread by
+  /// recovery_offset_sd_deg × 2^(k−1), before the step is tried with the noise widened ×2^k. 0: only widen.
+  double recovery_spread_m = 1.0;
+  double recovery_offset_sd_deg = 5.0;
 };
 
 struct Particle {
@@ -63,7 +77,9 @@ struct MapMatchingStepInfo {
 };
 
 struct MapMatchingResult {
-  std::vector<double> x_m, y_m;      ///< the estimate after each step (the start for steps not integrated)
+  std::vector<double> x_m, y_m;      ///< the estimate after each step (the start for steps not integrated):
+                                     ///< smoothed when options.smoother, else the forward estimate
+  std::vector<double> filtered_x_m, filtered_y_m;  ///< the forward (real-time) estimate after each step
   std::vector<double> heading_deg;   ///< weighted circular mean of the live particles' step headings, [0, 360)
   std::vector<MapMatchingStepInfo> steps;
   std::size_t recovered_steps = 0;   ///< steps where every particle died and widening saved the cloud
@@ -90,11 +106,23 @@ class MapMatchingFilter {
   double estimate_x_m() const { return est_x_; }
   double estimate_y_m() const { return est_y_; }
   double estimate_heading_deg() const { return est_heading_; }
+  /// The ancestry of the current particles, one position per step done (the start for steps not
+  /// integrated): the lineage of the live particle nearest the estimate, or with options.smoother_mean
+  /// the weighted mean of the lineages of the estimate's cluster. Empty unless options.smoother.
+  void smoothed_track(std::vector<double>& x_m, std::vector<double>& y_m) const;
 
  private:
-  std::uint32_t move_all(double widen, bool ignore_walls);
+  std::uint32_t move_all(double widen, bool ignore_walls, bool from_anchor = false);
+  void reseed(double spread_m, double offset_sd_deg);
   void estimate(MapMatchingStepInfo& info);
   void resample();
+  void record();
+  void prune();
+
+  struct History {  ///< one step: every slot's position after it and its parent slot in the step before
+    std::vector<float> x, y;
+    std::vector<std::uint32_t> parent;
+  };
 
   const WallIndex& walls_;
   std::span<const double> length_m_, heading_deg_;
@@ -102,12 +130,19 @@ class MapMatchingFilter {
   double start_x_ = 0.0, start_y_ = 0.0;
   MapMatchingOptions o_;
   SeededRandom rng_;
-  std::vector<Particle> particles_, before_, scratch_;
+  std::vector<Particle> particles_, before_, scratch_, survivors_;
   std::vector<double> step_heading_;
   std::vector<std::array<double, 4>> killed_, moves_, near_;
   std::vector<int> cell_label_;
+  std::vector<std::uint32_t> parent_, scratch_parent_;  ///< this step's parent slot of each slot
+  std::vector<std::array<double, 2>> anchor_;   ///< after a re-seed: the survivor each was drawn around
+  std::vector<char> in_estimate_, scratch_flag_;             ///< live and in the estimate's cluster
+  std::deque<History> hist_;                    ///< steps [settled_x_.size(), next_)
+  std::vector<History> spare_;
+  std::vector<double> settled_x_, settled_y_;   ///< steps whose lineages all coalesced: one path
   std::size_t next_ = 0;
   double est_x_ = 0.0, est_y_ = 0.0, est_heading_ = 0.0;
+  double min_scale_ = 0.3, max_scale_ = 2.0;
 };
 
 /// The whole walk. A plan without walls gives an empty result and a warning (never throws for that);
