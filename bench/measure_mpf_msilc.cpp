@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
     else if (a == "--scale-drift") mpf.length_scale_drift = std::stod(argv[i + 1]);
     else if (a == "--length-jitter") mpf.length_jitter = std::stod(argv[i + 1]);
     else if (a == "--recovery-spread") mpf.recovery_spread_m = std::stod(argv[i + 1]);
+    else if (a == "--recovery-patience") mpf.recovery_patience = std::stoi(argv[i + 1]);
     else if (a == "--recovery-offset-sd") mpf.recovery_offset_sd_deg = std::stod(argv[i + 1]);
     else {
       std::cerr << "unknown option " << a << "\n";

@@ -150,10 +150,12 @@ TEST(MapMatching, WhenEveryParticleDiesTheFilterRecoversAndSaysSo) {
   MapMatchingOptions exact;
   exact.length_scale_sd = exact.length_scale_drift = exact.length_jitter = 0.0;
   exact.start_sd_m = exact.heading_jitter_sd_deg = exact.heading_offset_sd_deg = exact.heading_drift_sd_deg = 0.0;
-  const MapMatchingResult d = run_map_matching(door, std::vector<double>(10, 0.7), std::vector<double>(10, 0.0),
-                                               std::vector<bool>(10, true), 0.0, 0.0, exact);
+  // The re-seeding draws a cloud back from the wall a few times (recovery_patience) before that.
+  const MapMatchingResult d = run_map_matching(door, std::vector<double>(40, 0.7), std::vector<double>(40, 0.0),
+                                               std::vector<bool>(40, true), 0.0, 0.0, exact);
   EXPECT_GE(d.walls_ignored_steps, 1u);
-  EXPECT_GT(d.y_m.back(), 5.0);
+  EXPECT_GT(d.y_m.back(), 10.0);
+  EXPECT_GT(d.filtered_y_m.back(), 10.0);
   bool said = false;
   for (const auto& m : d.warnings) said = said || m.message.find("ignoring the walls") != std::string::npos;
   EXPECT_TRUE(said);
@@ -218,4 +220,135 @@ TEST(MapMatching, ACloudSplitByAWallIsEstimatedByItsHeavierCluster) {
   EXPECT_GE(r.steps.back().clusters, 2u);
   EXPECT_GT(r.x_m.back(), 3.0);
   EXPECT_GT(r.y_m.back(), 10.0);
+}
+
+namespace {
+// An L: a corridor north along x = 0 (4 m wide, 30 m), then east along y = 30 (4 m wide, 30 m).
+WallIndex l_corridor() {
+  PlanOutline o;
+  o.points_m = {{-2, -1}, {2, -1}, {2, 28}, {30, 28}, {30, 32}, {-2, 32}, {-2, -1}};
+  return WallIndex(std::vector<PlanOutline>{o});
+}
+Walk l_walk(double bias_deg) {  // 0.7 m steps: 40 north, then 40 east, the heading source off by bias_deg
+  Walk w;
+  for (int i = 0; i < 80; ++i) {
+    w.length_m.push_back(0.7);
+    w.heading_deg.push_back((i < 40 ? 0.0 : 90.0) + bias_deg);
+    w.integrated.push_back(true);
+  }
+  return w;
+}
+}  // namespace
+
+TEST(MapMatching, TheSmoothedTrackIsOneLineageThatNeverCrossesAWall) {
+  const WallIndex walls = l_corridor();
+  const Walk w = l_walk(5.0);
+  MapMatchingOptions o;
+  ASSERT_TRUE(o.smoother);
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  ASSERT_EQ(r.x_m.size(), 80u);
+  ASSERT_EQ(r.filtered_x_m.size(), 80u);
+  EXPECT_EQ(r.walls_ignored_steps, 0u);
+  double px = 0.0, py = 0.0;
+  for (std::size_t i = 0; i < r.x_m.size(); ++i) {
+    if (i > 0) {  // the lineage's own steps (the first from a start drawn around the start point)
+      ASSERT_FALSE(walls.crosses(px, py, r.x_m[i], r.y_m[i])) << "step " << i;
+      EXPECT_LT(std::hypot(r.x_m[i] - px, r.y_m[i] - py), 0.7 * 1.5) << "step " << i;  // a step, not a jump
+    }
+    px = r.x_m[i];
+    py = r.y_m[i];
+  }
+  EXPECT_GT(r.x_m.back(), 15.0);  // round the corner and along the east leg
+  EXPECT_NEAR(r.y_m.back(), 30.0, 2.0);
+  // The heading is the forward estimate's (the particles' mean step heading); the filtered track is kept beside.
+  EXPECT_LT(std::abs(angle_diff(r.heading_deg[20], 0.0)), 6.0);
+  EXPECT_NE(r.x_m, r.filtered_x_m);
+  // Off: the result is the forward estimate, as the teaching mode's filter gives step by step.
+  o.smoother = false;
+  const MapMatchingResult f = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  EXPECT_EQ(f.x_m, f.filtered_x_m);
+  EXPECT_EQ(f.filtered_x_m, r.filtered_x_m);  // the smoother changes nothing in the filter itself
+  MapMatchingFilter step(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  for (std::size_t i = 0; !step.done(); ++i) {
+    step.advance();
+    ASSERT_EQ(step.estimate_x_m(), f.x_m[i]);
+  }
+  std::vector<double> sx, sy;
+  step.smoothed_track(sx, sy);
+  EXPECT_TRUE(sx.empty());
+}
+
+TEST(MapMatching, TheSmootherPrunesItsHistoryOnALongWalkAndStaysInside) {
+  // 2,000 steps up and down a 4 m × 100 m corridor (heading 3° off): the lineages coalesce, the
+  // settled past is kept as one path, and that path is the same as the unpruned lineage would be:
+  // every step inside the corridor.
+  const WallIndex walls(corridor(2.0, 100.0));
+  Walk w;
+  for (int i = 0; i < 2000; ++i) {
+    w.length_m.push_back(0.7);
+    w.heading_deg.push_back(((i / 120) % 2 == 0 ? 0.0 : 180.0) + 3.0);
+    w.integrated.push_back(true);
+  }
+  MapMatchingOptions o;
+  o.particle_count = 300;
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 5.0, o);
+  ASSERT_EQ(r.x_m.size(), 2000u);
+  for (std::size_t i = 1; i < r.x_m.size(); ++i) {
+    ASSERT_LT(std::abs(r.x_m[i]), 2.0) << "step " << i;
+    ASSERT_FALSE(walls.crosses(r.x_m[i - 1], r.y_m[i - 1], r.x_m[i], r.y_m[i])) << "step " << i;
+  }
+}
+
+TEST(MapMatching, WhenEveryParticleDiesTheCloudIsDrawnAgainAroundTheSurvivors) {
+  // No noise at all: every particle steps from (0, 0) straight into a 1.2 m wall. Widening zero
+  // noise changes nothing, so without the re-seeding the cloud walks through the wall; re-seeded
+  // around the survivors (1 m spread, offsets spread 5°), those drawn beside the wall pass it.
+  const WallIndex walls(std::vector<std::array<double, 4>>{{-0.6, 0.5, 0.6, 0.5}});
+  MapMatchingOptions o;
+  o.start_sd_m = o.heading_jitter_sd_deg = o.heading_offset_sd_deg = o.heading_drift_sd_deg = 0.0;
+  o.length_scale_sd = o.length_scale_drift = o.length_jitter = 0.0;
+  const Walk w = straight(3, 1.0, 0.0);
+  MapMatchingFilter f(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  const MapMatchingStepInfo info = f.advance();
+  EXPECT_EQ(info.died, info.alive_before);
+  EXPECT_GE(info.recovery, 1);
+  EXPECT_LE(info.recovery, 3);
+  for (const Particle& p : f.particles()) {
+    if (!(p.weight > 0.0)) continue;
+    EXPECT_FALSE(walls.crosses(0.0, 0.0, p.x_m, p.y_m)) << p.x_m << ", " << p.y_m;  // not through the wall
+    EXPECT_TRUE(std::abs(p.x_m) > 0.6 || p.y_m < 0.5) << p.x_m << ", " << p.y_m;  // beside the wall, or short of it
+  }
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  EXPECT_EQ(r.recovered_steps, 1u);
+  EXPECT_EQ(r.walls_ignored_steps, 0u);
+  o.recovery_spread_m = 0.0;  // only widening: nothing saves a particle
+  const MapMatchingResult old = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  EXPECT_EQ(old.walls_ignored_steps, 1u);
+}
+
+TEST(MapMatching, TheStepScaleStaysWithinItsBoundsAndTheSameSeedGivesTheSameSmoothedTrack) {
+  const WallIndex walls = l_corridor();
+  const Walk w = l_walk(4.0);
+  MapMatchingOptions o;
+  o.length_scale_sd = 0.1;
+  o.length_scale_drift = 0.05;  // a fast drift, held by the bound
+  MapMatchingFilter f(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  while (!f.done()) {
+    f.advance();
+    for (const Particle& p : f.particles()) {
+      ASSERT_GE(p.scale, 1.0 - 3.0 * 0.1 - 1e-12);
+      ASSERT_LE(p.scale, 1.0 + 3.0 * 0.1 + 1e-12);
+    }
+  }
+  MapMatchingOptions s;
+  s.seed = 99;
+  const MapMatchingResult a = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, s);
+  const MapMatchingResult b = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, s);
+  EXPECT_EQ(a.x_m, b.x_m);
+  EXPECT_EQ(a.y_m, b.y_m);
+  EXPECT_EQ(a.heading_deg, b.heading_deg);
+  s.smoother_mean = true;
+  const MapMatchingResult m = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, s);
+  EXPECT_EQ(m.filtered_x_m, a.filtered_x_m);
+  ASSERT_EQ(m.x_m.size(), a.x_m.size());
 }

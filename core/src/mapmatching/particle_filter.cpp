@@ -10,6 +10,7 @@ namespace headway {
 
 namespace {
 constexpr int kWidenings = 3;              // ×2, ×4, ×8
+constexpr int kQuietSteps = 10;            // steps without a recovery that end a run of them
 constexpr std::size_t kMaxGridCells = 1u << 16;
 constexpr double kMinScale = 0.3, kMaxScale = 2.0;
 }  // namespace
@@ -155,7 +156,9 @@ MapMatchingStepInfo MapMatchingFilter::advance() {
     for (int k = 1; k <= kWidenings + 1; ++k) {
       const bool last = k == kWidenings + 1;
       const double grow = std::ldexp(1.0, k - 1);
-      const bool reseeding = !last && o_.recovery_spread_m > 0.0;
+      // Re-seeding that must be done again step after step is a wall the walk goes through (a
+      // door missing from the plan): after recovery_patience such recoveries, only widen, then ignore the walls.
+      const bool reseeding = !last && o_.recovery_spread_m > 0.0 && all_died_run_ < o_.recovery_patience;
       if (reseeding) {
         reseed(o_.recovery_spread_m * grow, o_.recovery_offset_sd_deg * grow);
       } else {
@@ -169,6 +172,14 @@ MapMatchingStepInfo MapMatchingFilter::advance() {
         break;
       }
     }
+  }
+  // Recoveries count as one run until kQuietSteps steps pass without one (a cloud drawn back from
+  // a wall reaches it again a few steps later).
+  if (info.recovery > 0) {
+    ++all_died_run_;
+    quiet_steps_ = 0;
+  } else if (++quiet_steps_ >= kQuietSteps) {
+    all_died_run_ = 0;
   }
   info.alive_after = 0;
   for (const Particle& p : particles_) info.alive_after += p.weight > 0.0 ? 1u : 0u;
@@ -195,6 +206,8 @@ void MapMatchingFilter::reseed(double spread_m, double offset_sd_deg) {
     cumulative += survivors_[i].weight;
     while (j < n && u < cumulative) {
       Particle p = survivors_[i];
+      // Every way: a cloud that overshot (a stride longer than the walker's) is drawn back too. A wall
+      // the walk goes through (a door missing from the plan) is left to recovery_patience.
       const double x = p.x_m + spread_m * rng_.normal(), y = p.y_m + spread_m * rng_.normal();
       anchor_[j] = {p.x_m, p.y_m};
       if (!walls_.crosses(p.x_m, p.y_m, x, y)) {
@@ -502,13 +515,8 @@ MapMatchingResult run_map_matching(const WallIndex& walls, std::span<const doubl
     std::vector<double> sx, sy;
     f.smoothed_track(sx, sy);
     if (sx.size() == n) {
-      // The smoothed heading: the direction of the lineage's own step (the filtered one where it stood still).
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!integrated[i]) continue;
-        const double px = i > 0 ? sx[i - 1] : start_x_m, py = i > 0 ? sy[i - 1] : start_y_m;
-        const double dx = sx[i] - px, dy = sy[i] - py;
-        if (dx * dx + dy * dy > 1e-6) r.heading_deg[i] = wrap360(rad_to_deg(std::atan2(dx, dy)));
-      }
+      // The heading stays the forward estimate's (the particles' mean step heading): one lineage's
+      // step direction carries that particle's gait jitter.
       r.x_m = std::move(sx);
       r.y_m = std::move(sy);
     }

@@ -35,7 +35,8 @@ struct MapMatchingOptions {
   double heading_offset_sd_deg = 10.0; ///< prior sd of a particle's heading offset: the error of a compass that
                                        ///< nothing corrected yet (RKHD's compass_sd_unsupported_deg)
   double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
-  double length_scale_sd = 0.2;        ///< prior sd of the step-length scale (Weinberg's K between walkers)
+  double length_scale_sd = 0.1;        ///< prior sd of the step-length scale: Weinberg's K between walkers
+                                       ///< (±15–20 % as a ±2 sd range; wider lets slow particles take over)
   double length_scale_drift = 0.005;   ///< random walk of the scale per step
   double scale_limit_sd = 3.0;         ///< the scale stays within 1 ± this × length_scale_sd (0: only [0.3, 2])
   double length_jitter = 0.05;         ///< per-step length noise, a fraction of the step (stride variability)
@@ -53,7 +54,9 @@ struct MapMatchingOptions {
   /// position spread of this × 2^(k−1) at attempt k (never across a wall) and the offsets spread by
   /// recovery_offset_sd_deg × 2^(k−1), before the step is tried with the noise widened ×2^k. 0: only widen.
   double recovery_spread_m = 1.0;
-  double recovery_offset_sd_deg = 5.0;
+  double recovery_offset_sd_deg = 0.0;
+  int recovery_patience = 3;           ///< recoveries in a run (< 10 steps apart) re-seeded before a wall is taken
+                                       ///< for a missing door (then only widening, then ignoring the walls)
 };
 
 struct Particle {
@@ -143,6 +146,8 @@ class MapMatchingFilter {
   std::size_t next_ = 0;
   double est_x_ = 0.0, est_y_ = 0.0, est_heading_ = 0.0;
   double min_scale_ = 0.3, max_scale_ = 2.0;
+  int all_died_run_ = 0;  ///< recoveries with fewer than 10 steps between them
+  int quiet_steps_ = 0;   ///< steps since the last recovery
 };
 
 /// The whole walk. A plan without walls gives an empty result and a warning (never throws for that);
