@@ -58,6 +58,7 @@ void BM_MapMatchingOneHourWalk(benchmark::State& state) {
   MapMatchingOptions o;
   o.particle_count = static_cast<std::size_t>(state.range(0));
   o.heading_jitter_sd_deg = 1.0;
+  o.smoother = state.range(1) != 0;  // the lineage smoother's history and its pruning
   std::size_t recovered = 0;
   for (auto _ : state) {
     const MapMatchingResult r = run_map_matching(walls, length, heading, integrated, 2.0, 2.0, o);
@@ -68,7 +69,12 @@ void BM_MapMatchingOneHourWalk(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(length.size());
   state.counters["recoveries"] = static_cast<double>(recovered);
 }
-BENCHMARK(BM_MapMatchingOneHourWalk)->Arg(1000)->Arg(300)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MapMatchingOneHourWalk)
+    ->Args({1000, 1})
+    ->Args({1000, 0})
+    ->Args({300, 1})
+    ->ArgNames({"particles", "smoother"})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_WallCrossingTest(benchmark::State& state) {
   const WallIndex walls(mall());

@@ -245,10 +245,14 @@ void MapMatchingFilter::record() {
     h.y[i] = static_cast<float>(particles_[i].y_m);
   }
   hist_.push_back(std::move(h));
-  if (hist_.size() >= 128 && hist_.size() % 64 == 0) prune();
+  if (hist_.size() >= next_prune_) {
+    // Tried again 64 steps after a prune that settled something, else when the history has doubled:
+    // a stretch without resampling (no lineage meets another) costs a whole trace back each time.
+    next_prune_ = prune() ? hist_.size() + 64 : 2 * hist_.size();
+  }
 }
 
-void MapMatchingFilter::prune() {
+bool MapMatchingFilter::prune() {
   // Trace the live slots' lineages back; once they meet in one slot, every step before is settled.
   const std::size_t n = particles_.size();
   std::vector<std::uint32_t> set, next;
@@ -270,7 +274,7 @@ void MapMatchingFilter::prune() {
     set.swap(next);
     --k;
   }
-  if (set.size() != 1 || k < 2) return;
+  if (set.size() != 1 || k < 2) return false;
   // Records [0, k − 1) are settled by the single slot set[0] of record k − 1 (the last one kept).
   std::vector<double> x(k - 1), y(k - 1);
   std::uint32_t s = hist_[k - 1].parent[set[0]];
@@ -286,6 +290,7 @@ void MapMatchingFilter::prune() {
     hist_.pop_front();
   }
   if (spare_.size() > 8) spare_.resize(8);
+  return true;
 }
 
 void MapMatchingFilter::smoothed_track(std::vector<double>& x_m, std::vector<double>& y_m) const {

@@ -32,8 +32,9 @@ struct MapMatchingOptions {
   double start_sd_m = 0.5;             ///< spread of the start: the first truth mark's own uncertainty
   double heading_jitter_sd_deg = 3.0;  ///< per-step heading noise (not carried over); the pipeline sets
                                        ///< RKHD's estimate of the walk's gait jitter here
-  double heading_offset_sd_deg = 10.0; ///< prior sd of a particle's heading offset: the error of a compass that
-                                       ///< nothing corrected yet (RKHD's compass_sd_unsupported_deg)
+  double heading_offset_sd_deg = 5.0;  ///< prior sd of a particle's heading offset: what is left of the heading
+                                       ///< source's error after its own compass correction (RKHD's; 10° is an
+                                       ///< uncorrected compass's, and lets wrong turns survive)
   double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
   double length_scale_sd = 0.1;        ///< prior sd of the step-length scale: Weinberg's K between walkers
                                        ///< (±15–20 % as a ±2 sd range; wider lets slow particles take over)
@@ -120,7 +121,7 @@ class MapMatchingFilter {
   void estimate(MapMatchingStepInfo& info);
   void resample();
   void record();
-  void prune();
+  bool prune();  ///< settles the steps before the live lineages' last common ancestor; false when none
 
   struct History {  ///< one step: every slot's position after it and its parent slot in the step before
     std::vector<float> x, y;
@@ -148,6 +149,7 @@ class MapMatchingFilter {
   double min_scale_ = 0.3, max_scale_ = 2.0;
   int all_died_run_ = 0;  ///< recoveries with fewer than 10 steps between them
   int quiet_steps_ = 0;   ///< steps since the last recovery
+  std::size_t next_prune_ = 128;  ///< history length at which prune() is tried next
 };
 
 /// The whole walk. A plan without walls gives an empty result and a warning (never throws for that);
