@@ -1,7 +1,10 @@
 // Measures MPF against the other methods on the benchmark's MS ILC traces (bench/walks.csv rows of
 // dataset msilc2020), building each floor's plan from the GeoJSON and floor_info.json beside the
 // trace. Not a Google Benchmark: a measuring program, run by scripts/measure-mpf.
-//   headway_measure_mpf_msilc WALKS_CSV [--step-k K] [--particles N] [--seed S]
+//   headway_measure_mpf_msilc WALKS_CSV [--step-k K] [--particles N] [--seed S] [--OPTION VALUE]…
+// with OPTION one of MapMatchingOptions' (smoother, smoother-mean, start-sd, offset-sd, drift-sd,
+// scale-sd, scale-limit, scale-drift, length-jitter, recovery-spread, recovery-patience,
+// recovery-offset-sd); the cross-validation of docs/mpf.md runs it over small grids of these.
 // Prints one line per trace (mean position error per method, m) and the summary.
 #include <algorithm>
 #include <cmath>

@@ -9,9 +9,15 @@
 // the particles, the live ones are resampled systematically. The step's estimate is the weighted
 // mean of the live particles, or, when they form separate clusters (occupied cells of a grid,
 // connected through their 8 neighbours), the weighted mean of the heaviest cluster.
-// When every particle dies, the step is tried again from the previous step's survivors with the
-// noise widened (×2, ×4, ×8); when that fails too, the survivors move ignoring the walls (the plan
-// lacks a door, or the walk left it) and the result says so.
+// When every particle dies, the cloud is drawn again around the previous step's survivors (a spread
+// that doubles at each of three attempts, never across a wall) and the step tried with the noise
+// widened (×2, ×4, ×8); after a few such recoveries in a run, or with recovery_spread_m 0, only the
+// widening; when that fails too, the survivors move ignoring the walls (the plan lacks a door, or
+// the walk left it) and the result says so.
+// Offline (options.smoother, the default), the result's track is the lineage of the final particle
+// nearest the estimate: each step's positions and parent slots are kept, so the walk is explained by
+// one hypothesis whose every step passed the wall test. The forward estimate is kept beside it.
+// Figures and what was tried: docs/mpf.md.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -55,7 +61,7 @@ struct MapMatchingOptions {
   /// position spread of this × 2^(k−1) at attempt k (never across a wall) and the offsets spread by
   /// recovery_offset_sd_deg × 2^(k−1), before the step is tried with the noise widened ×2^k. 0: only widen.
   double recovery_spread_m = 1.0;
-  double recovery_offset_sd_deg = 0.0;
+  double recovery_offset_sd_deg = 0.0;  ///< 0: the offsets are kept (spreading them let a cloud slide along a wall)
   int recovery_patience = 3;           ///< recoveries in a run (< 10 steps apart) re-seeded before a wall is taken
                                        ///< for a missing door (then only widening, then ignoring the walls)
 };
@@ -74,7 +80,7 @@ struct MapMatchingStepInfo {
   std::uint32_t alive_after = 0;   ///< live after the step, before resampling
   double ess = 0.0;                ///< effective sample size after the step, before resampling
   bool resampled = false;
-  int recovery = 0;                ///< 0: no; 1–3: every particle died, this widening (×2^k) saved it;
+  int recovery = 0;                ///< 0: no; 1–3: every particle died, attempt k (re-seeding, widening ×2^k) saved it;
                                    ///< 4: every attempt died, the survivors moved ignoring the walls
   std::uint32_t clusters = 1;      ///< separate clusters of the live particles
   double spread_m = 0.0;           ///< weighted sd of the live particles' distance to the estimate
