@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
     AnalysisOptions o = base;
     o.plan = msilc_floor_plan(trace.parent_path());
     o.directions_deg = numbers(f[3]);
+    o.mpf.enabled = false;  // measured here with this program's own options
     Recording rec = read_recording(trace.string());
     // The reader moves the truth's origin to its first point: the plan moves with it.
     const auto origin = numbers(std::string(rec.metadata.at("truth_origin_in_map_m")).replace(
@@ -138,7 +139,9 @@ int main(int argc, char** argv) {
     Track t{r.x_m, r.y_m};
     const double mpf_mean = error_stats(position_errors_m(timed_track(a.pdr(), t), a.recording().truth)).mean;
     std::vector<double> e;
-    for (Method meth : kMethods) e.push_back(a.result(meth).position_error_m->mean);
+    for (Method meth : kMethods) {
+      if (meth != Method::mpf) e.push_back(a.result(meth).position_error_m->mean);
+    }
     e.push_back(mpf_mean);
     std::size_t died = 0, before = 0, resampled = 0;
     for (const auto& s : r.steps) died += s.died, before += s.alive_before, resampled += s.resampled;

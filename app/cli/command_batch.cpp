@@ -146,6 +146,7 @@ int command_batch(const std::vector<std::string>& args) {
   for (std::size_t k = 0; k < kMethodCount; ++k) md += " --- | --- |";
   md += "\n";
   std::array<double, kMethodCount> sum_mean{}, sum_rmse{};
+  std::array<std::size_t, kMethodCount> with_method{};  // MPF is scored only where the plan has walls
   std::size_t with_metrics = 0, failed = 0;
   for (const Job& j : jobs) {
     std::string err = j.error;
@@ -160,7 +161,7 @@ int command_batch(const std::vector<std::string>& args) {
     if (!j.ok) {
       ++failed;
       md += "| " + j.name + " | failed |";
-      for (int k = 0; k < 9; ++k) md += " |";
+      for (std::size_t k = 0; k < 2 * kMethodCount + 1; ++k) md += " |";
       md += "\n";
       continue;
     }
@@ -170,21 +171,34 @@ int command_batch(const std::vector<std::string>& args) {
     if (j.errors[0]) {
       ++with_metrics;
       for (std::size_t k = 0; k < kMethodCount; ++k) {
+        if (!j.errors[k]) continue;
+        ++with_method[k];
         sum_mean[k] += j.errors[k]->mean;
         sum_rmse[k] += j.errors[k]->rmse;
       }
     }
   }
   if (with_metrics > 0) {
-    const auto n = static_cast<double>(with_metrics);
     md += "| **mean of " + std::to_string(with_metrics) + "** | | |";
     csv += "mean,,,";
     for (std::size_t k = 0; k < kMethodCount; ++k) {
+      if (with_method[k] == 0) {
+        md += " | |";
+        csv += ",,,,,";
+        continue;
+      }
+      const auto n = static_cast<double>(with_method[k]);
       md += " " + format_fixed(sum_mean[k] / n, 2) + " | " + format_fixed(sum_rmse[k] / n, 2) + " |";
       csv += ',' + format_fixed(sum_mean[k] / n, 3) + ",,," + format_fixed(sum_rmse[k] / n, 3) + ',';
     }
     md += "\n";
     csv += ",\n";
+    for (std::size_t k = 0; k < kMethodCount; ++k) {
+      if (with_method[k] > 0 && with_method[k] < with_metrics) {
+        md += "\n" + std::string(to_string(kMethods[k])) + ": the mean of the " + std::to_string(with_method[k]) +
+              " recordings it ran on (a plan with walls)\n";
+      }
+    }
   }
   write_file_atomically(*out + "/batch.csv", csv);
   write_file_atomically(*out + "/batch.md", md);

@@ -90,14 +90,9 @@ std::vector<Method> parse_methods(const std::string& list) {
   while (start <= list.size()) {
     const auto comma = list.find(',', start);
     const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    bool found = false;
-    for (Method m : kMethods) {
-      if (name == to_string(m)) {
-        if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
-        found = true;
-      }
-    }
-    if (!found) throw UsageError("unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd)");
+    const std::optional<Method> m = parse_method(name);
+    if (!m) throw UsageError("unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd, mpf)");
+    if (std::find(out.begin(), out.end(), *m) == out.end()) out.push_back(*m);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -264,8 +259,11 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   std::size_t failed = 0;
   for (std::size_t w = 0; w < walks.size(); ++w) {
     if (!result.scores[0][w].plan_source.empty()) {
-      std::cerr << walks[w].recording << ": warning: no plan or directions in the row: using "
-                << result.scores[0][w].plan_source << " (--no-auto-plan turns this off)\n";
+      const std::string& source = result.scores[0][w].plan_source;
+      std::cerr << walks[w].recording << ": warning: "
+                << (source.rfind("the walls of ", 0) == 0 ? "the row gives directions but no plan: MPF takes "
+                                                          : "no plan or directions in the row: using ")
+                << source << " (--no-auto-plan turns this off)\n";
     }
     if (result.scores[0][w].ok) continue;
     ++failed;

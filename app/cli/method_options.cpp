@@ -105,6 +105,48 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
             {"association_passes", o.association_passes}}}};
 }
 
+std::string mpf_header() { return "mpf_deg,x_mpf_m,y_mpf_m,mpf_alive,mpf_ess,mpf_resampled,mpf_recovery"; }
+
+std::string mpf_cells(const Analysis& a, std::size_t i) {
+  const MapMatchingStepInfo& s = a.map_matching->steps[i];
+  return format_azimuth(a.mpf.heading_deg[i], 4) + ',' + format_fixed(a.mpf.track.x_m[i], 4) + ',' +
+         format_fixed(a.mpf.track.y_m[i], 4) + ',' + std::to_string(s.alive_after) + ',' + format_fixed(s.ess, 1) + ',' +
+         (s.resampled ? "1" : "0") + ',' + std::to_string(s.recovery);
+}
+
+nlohmann::json describe_mpf(const Analysis& a) {
+  const MpfOptions& o = a.mpf_options;
+  const MapMatchingOptions& f = o.filter;
+  nlohmann::json j;
+  j["ran"] = a.has(Method::mpf);
+  if (!a.has(Method::mpf)) {
+    j["why_not"] = !o.enabled ? "turned off (--mpf off)" : "no plan with walls (outlines, e.g. a GeoJSON floor): MPF needs them";
+  }
+  j["options"] = {{"heading_source", to_string(o.heading_source)}, {"particles", f.particle_count}, {"seed", f.seed},
+                  {"jitter_from_data", o.jitter_from_data}, {"start_sd_m", f.start_sd_m},
+                  {"heading_jitter_sd_deg", f.heading_jitter_sd_deg}, {"heading_offset_sd_deg", f.heading_offset_sd_deg},
+                  {"heading_drift_sd_deg", f.heading_drift_sd_deg}, {"length_scale_sd", f.length_scale_sd},
+                  {"length_scale_drift", f.length_scale_drift}, {"length_jitter", f.length_jitter},
+                  {"resample_below", f.resample_below}, {"cluster_cell_m", f.cluster_cell_m}};
+  if (!a.map_matching) return j;
+  const MapMatchingResult& r = *a.map_matching;
+  std::size_t died = 0, entering = 0, resampled = 0, split = 0;
+  for (const MapMatchingStepInfo& s : r.steps) {
+    died += s.died;
+    entering += s.alive_before;
+    resampled += s.resampled;
+    split += s.clusters > 1;
+  }
+  j["walls"] = a.walls ? a.walls->size() : 0;
+  if (o.jitter_from_data && a.robust) j["heading_jitter_sd_deg_used"] = a.robust->jitter_sd_deg;
+  j["killed_share"] = entering ? static_cast<double>(died) / static_cast<double>(entering) : 0.0;
+  j["resampled_steps"] = resampled;
+  j["split_steps"] = split;
+  j["recovered_steps"] = r.recovered_steps;
+  j["walls_ignored_steps"] = r.walls_ignored_steps;
+  return j;
+}
+
 namespace {
 // The Kalman traces' numbers: ten significant digits, as the covariances span many decades.
 std::string num(double v) {
@@ -152,6 +194,10 @@ nlohmann::json stats_json(const ErrorStats& s) {
 nlohmann::json describe_methods(const Analysis& a) {
   nlohmann::json out;
   for (Method method : kMethods) {
+    if (!a.has(method)) {  // MPF without walls: no figures rather than empty ones
+      out[to_string(method)] = nullptr;
+      continue;
+    }
     const MethodResult& r = a.result(method);
     nlohmann::json m;
     // Truth but none of it after the start: a count of 0 and a note; no truth at all: null.

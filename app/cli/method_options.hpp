@@ -39,6 +39,13 @@ std::string rkhd_header(bool with_positions);
 std::string rkhd_cells(const RobustHeadingResult& r, const Track* positions, std::size_t i);
 nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOptions& o);
 
+/// MPF's columns, after RKHD's: "mpf_deg,x_mpf_m,y_mpf_m,mpf_alive,mpf_ess,mpf_resampled,mpf_recovery"
+/// (written only where MPF ran).
+std::string mpf_header();
+std::string mpf_cells(const Analysis& a, std::size_t i);
+/// summary.json's "mpf": whether it ran (and why not), its options, and what the filter did.
+nlohmann::json describe_mpf(const Analysis& a);
+
 /// kf_trace.csv: one row per Kalman update.
 std::string kf_trace_csv(const HeadingMethodsResult& r);
 /// rkhd_trace.csv: RKHD's single filter at every step, its state [h, A…E] and the diagonal of P.

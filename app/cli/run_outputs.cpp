@@ -16,6 +16,7 @@ std::string steps_csv(const Analysis& a) {
   const MethodTracks tracks{&a.ohd.track, &a.ghd.track, &a.lhd.track, &a.khd.track};
   std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m";
   if (a.methods) out += ',' + method_heading_header() + ',' + method_position_header() + ',' + rkhd_header(true);
+  if (a.has(Method::mpf)) out += ',' + mpf_header();
   out += '\n';
   out.reserve(pdr.steps.size() * (a.methods ? 280 : 64));
   for (std::size_t i = 0; i < pdr.steps.size(); ++i) {
@@ -27,6 +28,7 @@ std::string steps_csv(const Analysis& a) {
       out += ',' + method_heading_cells(*a.methods, i) + ',' + method_position_cells(tracks, i) + ',' +
              rkhd_cells(*a.robust, &a.rkhd.track, i);
     }
+    if (a.has(Method::mpf)) out += ',' + mpf_cells(a, i);
     out += '\n';
   }
   return out;
@@ -46,11 +48,13 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
     if (!out.plan_source.empty()) summary["plan"]["found_beside_the_recording"] = out.plan_source;
   }
   nlohmann::json warnings = describe_warnings(a.recording(), a.pdr());
+  for (const Diagnostic& d : a.warnings) warnings.push_back(d.to_string());
   if (a.methods) {
     summary["options"] = describe_options(options.methods, a.directions_deg);
     summary["methods"] = describe_methods(a);
     summary["segments"] = describe_segments(*a.methods);
     summary["rkhd"] = describe_rkhd(*a.robust, options.robust);
+    summary["mpf"] = describe_mpf(a);
   } else {
     warnings.push_back("no corridor directions (--directions or --plan): the heading methods did not run");
   }
@@ -65,6 +69,7 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
   if (out.tum) {
     if (a.methods) {
       for (Method m : kMethods) {
+        if (!a.has(m)) continue;
         write_file_atomically(dir + "/trajectory_" + to_string(m) + ".tum", tum_trajectory(a, a.result(m)));
       }
     } else {
@@ -85,7 +90,9 @@ std::string run_outcome_line(const Analysis& a, const nlohmann::json& summary) {
     const auto& first = a.result(kMethods[0]).position_error_m;
     if (!first || first->count == 0) return line + "; no truth point after the start: no position error";
     line += "; mean position error";
-    for (Method m : kMethods) line += std::string(" ") + to_string(m) + ' ' + format_fixed(a.result(m).position_error_m->mean, 2);
+    for (Method m : kMethods) {
+      if (a.has(m) && a.result(m).position_error_m) line += std::string(" ") + to_string(m) + ' ' + format_fixed(a.result(m).position_error_m->mean, 2);
+    }
     line += " m";
   }
   return line;

@@ -1,5 +1,9 @@
 #include "run_request.hpp"
 
+#include <cmath>
+#include <cstdint>
+
+#include "headway/io/file_output.hpp"
 #include "headway/plan/plan.hpp"
 #include "headway/plan/plan_beside.hpp"
 #include "headway/metrics/walker_calibration.hpp"
@@ -11,7 +15,8 @@ std::set<std::string> run_value_options() {
   std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k",
                              "start",  "start-time",     "plan",        "trajectory-format", "profile",
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
-                             "rkhd-pause-sd", "rkhd-nis-gate"};
+                             "rkhd-pause-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
+                             "mpf-heading-offset-sd", "mpf-heading-drift-sd", "mpf-length-scale-sd"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   return s;
 }
@@ -39,7 +44,46 @@ const char* const kRunOptionsHelp =
     "  --rkhd-gate DEG       RKHD: largest |corridor - heading| for a corridor to be taken (default 25)\n"
     "  --rkhd-corridor-sd DEG  RKHD: walkers' deviation from a corridor's axis (default 2)\n"
     "  --rkhd-nis-gate X     RKHD: largest normalised innovation squared of a measurement (default 9)\n"
-    "  --rkhd-pause-sd DEG   filter: heading sd added per square-root second of a pause (default 2)\n";
+    "  --rkhd-pause-sd DEG   filter: heading sd added per square-root second of a pause (default 2)\n"
+    "  --mpf on|off          MPF, the map-matched particle filter, where the plan has walls (default on)\n"
+    "  --mpf-particles N     MPF: number of particles (default 1000)\n"
+    "  --mpf-seed S          MPF: seed of its random numbers; the same seed gives the same output (default 1)\n"
+    "  --mpf-heading M       MPF: the method whose heading the particles walk: ohd|ghd|lhd|khd|rkhd (default rkhd)\n"
+    "  --mpf-heading-offset-sd DEG  MPF: prior sd of a particle's heading offset (default 10)\n"
+    "  --mpf-heading-drift-sd DEG   MPF: random walk of the offset per step (default 0.5)\n"
+    "  --mpf-length-scale-sd S      MPF: prior sd of a particle's step-length scale (default 0.2)\n";
+
+namespace {
+void mpf_options(const Arguments& a, MpfOptions& m) {
+  if (auto g = a.get("mpf")) {
+    if (*g != "on" && *g != "off") throw UsageError("--mpf must be on or off, not '" + *g + "'");
+    m.enabled = *g == "on";
+  }
+  const auto whole = [&](const char* name, double lo, double hi) -> std::optional<double> {
+    auto v = a.number(name);
+    if (v && (*v < lo || *v > hi || *v != std::floor(*v))) {
+      throw UsageError(std::string("--") + name + " must be a whole number from " + format_fixed(lo, 0) + " to " + format_fixed(hi, 0));
+    }
+    return v;
+  };
+  if (auto v = whole("mpf-particles", 1, 1e6)) m.filter.particle_count = static_cast<std::size_t>(*v);
+  if (auto v = whole("mpf-seed", 0, 9007199254740992.0)) m.filter.seed = static_cast<std::uint64_t>(*v);
+  if (auto h = a.get("mpf-heading")) {
+    const std::optional<Method> src = parse_method(*h);
+    if (!src || *src == Method::mpf) throw UsageError("--mpf-heading must be ohd, ghd, lhd, khd or rkhd, not '" + *h + "'");
+    m.heading_source = *src;
+  }
+  const auto non_negative = [&](const char* name, double& field) {
+    if (auto v = a.number(name)) {
+      if (!(*v >= 0)) throw UsageError(std::string("--") + name + " must be zero or positive");
+      field = *v;
+    }
+  };
+  non_negative("mpf-heading-offset-sd", m.filter.heading_offset_sd_deg);
+  non_negative("mpf-heading-drift-sd", m.filter.heading_drift_sd_deg);
+  non_negative("mpf-length-scale-sd", m.filter.length_scale_sd);
+}
+}  // namespace
 
 RunRequest run_request(const Arguments& a) {
   RunRequest r;
@@ -103,6 +147,7 @@ RunRequest run_request(const Arguments& a) {
     if (!(*v >= 0)) throw UsageError("--rkhd-pause-sd must be zero or positive");
     rk.pause_sd_deg = *v;
   }
+  mpf_options(a, r.options.mpf);
   r.auto_plan = !a.has("no-auto-plan");
   if (auto t = a.get("trajectory-format")) {
     if (*t != "tum") throw UsageError("--trajectory-format must be tum, not '" + *t + "'");
@@ -114,15 +159,20 @@ RunRequest run_request(const Arguments& a) {
 std::vector<std::string> take_plan_beside(const RunRequest& req, const std::string& recording_path, const Recording& rec,
                                           AnalysisOptions& options, std::string& plan_path, std::string& plan_source) {
   std::vector<std::string> lines;
-  if (!req.auto_plan || names_corridors(options)) return lines;
+  const bool walls_only = names_corridors(options);  // directions named: the plan's walls may still serve MPF
+  if (!req.auto_plan || (walls_only && !(options.directions_deg && !options.plan && options.mpf.enabled))) return lines;
   const PlanBeside found = find_plan_beside(recording_path, rec);
-  for (const Diagnostic& d : found.warnings) lines.push_back(d.to_string());
-  if (!found.plan) return lines;
+  if (!walls_only) {
+    for (const Diagnostic& d : found.warnings) lines.push_back(d.to_string());
+  }
+  if (!found.plan || (walls_only && !takes_walls_beside(options, *found.plan))) return lines;
   options.plan = found.plan;
   plan_path = found.files.empty() ? std::string() : found.files.front();
-  plan_source = found.source;
-  lines.push_back(recording_path + ": warning: no --plan or --directions: using " + found.source +
-                  " (--no-auto-plan turns this off)");
+  plan_source = walls_only ? "the walls of " + found.source : found.source;
+  lines.push_back(recording_path + ": warning: " +
+                  (walls_only ? "--directions without --plan: MPF takes the walls of " + found.source +
+                                    " (the directions given stay; --no-auto-plan turns this off)"
+                              : "no --plan or --directions: using " + found.source + " (--no-auto-plan turns this off)"));
   return lines;
 }
 

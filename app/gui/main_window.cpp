@@ -117,7 +117,9 @@ void MainWindow::refresh_views(bool new_analysis) {
     p->replot(QCustomPlot::rpQueuedReplot);
   }
   metrics_->show_analysis(*a);
-  for (std::size_t k = 0; k < kMethodCount; ++k) metrics_->setColumnHidden(static_cast<int>(k), !ctx.visible[k]);
+  for (std::size_t k = 0; k < kMethodCount; ++k) {
+    metrics_->setColumnHidden(static_cast<int>(k), !ctx.visible[k] || (kMethods[k] == Method::mpf && !a->has(Method::mpf)));
+  }
   QString line = tr("%1 steps, %2 straight segments").arg(a->pdr().steps.size()).arg(a->methods ? a->methods->segments.size() : 0);
   if (a->methods && a->khd.position_error_m) {
     line += tr("; mean position error OHD %1 m, GHD %2 m, LHD %3 m, KHD %4 m, RKHD %5 m (%6)")
@@ -127,6 +129,7 @@ void MainWindow::refresh_views(bool new_analysis) {
                 .arg(a->khd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->rkhd.position_error_m->mean, 0, 'f', 2)
                 .arg(a->robust->updates > 0 ? tr("NIS %1").arg(a->robust->nis_mean, 0, 'f', 2) : tr("no RKHD updates"));
+    if (a->has(Method::mpf) && a->mpf.position_error_m) line += tr(", MPF %1 m").arg(a->mpf.position_error_m->mean, 0, 'f', 2);
   } else if (!a->methods && session_.plan_status().isEmpty()) {
     line += tr("; no corridor directions yet: draw corridors or type directions");
   }

@@ -50,11 +50,30 @@ TEST(CliAutoPlan, RunTakesTheMsFloorBesideABenchTrace) {
   EXPECT_FALSE(s2.contains("methods"));
   EXPECT_FALSE(s2.contains("plan"));
 
-  TempDir given;  // --directions wins, silently
+  TempDir given;  // --directions win; the floor's walls still serve MPF, and the line says so
   const auto r3 = run_cli("run " + trace + " --directions 0,90,180,270 --out " + given.str());
   ASSERT_EQ(r3.status, 0) << r3.output;
-  EXPECT_EQ(r3.output.find("MS ILC floor files"), std::string::npos);
-  expect_axes(nlohmann::json::parse(read_file(given.file("summary.json"))), 0.0);
+  EXPECT_NE(r3.output.find("--directions without --plan: MPF takes the walls of the MS ILC floor files"), std::string::npos)
+      << r3.output;
+  const auto s3 = nlohmann::json::parse(read_file(given.file("summary.json")));
+  expect_axes(s3, 0.0);
+  EXPECT_TRUE(s3["mpf"]["ran"].get<bool>());
+  EXPECT_TRUE(s3["methods"]["mpf"]["position_error_m"].is_object());
+  // The other methods are those of the directions alone: the floor's frame is the trace's own.
+  TempDir bare;
+  const auto r4 = run_cli("run " + trace + " --directions 0,90,180,270 --no-auto-plan --out " + bare.str());
+  ASSERT_EQ(r4.status, 0) << r4.output;
+  const auto s4 = nlohmann::json::parse(read_file(bare.file("summary.json")));
+  for (const char* m : {"ohd", "ghd", "lhd", "khd", "rkhd"}) {
+    EXPECT_EQ(s3["methods"][m]["position_error_m"]["mean"], s4["methods"][m]["position_error_m"]["mean"]) << m;
+  }
+  EXPECT_TRUE(s4["methods"]["mpf"].is_null());
+  EXPECT_FALSE(s4["mpf"]["ran"].get<bool>());
+
+  TempDir no_mpf;  // --mpf off: nothing is looked for, nothing said
+  const auto r5 = run_cli("run " + trace + " --directions 0,90,180,270 --mpf off --out " + no_mpf.str());
+  ASSERT_EQ(r5.status, 0) << r5.output;
+  EXPECT_EQ(r5.output.find("MS ILC floor files"), std::string::npos) << r5.output;
 }
 
 TEST(CliAutoPlan, ExportDrawsTheFloorFromTheDatasetsOwnLayout) {

@@ -86,6 +86,10 @@ TEST(StepExplanation, CorrectionAndPositionsAreTheMethodsOwn) {
     const StepExplanation e = explain_step(a, i);
     for (Method m : kMethods) {
       const auto& at = e.methods[static_cast<std::size_t>(m)];
+      if (!a.has(m)) {  // MPF: the simulated plan has no walls
+        EXPECT_FALSE(at) << to_string(m);
+        continue;
+      }
       ASSERT_TRUE(at);
       EXPECT_DOUBLE_EQ(at->x_m, a.result(m).track.x_m[i]);
       EXPECT_DOUBLE_EQ(at->heading_deg, a.result(m).heading_deg[i]);

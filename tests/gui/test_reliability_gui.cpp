@@ -3,13 +3,16 @@
 // and keeps the unsaved state; a malformed project, plan or GeoJSON leaves the window as it was.
 #include <QAbstractButton>
 #include <QFileDialog>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <csignal>
+#include <memory>
 #include <sys/resource.h>
 
 #include "headway/pipeline/project.hpp"
@@ -53,18 +56,32 @@ void open_and_wait(MainWindow& w, const QString& path) {
 void answer_next_dialog(QMessageBox::StandardButton button, const QString& file = {}) {
   auto* timer = new QTimer;
   timer->setInterval(50);
-  QObject::connect(timer, &QTimer::timeout, [timer, button, file] {
+  // A dialog is answered again at every tick until it has closed (a file dialog may not take the
+  // file at the first try).
+  struct Answered {
+    bool seen = false;
+    QPointer<QWidget> dialog;
+  };
+  auto answered = std::make_shared<Answered>();
+  QObject::connect(timer, &QTimer::timeout, [timer, button, file, answered] {
     QWidget* modal = QApplication::activeModalWidget();
-    if (auto* box = qobject_cast<QMessageBox*>(modal)) {
-      box->button(button)->click();
-    } else if (auto* dialog = qobject_cast<QFileDialog*>(modal)) {
-      dialog->selectFile(file);
-      QMetaObject::invokeMethod(dialog, "accept");
-    } else {
+    if (answered->seen && (!answered->dialog || modal != answered->dialog.data())) {
+      timer->stop();
+      timer->deleteLater();
       return;
     }
-    timer->stop();
-    timer->deleteLater();
+    if (auto* box = qobject_cast<QMessageBox*>(modal)) {
+      *answered = {true, box};
+      box->button(button)->click();
+    } else if (auto* dialog = qobject_cast<QFileDialog*>(modal)) {
+      *answered = {true, dialog};
+      // Its folder, then the name typed into its line edit: selectFile leaves the edit as it is
+      // while the edit has the focus (Qt 6.4), and then nothing is selected.
+      dialog->setDirectory(QFileInfo(file).absolutePath());
+      dialog->selectFile(QFileInfo(file).fileName());
+      if (auto* edit = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"))) edit->setText(QFileInfo(file).fileName());
+      QMetaObject::invokeMethod(dialog, "accept");
+    }
   });
   timer->start();
 }

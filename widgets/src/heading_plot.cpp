@@ -60,7 +60,7 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   rg->setName(QStringLiteral("raw ξ (= OHD)"));
   if (a.methods) {
     for (Method m : kMethods) {
-      if (m == Method::ohd || !ctx.visible_method(m)) continue;
+      if (m == Method::ohd || !a.has(m) || !ctx.visible_method(m)) continue;
       QCPGraph* g = addGraph();
       set_banded_data(g, x, unwrap_near(qvec(a.result(m).heading_deg), raw, raw_u));
       g->setPen(line_pen(method_color(m), 1.3, x.size()));

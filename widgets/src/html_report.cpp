@@ -28,13 +28,14 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
        QString::fromLatin1(to_string(a.pdr().heading_source)) + QStringLiteral(".</p>\n");
 
   if (a.methods) {
+    const std::vector<Method> shown = a.methods_run();
     h += QStringLiteral("<h2>Position error at the reference points (m)</h2>\n<table><tr><th></th>");
-    for (Method m : kMethods) h += QStringLiteral("<th style=\"color:") + method_color(m).name() + "\">" + esc(method_label(m)) + "</th>";
+    for (Method m : shown) h += QStringLiteral("<th style=\"color:") + method_color(m).name() + "\">" + esc(method_label(m)) + "</th>";
     h += QStringLiteral("</tr>\n");
     const char* rows[] = {"min", "mean", "max", "std", "rmse", "p75"};
     for (const char* row : rows) {
       h += QStringLiteral("<tr><td>") + QString::fromLatin1(row) + "</td>";
-      for (Method m : kMethods) {
+      for (Method m : shown) {
         const auto& e = a.result(m).position_error_m;
         double v = 0.0;
         if (e) {
@@ -46,18 +47,21 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
       h += QStringLiteral("</tr>\n");
     }
     h += QStringLiteral("<tr><td>heading vs truth (°)</td>");
-    for (Method m : kMethods) {
+    for (Method m : shown) {
       const auto& e = a.result(m).heading_error_vs_truth_deg;
       h += QStringLiteral("<td>") + (e ? num(e->mean) : QStringLiteral("–")) + "</td>";
     }
     h += QStringLiteral("</tr>\n");
     h += QStringLiteral("</table>\n<h2>Heading error per corridor direction (°, |error| over the fitted segments)</h2>\n");
     h += QStringLiteral("<table><tr><th>direction</th><th>steps</th>");
-    for (Method m : kMethods) h += QStringLiteral("<th>mean ") + QString::fromLatin1(to_string(m)).toUpper() + "</th><th>max</th>";
+    for (Method m : shown) h += QStringLiteral("<th>mean ") + QString::fromLatin1(to_string(m)).toUpper() + "</th><th>max</th>";
     h += QStringLiteral("</tr>\n");
-    std::map<double, std::array<std::vector<double>, kMethodCount>> per_dir;
-    for (Method m : kMethods) {
-      for (auto& [d, errors] : heading_errors_by_direction(a, m)) per_dir[d][static_cast<std::size_t>(m)] = std::move(errors);
+    std::map<double, std::vector<std::vector<double>>> per_dir;  // per direction, per method shown
+    for (std::size_t k = 0; k < shown.size(); ++k) {
+      for (auto& [d, errors] : heading_errors_by_direction(a, shown[k])) {
+        per_dir[d].resize(shown.size());
+        per_dir[d][k] = std::move(errors);
+      }
     }
     for (const auto& [d, errs] : per_dir) {
       h += QStringLiteral("<tr><td>") + num(d, 1) + "°</td><td>" + QString::number(errs[0].size()) + "</td>";

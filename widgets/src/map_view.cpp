@@ -46,7 +46,7 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   };
   if (a.methods) {
     for (Method m : kMethods) {
-      if (ctx.visible_method(m)) add_walker(a.result(m).track, method_label(m), method_color(m));
+      if (a.has(m) && ctx.visible_method(m)) add_walker(a.result(m).track, method_label(m), method_color(m));
     }
   } else {
     add_walker(a.raw_track, QStringLiteral("raw heading"), method_color(Method::ohd));

@@ -9,6 +9,7 @@ QColor method_color(Method m) {
     case Method::lhd: return {44, 160, 44};
     case Method::khd: return {227, 89, 173};
     case Method::rkhd: return {255, 127, 14};
+    case Method::mpf: return {148, 103, 189};
   }
   return Qt::black;
 }
@@ -20,6 +21,7 @@ QString method_label(Method m) {
     case Method::lhd: return QStringLiteral("LHD (least squares)");
     case Method::khd: return QStringLiteral("KHD (Kalman filter)");
     case Method::rkhd: return QStringLiteral("RKHD (robust, Headway's)");
+    case Method::mpf: return QStringLiteral("MPF (map-matched, Headway's)");
   }
   return {};
 }

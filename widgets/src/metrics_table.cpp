@@ -25,6 +25,8 @@ MetricsTable::MetricsTable(QWidget* parent) : QTableWidget(7, static_cast<int>(k
 
 void MetricsTable::show_analysis(const Analysis& a) {
   for (int c = 0; c < static_cast<int>(kMethodCount); ++c) {
+    // MPF's column only where it ran (a plan with walls): elsewhere it would be a column of dashes.
+    setColumnHidden(c, kMethods[c] == Method::mpf && !a.has(Method::mpf));
     const auto& e = a.result(kMethods[c]).position_error_m;
     const double v[6] = {e ? e->min : 0, e ? e->mean : 0, e ? e->max : 0, e ? e->std : 0, e ? e->rmse : 0, e ? e->p75 : 0};
     for (int r = 0; r < 6; ++r) {

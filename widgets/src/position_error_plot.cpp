@@ -15,7 +15,7 @@ void PositionErrorPlot::show_analysis(const Analysis& a, const PlotContext& ctx)
   }
   for (const Step& st : a.pdr().steps) step_times_.push_back(st.t_s - a.pdr().start_time_s);
   for (Method m : kMethods) {
-    if (!ctx.visible_method(m)) continue;
+    if (!a.has(m) || !ctx.visible_method(m)) continue;
     const auto& e = a.result(m).position_errors_m;
     QCPGraph* g = addGraph();
     g->setData(t.mid(0, static_cast<qsizetype>(e.size())), qvec(e), true);

@@ -63,7 +63,7 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   };
   if (a.methods) {
     for (Method m : kMethods) {
-      if (ctx.visible_method(m)) track_curve(a.result(m).track, QPen(method_color(m), 1.8), method_label(m));
+      if (a.has(m) && ctx.visible_method(m)) track_curve(a.result(m).track, QPen(method_color(m), 1.8), method_label(m));
     }
   } else {
     track_curve(a.raw_track, QPen(method_color(Method::ohd), 1.8), QStringLiteral("raw heading"));

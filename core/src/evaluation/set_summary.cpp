@@ -24,8 +24,11 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
     MethodSetFigures f;
     f.method = m;
     std::vector<double> means;
+    std::vector<std::size_t> with_m;  // MPF has no score on walks without walls
     for (std::size_t w : scored) {
       const WalkScore& s = scores[w];
+      if (std::isnan(s.mean_m(m))) continue;
+      with_m.push_back(w);
       means.push_back(s.mean_m(m));
       const auto& e = s.methods[static_cast<std::size_t>(m)].position_errors_m;
       f.pooled_errors_m.insert(f.pooled_errors_m.end(), e.begin(), e.end());
@@ -45,11 +48,12 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
       if (m != baseline) {
         std::vector<double> diff;
         std::vector<std::string> groups;
-        for (std::size_t w : scored) {
+        for (std::size_t w : with_m) {
+          if (std::isnan(scores[w].mean_m(baseline))) continue;
           diff.push_back(scores[w].mean_m(m) - scores[w].mean_m(baseline));
           groups.push_back(walks[w].group);
         }
-        f.minus_baseline_m = bootstrap_group_mean(diff, groups, resamples);
+        if (!diff.empty()) f.minus_baseline_m = bootstrap_group_mean(diff, groups, resamples);
       }
     }
     d.methods.push_back(std::move(f));

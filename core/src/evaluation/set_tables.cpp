@@ -92,6 +92,7 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
     }
     for (Method m : methods) {
       const WalkMethodScore& ms = s.methods[static_cast<std::size_t>(m)];
+      if (s.has_methods && !ms.ran) continue;  // MPF on a walk without walls: no row rather than an empty one
       csv += head + to_string(m) + ',' + std::to_string(s.steps) + ',' + format_fixed(s.distance_m, 2) + ',' +
              std::to_string(s.truth_points) + ',';
       if (ms.position_m) {
@@ -141,6 +142,15 @@ nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method b
   return out;
 }
 
+namespace {
+// The walks scored for a dataset: the most any method has (MPF may have fewer).
+std::size_t most_walks(const DatasetFigures& d) {
+  std::size_t n = 0;
+  for (const MethodSetFigures& f : d.methods) n = std::max(n, f.walks);
+  return n;
+}
+}  // namespace
+
 std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseline, const std::string& title) {
   const std::string b = to_string(baseline);
   std::string md = "## " + title + "\n\n";
@@ -154,12 +164,16 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
     if (d.without_truth) md += ", " + std::to_string(d.without_truth) + " without truth or directions";
     md += ")\n\n| method | mean | median | pooled p75 | best on | worse than OHD/GHD | − " + b + " (95 % CI) |\n";
     md += "| --- | --- | --- | --- | --- | --- | --- |\n";
+    const std::size_t scored = most_walks(d);
     for (const MethodSetFigures& f : d.methods) {
+      const std::string name = to_string(f.method);
       if (f.walks == 0) {
-        md += "| " + std::string(to_string(f.method)) + " | no walk with a position error | | | | | |\n";
+        md += "| " + name + " | no walk with a position error" +
+              (f.method == Method::mpf ? std::string(" (MPF needs a plan with walls)") : std::string()) + " | | | | | |\n";
         continue;
       }
-      md += "| " + std::string(to_string(f.method)) + " | " + format_fixed(f.mean_of_means_m, 2) + " | " +
+      const std::string label = f.walks < scored ? name + " (" + std::to_string(f.walks) + " walks)" : name;
+      md += "| " + label + " | " + format_fixed(f.mean_of_means_m, 2) + " | " +
             format_fixed(f.median_of_means_m, 2) + " | " + format_fixed(f.pooled_p75_m, 2) + " | " +
             std::to_string(f.best_on) + " | " + std::to_string(f.worse_than_ohd_ghd) + " | ";
       if (f.minus_baseline_m) {
@@ -186,14 +200,19 @@ std::string headline_md(const std::vector<DatasetFigures>& figures, Method basel
   md += " --- |\n";
   for (const DatasetFigures& d : figures) {
     md += "| " + d.dataset + " (" + std::to_string(d.walks) + ") |";
+    // A method scored on fewer walks (MPF: only where the plan has walls) shows its count and is not
+    // compared for the bold: its mean is over other walks.
+    const std::size_t scored = most_walks(d);
     double best = 1e300;
     for (const MethodSetFigures& f : d.methods) {
-      if (f.walks) best = std::min(best, f.mean_of_means_m);
+      if (f.walks == scored) best = std::min(best, f.mean_of_means_m);
     }
     std::string ci = "–";
     for (const MethodSetFigures& f : d.methods) {
-      const std::string v = f.walks ? format_fixed(f.mean_of_means_m, 2) : std::string("–");
-      md += " " + (f.walks && format_fixed(f.mean_of_means_m, 2) == format_fixed(best, 2) ? "**" + v + "**" : v) + " |";
+      std::string v = f.walks ? format_fixed(f.mean_of_means_m, 2) : std::string("–");
+      if (f.walks == scored && f.walks && format_fixed(f.mean_of_means_m, 2) == format_fixed(best, 2)) v = "**" + v + "**";
+      if (f.walks && f.walks < scored) v += " (" + std::to_string(f.walks) + ")";
+      md += " " + v + " |";
       if (f.method == highlight && f.minus_baseline_m) {
         ci = signed_num(f.minus_baseline_m->mean, 2) + " (" + signed_num(f.minus_baseline_m->low, 2) + " … " +
              signed_num(f.minus_baseline_m->high, 2) + ")";

@@ -39,6 +39,8 @@ WalkScore score_analysis(const Analysis& a) {
   for (Method m : kMethods) {
     const MethodResult& r = a.result(m);
     WalkMethodScore& out = s.methods[static_cast<std::size_t>(m)];
+    out.ran = a.has(m);
+    if (!out.ran) continue;
     out.position_m = r.position_error_m;
     out.position_errors_m = r.position_errors_m;
     out.heading_vs_truth_deg = r.heading_error_vs_truth_deg;
@@ -62,11 +64,11 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
       if (progress.cancel && progress.cancel->load()) break;
       AnalysisOptions o = options_for_walk(walk, variants[v]);
       std::string plan_source;
-      if (auto_plan && !names_corridors(o)) {
+      if (auto_plan && (!names_corridors(o) || (o.directions_deg && !o.plan && o.mpf.enabled))) {
         if (!beside) beside = find_plan_beside(walk.recording, recording);
-        if (beside->plan) {
+        if (beside->plan && (!names_corridors(o) || takes_walls_beside(o, *beside->plan))) {
+          plan_source = names_corridors(o) ? "the walls of " + beside->source : beside->source;
           o.plan = beside->plan;
-          plan_source = beside->source;
         }
       }
       Analysis a = previous && same_pdr_inputs(previous_options, o) ? reanalyse(*previous, o) : analyse(recording, o);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "headway/plan/plan_import.hpp"
 
@@ -18,8 +20,36 @@ const char* to_string(Method m) {
     case Method::lhd: return "lhd";
     case Method::khd: return "khd";
     case Method::rkhd: return "rkhd";
+    case Method::mpf: return "mpf";
   }
   return "unknown";
+}
+
+std::optional<Method> parse_method(std::string_view name) {
+  for (Method m : kMethods) {
+    if (name == to_string(m)) return m;
+  }
+  return std::nullopt;
+}
+
+void validate(const MpfOptions& o) {
+  if (o.heading_source == Method::mpf) throw std::invalid_argument("MPF's heading source must be another method (ohd, ghd, lhd, khd, rkhd)");
+  const MapMatchingOptions& f = o.filter;
+  if (f.particle_count < 1 || f.particle_count > 1000000) throw std::invalid_argument("MPF's particle count must be between 1 and 1000000");
+  const std::pair<const char*, double> non_negative[] = {
+      {"start spread", f.start_sd_m},          {"heading jitter", f.heading_jitter_sd_deg},
+      {"heading offset sd", f.heading_offset_sd_deg}, {"heading drift", f.heading_drift_sd_deg},
+      {"step-length scale sd", f.length_scale_sd}, {"step-length scale drift", f.length_scale_drift},
+      {"step-length jitter", f.length_jitter}};
+  for (const auto& [what, v] : non_negative) {
+    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("MPF's ") + what + " must be a finite number of at least 0");
+  }
+  if (!(f.cluster_cell_m > 0.0) || !std::isfinite(f.cluster_cell_m)) throw std::invalid_argument("MPF's cluster cell must be a positive number of metres");
+  if (!(f.recovery_spread_m >= 0.0) || !(f.recovery_offset_sd_deg >= 0.0) || !(f.scale_limit_sd >= 0.0) ||
+      f.recovery_patience < 0) {
+    throw std::invalid_argument("MPF's recovery spread, offset spread, scale limit and patience must not be negative");
+  }
+  if (!(f.resample_below >= 0.0 && f.resample_below <= 1.0)) throw std::invalid_argument("MPF's resampling threshold must be between 0 and 1");
 }
 
 const MethodResult& Analysis::result(Method m) const {
@@ -29,15 +59,32 @@ const MethodResult& Analysis::result(Method m) const {
     case Method::lhd: return lhd;
     case Method::khd: return khd;
     case Method::rkhd: return rkhd;
+    case Method::mpf: return mpf;
   }
   return ohd;
 }
 
+Analysis::MpfInputs Analysis::mpf_inputs() const {
+  MpfInputs in;
+  const std::vector<double>& heading = result(mpf_options.heading_source).heading_deg;
+  const auto& steps = pdr().steps;
+  if (mpf_options.heading_source == Method::mpf || heading.size() != steps.size()) return in;
+  in.heading_deg = heading;
+  in.length_m.reserve(steps.size());
+  in.integrated.reserve(steps.size());
+  for (const Step& s : steps) {
+    in.length_m.push_back(s.length_m);
+    in.integrated.push_back(s.integrated);
+  }
+  return in;
+}
+
 namespace {
 
-void fill(MethodResult& out, const std::vector<double>& heading, const Analysis& a) {
+// A method's result from its heading and its track (dead reckoned from the heading unless given).
+void fill(MethodResult& out, const std::vector<double>& heading, const Analysis& a, const Track* track = nullptr) {
   out.heading_deg = heading;
-  out.track = dead_reckon(a.pdr().steps, heading, a.pdr().start_x_m, a.pdr().start_y_m);
+  out.track = track ? *track : dead_reckon(a.pdr().steps, heading, a.pdr().start_x_m, a.pdr().start_y_m);
   if (!out.track.x_m.empty()) {
     out.end_to_start_m = std::hypot(out.track.x_m.back() - a.pdr().start_x_m, out.track.y_m.back() - a.pdr().start_y_m);
   }
@@ -48,6 +95,48 @@ void fill(MethodResult& out, const std::vector<double>& heading, const Analysis&
     if (!heading_errors.empty()) out.heading_error_vs_truth_deg = error_stats(heading_errors);
   }
   out.segment_heading_errors = segment_heading_errors(*a.methods, heading);
+}
+
+// The heading of each step of a track: the bearing of its move, or `fallback`'s where it did not
+// move (a step not integrated). MPF's smoothed track is one particle's lineage, so the bearing of
+// each move is that particle's heading at the step (the filter's own heading is the forward cloud's).
+std::vector<double> track_heading_deg(const Track& t, double x0, double y0, const std::vector<double>& fallback) {
+  std::vector<double> out(t.x_m.size());
+  for (std::size_t i = 0; i < t.x_m.size(); ++i) {
+    const double dx = t.x_m[i] - x0, dy = t.y_m[i] - y0;
+    out[i] = std::hypot(dx, dy) > 1e-3 ? wrap360(rad_to_deg(std::atan2(dx, dy))) : fallback[i];
+    x0 = t.x_m[i];
+    y0 = t.y_m[i];
+  }
+  return out;
+}
+
+// MPF: the steps walked by particles that may not cross the plan's walls, with the heading of the
+// method the options name. Runs where the plan has outlines; a plan without them gives a warning.
+void run_mpf(Analysis& a, const AnalysisOptions& o) {
+  validate(o.mpf);
+  a.mpf_options = o.mpf;
+  if (!o.mpf.enabled || !o.plan) return;
+  auto walls = std::make_shared<const WallIndex>(o.plan->outlines);
+  if (walls->empty()) {
+    a.warnings.push_back({Severity::warning, {}, 0, "the plan has no walls (outlines, e.g. from a GeoJSON floor): MPF did not run"});
+    return;
+  }
+  const Analysis::MpfInputs in = a.mpf_inputs();
+  if (in.heading_deg.empty()) return;
+  MapMatchingOptions m = o.mpf.filter;
+  if (o.mpf.jitter_from_data && a.robust) m.heading_jitter_sd_deg = a.robust->jitter_sd_deg;
+  MapMatchingResult r = run_map_matching(*walls, in.length_m, in.heading_deg, in.integrated, a.pdr().start_x_m,
+                                         a.pdr().start_y_m, m);
+  if (r.x_m.size() != in.length_m.size()) {  // the filter gave nothing (it says why)
+    a.warnings.insert(a.warnings.end(), r.warnings.begin(), r.warnings.end());
+    return;
+  }
+  a.warnings.insert(a.warnings.end(), r.warnings.begin(), r.warnings.end());
+  const Track track{r.x_m, r.y_m};
+  fill(a.mpf, track_heading_deg(track, a.pdr().start_x_m, a.pdr().start_y_m, r.heading_deg), a, &track);
+  a.walls = std::move(walls);
+  a.map_matching = std::move(r);
 }
 
 // The methods stage: everything after the PDR chain.
@@ -76,6 +165,7 @@ void run_methods(Analysis& a, const AnalysisOptions& o) {
   fill(a.khd, a.methods->khd_deg, a);
   a.robust = run_robust_heading(raw, sgyr, a.directions_deg, o.robust, yaw, t);
   fill(a.rkhd, a.robust->heading_deg, a);
+  run_mpf(a, o);
 }
 
 double up_azimuth(const AnalysisOptions& o) { return o.plan ? o.plan->up_azimuth_deg : 0.0; }

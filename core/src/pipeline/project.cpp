@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 
 #include "headway/base/diagnostics.hpp"
@@ -39,6 +40,19 @@ std::string project_to_json(const Project& p) {
                {"model", p.robust.model == RkhdModel::filter ? "filter" : "rules"},
                {"smoother", p.robust.smoother},
                {"pause_sd_deg", p.robust.pause_sd_deg}};
+  const MapMatchingOptions& f = p.mpf.filter;
+  j["mpf"] = {{"enabled", p.mpf.enabled},
+              {"heading_source", to_string(p.mpf.heading_source)},
+              {"jitter_from_data", p.mpf.jitter_from_data},
+              {"particles", f.particle_count},
+              {"seed", f.seed},
+              {"start_sd_m", f.start_sd_m},
+              {"heading_jitter_sd_deg", f.heading_jitter_sd_deg},
+              {"heading_offset_sd_deg", f.heading_offset_sd_deg},
+              {"heading_drift_sd_deg", f.heading_drift_sd_deg},
+              {"length_scale_sd", f.length_scale_sd},
+              {"length_scale_drift", f.length_scale_drift},
+              {"length_jitter", f.length_jitter}};
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
   return j.dump(2) + "\n";
@@ -64,11 +78,9 @@ Lesson lesson_from_json(const json& j, const std::string& path) {
     if (!j["methods_shown"].is_array()) throw InputError(path, 0, "lesson.methods_shown must be a list of method names");
     for (const json& v : j["methods_shown"]) {
       const std::string name = v.is_string() ? v.get<std::string>() : v.dump();
-      const auto it = std::find_if(std::begin(kMethods), std::end(kMethods), [&](Method m) { return name == to_string(m); });
-      if (it == std::end(kMethods)) {
-        throw InputError(path, 0, "lesson.methods_shown: unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd)");
-      }
-      l.methods_shown.push_back(*it);
+      const std::optional<Method> m = parse_method(name);
+      if (!m) throw InputError(path, 0, "lesson.methods_shown: unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd, mpf)");
+      l.methods_shown.push_back(*m);
     }
   }
   return l;
@@ -85,6 +97,51 @@ double number(const json& obj, const char* key, double fallback, const std::stri
 std::optional<double> optional_number(const json& obj, const char* key, const std::string& path) {
   if (!obj.contains(key) || obj[key].is_null()) return std::nullopt;
   return number(obj, key, 0.0, path);
+}
+
+bool boolean(const json& obj, const char* key, bool fallback, const std::string& path, const char* section) {
+  if (!obj.contains(key)) return fallback;
+  if (!obj[key].is_boolean()) throw InputError(path, 0, std::string(section) + "." + key + " must be true or false");
+  return obj[key].get<bool>();
+}
+
+// A whole number in [lo, hi]; the fallback where the key is absent.
+std::uint64_t whole(const json& obj, const char* key, std::uint64_t fallback, double lo, double hi, const std::string& path) {
+  if (!obj.contains(key) || obj[key].is_null()) return fallback;
+  const double v = number(obj, key, 0.0, path);
+  if (v < lo || v > hi || v != std::floor(v)) {
+    throw InputError(path, 0, std::string("mpf.") + key + " must be a whole number from " + format_fixed(lo, 0) + " to " + format_fixed(hi, 0));
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+MpfOptions mpf_from_json(const json& m, const std::string& path) {
+  MpfOptions o;
+  if (!m.is_object()) throw InputError(path, 0, "mpf must be an object");
+  o.enabled = boolean(m, "enabled", o.enabled, path, "mpf");
+  o.jitter_from_data = boolean(m, "jitter_from_data", o.jitter_from_data, path, "mpf");
+  if (m.contains("heading_source")) {
+    const std::string name = m["heading_source"].is_string() ? m["heading_source"].get<std::string>() : m["heading_source"].dump();
+    const std::optional<Method> src = parse_method(name);
+    if (!src || *src == Method::mpf) throw InputError(path, 0, "mpf.heading_source must be ohd, ghd, lhd, khd or rkhd, not '" + name + "'");
+    o.heading_source = *src;
+  }
+  MapMatchingOptions& f = o.filter;
+  f.particle_count = static_cast<std::size_t>(whole(m, "particles", f.particle_count, 1, 1e6, path));
+  f.seed = whole(m, "seed", f.seed, 0, 9007199254740992.0, path);
+  f.start_sd_m = number(m, "start_sd_m", f.start_sd_m, path);
+  f.heading_jitter_sd_deg = number(m, "heading_jitter_sd_deg", f.heading_jitter_sd_deg, path);
+  f.heading_offset_sd_deg = number(m, "heading_offset_sd_deg", f.heading_offset_sd_deg, path);
+  f.heading_drift_sd_deg = number(m, "heading_drift_sd_deg", f.heading_drift_sd_deg, path);
+  f.length_scale_sd = number(m, "length_scale_sd", f.length_scale_sd, path);
+  f.length_scale_drift = number(m, "length_scale_drift", f.length_scale_drift, path);
+  f.length_jitter = number(m, "length_jitter", f.length_jitter, path);
+  try {
+    validate(o);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, 0, e.what());
+  }
+  return o;
 }
 }  // namespace
 
@@ -169,6 +226,7 @@ Project project_from_json(const std::string& text, const std::string& path) {
   if (!(p.robust.gate_deg > 0.0) || !(p.robust.corridor_sd_deg > 0.0)) {
     throw InputError(path, 0, "rkhd.gate_deg and rkhd.corridor_sd_deg must be positive");
   }
+  p.mpf = mpf_from_json(j.value("mpf", json::object()), path);
   if (j.contains("lesson") && !j["lesson"].is_null()) p.lesson = lesson_from_json(j["lesson"], path);
   if (j.contains("view") && j["view"].is_object()) p.view = j["view"];
   return p;
@@ -189,6 +247,7 @@ AnalysisOptions analysis_options(const Project& p) {
   o.pdr = p.pdr;
   o.methods = p.methods;
   o.robust = p.robust;
+  o.mpf = p.mpf;
   o.directions_deg = p.directions_deg;
   o.directions_from_walk = p.directions_from_walk;
   o.plan = p.plan;

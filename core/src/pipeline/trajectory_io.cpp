@@ -68,7 +68,7 @@ std::string trajectories_geojson(const Analysis& a) {
     return cs;
   };
   if (a.methods) {
-    for (Method m : kMethods) line(to_string(m), track_coords(a.result(m).track));
+    for (Method m : a.methods_run()) line(to_string(m), track_coords(a.result(m).track));
   } else {
     line("raw", track_coords(a.raw_track));
   }

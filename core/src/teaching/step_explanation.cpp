@@ -112,6 +112,9 @@ StepExplanation explain_step(const Analysis& a, std::size_t step) {
     rb.support_sd_deg = a.robust_options.support_sd_deg;
     e.robust = rb;
   }
+  if (a.map_matching && step < a.map_matching->steps.size()) {
+    e.mpf = MpfAtStep{a.map_matching->steps[step], a.mpf_options.filter.particle_count};
+  }
   return e;
 }
 

@@ -20,6 +20,7 @@ namespace headway {
 /// not scored: its error is zero by construction), their statistics, and the heading error against
 /// the truth's bearing between marks.
 struct WalkMethodScore {
+  bool ran = false;  ///< the method ran on the walk (MPF needs a plan with walls)
   std::optional<ErrorStats> position_m;
   std::vector<double> position_errors_m;
   std::optional<ErrorStats> heading_vs_truth_deg;

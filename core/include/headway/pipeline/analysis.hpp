@@ -1,10 +1,12 @@
 #pragma once
-// One analysis of a recording: the PDR chain, the four heading methods, their trajectories and
-// their accuracy against the truth. What `headway-cli run`, the paper reproduction and the GUI
+// One analysis of a recording: the PDR chain, the paper's four heading methods, RKHD, the
+// map-matched particle filter (MPF, when the plan has walls), their trajectories and their
+// accuracy against the truth. What `headway-cli run`, the paper reproduction and the GUI
 // compute; they differ only in what they show.
 #include <map>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "headway/heading/heading_methods.hpp"
@@ -13,19 +15,37 @@
 #include "headway/plan/plan.hpp"
 #include "headway/io/recording.hpp"
 #include "headway/heading/robust_heading.hpp"
+#include "headway/mapmatching/particle_filter.hpp"
+#include "headway/mapmatching/wall_index.hpp"
 
 namespace headway {
 
-/// The paper's four methods, then Headway's own robust one (RKHD, not in the paper).
-enum class Method { ohd, ghd, lhd, khd, rkhd };
-inline constexpr Method kMethods[] = {Method::ohd, Method::ghd, Method::lhd, Method::khd, Method::rkhd};
+/// The paper's four methods, then Headway's own: the robust heading (RKHD) and the map-matched
+/// particle filter (MPF), neither in the paper.
+enum class Method { ohd, ghd, lhd, khd, rkhd, mpf };
+inline constexpr Method kMethods[] = {Method::ohd, Method::ghd, Method::lhd, Method::khd, Method::rkhd, Method::mpf};
 inline constexpr std::size_t kMethodCount = std::size(kMethods);
 const char* to_string(Method m);
+/// "ohd" ... "mpf" (as to_string writes them); nullopt for anything else.
+std::optional<Method> parse_method(std::string_view name);
+
+/// MPF's options: the particle filter's own, and which method's heading the particles walk.
+struct MpfOptions {
+  bool enabled = true;                  ///< run MPF where the plan has walls (outlines)
+  Method heading_source = Method::rkhd; ///< any method but MPF itself
+  /// The per-step heading noise from RKHD's estimate of the walk's gait jitter (else the filter's
+  /// own heading_jitter_sd_deg).
+  bool jitter_from_data = true;
+  MapMatchingOptions filter;
+};
+/// Throws std::invalid_argument naming the option that is not usable.
+void validate(const MpfOptions& o);
 
 struct AnalysisOptions {
   PdrOptions pdr;
   HeadingMethodOptions methods;
   RobustHeadingOptions robust;                        ///< RKHD's (Headway's own method)
+  MpfOptions mpf;                                     ///< MPF's (needs a plan with outlines)
   std::optional<std::vector<double>> directions_deg;  ///< overrides the plan's
   std::optional<Plan> plan;
   /// Without directions or a plan: take the dominant axes of the raw walk itself (for recordings
@@ -36,6 +56,13 @@ struct AnalysisOptions {
 /// True when the options name the corridors themselves (a plan, directions, or the walk's own
 /// axes); without them a plan found beside the recording may be taken (find_plan_beside).
 inline bool names_corridors(const AnalysisOptions& o) { return o.plan || o.directions_deg || o.directions_from_walk; }
+
+/// With directions named but no plan, a plan found beside the recording still gives MPF its walls
+/// when it has outlines and shares the recording's own frame (its up is north, as an MS ILC
+/// floor's): the named directions override the plan's, so the other methods' results are unchanged.
+inline bool takes_walls_beside(const AnalysisOptions& o, const Plan& found) {
+  return !o.plan && o.directions_deg && o.mpf.enabled && !found.outlines.empty() && found.up_azimuth_deg == 0.0;
+}
 
 struct MethodResult {
   std::vector<double> heading_deg;
@@ -63,9 +90,32 @@ struct Analysis {
   RobustHeadingOptions robust_options;
   std::optional<HeadingMethodsResult> methods;   ///< when directions were given
   std::optional<RobustHeadingResult> robust;     ///< RKHD's details, when directions were given
+  MpfOptions mpf_options;
+  std::shared_ptr<const WallIndex> walls;        ///< the plan's walls, when MPF ran (the teaching mode replays it)
+  std::optional<MapMatchingResult> map_matching; ///< MPF's details, when it ran
   MethodResult ohd, ghd, lhd, khd, rkhd;         ///< empty when no directions
+  MethodResult mpf;                              ///< empty when MPF did not run (no directions, no walls, disabled)
+  std::vector<Diagnostic> warnings;              ///< the methods' own (MPF's recoveries, a plan without walls)
+
+  /// The per-step inputs MPF walks: each step's length, the heading source's heading, and whether
+  /// the step is integrated. Empty when the heading source has no result.
+  struct MpfInputs {
+    std::vector<double> length_m, heading_deg;
+    std::vector<bool> integrated;
+  };
+  MpfInputs mpf_inputs() const;
 
   const MethodResult& result(Method m) const;
+  /// True when the method ran: the heading methods need directions, MPF also a plan with walls.
+  bool has(Method m) const { return methods.has_value() && (m != Method::mpf || map_matching.has_value()); }
+  /// The methods that ran, in kMethods order.
+  std::vector<Method> methods_run() const {
+    std::vector<Method> out;
+    for (Method m : kMethods) {
+      if (has(m)) out.push_back(m);
+    }
+    return out;
+  }
 };
 
 /// The dominant axes of a walk's raw track (each axis and its opposite), strongest first, from

@@ -26,6 +26,7 @@ struct Project {
   PdrOptions pdr;
   HeadingMethodOptions methods;
   RobustHeadingOptions robust;                 ///< RKHD's; the file keeps gyro_propagation, gate_deg, corridor_sd_deg
+  MpfOptions mpf;                              ///< MPF's; the file keeps all of them
   std::optional<Lesson> lesson;                ///< when the project is a guided lesson
   nlohmann::json view = nlohmann::json::object();  ///< the GUI's state, kept as it is
 };

@@ -50,6 +50,11 @@ struct MethodAtStep {
   double x_m = 0.0, y_m = 0.0;
 };
 
+struct MpfAtStep {                ///< MPF (Headway's map-matched particle filter) at the step
+  MapMatchingStepInfo info;       ///< deaths, effective sample size, resampling, recovery
+  std::size_t particles = 0;      ///< the filter's particle count
+};
+
 struct RobustAtStep {             ///< RKHD (Headway's own method) at the step
   bool turning = false;           ///< its windowed turn test
   bool measured = false;          ///< the step updated its filter
@@ -67,6 +72,7 @@ struct StepExplanation {
   std::optional<KalmanTraceRow> kalman_update; ///< when the step trained KHD's filter
   std::array<std::optional<MethodAtStep>, kMethodCount> methods;  ///< in kMethods order, when computed
   std::optional<RobustAtStep> robust;
+  std::optional<MpfAtStep> mpf;       ///< when MPF ran
 };
 
 /// Throws std::out_of_range when `step` is not a step of the analysis.

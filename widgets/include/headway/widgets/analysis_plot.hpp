@@ -18,7 +18,7 @@ struct PlotContext {
   QString title;                 ///< names the recording
   std::optional<Plan> plan;      ///< corridors (and the floor image's placement)
   QImage floor_image;            ///< the plan's image, null when none
-  std::array<bool, kMethodCount> visible{true, true, true, true, true};  ///< per method, in kMethods order
+  std::array<bool, kMethodCount> visible{true, true, true, true, true, true};  ///< per method, in kMethods order
   bool visible_method(Method m) const { return visible[static_cast<std::size_t>(m)]; }
 };
 
