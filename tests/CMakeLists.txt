@@ -29,12 +29,13 @@ headway_test(headway_numerics_tests
   core/test_project.cpp
   core/test_walk_set.cpp
   core/test_map_matching.cpp
+  core/test_mpf_analysis.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp
-             cli/test_cli_auto_plan.cpp)
+             cli/test_cli_auto_plan.cpp cli/test_cli_mpf.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
 target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui headway_version)
 add_dependencies(headway_cli_tests headway-cli)

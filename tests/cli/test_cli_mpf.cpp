@@ -1,0 +1,79 @@
+// headway-cli and MPF end to end: its columns and summary on an MS floor, the same output for the
+// same seed, its options checked, and its absence said where the plan has no walls.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using headway::test::read_file;
+using headway::test::run_cli;
+using headway::test::TempDir;
+
+namespace {
+const char* kTrace = "/msilc2020-site1-f1/5dda0214c5b77e0006b17406.txt";
+
+std::string header_of(const std::string& csv) { return csv.substr(0, csv.find('\n')); }
+}  // namespace
+
+TEST(CliMpf, RunWritesItsColumnsAndSummaryAndTheSameSeedTheSameFiles) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir a, b, c;
+  const auto r = run_cli("run " + data + kTrace + " --mpf-particles 400 --out " + a.str());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(" mpf "), std::string::npos) << r.output;  // the outcome line names it
+  const std::string steps = read_file(a.file("steps.csv"));
+  EXPECT_NE(header_of(steps).find(",mpf_deg,x_mpf_m,y_mpf_m,mpf_alive,mpf_ess,mpf_resampled,mpf_recovery"), std::string::npos);
+  const auto s = nlohmann::json::parse(read_file(a.file("summary.json")));
+  EXPECT_TRUE(s["mpf"]["ran"].get<bool>());
+  EXPECT_EQ(s["mpf"]["options"]["particles"].get<int>(), 400);
+  EXPECT_GT(s["mpf"]["walls"].get<int>(), 100);
+  EXPECT_TRUE(s["methods"]["mpf"]["position_error_m"]["mean"].is_number());
+  // Every row's alive count is at most the particle count.
+  std::istringstream lines(steps);
+  std::string line;
+  std::getline(lines, line);
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> f;
+    std::stringstream cells(line);
+    for (std::string v; std::getline(cells, v, ',');) f.push_back(v);
+    ASSERT_GE(f.size(), 4u);
+    EXPECT_LE(std::stoi(f[f.size() - 4]), 400) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --out " + b.str()).status, 0);
+  EXPECT_EQ(read_file(b.file("steps.csv")), steps);
+  ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-seed 7 --out " + c.str()).status, 0);
+  EXPECT_NE(read_file(c.file("steps.csv")), steps);
+}
+
+TEST(CliMpf, BadOptionsAreRefusedByName) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
+           {"--mpf-heading mpf", "--mpf-heading"},
+           {"--mpf-heading west", "--mpf-heading"},
+           {"--mpf-particles 0", "--mpf-particles"},
+           {"--mpf-particles 1.5", "--mpf-particles"},
+           {"--mpf maybe", "--mpf must be on or off"},
+           {"--mpf-heading-offset-sd -2", "--mpf-heading-offset-sd"}}) {
+    TempDir out;
+    const auto r = run_cli("run " + data + kTrace + " " + args + " --out " + out.str());
+    EXPECT_EQ(r.status, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(what), std::string::npos) << args << ": " << r.output;
+  }
+}
+
+TEST(CliMpf, APlanWithoutWallsSaysMpfDidNotRun) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir out;
+  const auto r = run_cli("run " + data + kTrace + " --plan " HEADWAY_SOURCE_DIR "/sample_data/sessi-4th-floor/plan.json --out " + out.str());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("MPF did not run"), std::string::npos) << r.output;
+  const auto s = nlohmann::json::parse(read_file(out.file("summary.json")));
+  EXPECT_FALSE(s["mpf"]["ran"].get<bool>());
+  EXPECT_TRUE(s["methods"]["mpf"].is_null());
+  EXPECT_EQ(header_of(read_file(out.file("steps.csv"))).find("mpf"), std::string::npos);
+}
