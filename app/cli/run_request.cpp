@@ -16,7 +16,8 @@ std::set<std::string> run_value_options() {
                              "start",  "start-time",     "plan",        "trajectory-format", "profile",
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
                              "rkhd-pause-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
-                             "mpf-heading-offset-sd", "mpf-heading-drift-sd", "mpf-length-scale-sd"};
+                             "mpf-heading-offset-sd", "mpf-heading-drift-sd", "mpf-length-scale-sd",
+                             "mpf-length-scale-mean"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   return s;
 }
@@ -49,9 +50,10 @@ const char* const kRunOptionsHelp =
     "  --mpf-particles N     MPF: number of particles (default 1000)\n"
     "  --mpf-seed S          MPF: seed of its random numbers; the same seed gives the same output (default 1)\n"
     "  --mpf-heading M       MPF: the method whose heading the particles walk: ohd|ghd|lhd|khd|rkhd (default rkhd)\n"
-    "  --mpf-heading-offset-sd DEG  MPF: prior sd of a particle's heading offset (default 10)\n"
+    "  --mpf-heading-offset-sd DEG  MPF: prior sd of a particle's heading offset (default 5)\n"
     "  --mpf-heading-drift-sd DEG   MPF: random walk of the offset per step (default 0.5)\n"
-    "  --mpf-length-scale-sd S      MPF: prior sd of a particle's step-length scale (default 0.2)\n";
+    "  --mpf-length-scale-sd S      MPF: prior sd of a particle's step-length scale (default 0.1)\n"
+    "  --mpf-length-scale-mean S    MPF: centre of that prior, a factor on the steps' length (default 1.1)\n";
 
 namespace {
 void mpf_options(const Arguments& a, MpfOptions& m) {
@@ -82,6 +84,10 @@ void mpf_options(const Arguments& a, MpfOptions& m) {
   non_negative("mpf-heading-offset-sd", m.filter.heading_offset_sd_deg);
   non_negative("mpf-heading-drift-sd", m.filter.heading_drift_sd_deg);
   non_negative("mpf-length-scale-sd", m.filter.length_scale_sd);
+  if (auto v = a.number("mpf-length-scale-mean")) {
+    if (!(*v >= 0.3 && *v <= 2.0)) throw UsageError("--mpf-length-scale-mean must be between 0.3 and 2");
+    m.filter.length_scale_mean = *v;
+  }
 }
 }  // namespace
 

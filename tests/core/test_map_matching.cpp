@@ -336,8 +336,8 @@ TEST(MapMatching, TheStepScaleStaysWithinItsBoundsAndTheSameSeedGivesTheSameSmoo
   while (!f.done()) {
     f.advance();
     for (const Particle& p : f.particles()) {
-      ASSERT_GE(p.scale, 1.0 - 3.0 * 0.1 - 1e-12);
-      ASSERT_LE(p.scale, 1.0 + 3.0 * 0.1 + 1e-12);
+      ASSERT_GE(p.scale, o.length_scale_mean - 3.0 * 0.1 - 1e-12);  // around the prior's centre
+      ASSERT_LE(p.scale, o.length_scale_mean + 3.0 * 0.1 + 1e-12);
     }
   }
   MapMatchingOptions s;

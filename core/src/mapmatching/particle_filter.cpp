@@ -29,8 +29,8 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
   // stride is half what Weinberg's K says is not a hypothesis, yet it is the one that best survives
   // walls (it barely moves), so without the bound the cloud shrinks onto slow particles.
   const double reach = o_.scale_limit_sd > 0.0 ? o_.scale_limit_sd * o_.length_scale_sd : INFINITY;
-  min_scale_ = std::max(kMinScale, 1.0 - reach);
-  max_scale_ = std::min(kMaxScale, 1.0 + reach);
+  min_scale_ = std::max(kMinScale, o_.length_scale_mean - reach);
+  max_scale_ = std::min(kMaxScale, o_.length_scale_mean + reach);
   particles_.resize(o_.particle_count);
   const double w = 1.0 / static_cast<double>(o_.particle_count);
   for (Particle& p : particles_) {
@@ -46,7 +46,7 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
       }
     }
     p.offset_deg = o_.heading_offset_sd_deg * rng_.normal();
-    p.scale = std::clamp(1.0 + o_.length_scale_sd * rng_.normal(), min_scale_, max_scale_);
+    p.scale = std::clamp(o_.length_scale_mean + o_.length_scale_sd * rng_.normal(), min_scale_, max_scale_);
     p.weight = w;
   }
   est_x_ = start_x_;

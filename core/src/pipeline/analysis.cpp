@@ -49,6 +49,7 @@ void validate(const MpfOptions& o) {
       f.recovery_patience < 0) {
     throw std::invalid_argument("MPF's recovery spread, offset spread, scale limit and patience must not be negative");
   }
+  if (!(f.length_scale_mean >= 0.3 && f.length_scale_mean <= 2.0)) throw std::invalid_argument("MPF's step-length scale centre must be between 0.3 and 2");
   if (!(f.resample_below >= 0.0 && f.resample_below <= 1.0)) throw std::invalid_argument("MPF's resampling threshold must be between 0 and 1");
 }
 

@@ -51,6 +51,7 @@ std::string project_to_json(const Project& p) {
               {"heading_offset_sd_deg", f.heading_offset_sd_deg},
               {"heading_drift_sd_deg", f.heading_drift_sd_deg},
               {"length_scale_sd", f.length_scale_sd},
+              {"length_scale_mean", f.length_scale_mean},
               {"length_scale_drift", f.length_scale_drift},
               {"length_jitter", f.length_jitter}};
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
@@ -134,6 +135,7 @@ MpfOptions mpf_from_json(const json& m, const std::string& path) {
   f.heading_offset_sd_deg = number(m, "heading_offset_sd_deg", f.heading_offset_sd_deg, path);
   f.heading_drift_sd_deg = number(m, "heading_drift_sd_deg", f.heading_drift_sd_deg, path);
   f.length_scale_sd = number(m, "length_scale_sd", f.length_scale_sd, path);
+  f.length_scale_mean = number(m, "length_scale_mean", f.length_scale_mean, path);
   f.length_scale_drift = number(m, "length_scale_drift", f.length_scale_drift, path);
   f.length_jitter = number(m, "length_jitter", f.length_jitter, path);
   try {

@@ -44,8 +44,13 @@ struct MapMatchingOptions {
   double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
   double length_scale_sd = 0.1;        ///< prior sd of the step-length scale: Weinberg's K between walkers
                                        ///< (±15–20 % as a ±2 sd range; wider lets slow particles take over)
+  /// Centre of the scale's prior. Walls select short strides (a particle that moves less hits fewer
+  /// walls), so the cloud's scale drifts below the walker's; a centre of 1.1 offsets that (chosen by
+  /// leave-one-group-out cross-validation on the MS traces over 1.0–1.3: 1.1 in 12 folds of 15,
+  /// 1.2 in 3; docs/map_matching.md).
+  double length_scale_mean = 1.1;
   double length_scale_drift = 0.005;   ///< random walk of the scale per step
-  double scale_limit_sd = 3.0;         ///< the scale stays within 1 ± this × length_scale_sd (0: only [0.3, 2])
+  double scale_limit_sd = 3.0;         ///< the scale stays within length_scale_mean ± this × length_scale_sd (0: only [0.3, 2])
   double length_jitter = 0.05;         ///< per-step length noise, a fraction of the step (stride variability)
   double cluster_cell_m = 2.0;         ///< grid cell for the clusters: under the depth of the shops
                                        ///< that separate parallel corridors
