@@ -84,6 +84,18 @@ foreach(fn a_bench_ms_trace_opens_with_its_floor_plan the_datasets_own_layout_fi
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()
 
+# The desktop application on a one-hour log (issue 18): responsive while loading, progress, Cancel.
+add_executable(headway_gui_long_log_tests gui/test_long_log_gui.cpp)
+set_target_properties(headway_gui_long_log_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_long_log_tests PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_include_directories(headway_gui_long_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(headway_gui_long_log_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+foreach(fn an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit_on_the_hour_recomputes_within_its_budget
+           cancel_stops_the_load_and_leaves_the_window_usable)
+  add_test(NAME gui.long_log.${fn} COMMAND headway_gui_long_log_tests ${fn})
+  set_tests_properties(gui.long_log.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endforeach()
+
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"

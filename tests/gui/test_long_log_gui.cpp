@@ -1,0 +1,155 @@
+// The desktop application on a long log (issue 18): an hour of IPIN trial 22 repeated opens with
+// the window responsive throughout (the event loop never stalls), the status bar's bar shows the
+// reader's progress, Cancel stops the load and leaves the window usable, and a corridor edit on the
+// hour recomputes within its budget.
+#include <QElapsedTimer>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+#include <algorithm>
+#include <fstream>
+
+#include "headway/io/text_scan.hpp"
+#include "main_window.hpp"
+#include "synthetic_logs.hpp"
+
+using headway::gui::MainWindow;
+
+namespace {
+const QString kData = QStringLiteral(HEADWAY_SHARED_DATA_DIR);
+const QString kTrial = kData + QStringLiteral("/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt");
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;  // ten times slower: the timing budgets are not checked
+#else
+constexpr bool kSanitized = false;
+#endif
+
+#define REQUIRE_SHARED_DATA()                                                                              \
+  if (!QFileInfo::exists(kTrial)) {                                                                        \
+    if (qEnvironmentVariable("CI") == QLatin1String("true")) QFAIL("CI=true but the shared data is missing"); \
+    QSKIP("shared recordings not found beside the checkout");                                              \
+  }
+
+// The longest gap between the ticks of a 10 ms timer on the GUI thread while it runs: how long the
+// window was unable to repaint or take a click.
+class StallMeter {
+ public:
+  StallMeter() {
+    timer_.setInterval(10);
+    QObject::connect(&timer_, &QTimer::timeout, [this] {
+      const qint64 now = clock_.elapsed();
+      longest_ms_ = std::max(longest_ms_, now - last_ms_);
+      last_ms_ = now;
+    });
+    clock_.start();
+    timer_.start();
+  }
+  qint64 longest_ms() const { return longest_ms_; }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 last_ms_ = 0, longest_ms_ = 0;
+};
+}  // namespace
+
+class LongLogGuiTest : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString hour_;
+
+ private Q_SLOTS:
+  void initTestCase() {
+    if (!QFileInfo::exists(kTrial)) return;
+    // HEADWAY_LONG_LOG_HOURS=10 measures the ten-hour log the same way (docs/speed.md); CI runs one hour.
+    const double hours = qEnvironmentVariableIsSet("HEADWAY_LONG_LOG_HOURS") ? qEnvironmentVariable("HEADWAY_LONG_LOG_HOURS").toDouble() : 1.0;
+    hour_ = dir_.filePath(QStringLiteral("trial22-long.txt"));
+    std::ofstream(hour_.toStdString(), std::ios::binary)
+        << headway::bench::repeated_ipin_log(headway::read_text_file(kTrial.toStdString()), 3600.0 * std::max(hours, 0.1));
+  }
+
+  void an_hour_opens_with_progress_and_the_window_responsive() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    w.resize(1440, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QList<int> progress;
+    connect(&w.session(), &headway::gui::Session::loadProgress, this, [&](int p) { progress << p; });
+    QSignalSpy ready(&w.session(), &headway::gui::Session::analysisReady);
+    QElapsedTimer clock;
+    clock.start();
+    StallMeter stalls;
+    w.open_path(hour_);
+    QVERIFY(ready.wait(120000));
+    const qint64 opened_ms = clock.elapsed();
+    QTest::qWait(200);  // the views drawn after the analysis arrived
+    const qint64 longest_ms = stalls.longest_ms();
+    qInfo("the log (%lld MB): opened in %lld ms, the longest stall of the event loop %lld ms, %lld progress reports",
+          QFileInfo(hour_).size() / 1000000, opened_ms, longest_ms, static_cast<long long>(progress.size()));
+    QVERIFY(w.session().analysis()->pdr().steps.size() > 3000);
+    // The reader reports every 4 MB: more than ten steps, rising, below 100 until it is done.
+    QList<int> read;
+    for (int p : progress) {
+      if (p >= 0) read << p;
+    }
+    QVERIFY2(read.size() >= 10, qPrintable(QString::number(read.size())));
+    QVERIFY(std::is_sorted(read.begin(), read.end()));
+    QVERIFY(read.front() < 50);
+    if (!kSanitized) QVERIFY2(longest_ms < 250, qPrintable(QString::number(longest_ms)));
+  }
+
+  void a_corridor_edit_on_the_hour_recomputes_within_its_budget() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    w.show();
+    w.open_path(hour_);
+    QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr && !w.session().busy(), 120000);
+    auto set_directions = [&w](const std::vector<double>& d) {  // as the parameter panel types them
+      const headway::Project& p = w.session().project();
+      w.session().set_options(p.pdr, p.methods, p.robust, d);
+    };
+    set_directions({339.264, 69.264, 159.264, 249.264});
+    QTRY_VERIFY_WITH_TIMEOUT(!w.session().busy(), 60000);
+    const auto before = w.session().analysis();
+    QSignalSpy ready(&w.session(), &headway::gui::Session::analysisReady);
+    QElapsedTimer clock;
+    clock.start();
+    set_directions({340.264, 70.264, 160.264, 250.264});
+    QVERIFY(ready.wait(60000));
+    const qint64 ms = clock.elapsed();
+    qInfo("a direction edit on the log: the new analysis in %lld ms (the debounce included)", ms);
+    QVERIFY(w.session().analysis() != before);
+    QVERIFY(w.session().analysis()->methods.has_value());
+    QCOMPARE(w.session().analysis()->pdr_data, before->pdr_data);  // the PDR reused, not rerun
+    // Issue 18's budget: 50 ms per ~6 minutes of walk scaled to the length, at most 0.5 s for ten
+    // hours; an hour's recomputation plus the edit's debounce stays well inside it.
+    if (!kSanitized) QVERIFY2(ms < 500, qPrintable(QString::number(ms)));
+  }
+
+  void cancel_stops_the_load_and_leaves_the_window_usable() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    w.show();
+    bool reading = false;
+    connect(&w.session(), &headway::gui::Session::loadProgress, this, [&](int p) { reading |= p > 0; });
+    QSignalSpy ready(&w.session(), &headway::gui::Session::analysisReady);
+    w.open_path(hour_);
+    QTRY_VERIFY_WITH_TIMEOUT(reading || !ready.isEmpty(), 60000);
+    if (!ready.isEmpty()) QSKIP("the hour was read before Cancel could be pressed");
+    w.session().cancel();
+    QVERIFY(!w.session().busy());
+    QTest::qWait(kSanitized ? 3000 : 1000);
+    QVERIFY(ready.isEmpty());                 // the cancelled load's result is never shown
+    QVERIFY(w.session().analysis() == nullptr);
+    w.open_path(kTrial);                      // and the window goes on working
+    QVERIFY(ready.wait(60000));
+    QVERIFY(w.session().analysis()->pdr().steps.size() > 100);
+  }
+};
+
+QTEST_MAIN(LongLogGuiTest)
+#include "test_long_log_gui.moc"
