@@ -2,6 +2,9 @@
 // recomputation after a corridor edit, redrawing the plots, and opening the sample project.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <optional>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
@@ -21,9 +24,17 @@ struct Hour {
   headway::AnalysisOptions options;
 };
 
+// HEADWAY_BENCH_IPIN_LOG=PATH: a real IPIN log instead (e.g. trial 22 repeated to ten hours by
+// headway_make_long_log), with trial 22's corridor directions and no plan.
 const Hour& hour() {
   static const Hour h = [] {
     Hour r;
+    if (const char* log = std::getenv("HEADWAY_BENCH_IPIN_LOG")) {
+      r.options.directions_deg = std::vector<double>{339.264, 69.264, 159.264, 249.264};
+      r.options.pdr.declination_deg = 4.0;
+      r.analysis = std::make_shared<const headway::Analysis>(headway::analyse(headway::read_recording(log), r.options));
+      return r;
+    }
     r.sim = headway::simulate_walk(headway::scenario_by_name("one-hour-loop"));
     r.options.plan = r.sim.plan;
     r.analysis = std::make_shared<const headway::Analysis>(
@@ -33,13 +44,16 @@ const Hour& hour() {
   return h;
 }
 
+std::optional<headway::Plan> bench_plan() { return std::getenv("HEADWAY_BENCH_IPIN_LOG") ? std::nullopt : std::optional(hour().sim.plan); }
+
 // What the GUI runs after a corridor edit: the heading methods and metrics, the PDR reused.
 void BM_RecomputeAfterCorridorEdit(benchmark::State& state) {
   const Hour& h = hour();
   headway::AnalysisOptions edited = h.options;
   int k = 0;
   for (auto _ : state) {
-    edited.plan->corridors[1].x1_m += (k++ % 2 ? 0.5 : -0.5);
+    if (edited.plan) edited.plan->corridors[1].x1_m += (k++ % 2 ? 0.5 : -0.5);
+    else (*edited.directions_deg)[1] += (k++ % 2 ? 0.5 : -0.5);
     auto a = headway::reanalyse(*h.analysis, edited);
     benchmark::DoNotOptimize(a.khd.track.x_m.data());
   }
@@ -50,7 +64,7 @@ void BM_RecomputeAfterCorridorEdit(benchmark::State& state) {
 void BM_RedrawMapAndHeadings(benchmark::State& state) {
   const Hour& h = hour();
   headway::widgets::PlotContext ctx;
-  ctx.plan = h.sim.plan;
+  ctx.plan = bench_plan();
   headway::widgets::MapView map;
   headway::widgets::HeadingPlot headings;
   map.resize(900, 560);
@@ -68,7 +82,7 @@ void BM_RedrawMapAndHeadings(benchmark::State& state) {
 void BM_RedrawOne(benchmark::State& state, bool map_plot) {
   const Hour& h = hour();
   headway::widgets::PlotContext ctx;
-  ctx.plan = h.sim.plan;
+  ctx.plan = bench_plan();
   headway::widgets::MapView map;
   headway::widgets::HeadingPlot headings;
   headway::widgets::AnalysisPlot& p = map_plot ? static_cast<headway::widgets::AnalysisPlot&>(map) : headings;
@@ -85,7 +99,7 @@ void BM_RedrawOne(benchmark::State& state, bool map_plot) {
 void BM_PlaybackFrame(benchmark::State& state, int part) {  // part: 0 all, 1 map, 2 headings, 3 panel
   const Hour& h = hour();
   headway::widgets::PlotContext ctx;
-  ctx.plan = h.sim.plan;
+  ctx.plan = bench_plan();
   headway::widgets::MapView map;
   headway::widgets::HeadingPlot headings;
   headway::widgets::PipelinePanel panel;
