@@ -83,6 +83,19 @@ foreach(fn a_bench_ms_trace_opens_with_its_floor_plan the_datasets_own_layout_fi
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()
 
+# MPF in the desktop application: its options, the particle cloud and its explanation (issue 17).
+add_executable(headway_gui_mpf_tests gui/test_mpf_gui.cpp)
+set_target_properties(headway_gui_mpf_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_mpf_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_mpf_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+foreach(fn the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
+           the_replay_reproduces_the_analysis_step_by_step teaching_mode_draws_the_particle_cloud_of_the_step
+           playback_near_the_end_stays_smooth)
+  add_test(NAME gui.mpf.${fn} COMMAND headway_gui_mpf_tests ${fn})
+  set_tests_properties(gui.mpf.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180)
+endforeach()
+
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"

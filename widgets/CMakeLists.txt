@@ -17,6 +17,8 @@ add_library(headway_widgets STATIC
   src/figure_export.cpp
   src/html_report.cpp
   src/map_view.cpp
+  src/particle_replay.cpp
+  src/particle_cloud_layer.cpp
   src/corridor_table.cpp
   src/parameter_panel.cpp
   src/metrics_table.cpp

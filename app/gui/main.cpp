@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
                                QStringLiteral("NAME"));
   const QCommandLineOption explain(QStringLiteral("explain"),
                                    QStringLiteral("Keep a section of the step explanation in view (detection, turn, segment, "
-                                                  "kalman, correction, position)."),
+                                                  "kalman, correction, position, rkhd, mpf)."),
                                    QStringLiteral("SECTION"));
   const QCommandLineOption walk_set(QStringLiteral("walk-set"),
                                     QStringLiteral("Open a walk set (a manifest or a folder) in the Walks panel."),

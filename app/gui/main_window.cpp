@@ -48,8 +48,8 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   connect(&session_, &Session::projectChanged, this, [this] {
     refresh_title();
     corridors_->show_plan(session_.project().plan);
-    parameters_->set_options(session_.project().pdr, session_.project().methods, session_.project().robust,
-                             session_.project().directions_deg, session_.project().directions_from_walk);
+    const Project& p = session_.project();
+    parameters_->set_options(p.pdr, p.methods, p.robust, p.mpf, p.directions_deg, p.directions_from_walk);
   });
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
     progress_->setVisible(busy);
@@ -76,7 +76,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   connect(corridors_, &widgets::CorridorTable::directionEdited, &session_, &Session::set_corridor_direction);
   connect(parameters_, &widgets::ParameterPanel::optionsEdited, this, [this] {
     session_.set_options(parameters_->pdr_options(), parameters_->method_options(), parameters_->robust_options(),
-                         parameters_->typed_directions(), parameters_->directions_from_walk());
+                         parameters_->mpf_options(), parameters_->typed_directions(), parameters_->directions_from_walk());
   });
   connect(map_, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);
   for (widgets::AnalysisPlot* p : plots_) connect(p, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);

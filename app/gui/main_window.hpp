@@ -56,6 +56,8 @@ class MainWindow : public QMainWindow {
   widgets::PipelinePanel* pipeline() const { return pipeline_; }
   QTextBrowser* lesson_panel() const { return lesson_; }
   QAction* teaching_action() const { return teaching_; }
+  /// Teach › Show MPF particles: the particle cloud at the cursor's step in teaching mode (default on).
+  QAction* particles_action() const { return particles_; }
   bool method_shown(Method m) const;
 
   /// Teaching mode: the step-by-step explanation and the lesson beside the map, trails on the map.
@@ -136,6 +138,7 @@ class MainWindow : public QMainWindow {
   QTextBrowser* lesson_ = nullptr;
   QDockWidget *pipeline_dock_ = nullptr, *lesson_dock_ = nullptr;
   QAction* teaching_ = nullptr;
+  QAction* particles_ = nullptr;
   bool lesson_just_opened_ = false;
   widgets::WalkSetPanel* walk_set_ = nullptr;
   QDockWidget* walk_set_dock_ = nullptr;

@@ -87,6 +87,7 @@ void MainWindow::build_menus() {
 
   QMenu* teach = menuBar()->addMenu(tr("&Teach"));
   teach->addAction(teaching_);
+  teach->addAction(particles_);
   teach->addSeparator();
   for (QAction* a : {playback_->play_action(), playback_->step_forward_action(), playback_->step_back_action(),
                      playback_->rewind_action()}) {

@@ -59,6 +59,13 @@ void MainWindow::build_teaching() {
   teaching_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_T));
   teaching_->setToolTip(tr("Explain each step beside the map and draw the walkers' trails while playing"));
   connect(teaching_, &QAction::toggled, this, &MainWindow::set_teaching);
+  particles_ = new QAction(tr("Show MPF &particles"), this);
+  particles_->setCheckable(true);
+  particles_->setChecked(true);
+  particles_->setToolTip(tr("In teaching mode, where MPF ran: its particles at the cursor's step on the map, and the "
+                            "moves a wall killed at that step"));
+  connect(particles_, &QAction::toggled, this,
+          [this](bool on) { map_->set_particle_cloud(on && teaching_->isChecked()); });
 
   connect(&session_, &Session::projectChanged, this, &MainWindow::show_lesson);
 }
@@ -71,6 +78,7 @@ void MainWindow::set_teaching(bool on) {
   pipeline_dock_->setVisible(on);
   lesson_dock_->setVisible(on && session_.project().lesson.has_value());
   map_->set_trails(on || playback_->playing());
+  map_->set_particle_cloud(on && particles_->isChecked());
   if (on && map_->cursor_step() < 0 && playback_->step() >= 0) share_cursor(playback_->step());
   else if (on) share_cursor(map_->cursor_step());
 }

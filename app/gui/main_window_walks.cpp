@@ -29,6 +29,7 @@ std::string options_key(const Project& p) {
   key.pdr = p.pdr;
   key.methods = p.methods;
   key.robust = p.robust;
+  key.mpf = p.mpf;
   return project_to_json(key);
 }
 
@@ -95,7 +96,7 @@ void MainWindow::open_walk(const WalkEntry& walk) {
   PdrOptions pdr = session_.project().pdr;
   if (walk.declination_deg) pdr.declination_deg = *walk.declination_deg;
   if (walk.directions_deg || walk.declination_deg) {
-    session_.set_options(pdr, session_.project().methods, session_.project().robust,
+    session_.set_options(pdr, session_.project().methods, session_.project().robust, session_.project().mpf,
                          walk.directions_deg ? walk.directions_deg : session_.project().directions_deg,
                          session_.project().directions_from_walk);
   }

@@ -353,7 +353,8 @@ void Session::set_corridor_direction(int index, double direction_deg) {
 }
 
 void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
-                          const std::optional<std::vector<double>>& typed_directions, bool directions_from_walk) {
+                          const MpfOptions& mpf, const std::optional<std::vector<double>>& typed_directions,
+                          bool directions_from_walk) {
   Project after = project_;
   const auto keep_start = project_.pdr;
   after.pdr = pdr;
@@ -364,6 +365,13 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.robust.gyro_propagation = robust.gyro_propagation;  // the options the panel edits
   after.robust.gate_deg = robust.gate_deg;
   after.robust.corridor_sd_deg = robust.corridor_sd_deg;
+  after.mpf.enabled = mpf.enabled;  // likewise MPF's
+  after.mpf.heading_source = mpf.heading_source;
+  after.mpf.filter.particle_count = mpf.filter.particle_count;
+  after.mpf.filter.seed = mpf.filter.seed;
+  after.mpf.filter.heading_offset_sd_deg = mpf.filter.heading_offset_sd_deg;
+  after.mpf.filter.heading_drift_sd_deg = mpf.filter.heading_drift_sd_deg;
+  after.mpf.filter.length_scale_sd = mpf.filter.length_scale_sd;
   after.directions_deg = typed_directions;
   after.directions_from_walk = directions_from_walk;
   if (project_to_json(after) == project_to_json(project_)) return;

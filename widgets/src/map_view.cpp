@@ -7,12 +7,17 @@
 
 #include "headway/widgets/method_style.hpp"
 #include "legend_placement.hpp"
+#include "particle_cloud_layer.hpp"
 
 namespace headway::widgets {
 
 MapView::MapView(QWidget* parent) : TrajectoryPlot(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
+  // Above the trajectories: MPF's particles, then the walkers' markers.
+  addLayer(QStringLiteral("particles"), layer(QStringLiteral("main")), QCustomPlot::limAbove);
+  addLayer(QStringLiteral("walkers"), layer(QStringLiteral("particles")), QCustomPlot::limAbove);
+  cloud_ = new ParticleCloudLayer(this, QStringLiteral("particles"));
 }
 
 void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
@@ -52,6 +57,17 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
     add_walker(a.raw_track, QStringLiteral("raw heading"), method_color(Method::ohd));
   }
   apply_trail_style();
+  // The cloud is replayed from the analysis; one shown again (a method toggled) keeps its replay.
+  const bool mpf_shown = a.has(Method::mpf) && ctx.visible_method(Method::mpf);
+  if (!mpf_shown) {
+    replay_.clear();
+    replayed_walls_.reset();
+  } else if (a.walls != replayed_walls_) {
+    replay_.reset(a);
+    replayed_walls_ = a.walls;
+  }
+  cloud_step_ = -1;
+  cloud_->clear_cloud();
   if (cursor_step() >= 0) set_cursor_step(std::min(cursor_step(), static_cast<int>(a.pdr().steps.size()) - 1));
   if (selected_ && (!plan_ || *selected_ >= static_cast<int>(plan_->corridors.size()))) selected_.reset();
   draw_selection();
@@ -112,6 +128,7 @@ void MapView::set_cursor_progress(int step, double fraction) {
       w.head->setLineStyle(QCPCurve::lsNone);
       w.head->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 1.5), QBrush(w.color), 12));
       w.head->removeFromLegend();
+      w.head->setLayer(QStringLiteral("walkers"));
     }
     w.head->data()->clear();
     double hx = 0.0, hy = 0.0;
@@ -138,7 +155,37 @@ void MapView::set_cursor_progress(int step, double fraction) {
     w.trail->setData(t, x, y, true);
     w.trail->setPen(QPen(w.color, points > 1500 ? 1.0 : 2.5));  // wide pens are slow on long curves
   }
+  update_cloud(step);
   replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::set_particle_cloud(bool on) {
+  if (cloud_on_ == on) return;
+  cloud_on_ = on;
+  update_cloud(cursor_step());
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::update_cloud(int step) {
+  if (!cloud_on_ || replay_.empty() || step < 0 || step >= static_cast<int>(replay_.step_count())) {
+    cloud_->clear_cloud();
+    cloud_step_ = -1;
+    return;
+  }
+  if (step == cloud_step_) return;  // playback moves the walkers within a step: the cloud stays
+  const MapMatchingFilter* f = replay_.seek(static_cast<std::size_t>(step));
+  cloud_->set_cloud(step, f->particles(), f->killed_moves(), replay_.step_info());
+  cloud_step_ = step;
+}
+
+MapView::CloudShown MapView::cloud_shown() const {
+  CloudShown c;
+  if (cloud_step_ < 0) return c;
+  c.step = cloud_step_;
+  c.live_points = cloud_->live_points();
+  c.killed_moves = cloud_->killed_moves();
+  c.caption = cloud_->caption();
+  return c;
 }
 
 void MapView::set_trails(bool on) {

@@ -1,6 +1,7 @@
 #include "headway/widgets/parameter_panel.hpp"
 
 #include "headway/metrics/walker_calibration.hpp"
+#include "headway/widgets/method_style.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -23,6 +24,13 @@ QDoubleSpinBox* spin(double lo, double hi, int decimals, double step, const QStr
   s->setDecimals(decimals);
   s->setSingleStep(step);
   s->setSuffix(suffix);
+  s->setToolTip(tip);
+  s->setKeyboardTracking(false);
+  return s;
+}
+QSpinBox* int_spin(int lo, int hi, const QString& tip) {
+  auto* s = new QSpinBox;
+  s->setRange(lo, hi);
   s->setToolTip(tip);
   s->setKeyboardTracking(false);
   return s;
@@ -84,6 +92,28 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("RKHD"), rkhd_gyro_);
   form->addRow(tr("RKHD gate"), rkhd_gate_);
   form->addRow(tr("RKHD corridor sd"), rkhd_corridor_sd_);
+  mpf_enabled_ = new QCheckBox(tr("run where the plan has walls"));
+  mpf_enabled_->setToolTip(tr("MPF (Headway's map-matched particle filter): particles walk the steps and die at the "
+                              "plan's walls (outlines). Default on."));
+  mpf_particles_ = int_spin(10, 100000, tr("MPF: how many walker hypotheses. Default 1000; the cost grows with it."));
+  mpf_particles_->setSingleStep(100);
+  mpf_heading_ = new QComboBox;
+  mpf_heading_->setToolTip(tr("MPF: the method whose heading the particles walk. Default RKHD."));
+  for (Method m : kMethods) {
+    if (m != Method::mpf) mpf_heading_->addItem(method_label(m), QString::fromLatin1(to_string(m)));
+  }
+  mpf_seed_ = int_spin(0, 2147483647, tr("MPF: the random seed; the same seed, the same run. Default 1."));
+  mpf_offset_sd_ = spin(0, 45, 1, 0.5, tr(" °"), tr("MPF: prior sd of a particle's heading offset. Default 5°."));
+  mpf_drift_sd_ = spin(0, 10, 2, 0.05, tr(" °"), tr("MPF: random walk of the heading offset per step. Default 0.5°."));
+  mpf_scale_sd_ = spin(0, 1, 3, 0.01, QString(), tr("MPF: prior sd of the step-length scale (Weinberg's K between walkers). "
+                                                    "Default 0.1."));
+  form->addRow(tr("MPF"), mpf_enabled_);
+  form->addRow(tr("MPF particles"), mpf_particles_);
+  form->addRow(tr("MPF heading"), mpf_heading_);
+  form->addRow(tr("MPF seed"), mpf_seed_);
+  form->addRow(tr("MPF heading offset sd"), mpf_offset_sd_);
+  form->addRow(tr("MPF heading drift sd"), mpf_drift_sd_);
+  form->addRow(tr("MPF step-length scale sd"), mpf_scale_sd_);
   auto* profile = new QPushButton(tr("Load a walker profile…"));
   profile->setToolTip(tr("A profile from `headway-cli calibrate`: the walker's K and heading offset."));
   auto* reset = new QPushButton(tr("Reset to the paper's defaults"));
@@ -101,18 +131,20 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     }
   });
   layout->addStretch();
-  set_options({}, {}, {}, std::nullopt);
+  set_options({}, {}, {}, {}, std::nullopt);
 
   for (QDoubleSpinBox* s : {step_k_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
-                            rkhd_corridor_sd_}) {
+                            rkhd_corridor_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
-  connect(train_steps_, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
-  connect(rkhd_gyro_, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
-  connect(heading_source_, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
+  for (QSpinBox* s : {train_steps_, mpf_particles_, mpf_seed_}) connect(s, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
+  for (QCheckBox* c : {rkhd_gyro_, mpf_enabled_}) connect(c, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
+  for (QComboBox* c : {heading_source_, mpf_heading_}) {
+    connect(c, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
+  }
   connect(directions_, &QLineEdit::editingFinished, this, &ParameterPanel::emit_edited);
   connect(reset, &QPushButton::clicked, this, [this] {
-    set_options({}, {}, {}, std::nullopt);
+    set_options({}, {}, {}, {}, std::nullopt);
     Q_EMIT optionsEdited();
   });
 }
@@ -133,7 +165,7 @@ void ParameterPanel::emit_edited() {
 }
 
 void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptions& m, const RobustHeadingOptions& rk,
-                                 const std::optional<std::vector<double>>& typed, bool from_walk) {
+                                 const MpfOptions& mpf, const std::optional<std::vector<double>>& typed, bool from_walk) {
   filling_ = true;
   heading_source_->setCurrentIndex(
       pdr.heading_source ? heading_source_->findData(QString::fromLatin1(to_string(*pdr.heading_source))) : 0);
@@ -154,7 +186,30 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   rkhd_gyro_->setChecked(rk.gyro_propagation);
   rkhd_gate_->setValue(rk.gate_deg);
   rkhd_corridor_sd_->setValue(rk.corridor_sd_deg);
+  mpf_enabled_->setChecked(mpf.enabled);
+  mpf_particles_->setValue(static_cast<int>(mpf.filter.particle_count));
+  mpf_heading_->setCurrentIndex(std::max(0, mpf_heading_->findData(QString::fromLatin1(to_string(mpf.heading_source)))));
+  mpf_seed_->setValue(static_cast<int>(std::min<std::uint64_t>(mpf.filter.seed, 2147483647u)));
+  mpf_offset_sd_->setValue(mpf.filter.heading_offset_sd_deg);
+  mpf_drift_sd_->setValue(mpf.filter.heading_drift_sd_deg);
+  mpf_scale_sd_->setValue(mpf.filter.length_scale_sd);
+  for (QWidget* w : std::initializer_list<QWidget*>{mpf_particles_, mpf_heading_, mpf_seed_, mpf_offset_sd_, mpf_drift_sd_,
+                                                     mpf_scale_sd_}) {
+    w->setEnabled(mpf.enabled);
+  }
   filling_ = false;
+}
+
+MpfOptions ParameterPanel::mpf_options() const {
+  MpfOptions o;
+  o.enabled = mpf_enabled_->isChecked();
+  o.heading_source = parse_method(mpf_heading_->currentData().toString().toStdString()).value_or(Method::rkhd);
+  o.filter.particle_count = static_cast<std::size_t>(mpf_particles_->value());
+  o.filter.seed = static_cast<std::uint64_t>(mpf_seed_->value());
+  o.filter.heading_offset_sd_deg = mpf_offset_sd_->value();
+  o.filter.heading_drift_sd_deg = mpf_drift_sd_->value();
+  o.filter.length_scale_sd = mpf_scale_sd_->value();
+  return o;
 }
 
 RobustHeadingOptions ParameterPanel::robust_options() const {

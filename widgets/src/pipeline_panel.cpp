@@ -101,7 +101,7 @@ void PipelinePanel::show_step(const Analysis& a, int step) {
   plot_->replot(QCustomPlot::rpQueuedReplot);
   scrolling_ = true;
   const int kept = text_->verticalScrollBar()->value();
-  text_->setHtml(step_explanation_html(e));
+  text_->setHtml(step_explanation_html(e, &a.mpf_options));
   if (section_.isEmpty()) text_->verticalScrollBar()->setValue(kept);
   else text_->scrollToAnchor(section_);
   scrolling_ = false;

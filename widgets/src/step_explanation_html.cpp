@@ -22,7 +22,7 @@ QString azimuth(double v, int decimals = 1) { return deg(azimuth_for_output(v, d
 QString sci(double v) { return std::abs(v) >= 0.01 || v == 0.0 ? num(v, 3) : QString::number(v, 'e', 2); }
 
 // Each section has an anchor (the panel's links jump to them): detection, length, turn, segment,
-// kalman, correction, position, rkhd.
+// kalman, correction, position, rkhd, mpf.
 QString section(const QString& anchor, const QString& title, const QString& body) {
   return QStringLiteral("<a name=\"%1\"></a><h4 style=\"margin:10px 0 2px 0; color:#203050\">%2</h4>%3").arg(anchor, title, body);
 }
@@ -173,15 +173,51 @@ QString robust_html(const RobustAtStep& r) {
   return section(QStringLiteral("rkhd"), tr("RKHD (Headway's own method, not in the paper)"), body);
 }
 
+QString mpf_html(const MpfAtStep& m, const MpfOptions& o) {
+  const MapMatchingStepInfo& s = m.info;
+  QString body = para(tr("Each of its %1 particles is a walker hypothesis (a position, a heading offset, a step-length "
+                         "scale). It walks the step along %2's heading and dies where its move touches a wall of the "
+                         "plan. The map draws the cloud: the live particles, and the moves a wall stopped.")
+                          .arg(m.particles)
+                          .arg(method_label(o.heading_source)));
+  body += para(tr("Entered the step: <b>%1</b>; died at a wall: <b>%2</b>; alive after it: <b>%3</b> of %4.")
+                   .arg(s.alive_before).arg(s.died).arg(s.alive_after).arg(m.particles));
+  const double threshold = o.filter.resample_below * static_cast<double>(m.particles);
+  body += formula(tr("ESS = 1 / Σ w<sub>i</sub>² = %1,   resampling below %2 × %3 = %4")
+                      .arg(num(s.ess, 1), num(o.filter.resample_below), QString::number(m.particles), num(threshold, 0)));
+  body += para(s.resampled ? verdict(false, tr("ESS &lt; %1: the cloud was resampled (systematically): the heavy particles "
+                                               "are copied, the dead and light ones dropped.").arg(num(threshold, 0)))
+                           : verdict(true, tr("ESS ≥ %1: no resampling; the weights carry on.").arg(num(threshold, 0))));
+  if (s.recovery >= 1 && s.recovery <= 3) {
+    body += para(verdict(false, tr("Every particle died at a wall. Recovery attempt %1 of 3 saved the cloud: it was drawn "
+                                   "again around the previous step's survivors (or, after repeated recoveries, only the "
+                                   "noise widened ×%2) and the step tried again.")
+                                    .arg(s.recovery)
+                                    .arg(1 << s.recovery)));
+  } else if (s.recovery > 3) {
+    body += para(verdict(false, tr("Every particle died at a wall, at every attempt: the survivors moved <b>ignoring the "
+                                   "walls</b> (the plan lacks a door here, or the walk left it).")));
+  }
+  body += para(tr("The live particles form %1 (cells of %2 m); their spread around the estimate is %3 m.%4")
+                   .arg(s.clusters == 1 ? tr("one cluster") : tr("%1 separate clusters").arg(s.clusters))
+                   .arg(num(o.filter.cluster_cell_m, 1))
+                   .arg(num(s.spread_m))
+                   .arg(s.clusters > 1 ? tr(" The estimate is the heaviest cluster's weighted mean.")
+                                       : tr(" The estimate is their weighted mean.")));
+  return section(QStringLiteral("mpf"), tr("MPF (Headway's map-matched particle filter, not in the paper)"), body);
+}
+
 }  // namespace
 
-QString step_explanation_html(const StepExplanation& e) {
+QString step_explanation_html(const StepExplanation& e, const MpfOptions* mpf) {
   QString html = QStringLiteral("<h3 style=\"margin:0\">%1</h3>")
                      .arg(tr("Step %1 of %2 · raw heading ξ = %3").arg(e.step + 1).arg(e.step_count).arg(azimuth(e.raw_heading_deg)));
-  html += QStringLiteral("<p style=\"margin:2px 0\"><a href=\"#detection\">%1</a> · <a href=\"#turn\">%2</a> · "
-                         "<a href=\"#segment\">%3</a> · <a href=\"#kalman\">%4</a> · <a href=\"#correction\">%5</a> · "
-                         "<a href=\"#position\">%6</a></p>")
-              .arg(tr("step"), tr("turn"), tr("corridor"), tr("Kalman"), tr("δ"), tr("position"));
+  QString links = QStringLiteral("<a href=\"#detection\">%1</a> · <a href=\"#turn\">%2</a> · <a href=\"#segment\">%3</a> · "
+                                 "<a href=\"#kalman\">%4</a> · <a href=\"#correction\">%5</a> · <a href=\"#position\">%6</a>")
+                      .arg(tr("step"), tr("turn"), tr("corridor"), tr("Kalman"), tr("δ"), tr("position"));
+  if (e.robust) links += QStringLiteral(" · <a href=\"#rkhd\">RKHD</a>");  // Headway's own, after the paper's chain
+  if (e.mpf) links += QStringLiteral(" · <a href=\"#mpf\">MPF</a>");
+  html += QStringLiteral("<p style=\"margin:2px 0\">%1</p>").arg(links);
   html += detection_html(e);
   if (!e.turn) {
     html += para(verdict(false, tr("No corridor directions: draw corridors or type directions to run the heading methods.")));
@@ -193,6 +229,7 @@ QString step_explanation_html(const StepExplanation& e) {
   html += correction_html(e);
   html += position_html(e);
   if (e.robust) html += robust_html(*e.robust);
+  if (e.mpf) html += mpf_html(*e.mpf, mpf ? *mpf : MpfOptions{});
   return html;
 }
 

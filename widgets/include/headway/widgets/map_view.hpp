@@ -6,8 +6,11 @@
 #include <optional>
 
 #include "headway/widgets/analysis_plots.hpp"
+#include "headway/widgets/particle_replay.hpp"
 
 namespace headway::widgets {
+
+class ParticleCloudLayer;
 
 class MapView : public TrajectoryPlot {
   Q_OBJECT
@@ -38,6 +41,17 @@ class MapView : public TrajectoryPlot {
     double trail_tip_x_m = 0.0, trail_tip_y_m = 0.0;  ///< the trail's last point (the walker, with trails on)
   };
   std::vector<WalkerMark> walker_marks() const;
+  /// Teaching: MPF's particle cloud at the cursor's step (where MPF ran and is shown): its live
+  /// particles and the moves killed by a wall at that step, from the filter replayed to the step.
+  void set_particle_cloud(bool on);
+  bool particle_cloud() const { return cloud_on_; }
+  /// What the cloud shows, for tests: its step (−1: none), live points and killed moves, and caption.
+  struct CloudShown {
+    int step = -1, live_points = 0, killed_moves = 0;
+    QString caption;
+  };
+  CloudShown cloud_shown() const;
+  const ParticleReplay& particle_replay() const { return replay_; }
 
   // Gestures by plan coordinates, used by the mouse handlers and by tests alike.
   void begin_end_drag(int corridor, int end);
@@ -86,6 +100,12 @@ class MapView : public TrajectoryPlot {
   bool trails_ = false;
   QCPCurve* selection_ = nullptr;
   std::optional<Plan> plan_;
+  void update_cloud(int step);
+  ParticleReplay replay_;
+  std::shared_ptr<const WallIndex> replayed_walls_;  // the analysis the replay is of (a new one has new walls)
+  ParticleCloudLayer* cloud_ = nullptr;
+  bool cloud_on_ = false;
+  int cloud_step_ = -1;
 };
 
 }  // namespace headway::widgets

@@ -18,11 +18,15 @@ class ParameterPanel : public QWidget {
  public:
   explicit ParameterPanel(QWidget* parent = nullptr);
   void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
-                   const std::optional<std::vector<double>>& typed_directions, bool directions_from_walk = false);
+                   const MpfOptions& mpf, const std::optional<std::vector<double>>& typed_directions,
+                   bool directions_from_walk = false);
   PdrOptions pdr_options() const;
   HeadingMethodOptions method_options() const;
   /// RKHD's options: the panel's (gyro, gate, corridor deviation), the rest at their defaults.
   RobustHeadingOptions robust_options() const;
+  /// MPF's options: the panel's (on/off, particles, heading source, seed, heading offset and drift
+  /// sd, step-length scale sd), the rest at their defaults.
+  MpfOptions mpf_options() const;
   /// The directions typed without a plan; nullopt when the field is empty. Throws nothing:
   /// invalid text is shown in red and ignored.
   std::optional<std::vector<double>> typed_directions() const;
@@ -39,6 +43,13 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox* step_k() const { return step_k_; }
   QDoubleSpinBox* gate() const { return gate_; }
   QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
+  QCheckBox* mpf_enabled() const { return mpf_enabled_; }
+  QSpinBox* mpf_particles() const { return mpf_particles_; }
+  QComboBox* mpf_heading() const { return mpf_heading_; }
+  QSpinBox* mpf_seed() const { return mpf_seed_; }
+  QDoubleSpinBox* mpf_offset_sd() const { return mpf_offset_sd_; }
+  QDoubleSpinBox* mpf_drift_sd() const { return mpf_drift_sd_; }
+  QDoubleSpinBox* mpf_scale_sd() const { return mpf_scale_sd_; }
   /// A walker profile (from `headway-cli calibrate`): its K, and its heading offset added to the
   /// declination; emits optionsEdited. Throws InputError for a bad file.
   void apply_walker_profile(const std::string& path);
@@ -54,6 +65,10 @@ class ParameterPanel : public QWidget {
   QSpinBox* train_steps_;
   QCheckBox* rkhd_gyro_;
   QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_;
+  QCheckBox* mpf_enabled_;
+  QSpinBox *mpf_particles_, *mpf_seed_;
+  QComboBox* mpf_heading_;
+  QDoubleSpinBox *mpf_offset_sd_, *mpf_drift_sd_, *mpf_scale_sd_;
   QComboBox* heading_source_;
   QLineEdit* directions_;
   QPushButton* use_walk_axes_;

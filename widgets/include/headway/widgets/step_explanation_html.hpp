@@ -7,6 +7,7 @@
 
 namespace headway::widgets {
 
-QString step_explanation_html(const StepExplanation& e);
+/// `mpf`: the options MPF ran with (its heading source and resampling threshold in the MPF section).
+QString step_explanation_html(const StepExplanation& e, const MpfOptions* mpf = nullptr);
 
 }  // namespace headway::widgets

@@ -1,0 +1,228 @@
+// MPF in the desktop application (issue 17): the MS ILC trace opened with its floor shows MPF, the
+// parameter panel's MPF options recompute (undoably), and the teaching mode draws the particle
+// cloud of the cursor's step and explains what the filter did there.
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QSpinBox>
+#include <QUndoStack>
+#include <QtTest>
+
+#include "headway/widgets/map_view.hpp"
+#include "headway/widgets/metrics_table.hpp"
+#include "headway/widgets/method_style.hpp"
+#include "headway/widgets/parameter_panel.hpp"
+#include "headway/widgets/particle_replay.hpp"
+#include "headway/widgets/pipeline_panel.hpp"
+#include "headway/widgets/playback_bar.hpp"
+#include "main_window.hpp"
+
+using headway::Method;
+using headway::gui::MainWindow;
+
+namespace {
+const QString kTrace = QStringLiteral(HEADWAY_SHARED_DATA_DIR "/msilc2020-site1-f1/5dda0214c5b77e0006b17406.txt");
+
+#define REQUIRE_SHARED_DATA()                                                                              \
+  if (!QFileInfo::exists(kTrace)) {                                                                        \
+    if (qEnvironmentVariable("CI") == QLatin1String("true")) QFAIL("CI=true but the shared data is missing"); \
+    QSKIP("shared recordings not found beside the checkout");                                              \
+  }
+
+void open_trace(MainWindow& w) {
+  w.resize(1440, 900);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.open_path(kTrace);
+  QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr && !w.session().busy(), 60000);
+  QVERIFY(w.session().analysis()->has(Method::mpf));
+}
+
+bool wait_for_analysis(MainWindow& w, int timeout_ms = 60000) {
+  QSignalSpy spy(&w.session(), &headway::gui::Session::analysisReady);
+  return spy.wait(timeout_ms);
+}
+
+// The first step (from `from` on) that passes `test`; -1 when none.
+template <class Test>
+int find_step(const headway::Analysis& a, std::size_t from, Test test) {
+  const auto& steps = a.map_matching->steps;
+  for (std::size_t k = from; k < steps.size(); ++k) {
+    if (a.pdr().steps[k].integrated && test(steps[k])) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+int live(const headway::MapMatchingFilter& f) {
+  int n = 0;
+  for (const auto& p : f.particles()) n += p.weight > 0.0 ? 1 : 0;
+  return n;
+}
+}  // namespace
+
+class MpfGuiTest : public QObject {
+  Q_OBJECT
+ private Q_SLOTS:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    open_trace(w);
+    bool curve = false;
+    for (int k = 0; k < w.map()->plottableCount(); ++k) {
+      curve |= w.map()->plottable(k)->name() == headway::widgets::method_label(Method::mpf);
+    }
+    QVERIFY(curve);
+    const int column = static_cast<int>(Method::mpf);
+    QVERIFY(!w.metrics_table()->isColumnHidden(column));
+    QCOMPARE(w.metrics_table()->horizontalHeaderItem(column)->text(), QStringLiteral("MPF"));
+    QVERIFY(!w.metrics_table()->item(1, column)->text().isEmpty());
+  }
+
+  void the_mpf_particle_count_recomputes_and_undoes() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    open_trace(w);
+    QCOMPARE(w.parameters()->mpf_particles()->value(), 1000);
+    const int undo_steps = w.session().undo_stack()->count();
+    w.parameters()->mpf_particles()->setValue(300);
+    QVERIFY(wait_for_analysis(w));
+    auto a = w.session().analysis();
+    QCOMPARE(a->mpf_options.filter.particle_count, std::size_t(300));
+    QCOMPARE(a->map_matching->steps.front().alive_before, 300u);
+    QCOMPARE(w.session().project().mpf.filter.particle_count, std::size_t(300));
+    QCOMPARE(w.session().undo_stack()->count(), undo_steps + 1);
+    // The other MPF options go through the panel as well.
+    w.parameters()->mpf_heading()->setCurrentIndex(w.parameters()->mpf_heading()->findData(QStringLiteral("ghd")));
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().analysis()->mpf_options.heading_source, Method::ghd);
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    a = w.session().analysis();
+    QCOMPARE(a->mpf_options.filter.particle_count, std::size_t(1000));
+    QCOMPARE(a->mpf_options.heading_source, Method::rkhd);
+    QCOMPARE(w.parameters()->mpf_particles()->value(), 1000);
+    // Off: MPF does not run, its column goes.
+    w.parameters()->mpf_enabled()->setChecked(false);
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(!w.session().analysis()->has(Method::mpf));
+    QVERIFY(w.metrics_table()->isColumnHidden(static_cast<int>(Method::mpf)));
+  }
+
+  void the_replay_reproduces_the_analysis_step_by_step() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    open_trace(w);
+    const auto a = w.session().analysis();
+    headway::widgets::ParticleReplay replay;
+    replay.reset(*a);
+    QCOMPARE(replay.step_count(), a->map_matching->steps.size());
+    for (std::size_t k = 0; k < replay.step_count(); ++k) {
+      QVERIFY(replay.seek(k) != nullptr);
+      const auto& got = replay.step_info();
+      const auto& want = a->map_matching->steps[k];
+      QCOMPARE(got.alive_before, want.alive_before);
+      QCOMPARE(got.died, want.died);
+      QCOMPARE(got.alive_after, want.alive_after);
+      QCOMPARE(got.resampled, want.resampled);
+      QCOMPARE(got.recovery, want.recovery);
+      QCOMPARE(got.ess, want.ess);
+    }
+    QCOMPARE(replay.steps_advanced(), replay.step_count());  // forward: one advance a step
+    // Back: from a checkpoint, not from the start, and the same filter.
+    const std::size_t back = replay.step_count() / 2;
+    const std::size_t before = replay.steps_advanced();
+    replay.seek(back);
+    QVERIFY(replay.steps_advanced() - before <= headway::widgets::ParticleReplay::kCheckpointEvery);
+    QCOMPARE(replay.step_info().alive_after, a->map_matching->steps[back].alive_after);
+    QCOMPARE(replay.step_info().ess, a->map_matching->steps[back].ess);
+  }
+
+  void teaching_mode_draws_the_particle_cloud_of_the_step() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    open_trace(w);
+    const auto a = w.session().analysis();
+    QVERIFY(w.particles_action()->isChecked());
+    QCOMPARE(w.map()->cloud_shown().step, -1);  // only in teaching mode
+    w.set_teaching(true);
+    // A step where a wall killed some particles and the cloud was not resampled: its live particles
+    // are the ones that survived the step.
+    const int k = find_step(*a, 50, [](const headway::MapMatchingStepInfo& s) {
+      return s.died > 0 && !s.resampled && s.recovery == 0;
+    });
+    QVERIFY(k >= 0);
+    w.playback_to_step(k);
+    QCOMPARE(w.map()->cursor_step(), k);
+    auto shown = w.map()->cloud_shown();
+    const auto& info = a->map_matching->steps[static_cast<std::size_t>(k)];
+    QCOMPARE(shown.step, k);
+    QCOMPARE(shown.live_points, static_cast<int>(info.alive_after));
+    QCOMPARE(shown.killed_moves, static_cast<int>(info.died));
+    QVERIFY2(shown.caption.contains(QStringLiteral("%1 died at a wall").arg(info.died)), qPrintable(shown.caption));
+    // The explanation has the step's numbers.
+    const QString text = w.pipeline()->text();
+    QVERIFY(text.contains(QStringLiteral("MPF (Headway's map-matched particle filter, not in the paper)")));
+    QVERIFY2(text.contains(QStringLiteral("Entered the step: %1; died at a wall: %2; alive after it: %3 of 1000")
+                               .arg(info.alive_before).arg(info.died).arg(info.alive_after)),
+             qPrintable(text.right(900)));
+    QVERIFY(text.contains(QStringLiteral("resampling below 0.50 × 1000 = 500")));
+    QVERIFY(text.contains(QStringLiteral("no resampling")));
+    // A resampled step: the cloud is the resampled one, every slot alive (as the filter has it).
+    const int r = find_step(*a, static_cast<std::size_t>(k) + 1, [](const headway::MapMatchingStepInfo& s) { return s.resampled; });
+    QVERIFY(r > k);
+    w.playback_to_step(r);
+    headway::widgets::ParticleReplay own;  // the filter replayed apart from the map's
+    own.reset(*a);
+    QCOMPARE(w.map()->cloud_shown().live_points, live(*own.seek(static_cast<std::size_t>(r))));
+    QCOMPARE(w.map()->cloud_shown().live_points, 1000);
+    QVERIFY(w.pipeline()->text().contains(QStringLiteral("the cloud was resampled")));
+    // Back to the first step: the replay starts again and agrees.
+    w.playback_to_step(k);
+    QCOMPARE(w.map()->cloud_shown().live_points, static_cast<int>(info.alive_after));
+    // The toggle, and teaching off, hide it.
+    w.particles_action()->setChecked(false);
+    QCOMPARE(w.map()->cloud_shown().step, -1);
+    w.particles_action()->setChecked(true);
+    QCOMPARE(w.map()->cloud_shown().step, k);
+    w.set_teaching(false);
+    QCOMPARE(w.map()->cloud_shown().step, -1);
+  }
+
+  void playback_near_the_end_stays_smooth() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    open_trace(w);
+    w.set_teaching(true);
+    const int n = static_cast<int>(w.session().analysis()->pdr().steps.size());
+    const int from = n - 40;
+    QElapsedTimer seek;
+    seek.start();
+    w.playback_to_step(from);  // a seek: replayed from the start (checkpoints made on the way)
+    w.map()->replot(QCustomPlot::rpImmediateRefresh);
+    const qint64 seek_ms = seek.elapsed();
+    QElapsedTimer frames;
+    frames.start();
+    for (int k = from + 1; k < n; ++k) {  // playback: one step a frame
+      w.playback_to_step(k);
+      w.map()->replot(QCustomPlot::rpImmediateRefresh);
+      QCOMPARE(w.map()->cloud_shown().step, k);
+    }
+    const double frame_ms = static_cast<double>(frames.elapsed()) / (n - 1 - from);
+    QElapsedTimer back;
+    back.start();
+    w.playback_to_step(from);  // back: from a checkpoint
+    w.map()->replot(QCustomPlot::rpImmediateRefresh);
+    const qint64 back_ms = back.elapsed();
+    qInfo("MPF cloud over %d steps: seek to step %d %lld ms; a playback frame %.1f ms (step, cloud, replot); back %lld ms",
+          n, from + 1, seek_ms, frame_ms, back_ms);
+    QVERIFY2(frame_ms < 100.0, qPrintable(QString::number(frame_ms)));
+  }
+};
+
+QTEST_MAIN(MpfGuiTest)
+#include "test_mpf_gui.moc"
