@@ -164,6 +164,16 @@ class MpfGuiTest : public QObject {
     QCOMPARE(shown.live_points, static_cast<int>(info.alive_after));
     QCOMPARE(shown.killed_moves, static_cast<int>(info.died));
     QVERIFY2(shown.caption.contains(QStringLiteral("%1 died at a wall").arg(info.died)), qPrintable(shown.caption));
+    {  // MPF's walker (the smoothed track: one particle's lineage) stands on a particle of the cloud
+      headway::widgets::ParticleReplay own;
+      own.reset(*a);
+      const auto* f = own.seek(static_cast<std::size_t>(k));
+      double nearest_m = INFINITY;
+      for (const auto& p : f->particles()) {
+        if (p.weight > 0.0) nearest_m = std::min(nearest_m, std::hypot(p.x_m - a->mpf.track.x_m[k], p.y_m - a->mpf.track.y_m[k]));
+      }
+      QVERIFY2(nearest_m < 1e-3, qPrintable(QString::number(nearest_m)));
+    }
     // The explanation has the step's numbers.
     const QString text = w.pipeline()->text();
     QVERIFY(text.contains(QStringLiteral("MPF (Headway's map-matched particle filter, not in the paper)")));
@@ -218,8 +228,23 @@ class MpfGuiTest : public QObject {
     w.playback_to_step(from);  // back: from a checkpoint
     w.map()->replot(QCustomPlot::rpImmediateRefresh);
     const qint64 back_ms = back.elapsed();
-    qInfo("MPF cloud over %d steps: seek to step %d %lld ms; a playback frame %.1f ms (step, cloud, replot); back %lld ms",
-          n, from + 1, seek_ms, frame_ms, back_ms);
+    w.particles_action()->setChecked(false);  // the same frames without the cloud
+    frames.restart();
+    for (int k = from + 1; k < n; ++k) {
+      w.playback_to_step(k);
+      w.map()->replot(QCustomPlot::rpImmediateRefresh);
+    }
+    const double bare_ms = static_cast<double>(frames.elapsed()) / (n - 1 - from);
+    headway::widgets::ParticleReplay replay;  // the replay alone: one step advanced a frame
+    replay.reset(*w.session().analysis());
+    replay.seek(static_cast<std::size_t>(from));
+    QElapsedTimer advance;
+    advance.start();
+    for (int k = from + 1; k < n; ++k) replay.seek(static_cast<std::size_t>(k));
+    const double advance_ms = static_cast<double>(advance.nsecsElapsed()) / 1e6 / (n - 1 - from);
+    qInfo("MPF cloud over %d steps: seek to step %d %lld ms; a playback frame %.1f ms with the cloud, %.1f ms "
+          "without; the replay's step %.2f ms; back %lld ms",
+          n, from + 1, seek_ms, frame_ms, bare_ms, advance_ms, back_ms);
     QVERIFY2(frame_ms < 100.0, qPrintable(QString::number(frame_ms)));
   }
 };

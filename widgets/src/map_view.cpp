@@ -22,6 +22,7 @@ MapView::MapView(QWidget* parent) : TrajectoryPlot(parent) {
 
 void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   const QCPRange xr = xAxis->range(), yr = yAxis->range();
+  const bool first_view = !view_set_;
   TrajectoryPlot::show_analysis(a, ctx);  // clears items: the helpers are made anew
   rubber_ = nullptr;
   selection_ = nullptr;
@@ -68,6 +69,7 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   }
   cloud_step_ = -1;
   cloud_->clear_cloud();
+  if (first_view && cloud_on_ && !replay_.empty()) frame_walk();
   if (cursor_step() >= 0) set_cursor_step(std::min(cursor_step(), static_cast<int>(a.pdr().steps.size()) - 1));
   if (selected_ && (!plan_ || *selected_ >= static_cast<int>(plan_->corridors.size()))) selected_.reset();
   draw_selection();
@@ -162,7 +164,33 @@ void MapView::set_cursor_progress(int step, double fraction) {
 void MapView::set_particle_cloud(bool on) {
   if (cloud_on_ == on) return;
   cloud_on_ = on;
+  if (on && !replay_.empty()) frame_walk();
   update_cloud(cursor_step());
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::frame_walk() {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Walker& w : walkers_) {
+    for (std::size_t k = 0; k <= w.x_m.size(); ++k) {
+      const double x = k == 0 ? w.x0_m : w.x_m[k - 1], y = k == 0 ? w.y0_m : w.y_m[k - 1];
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  const QRect r = axisRect()->rect();
+  if (!(x1 >= x0) || r.width() <= 0 || r.height() <= 0) return;
+  // Metres square, with a strip on the left as wide as the legend: it then covers no trajectory.
+  const double pad_m = 0.1 * std::max(x1 - x0, y1 - y0) + 4.0;
+  const double legend_px = legend && legend->visible() ? legend->outerRect().width() + 12.0 : 0.0;
+  const double free_px = std::max(r.width() - legend_px, 0.5 * r.width());
+  const double m_per_px = std::max((x1 - x0 + 2.0 * pad_m) / free_px, (y1 - y0 + 2.0 * pad_m) / r.height());
+  const double right_m = x1 + pad_m + 0.5 * (free_px * m_per_px - (x1 - x0 + 2.0 * pad_m));
+  xAxis->setRange(right_m - r.width() * m_per_px, right_m);
+  yAxis->setRange(0.5 * (y0 + y1), r.height() * m_per_px, Qt::AlignCenter);
+  place_legend_off_the_data(*this);
   replot(QCustomPlot::rpQueuedReplot);
 }
 

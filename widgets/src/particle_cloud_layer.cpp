@@ -15,7 +15,7 @@ void ParticleCloudLayer::set_cloud(int step, const std::vector<Particle>& partic
   for (const Particle& p : particles) heaviest = std::max(heaviest, p.weight);
   for (const Particle& p : particles) {
     if (!(p.weight > 0.0)) continue;  // dead: drawn by its killed move
-    dots_.push_back({p.x_m, p.y_m, 60 + static_cast<int>(170.0 * p.weight / heaviest)});
+    dots_.push_back({p.x_m, p.y_m, 40 + static_cast<int>(80.0 * p.weight / heaviest)});  // translucent: density shows
   }
   killed_ = killed_moves;
   caption_ = QObject::tr("MPF particles at step %1: %2 entered, %3 died at a wall, %4 alive%5")
@@ -43,7 +43,7 @@ void ParticleCloudLayer::draw(QCPPainter* painter) {
   const QCPAxis* x = parentPlot()->xAxis;
   const QCPAxis* y = parentPlot()->yAxis;
   // The killed moves first, faint: where the hypotheses were going when a wall stopped them.
-  painter->setPen(QPen(QColor(210, 40, 40, 110), 1.0));
+  painter->setPen(QPen(QColor(200, 30, 30, 150), 1.2));
   for (const auto& m : killed_) {
     painter->drawLine(QPointF(x->coordToPixel(m[0]), y->coordToPixel(m[1])), QPointF(x->coordToPixel(m[2]), y->coordToPixel(m[3])));
   }
@@ -52,7 +52,7 @@ void ParticleCloudLayer::draw(QCPPainter* painter) {
   for (const Dot& d : dots_) {
     c.setAlpha(d.alpha);
     painter->setBrush(c);
-    painter->drawEllipse(QPointF(x->coordToPixel(d.x_m), y->coordToPixel(d.y_m)), 2.2, 2.2);
+    painter->drawEllipse(QPointF(x->coordToPixel(d.x_m), y->coordToPixel(d.y_m)), 1.8, 1.8);
   }
   // The caption, bottom left inside the axis rect, on a pale box.
   const QRect r = parentPlot()->axisRect()->rect();

@@ -179,7 +179,7 @@ QString mpf_html(const MpfAtStep& m, const MpfOptions& o) {
                          "scale). It walks the step along %2's heading and dies where its move touches a wall of the "
                          "plan. The map draws the cloud: the live particles, and the moves a wall stopped.")
                           .arg(m.particles)
-                          .arg(method_label(o.heading_source)));
+                          .arg(QString::fromLatin1(to_string(o.heading_source)).toUpper()));
   body += para(tr("Entered the step: <b>%1</b>; died at a wall: <b>%2</b>; alive after it: <b>%3</b> of %4.")
                    .arg(s.alive_before).arg(s.died).arg(s.alive_after).arg(m.particles));
   const double threshold = o.filter.resample_below * static_cast<double>(m.particles);

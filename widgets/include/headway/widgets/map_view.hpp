@@ -43,7 +43,11 @@ class MapView : public TrajectoryPlot {
   std::vector<WalkerMark> walker_marks() const;
   /// Teaching: MPF's particle cloud at the cursor's step (where MPF ran and is shown): its live
   /// particles and the moves killed by a wall at that step, from the filter replayed to the step.
+  /// Turning it on (or a first analysis with it on) frames the walk: at a whole floor's scale the
+  /// cloud would be a dot.
   void set_particle_cloud(bool on);
+  /// Zooms to the walkers' trajectories (metres square, a margin).
+  void frame_walk();
   bool particle_cloud() const { return cloud_on_; }
   /// What the cloud shows, for tests: its step (−1: none), live points and killed moves, and caption.
   struct CloudShown {
