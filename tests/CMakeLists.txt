@@ -42,7 +42,8 @@ add_dependencies(headway_cli_tests headway-cli)
 # GUI tests: QTest on the offscreen platform, one ctest entry per test function.
 add_executable(headway_gui_tests gui/test_main_window.cpp)
 set_target_properties(headway_gui_tests PROPERTIES AUTOMOC ON)
-target_compile_definitions(headway_gui_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(headway_gui_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_one_undo_step
            deletes_the_selected_corridor a_parameter_change_recomputes_and_undoes saves_and_reopens_the_project

@@ -318,7 +318,7 @@ class MainWindowTest : public QObject {
   }
 
   void imports_the_msilc_geojson_floor() {
-    const QString data = QStringLiteral(HEADWAY_SOURCE_DIR "/../shared/data/msilc2020-site1-f1");
+    const QString data = QStringLiteral(HEADWAY_SHARED_DATA_DIR "/msilc2020-site1-f1");
     if (!QFileInfo::exists(data + QStringLiteral("/geojson_map.json"))) {
       if (qEnvironmentVariable("CI") == QLatin1String("true")) QFAIL("CI=true but the shared data is missing");
       QSKIP("shared recordings not found beside the checkout");

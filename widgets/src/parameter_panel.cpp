@@ -111,9 +111,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("MPF particles"), mpf_particles_);
   form->addRow(tr("MPF heading"), mpf_heading_);
   form->addRow(tr("MPF seed"), mpf_seed_);
-  form->addRow(tr("MPF heading offset sd"), mpf_offset_sd_);
-  form->addRow(tr("MPF heading drift sd"), mpf_drift_sd_);
-  form->addRow(tr("MPF step-length scale sd"), mpf_scale_sd_);
+  form->addRow(tr("MPF offset sd"), mpf_offset_sd_);
+  form->addRow(tr("MPF drift sd"), mpf_drift_sd_);
+  form->addRow(tr("MPF scale sd"), mpf_scale_sd_);
   auto* profile = new QPushButton(tr("Load a walker profile…"));
   profile->setToolTip(tr("A profile from `headway-cli calibrate`: the walker's K and heading offset."));
   auto* reset = new QPushButton(tr("Reset to the paper's defaults"));
