@@ -15,7 +15,7 @@ void ParticleCloudLayer::set_cloud(int step, const std::vector<Particle>& partic
   for (const Particle& p : particles) heaviest = std::max(heaviest, p.weight);
   for (const Particle& p : particles) {
     if (!(p.weight > 0.0)) continue;  // dead: drawn by its killed move
-    dots_.push_back({p.x_m, p.y_m, 40 + static_cast<int>(80.0 * p.weight / heaviest)});  // translucent: density shows
+    dots_.push_back({p.x_m, p.y_m, 70 + static_cast<int>(110.0 * p.weight / heaviest)});  // translucent: density shows
   }
   killed_ = killed_moves;
   caption_ = QObject::tr("MPF particles at step %1: %2 entered, %3 died at a wall, %4 alive%5")
@@ -47,12 +47,15 @@ void ParticleCloudLayer::draw(QCPPainter* painter) {
   for (const auto& m : killed_) {
     painter->drawLine(QPointF(x->coordToPixel(m[0]), y->coordToPixel(m[1])), QPointF(x->coordToPixel(m[2]), y->coordToPixel(m[3])));
   }
+  // A pale halo under the dots, then the dots in a dark purple: they stand out over MPF's own trail.
   painter->setPen(Qt::NoPen);
-  QColor c = method_color(Method::mpf);
+  painter->setBrush(QColor(255, 255, 255, 170));
+  for (const Dot& d : dots_) painter->drawEllipse(QPointF(x->coordToPixel(d.x_m), y->coordToPixel(d.y_m)), 2.8, 2.8);
+  QColor c = method_color(Method::mpf).darker(150);
   for (const Dot& d : dots_) {
     c.setAlpha(d.alpha);
     painter->setBrush(c);
-    painter->drawEllipse(QPointF(x->coordToPixel(d.x_m), y->coordToPixel(d.y_m)), 1.8, 1.8);
+    painter->drawEllipse(QPointF(x->coordToPixel(d.x_m), y->coordToPixel(d.y_m)), 1.6, 1.6);
   }
   // The caption, bottom left inside the axis rect, on a pale box.
   const QRect r = parentPlot()->axisRect()->rect();
