@@ -43,7 +43,8 @@ add_dependencies(headway_cli_tests headway-cli)
 # GUI tests: QTest on the offscreen platform, one ctest entry per test function.
 add_executable(headway_gui_tests gui/test_main_window.cpp)
 set_target_properties(headway_gui_tests PROPERTIES AUTOMOC ON)
-target_compile_definitions(headway_gui_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(headway_gui_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_one_undo_step
            deletes_the_selected_corridor a_parameter_change_recomputes_and_undoes saves_and_reopens_the_project
@@ -94,6 +95,19 @@ foreach(fn an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit
            cancel_stops_the_load_and_leaves_the_window_usable)
   add_test(NAME gui.long_log.${fn} COMMAND headway_gui_long_log_tests ${fn})
   set_tests_properties(gui.long_log.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endforeach()
+
+# MPF in the desktop application: its options, the particle cloud and its explanation (issue 17).
+add_executable(headway_gui_mpf_tests gui/test_mpf_gui.cpp)
+set_target_properties(headway_gui_mpf_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_mpf_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_mpf_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+foreach(fn the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
+           the_replay_reproduces_the_analysis_step_by_step teaching_mode_draws_the_particle_cloud_of_the_step
+           playback_near_the_end_stays_smooth)
+  add_test(NAME gui.mpf.${fn} COMMAND headway_gui_mpf_tests ${fn})
+  set_tests_properties(gui.mpf.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180)
 endforeach()
 
 # core's stages include only themselves and the stages before them (core/README.md).

@@ -110,7 +110,7 @@ class LongLogGuiTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr && !w.session().busy(), 120000);
     auto set_directions = [&w](const std::vector<double>& d) {  // as the parameter panel types them
       const headway::Project& p = w.session().project();
-      w.session().set_options(p.pdr, p.methods, p.robust, d);
+      w.session().set_options(p.pdr, p.methods, p.robust, p.mpf, d);
     };
     set_directions({339.264, 69.264, 159.264, 249.264});
     QTRY_VERIFY_WITH_TIMEOUT(!w.session().busy(), 60000);

@@ -7,16 +7,22 @@
 
 #include "headway/widgets/method_style.hpp"
 #include "legend_placement.hpp"
+#include "particle_cloud_layer.hpp"
 
 namespace headway::widgets {
 
 MapView::MapView(QWidget* parent) : TrajectoryPlot(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
+  // Above the trajectories: MPF's particles, then the walkers' markers.
+  addLayer(QStringLiteral("particles"), layer(QStringLiteral("main")), QCustomPlot::limAbove);
+  addLayer(QStringLiteral("walkers"), layer(QStringLiteral("particles")), QCustomPlot::limAbove);
+  cloud_ = new ParticleCloudLayer(this, QStringLiteral("particles"));
 }
 
 void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   const QCPRange xr = xAxis->range(), yr = yAxis->range();
+  const bool first_view = !view_set_;
   TrajectoryPlot::show_analysis(a, ctx);  // clears items: the helpers are made anew
   rubber_ = nullptr;
   selection_ = nullptr;
@@ -52,6 +58,18 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
     add_walker(a.raw_track, QStringLiteral("raw heading"), method_color(Method::ohd));
   }
   apply_trail_style();
+  // The cloud is replayed from the analysis; one shown again (a method toggled) keeps its replay.
+  const bool mpf_shown = a.has(Method::mpf) && ctx.visible_method(Method::mpf);
+  if (!mpf_shown) {
+    replay_.clear();
+    replayed_walls_.reset();
+  } else if (a.walls != replayed_walls_) {
+    replay_.reset(a);
+    replayed_walls_ = a.walls;
+  }
+  cloud_step_ = -1;
+  cloud_->clear_cloud();
+  if (first_view && cloud_on_ && !replay_.empty()) frame_walk();
   if (cursor_step() >= 0) set_cursor_step(std::min(cursor_step(), static_cast<int>(a.pdr().steps.size()) - 1));
   if (selected_ && (!plan_ || *selected_ >= static_cast<int>(plan_->corridors.size()))) selected_.reset();
   draw_selection();
@@ -112,6 +130,7 @@ void MapView::set_cursor_progress(int step, double fraction) {
       w.head->setLineStyle(QCPCurve::lsNone);
       w.head->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 1.5), QBrush(w.color), 12));
       w.head->removeFromLegend();
+      w.head->setLayer(QStringLiteral("walkers"));
     }
     w.head->data()->clear();
     double hx = 0.0, hy = 0.0;
@@ -138,7 +157,63 @@ void MapView::set_cursor_progress(int step, double fraction) {
     w.trail->setData(t, x, y, true);
     w.trail->setPen(QPen(w.color, points > 1500 ? 1.0 : 2.5));  // wide pens are slow on long curves
   }
+  update_cloud(step);
   replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::set_particle_cloud(bool on) {
+  if (cloud_on_ == on) return;
+  cloud_on_ = on;
+  if (on && !replay_.empty()) frame_walk();
+  update_cloud(cursor_step());
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::frame_walk() {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Walker& w : walkers_) {
+    for (std::size_t k = 0; k <= w.x_m.size(); ++k) {
+      const double x = k == 0 ? w.x0_m : w.x_m[k - 1], y = k == 0 ? w.y0_m : w.y_m[k - 1];
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  const QRect r = axisRect()->rect();
+  if (!(x1 >= x0) || r.width() <= 0 || r.height() <= 0) return;
+  // Metres square, with a strip on the left as wide as the legend: it then covers no trajectory.
+  const double pad_m = 0.1 * std::max(x1 - x0, y1 - y0) + 4.0;
+  const double legend_px = legend && legend->visible() ? legend->outerRect().width() + 12.0 : 0.0;
+  const double free_px = std::max(r.width() - legend_px, 0.5 * r.width());
+  const double m_per_px = std::max((x1 - x0 + 2.0 * pad_m) / free_px, (y1 - y0 + 2.0 * pad_m) / r.height());
+  const double right_m = x1 + pad_m + 0.5 * (free_px * m_per_px - (x1 - x0 + 2.0 * pad_m));
+  xAxis->setRange(right_m - r.width() * m_per_px, right_m);
+  yAxis->setRange(0.5 * (y0 + y1), r.height() * m_per_px, Qt::AlignCenter);
+  place_legend_off_the_data(*this);
+  replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::update_cloud(int step) {
+  if (!cloud_on_ || replay_.empty() || step < 0 || step >= static_cast<int>(replay_.step_count())) {
+    cloud_->clear_cloud();
+    cloud_step_ = -1;
+    return;
+  }
+  if (step == cloud_step_) return;  // playback moves the walkers within a step: the cloud stays
+  const MapMatchingFilter* f = replay_.seek(static_cast<std::size_t>(step));
+  cloud_->set_cloud(step, f->particles(), f->killed_moves(), replay_.step_info());
+  cloud_step_ = step;
+}
+
+MapView::CloudShown MapView::cloud_shown() const {
+  CloudShown c;
+  if (cloud_step_ < 0) return c;
+  c.step = cloud_step_;
+  c.live_points = cloud_->live_points();
+  c.killed_moves = cloud_->killed_moves();
+  c.caption = cloud_->caption();
+  return c;
 }
 
 void MapView::set_trails(bool on) {
