@@ -54,7 +54,7 @@ void open_and_wait(MainWindow& w, const QString& path) {
 
 /// Answers the next modal dialog: a message box with `button`, a file dialog with `file`.
 void answer_next_dialog(QMessageBox::StandardButton button, const QString& file = {}) {
-  auto* timer = new QTimer;
+  auto* timer = new QTimer(qApp);  // owned by the application: freed even if no tick follows the last dialog
   timer->setInterval(50);
   // A dialog is answered again at every tick until it has closed (a file dialog may not take the
   // file at the first try).
