@@ -182,6 +182,10 @@ class MpfGuiTest : public QObject {
              qPrintable(text.right(900)));
     QVERIFY(text.contains(QStringLiteral("resampling below 0.50 × 1000 = 500")));
     QVERIFY(text.contains(QStringLiteral("no resampling")));
+    // The step's acceleration plot counts seconds from the recording's start (the trace's own
+    // clock is epoch seconds, which no tick label could tell apart).
+    const QCPRange time_axis = w.pipeline()->acceleration_plot()->xAxis->range();
+    QVERIFY2(time_axis.lower >= 0.0 && time_axis.upper < 1e5, qPrintable(QString::number(time_axis.lower)));
     // A resampled step: the cloud is the resampled one, every slot alive (as the filter has it).
     const int r = find_step(*a, static_cast<std::size_t>(k) + 1, [](const headway::MapMatchingStepInfo& s) { return s.resampled; });
     QVERIFY(r > k);

@@ -40,7 +40,7 @@ PipelinePanel::PipelinePanel(QWidget* parent) : QWidget(parent) {
   plot_ = new QCustomPlot;
   plot_->setMinimumHeight(150);
   plot_->setMaximumHeight(190);
-  plot_->xAxis->setLabel(tr("t (s)"));
+  plot_->xAxis->setLabel(tr("t from the recording's start (s)"));
   plot_->yAxis->setLabel(tr("|a| − |g| (m/s²)"));
   layout->addWidget(plot_);
   text_ = new QTextBrowser;
@@ -74,9 +74,12 @@ void PipelinePanel::show_step(const Analysis& a, int step) {
   plot_->clearGraphs();
   plot_->clearItems();
   if (!s.t_s.empty() && s.acc_filtered_mps2.size() == s.t_s.size()) {
+    // Seconds since the recording's first sample, as the Signals plot: an MS ILC trace's clock is
+    // epoch seconds, which an axis cannot show step by step (1.57457·10⁹ at every tick).
+    const double t0 = s.t_s.front();
     QVector<double> t, acc, raw;
     for (std::size_t i = e.detection.window_first; i <= e.detection.window_last; ++i) {
-      t.push_back(s.t_s[i]);
+      t.push_back(s.t_s[i] - t0);
       acc.push_back(s.acc_filtered_mps2[i]);
       if (s.acc_dynamic_mps2.size() == s.t_s.size()) raw.push_back(s.acc_dynamic_mps2[i]);
     }
@@ -94,9 +97,9 @@ void PipelinePanel::show_step(const Analysis& a, int step) {
     plot_->yAxis->scaleRange(1.25);
     level(plot_, e.detection.a_max_mps2, QColor(200, 40, 40));
     level(plot_, e.detection.a_min_mps2, QColor(40, 140, 40));
-    mark_time(plot_, e.detection.t_start_s, QColor(40, 140, 40), tr("valley"));
-    mark_time(plot_, e.detection.t_peak_s, QColor(200, 40, 40), tr("peak"));
-    mark_time(plot_, e.detection.t_end_s, QColor(40, 140, 40), tr("valley"));
+    mark_time(plot_, e.detection.t_start_s - t0, QColor(40, 140, 40), tr("valley"));
+    mark_time(plot_, e.detection.t_peak_s - t0, QColor(200, 40, 40), tr("peak"));
+    mark_time(plot_, e.detection.t_end_s - t0, QColor(40, 140, 40), tr("valley"));
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);
   scrolling_ = true;
