@@ -98,14 +98,16 @@ void fill(MethodResult& out, const std::vector<double>& heading, const Analysis&
   out.segment_heading_errors = segment_heading_errors(*a.methods, heading);
 }
 
-// The heading of each step of a track: the bearing of its move, or `fallback`'s where it did not
-// move (a step not integrated). MPF's smoothed track is one particle's lineage, so the bearing of
-// each move is that particle's heading at the step (the filter's own heading is the forward cloud's).
-std::vector<double> track_heading_deg(const Track& t, double x0, double y0, const std::vector<double>& fallback) {
+// MPF's heading at each step: the bearing of its track's move, or the forward cloud's heading
+// where the step did not move (not integrated) or the cloud was re-seeded (a recovery: the move
+// then holds the re-seed's jump too). The smoothed track is one particle's lineage, so elsewhere the
+// bearing is that particle's heading at the step.
+std::vector<double> track_heading_deg(const Track& t, double x0, double y0, const MapMatchingResult& r) {
   std::vector<double> out(t.x_m.size());
   for (std::size_t i = 0; i < t.x_m.size(); ++i) {
     const double dx = t.x_m[i] - x0, dy = t.y_m[i] - y0;
-    out[i] = std::hypot(dx, dy) > 1e-3 ? wrap360(rad_to_deg(std::atan2(dx, dy))) : fallback[i];
+    const bool moved = std::hypot(dx, dy) > 1e-3 && r.steps[i].recovery == 0;
+    out[i] = moved ? wrap360(rad_to_deg(std::atan2(dx, dy))) : r.heading_deg[i];
     x0 = t.x_m[i];
     y0 = t.y_m[i];
   }
@@ -135,7 +137,7 @@ void run_mpf(Analysis& a, const AnalysisOptions& o) {
   }
   a.warnings.insert(a.warnings.end(), r.warnings.begin(), r.warnings.end());
   const Track track{r.x_m, r.y_m};
-  fill(a.mpf, track_heading_deg(track, a.pdr().start_x_m, a.pdr().start_y_m, r.heading_deg), a, &track);
+  fill(a.mpf, track_heading_deg(track, a.pdr().start_x_m, a.pdr().start_y_m, r), a, &track);
   a.walls = std::move(walls);
   a.map_matching = std::move(r);
 }
