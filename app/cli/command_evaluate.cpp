@@ -259,11 +259,10 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   std::size_t failed = 0;
   for (std::size_t w = 0; w < walks.size(); ++w) {
     if (!result.scores[0][w].plan_source.empty()) {
-      const std::string& source = result.scores[0][w].plan_source;
+      const WalkScore& s = result.scores[0][w];
       std::cerr << walks[w].recording << ": warning: "
-                << (source.rfind("the walls of ", 0) == 0 ? "the row gives directions but no plan: MPF takes "
-                                                          : "no plan or directions in the row: using ")
-                << source << " (--no-auto-plan turns this off)\n";
+                << (s.plan_walls_only ? "the row gives directions but no plan: MPF takes " : "no plan or directions in the row: using ")
+                << s.plan_source << " (--no-auto-plan turns this off)\n";
     }
     if (result.scores[0][w].ok) continue;
     ++failed;

@@ -71,8 +71,8 @@ void mpf_options(const Arguments& a, MpfOptions& m) {
   if (auto v = whole("mpf-particles", 1, 1e6)) m.filter.particle_count = static_cast<std::size_t>(*v);
   if (auto v = whole("mpf-seed", 0, 9007199254740992.0)) m.filter.seed = static_cast<std::uint64_t>(*v);
   if (auto h = a.get("mpf-heading")) {
-    const std::optional<Method> src = parse_method(*h);
-    if (!src || *src == Method::mpf) throw UsageError("--mpf-heading must be ohd, ghd, lhd, khd or rkhd, not '" + *h + "'");
+    const std::optional<Method> src = parse_mpf_heading_source(*h);
+    if (!src) throw UsageError("--mpf-heading must be ohd, ghd, lhd, khd or rkhd, not '" + *h + "'");
     m.heading_source = *src;
   }
   const auto non_negative = [&](const char* name, double& field) {
@@ -165,13 +165,13 @@ RunRequest run_request(const Arguments& a) {
 std::vector<std::string> take_plan_beside(const RunRequest& req, const std::string& recording_path, const Recording& rec,
                                           AnalysisOptions& options, std::string& plan_path, std::string& plan_source) {
   std::vector<std::string> lines;
+  if (!req.auto_plan || !wants_plan_beside(options)) return lines;
   const bool walls_only = names_corridors(options);  // directions named: the plan's walls may still serve MPF
-  if (!req.auto_plan || (walls_only && !(options.directions_deg && !options.plan && options.mpf.enabled))) return lines;
   const PlanBeside found = find_plan_beside(recording_path, rec);
   if (!walls_only) {
     for (const Diagnostic& d : found.warnings) lines.push_back(d.to_string());
   }
-  if (!found.plan || (walls_only && !takes_walls_beside(options, *found.plan))) return lines;
+  if (!found.plan || !takes_plan_beside(options, *found.plan)) return lines;
   options.plan = found.plan;
   plan_path = found.files.empty() ? std::string() : found.files.front();
   plan_source = walls_only ? "the walls of " + found.source : found.source;

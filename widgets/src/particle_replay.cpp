@@ -26,9 +26,7 @@ void ParticleReplay::reset(const Analysis& a) {
   integrated_ = std::move(in.integrated);
   start_x_m_ = a.pdr().start_x_m;
   start_y_m_ = a.pdr().start_y_m;
-  // As core's run_mpf sets them (core/src/pipeline/analysis.cpp).
-  options_ = a.mpf_options.filter;
-  if (a.mpf_options.jitter_from_data && a.robust) options_.heading_jitter_sd_deg = a.robust->jitter_sd_deg;
+  options_ = a.mpf_filter_options();  // as core's run_mpf runs it
   options_.smoother = false;  // the lineages are not drawn; the smoother only records them
   walls_ = a.walls;
 }

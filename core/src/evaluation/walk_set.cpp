@@ -64,16 +64,19 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
       if (progress.cancel && progress.cancel->load()) break;
       AnalysisOptions o = options_for_walk(walk, variants[v]);
       std::string plan_source;
-      if (auto_plan && (!names_corridors(o) || (o.directions_deg && !o.plan && o.mpf.enabled))) {
+      bool walls_only = false;
+      if (auto_plan && wants_plan_beside(o)) {
         if (!beside) beside = find_plan_beside(walk.recording, recording);
-        if (beside->plan && (!names_corridors(o) || takes_walls_beside(o, *beside->plan))) {
-          plan_source = names_corridors(o) ? "the walls of " + beside->source : beside->source;
+        if (beside->plan && takes_plan_beside(o, *beside->plan)) {
+          walls_only = names_corridors(o);
+          plan_source = walls_only ? "the walls of " + beside->source : beside->source;
           o.plan = beside->plan;
         }
       }
       Analysis a = previous && same_pdr_inputs(previous_options, o) ? reanalyse(*previous, o) : analyse(recording, o);
       out[v] = score_analysis(a);
       out[v].plan_source = plan_source;
+      out[v].plan_walls_only = walls_only;
       if (v == 0 && progress.first_variant) progress.first_variant(index, a, o);
       previous = std::move(a);
       previous_options = o;

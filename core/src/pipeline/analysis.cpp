@@ -32,6 +32,11 @@ std::optional<Method> parse_method(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<Method> parse_mpf_heading_source(std::string_view name) {
+  const std::optional<Method> m = parse_method(name);
+  return m == Method::mpf ? std::nullopt : m;
+}
+
 void validate(const MpfOptions& o) {
   if (o.heading_source == Method::mpf) throw std::invalid_argument("MPF's heading source must be another method (ohd, ghd, lhd, khd, rkhd)");
   const MapMatchingOptions& f = o.filter;
@@ -69,7 +74,7 @@ Analysis::MpfInputs Analysis::mpf_inputs() const {
   MpfInputs in;
   const std::vector<double>& heading = result(mpf_options.heading_source).heading_deg;
   const auto& steps = pdr().steps;
-  if (mpf_options.heading_source == Method::mpf || heading.size() != steps.size()) return in;
+  if (heading.size() != steps.size()) return in;  // the source did not run (validate keeps MPF from walking its own)
   in.heading_deg = heading;
   in.length_m.reserve(steps.size());
   in.integrated.reserve(steps.size());
@@ -78,6 +83,12 @@ Analysis::MpfInputs Analysis::mpf_inputs() const {
     in.integrated.push_back(s.integrated);
   }
   return in;
+}
+
+MapMatchingOptions Analysis::mpf_filter_options() const {
+  MapMatchingOptions m = mpf_options.filter;
+  if (mpf_options.jitter_from_data && robust) m.heading_jitter_sd_deg = robust->jitter_sd_deg;
+  return m;
 }
 
 namespace {
@@ -127,15 +138,10 @@ void run_mpf(Analysis& a, const AnalysisOptions& o) {
   }
   const Analysis::MpfInputs in = a.mpf_inputs();
   if (in.heading_deg.empty()) return;
-  MapMatchingOptions m = o.mpf.filter;
-  if (o.mpf.jitter_from_data && a.robust) m.heading_jitter_sd_deg = a.robust->jitter_sd_deg;
   MapMatchingResult r = run_map_matching(*walls, in.length_m, in.heading_deg, in.integrated, a.pdr().start_x_m,
-                                         a.pdr().start_y_m, m);
-  if (r.x_m.size() != in.length_m.size()) {  // the filter gave nothing (it says why)
-    a.warnings.insert(a.warnings.end(), r.warnings.begin(), r.warnings.end());
-    return;
-  }
+                                         a.pdr().start_y_m, a.mpf_filter_options());
   a.warnings.insert(a.warnings.end(), r.warnings.begin(), r.warnings.end());
+  if (r.x_m.size() != in.length_m.size()) return;  // the filter gave nothing (its warning says why)
   const Track track{r.x_m, r.y_m};
   fill(a.mpf, track_heading_deg(track, a.pdr().start_x_m, a.pdr().start_y_m, r), a, &track);
   a.walls = std::move(walls);

@@ -123,8 +123,8 @@ MpfOptions mpf_from_json(const json& m, const std::string& path) {
   o.jitter_from_data = boolean(m, "jitter_from_data", o.jitter_from_data, path, "mpf");
   if (m.contains("heading_source")) {
     const std::string name = m["heading_source"].is_string() ? m["heading_source"].get<std::string>() : m["heading_source"].dump();
-    const std::optional<Method> src = parse_method(name);
-    if (!src || *src == Method::mpf) throw InputError(path, 0, "mpf.heading_source must be ohd, ghd, lhd, khd or rkhd, not '" + name + "'");
+    const std::optional<Method> src = parse_mpf_heading_source(name);
+    if (!src) throw InputError(path, 0, "mpf.heading_source must be ohd, ghd, lhd, khd or rkhd, not '" + name + "'");
     o.heading_source = *src;
   }
   MapMatchingOptions& f = o.filter;
@@ -208,14 +208,8 @@ Project project_from_json(const std::string& text, const std::string& path) {
     throw InputError(path, 0, e.what());
   }
   const json rk = j.value("rkhd", json::object());
-  if (rk.contains("gyro_propagation")) {
-    if (!rk["gyro_propagation"].is_boolean()) throw InputError(path, 0, "rkhd.gyro_propagation must be true or false");
-    p.robust.gyro_propagation = rk["gyro_propagation"].get<bool>();
-  }
-  if (rk.contains("smoother")) {
-    if (!rk["smoother"].is_boolean()) throw InputError(path, 0, "rkhd.smoother must be true or false");
-    p.robust.smoother = rk["smoother"].get<bool>();
-  }
+  p.robust.gyro_propagation = boolean(rk, "gyro_propagation", p.robust.gyro_propagation, path, "rkhd");
+  p.robust.smoother = boolean(rk, "smoother", p.robust.smoother, path, "rkhd");
   if (rk.contains("model")) {
     const json& model = rk["model"];
     if (!model.is_string() || (model != "filter" && model != "rules")) throw InputError(path, 0, "rkhd.model must be \"filter\" or \"rules\"");

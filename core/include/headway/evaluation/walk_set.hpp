@@ -34,6 +34,7 @@ struct WalkScore {
   std::size_t truth_points = 0;       ///< scored truth points (after the start)
   bool has_methods = false;           ///< false without corridor directions
   std::string plan_source;            ///< where the plan found beside the recording came from, if one was used
+  bool plan_walls_only = false;       ///< that plan serves MPF's walls only (the row named directions)
   std::array<WalkMethodScore, kMethodCount> methods;
 
   /// The method's mean position error, NaN when it has none.

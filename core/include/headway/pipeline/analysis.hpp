@@ -28,6 +28,8 @@ inline constexpr std::size_t kMethodCount = std::size(kMethods);
 const char* to_string(Method m);
 /// "ohd" ... "mpf" (as to_string writes them); nullopt for anything else.
 std::optional<Method> parse_method(std::string_view name);
+/// A method MPF can walk the heading of: any but MPF itself; nullopt otherwise.
+std::optional<Method> parse_mpf_heading_source(std::string_view name);
 
 /// MPF's options: the particle filter's own, and which method's heading the particles walk.
 struct MpfOptions {
@@ -62,6 +64,15 @@ inline bool names_corridors(const AnalysisOptions& o) { return o.plan || o.direc
 /// floor's): the named directions override the plan's, so the other methods' results are unchanged.
 inline bool takes_walls_beside(const AnalysisOptions& o, const Plan& found) {
   return !o.plan && o.directions_deg && o.mpf.enabled && !found.outlines.empty() && found.up_azimuth_deg == 0.0;
+}
+/// Whether a plan beside the recording is worth looking for: the options name no corridors, or
+/// name directions without a plan (its walls may serve MPF).
+inline bool wants_plan_beside(const AnalysisOptions& o) {
+  return !names_corridors(o) || (!o.plan && o.directions_deg && o.mpf.enabled);
+}
+/// Whether the plan found is taken: whole where no corridors are named, else for its walls.
+inline bool takes_plan_beside(const AnalysisOptions& o, const Plan& found) {
+  return !names_corridors(o) || takes_walls_beside(o, found);
 }
 
 struct MethodResult {
@@ -104,6 +115,9 @@ struct Analysis {
     std::vector<bool> integrated;
   };
   MpfInputs mpf_inputs() const;
+  /// The options MPF's filter runs with: mpf_options.filter, its heading jitter RKHD's estimate of
+  /// the walk's when jitter_from_data (what run_mpf runs and the teaching mode replays).
+  MapMatchingOptions mpf_filter_options() const;
 
   const MethodResult& result(Method m) const;
   /// True when the method ran: the heading methods need directions, MPF also a plan with walls.
