@@ -102,6 +102,7 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
             {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}, {"estimate_jitter", o.estimate_jitter},
             {"model", o.model == RkhdModel::filter ? "filter" : "rules"}, {"smoother", o.smoother},
             {"pause_after_s", o.pause_after_s}, {"pause_sd_deg", o.pause_sd_deg},
+            {"gyro_bias_prior_sd_dps", o.gyro_bias_prior_sd_dps}, {"gyro_bias_drift_sd_dps", o.gyro_bias_drift_sd_dps},
             {"association_passes", o.association_passes}}}};
 }
 

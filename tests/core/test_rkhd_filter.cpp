@@ -147,3 +147,30 @@ TEST(RkhdFilter, BadInputIsRefused) {
   o.pause_sd_deg = -1.0;
   EXPECT_THROW(run_robust_heading(xi, s, kAxes, o), std::invalid_argument);
 }
+
+TEST(RkhdFilter, ItEstimatesTheGyrosBiasAndTheHeadingStaysOnTheWalk) {
+  // A walk along one corridor's direction but with no corridor given (the compass and the gyro
+  // alone), its z-gyro reading 1°/s too far clockwise (a phone's uncalibrated bias): carried by the
+  // gyro, the heading drifts 0.55° a step unless the filter learns the bias from the compass.
+  Walk w = walk({{40.0, 80}, {130.0, 80}, {220.0, 80}}, offset(0.0), 11);
+  const double bias_dps = 1.0;
+  for (std::size_t i = 0; i < w.yaw.size(); ++i) {
+    w.yaw[i] += bias_dps * w.t[i];
+    w.sgyr[i] += bias_dps * 0.55;
+  }
+  const std::vector<double> none{85.0};  // one direction no leg is within the gate of (45° off)
+  RobustHeadingOptions with = filter();
+  RobustHeadingOptions without = filter();
+  without.gyro_bias_prior_sd_dps = 0.0;
+  const RobustHeadingResult a = run(w, none, with);
+  const RobustHeadingResult b = run(w, none, without);
+  ASSERT_EQ(a.gyro_bias_dps.size(), w.xi.size());
+  EXPECT_NEAR(a.gyro_bias_dps[w.xi.size() / 2], bias_dps, 0.2);
+  for (double v : b.gyro_bias_dps) EXPECT_EQ(v, 0.0);
+  const std::size_t n = w.xi.size();
+  const double err_with = mean_abs_error(a.heading_deg, w.truth, 0, n);
+  const double err_without = mean_abs_error(b.heading_deg, w.truth, 0, n);
+  const double err_raw = mean_abs_error(w.xi, w.truth, 0, n);
+  EXPECT_LT(err_with, err_without);
+  EXPECT_LT(err_with, err_raw);
+}

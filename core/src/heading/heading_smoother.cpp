@@ -12,29 +12,33 @@
 namespace headway {
 namespace {
 
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-using Row6 = Eigen::Matrix<double, 1, 6>;
+// The state: [h, A, B, C, D, E, b]; b is the z-gyro's bias, degrees per second (clockwise).
+constexpr int kBias = 6;
+using StateVec = Eigen::Matrix<double, 7, 1>;
+using StateMat = Eigen::Matrix<double, 7, 7>;
+using StateRow = Eigen::Matrix<double, 1, 7>;
 
 // What the passes share: per step, the gyro's rotation since the last step, the heading's process
 // variance, whether the compass is a measurement, and the compass's variance.
 struct StepInputs {
   std::vector<double> rotation_deg, process_var, compass_var;
+  std::vector<double> dt_s;  ///< seconds since the previous step (0 without step times): the bias's lever
   std::vector<bool> compass_ok;
   std::size_t pauses = 0, disturbed = 0;
 };
 
 struct Pass {
-  std::vector<Vec6> x_pred, x_filt, x_smooth;
-  std::vector<Mat6> p_pred, p_filt, p_smooth;
+  std::vector<StateVec> x_pred, x_filt, x_smooth;
+  std::vector<StateMat> p_pred, p_filt, p_smooth;
   std::vector<bool> matched;
+  std::vector<double> dt_s;  ///< the bias's lever into the heading at each step (0: none)
   std::size_t compass_updates = 0, corridor_updates = 0, downweighted = 0;
   double nis_sum = 0.0;
 };
 
 // A scalar measurement update (Joseph form); returns ν²/S before it. With `robust`, a ν²/S above
 // the gate is down-weighted (S scaled up) until it sits on the gate.
-double update(Vec6& x, Mat6& p, const Row6& h, double nu, double r, double gate, bool robust, bool* downweighted) {
+double update(StateVec& x, StateMat& p, const StateRow& h, double nu, double r, double gate, bool robust, bool* downweighted) {
   const double s0 = (h * p * h.transpose())(0, 0) + r;
   const double nis = nu * nu / s0;
   if (robust && nis > gate) {
@@ -42,9 +46,9 @@ double update(Vec6& x, Mat6& p, const Row6& h, double nu, double r, double gate,
     *downweighted = true;
   }
   const double s = (h * p * h.transpose())(0, 0) + r;
-  const Vec6 k = p * h.transpose() / s;
+  const StateVec k = p * h.transpose() / s;
   x += k * nu;
-  const Mat6 a = Mat6::Identity() - k * h;
+  const StateMat a = StateMat::Identity() - k * h;
   p = a * p * a.transpose() + r * k * k.transpose();
   return nis;
 }
@@ -56,12 +60,12 @@ double update(Vec6& x, Mat6& p, const Row6& h, double nu, double r, double gate,
 // δ with slope −1 explains it all. Measured on a simulated walk, B…E grew to their prior's 3σ
 // within one leg and the heading ended 5° off where the raw compass was 1.2° (docs/rkhd.md).
 struct CompassPrediction {
-  Row6 h;
+  StateRow h;
   double xi_deg = 0.0;  ///< the compass reading the state predicts
 };
-CompassPrediction predict_compass(const Vec6& x) {
+CompassPrediction predict_compass(const StateVec& x) {
   HeadingErrorCoefficients c;
-  c.x = x.tail<5>().transpose();
+  c.x = x.segment<5>(1).transpose();
   const double at_h = wrap360(x(0));
   const double xi_hat = wrap360(at_h - heading_correction_deg(c, at_h));
   const ModelRow row = heading_model_row(xi_hat);
@@ -70,13 +74,14 @@ CompassPrediction predict_compass(const Vec6& x) {
   // it by 45° in 20 steps of a simulated walk. δ's slope is a few hundredths of a degree per degree.
   CompassPrediction p;
   p.h(0) = 1.0;
-  p.h.tail<5>() = -row;
+  p.h.segment<5>(1) = -row;
+  p.h(kBias) = 0.0;
   p.xi_deg = wrap360(x(0) - row.dot(c.x.transpose()));
   return p;
 }
 
-Row6 heading_row() {
-  Row6 h = Row6::Zero();
+StateRow heading_row() {
+  StateRow h = StateRow::Zero();
   h(0) = 1.0;
   return h;
 }
@@ -87,6 +92,7 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
   StepInputs in;
   in.rotation_deg.assign(n, 0.0);
   in.process_var.assign(n, 0.0);
+  in.dt_s.assign(n, 0.0);
   in.compass_var.assign(n, o.jitter_sd_deg * o.jitter_sd_deg);
   in.compass_ok.assign(n, false);
   const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
@@ -99,6 +105,7 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
       in.rotation_deg[i] = rot;
       double var = o.gyro_sd_per_step_deg * o.gyro_sd_per_step_deg + std::pow(o.gyro_scale_sd * rot, 2);
       if (!t.empty()) {
+        in.dt_s[i] = std::max(0.0, t[i] - t[i - 1]);
         const double idle_s = t[i] - t[i - 1] - o.pause_after_s;
         if (idle_s > 0.0) {
           var += o.pause_sd_deg * o.pause_sd_deg * idle_s;
@@ -143,17 +150,30 @@ Pass forward(std::span<const double> xi, std::span<const double> directions, con
   f.p_pred.resize(n);
   f.p_filt.resize(n);
   f.matched.assign(n, false);
-  Vec6 x = Vec6::Zero();
+  StateVec x = StateVec::Zero();
   x(0) = wrap360(xi.empty() ? 0.0 : xi[0]);
-  Mat6 p = Mat6::Zero();
+  StateMat p = StateMat::Zero();
   p(0, 0) = 180.0 * 180.0;  // nothing is known of the heading before the first compass reading
   p(1, 1) = o.prior_sd_offset_deg * o.prior_sd_offset_deg;
   for (int j = 2; j < 6; ++j) p(j, j) = o.prior_sd_trig_deg * o.prior_sd_trig_deg;
+  // Without a bias prior the bias is a decoupled state of unit variance that nothing moves.
+  const bool bias = o.gyro_bias_prior_sd_dps > 0.0;
+  p(kBias, kBias) = bias ? o.gyro_bias_prior_sd_dps * o.gyro_bias_prior_sd_dps : 1.0;
   const double q = o.process_sd_deg * o.process_sd_deg;
   const double c2 = std::max(1e-6, o.corridor_sd_deg * o.corridor_sd_deg);
   bool compass_seen = false;
+  f.dt_s.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    x(0) += in.rotation_deg[i];
+    // h ← h + rotation − b·dt: the transition F is the identity with F(h, b) = −dt.
+    const double dt = bias ? in.dt_s[i] : 0.0;
+    f.dt_s[i] = dt;
+    x(0) += in.rotation_deg[i] - x(kBias) * dt;
+    if (dt > 0.0) {
+      StateMat fm = StateMat::Identity();
+      fm(0, kBias) = -dt;
+      p = fm * p * fm.transpose();
+      p(kBias, kBias) += o.gyro_bias_drift_sd_dps * o.gyro_bias_drift_sd_dps * dt;
+    }
     p(0, 0) += in.process_var[i];
     for (int j = 1; j < 6; ++j) p(j, j) += q;
     f.x_pred[i] = x;
@@ -187,14 +207,17 @@ Pass forward(std::span<const double> xi, std::span<const double> directions, con
   return f;
 }
 
-// Rauch–Tung–Striebel: the transition is the identity (the gyro's rotation is a known input).
+// Rauch–Tung–Striebel: the transition is the identity but for the bias's column, F(h, b) = −dt (the
+// gyro's rotation is a known input).
 void smooth(Pass& f) {
   const std::size_t n = f.x_filt.size();
   f.x_smooth = f.x_filt;
   f.p_smooth = f.p_filt;
   for (std::size_t k = n; k-- > 1;) {
     const std::size_t i = k - 1;
-    const Mat6 g = f.p_filt[i] * f.p_pred[k].ldlt().solve(Mat6::Identity());
+    StateMat fm = StateMat::Identity();
+    fm(0, kBias) = -f.dt_s[k];
+    const StateMat g = f.p_filt[i] * fm.transpose() * f.p_pred[k].ldlt().solve(StateMat::Identity());
     f.x_smooth[i] = f.x_filt[i] + g * (f.x_smooth[k] - f.x_pred[k]);
     f.p_smooth[i] = f.p_filt[i] + g * (f.p_smooth[k] - f.p_pred[k]) * g.transpose();
   }
@@ -303,7 +326,7 @@ RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const 
     r.heading_deg[i] = wrap360(f.x_smooth[i](0));
     r.delta_deg[i] = angle_diff(r.heading_deg[i], raw);
     const ModelRow h = heading_model_row(raw);
-    r.predicted_sd_deg[i] = std::sqrt(std::max(0.0, (h * f.p_smooth[i].bottomRightCorner<5, 5>() * h.transpose())(0, 0)));
+    r.predicted_sd_deg[i] = std::sqrt(std::max(0.0, (h * f.p_smooth[i].block<5, 5>(1, 1) * h.transpose())(0, 0)));
   }
   r.updates = f.corridor_updates;
   r.rejected = f.downweighted + legs_rejected;
@@ -312,7 +335,9 @@ RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const 
   const std::size_t all = f.compass_updates + f.corridor_updates;
   r.nis_mean = all > 0 ? f.nis_sum / static_cast<double>(all) : 0.0;
   r.jitter_sd_deg = n > 0 ? std::sqrt(in.compass_var.back()) : o.jitter_sd_deg;
-  if (n > 0) r.final_state.x = f.x_smooth.back().tail<5>();
+  if (n > 0) r.final_state.x = f.x_smooth.back().segment<5>(1);
+  r.gyro_bias_dps.resize(n);
+  for (std::size_t i = 0; i < n; ++i) r.gyro_bias_dps[i] = o.gyro_bias_prior_sd_dps > 0.0 ? f.x_smooth[i](kBias) : 0.0;
   return r;
 }
 

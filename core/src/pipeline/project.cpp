@@ -39,7 +39,8 @@ std::string project_to_json(const Project& p) {
                {"corridor_sd_deg", p.robust.corridor_sd_deg},
                {"model", p.robust.model == RkhdModel::filter ? "filter" : "rules"},
                {"smoother", p.robust.smoother},
-               {"pause_sd_deg", p.robust.pause_sd_deg}};
+               {"pause_sd_deg", p.robust.pause_sd_deg},
+               {"gyro_bias_sd_dps", p.robust.gyro_bias_prior_sd_dps}};
   const MapMatchingOptions& f = p.mpf.filter;
   j["mpf"] = {{"enabled", p.mpf.enabled},
               {"heading_source", to_string(p.mpf.heading_source)},
@@ -217,6 +218,8 @@ Project project_from_json(const std::string& text, const std::string& path) {
   }
   p.robust.pause_sd_deg = number(rk, "pause_sd_deg", p.robust.pause_sd_deg, path);
   if (!(p.robust.pause_sd_deg >= 0.0)) throw InputError(path, 0, "rkhd.pause_sd_deg must not be negative");
+  p.robust.gyro_bias_prior_sd_dps = number(rk, "gyro_bias_sd_dps", p.robust.gyro_bias_prior_sd_dps, path);
+  if (!(p.robust.gyro_bias_prior_sd_dps >= 0.0)) throw InputError(path, 0, "rkhd.gyro_bias_sd_dps must not be negative");
   p.robust.gate_deg = number(rk, "gate_deg", p.robust.gate_deg, path);
   p.robust.corridor_sd_deg = number(rk, "corridor_sd_deg", p.robust.corridor_sd_deg, path);
   if (!(p.robust.gate_deg > 0.0) || !(p.robust.corridor_sd_deg > 0.0)) {

@@ -68,6 +68,8 @@ struct RobustHeadingOptions {
   bool gyro_propagation = true;      ///< the heading is carried from step to step by the gyro (point 6)
   double gyro_sd_per_step_deg = 0.5; ///< the gyro's heading noise per step (bias, integration, sway), degrees
   double gyro_scale_sd = 0.03;       ///< and its scale error: a fraction of the rotation measured
+  double gyro_bias_prior_sd_dps = 0.5;  ///< filter: prior sd of the z-gyro's bias, °/s, a state of its own (0: none)
+  double gyro_bias_drift_sd_dps = 0.005;///< filter: the bias's random walk, °/s per √s
   int compass_rejections_reset = 6;  ///< this many compass rejections in a row re-start the heading from it
   double compass_sd_unsupported_deg = 10.0;  ///< the raw compass's error where the model is not supported
   bool estimate_jitter = true;       ///< R from the walk itself: the compass's step-to-step change against the
@@ -92,6 +94,8 @@ struct RobustHeadingResult {
   /// (degrees²) at every step, smoothed when the smoother is on; empty for the rules model, whose
   /// filters restart by segment. The GUI's Kalman plots and rkhd_trace.csv draw them.
   std::vector<std::array<double, 6>> state_deg, variance_deg2;
+  /// The filter's estimate of the z-gyro's bias at every step, °/s clockwise (0 without the bias state).
+  std::vector<double> gyro_bias_dps;
 };
 
 /// `gyro_yaw_deg`, when given, is the gyro's integrated yaw at each step (Step::gyro_yaw_deg): its
