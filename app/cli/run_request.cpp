@@ -12,7 +12,7 @@
 namespace headway::cli {
 
 std::set<std::string> run_value_options() {
-  std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k",
+  std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k", "min-stride-amplitude",
                              "start",  "start-time",     "plan",        "trajectory-format", "profile",
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
                              "rkhd-pause-sd", "rkhd-gyro-bias-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
@@ -29,7 +29,9 @@ const char* const kRunOptionsHelp =
     "  --heading-source S    device | compass | fused (default: device where the log has it, else fused)\n"
     "  --declination DEG     magnetic declination added to headings, degrees east (default 0)\n"
     "  --fusion-weight W     eq. 6 weight of the compass per IMU sample (default 0.02)\n"
-    "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.37)\n"
+    "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.39)\n"
+    "  --min-stride-amplitude R  a step below R times the walk's median amplitude is no stride: length 0\n"
+    "                        (a shuffle on the spot, a sway while standing; default 0.6, 0: every step)\n"
     "  --start X,Y           start position, metres (default: the first truth point)\n"
     "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n"
     "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n"
@@ -102,6 +104,10 @@ RunRequest run_request(const Arguments& a) {
   if (auto v = a.number("step-k")) {
     if (*v <= 0) throw UsageError("--step-k must be positive");
     o.step_k = *v;
+  }
+  if (auto v = a.number("min-stride-amplitude")) {
+    if (!(*v >= 0 && *v < 1)) throw UsageError("--min-stride-amplitude must be in [0, 1)");
+    o.min_stride_amplitude_ratio = *v;
   }
   if (auto v = a.get("heading-source")) {
     o.heading_source = parse_heading_source(*v);

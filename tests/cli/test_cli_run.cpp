@@ -148,9 +148,11 @@ TEST(CliRun, RkhdTraceHasTheFiltersStateAtEveryStep) {
 TEST(CliRun, HeadingMethodsOnARealRecording) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir out;
-  // Issue 8's result was measured with K = 0.45 and the rule-based RKHD, the defaults then.
+  // Issue 8's result was measured with K = 0.45, the rule-based RKHD and every step a stride, the
+  // defaults then.
   const Result r = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " +
-                           out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules");
+                           out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules"
+                           " --min-stride-amplitude 0");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto lines = lines_of(read_file(out.file("steps.csv")));
   EXPECT_EQ(lines[0],
@@ -180,7 +182,8 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   EXPECT_TRUE(s["rkhd"]["options"]["gyro_propagation"].get<bool>());
   TempDir off;
   ASSERT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                    " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules --rkhd-gyro off")
+                    " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules --rkhd-gyro off"
+                    " --min-stride-amplitude 0")
                 .status,
             0);
   const auto s_off = nlohmann::json::parse(read_file(off.file("summary.json")));

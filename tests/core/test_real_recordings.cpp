@@ -65,6 +65,28 @@ TEST(RealRecordings, Ipin2023Trial22LoadsAndMatchesTruth) {
   EXPECT_NEAR(walked_m(p, r.truth.back().t_s), truth_m, 0.15 * truth_m);
 }
 
+TEST(RealRecordings, StandingAtAMarkWalksLittle) {
+  // IPIN trial 27 rep. 4: the walker stands at a mark from 86.1 s to 118.9 s (the truth does not
+  // move), turning on the spot; the detector finds 22 "steps" there. Counted as strides they walk
+  // 10.3 m (K 0.39); 45 % of that is below 0.6 of the walk's median amplitude, no stride (the
+  // shuffles of the turn on the spot are nearly as strong as strides, which amplitude cannot tell).
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  const Recording r = read_recording(data + "/bench/ipin2023-t3/IPIN2023_T3_TrainingTrial27_repetition04.txt");
+  const auto walked_between = [](const PdrResult& p, double a_s, double b_s) {
+    double d = 0.0;
+    for (const auto& s : p.steps) d += s.t_s > a_s && s.t_s <= b_s ? s.length_m : 0.0;
+    return d;
+  };
+  PdrOptions every;
+  every.min_stride_amplitude_ratio = 0.0;
+  const PdrResult all = run_pdr(r, every);
+  const PdrResult strides = run_pdr(r);
+  EXPECT_GT(walked_between(all, 86.2, 118.8), 8.0);
+  EXPECT_LT(walked_between(strides, 86.2, 118.8), 0.6 * walked_between(all, 86.2, 118.8));
+  // The walking legs keep (nearly) every step: 9 m from 118.9 s to 127.5 s.
+  EXPECT_GT(walked_between(strides, 118.9, 127.5), 0.9 * walked_between(all, 118.9, 127.5));
+}
+
 TEST(RealRecordings, MsilcSite1F1LoadsAndMatchesTruth) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   const Recording r = read_recording(data + "/msilc2020-site1-f1/5dda0214c5b77e0006b17406.txt");

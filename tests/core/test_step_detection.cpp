@@ -69,3 +69,49 @@ TEST(DeadReckoning, Eq5NorthAndEast) {
   EXPECT_NEAR(t.y_m[1], 21.0, 1e-12);
   EXPECT_NEAR(t.x_m[2], 11.0, 1e-12);
 }
+
+TEST(StepLength, AStepWellBelowTheWalksMedianAmplitudeIsNoStride) {
+  // Walking strides of amplitude 4 m/s², and three shuffles on the spot (1.5, 2.0, 2.3) at a mark:
+  // with the least stride at 0.6 of the median (2.4 m/s²) the shuffles walk no distance.
+  std::vector<Step> steps;
+  for (double amp : {4.0, 4.2, 3.8, 1.5, 2.0, 2.3, 4.1, 3.9, 4.0, 3.6}) {
+    Step s;
+    s.a_max_mps2 = 0.5 * amp;
+    s.a_min_mps2 = -0.5 * amp;
+    s.length_m = weinberg_length_m(s.a_max_mps2, s.a_min_mps2, 0.39);
+    s.integrated = true;
+    steps.push_back(s);
+  }
+  std::vector<Step> none = steps;
+  EXPECT_EQ(mark_non_strides(none, 0.0), 0.0);
+  for (const Step& s : none) EXPECT_TRUE(s.stride);
+  const double least = mark_non_strides(steps, 0.6);
+  EXPECT_NEAR(least, 0.6 * 3.9, 1e-12);  // the median of the ten amplitudes (upper middle)
+  int not_strides = 0;
+  for (const Step& s : steps) {
+    if (!s.stride) {
+      ++not_strides;
+      EXPECT_EQ(s.length_m, 0.0);
+      EXPECT_LT(s.a_max_mps2 - s.a_min_mps2, least);
+    } else {
+      EXPECT_GT(s.length_m, 0.5);
+    }
+  }
+  EXPECT_EQ(not_strides, 3);
+}
+
+TEST(StepLength, TheMedianIsTheWalksStepsAfterTheStart) {
+  // Handling before the start (many weak "steps") must not lower the walk's median.
+  std::vector<Step> steps;
+  for (int i = 0; i < 30; ++i) {
+    Step s;
+    const bool walking = i >= 20;
+    s.a_max_mps2 = walking ? 2.0 : 0.6;
+    s.a_min_mps2 = walking ? -2.0 : -0.6;
+    s.length_m = 0.5;
+    s.integrated = walking;
+    steps.push_back(s);
+  }
+  EXPECT_NEAR(mark_non_strides(steps, 0.6), 0.6 * 4.0, 1e-12);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(steps[static_cast<std::size_t>(i)].stride, i >= 20);
+}

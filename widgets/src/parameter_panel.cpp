@@ -44,7 +44,10 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   heading_source_->addItem(tr("device orientation"), QStringLiteral("device"));
   heading_source_->addItem(tr("tilt-compensated compass"), QStringLiteral("compass"));
   heading_source_->addItem(tr("fused (eq. 6)"), QStringLiteral("fused"));
-  step_k_ = spin(0.05, 2.0, 3, 0.01, tr(" m/(m/s²)^¼"), tr("Weinberg K: L = K·(amax − amin)^¼. Default 0.37."));
+  step_k_ = spin(0.05, 2.0, 3, 0.01, tr(" m/(m/s²)^¼"), tr("Weinberg K: L = K·(amax − amin)^¼. Default 0.39."));
+  min_stride_ = spin(0, 0.95, 2, 0.05, QString(),
+                     tr("A step below this fraction of the walk's median amplitude is no stride (a shuffle on the "
+                        "spot, a sway while standing): it walks no distance. 0: every step. Default 0.6."));
   declination_ = spin(-180, 180, 2, 0.5, tr(" °"), tr("Magnetic declination, east positive. Default 0."));
   fusion_weight_ = spin(0, 1, 3, 0.005, QString(), tr("W of eq. 6, per IMU sample. Default 0.02."));
   directions_ = new QLineEdit;
@@ -62,6 +65,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   r_ = spin(1e-9, 1e6, 6, 1e-4, tr(" deg²"), tr("Measurement noise r. Paper: 1e-4."));
   form->addRow(tr("Heading source"), heading_source_);
   form->addRow(tr("Weinberg K"), step_k_);
+  form->addRow(tr("Least stride amplitude"), min_stride_);
   form->addRow(tr("Declination"), declination_);
   form->addRow(tr("Fusion weight W"), fusion_weight_);
   use_walk_axes_ = new QPushButton(tr("Use the walk's axes"));
@@ -133,7 +137,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   layout->addStretch();
   set_options({}, {}, {}, {}, std::nullopt);
 
-  for (QDoubleSpinBox* s : {step_k_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
+  for (QDoubleSpinBox* s : {step_k_, min_stride_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
                             rkhd_corridor_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
@@ -170,6 +174,7 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   heading_source_->setCurrentIndex(
       pdr.heading_source ? heading_source_->findData(QString::fromLatin1(to_string(*pdr.heading_source))) : 0);
   step_k_->setValue(pdr.step_k);
+  min_stride_->setValue(pdr.min_stride_amplitude_ratio);
   declination_->setValue(pdr.declination_deg);
   fusion_weight_->setValue(pdr.fusion_weight);
   QStringList d;
@@ -225,6 +230,7 @@ PdrOptions ParameterPanel::pdr_options() const {
   const QString src = heading_source_->currentData().toString();
   if (!src.isEmpty()) o.heading_source = parse_heading_source(src.toStdString());
   o.step_k = step_k_->value();
+  o.min_stride_amplitude_ratio = min_stride_->value();
   o.declination_deg = declination_->value();
   o.fusion_weight = fusion_weight_->value();
   return o;

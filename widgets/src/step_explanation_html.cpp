@@ -45,9 +45,17 @@ QString detection_html(const StepExplanation& e) {
   body += para(tr("a<sub>max</sub> = %1 m/s², a<sub>min</sub> = %2 m/s², a<sub>max</sub> − a<sub>min</sub> = %3 m/s².")
                    .arg(num(d.a_max_mps2), num(d.a_min_mps2), num(amplitude)));
   QString out = section(QStringLiteral("detection"), tr("1 · Step detection (section 3)"), body);
-  out += section(QStringLiteral("length"), tr("2 · Step length (Weinberg)"),
-                 formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
-                             .arg(num(d.weinberg_k, 3), num(amplitude), num(d.length_m, 3))));
+  QString length;
+  if (d.stride) {
+    length = formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
+                         .arg(num(d.weinberg_k, 3), num(amplitude), num(d.length_m, 3)));
+  } else {
+    length = para(tr("No stride: a<sub>max</sub> − a<sub>min</sub> = %1 m/s² is below %2 m/s², the least amplitude of a "
+                     "stride on this walk (a fraction of its median step amplitude): a shuffle on the spot or a "
+                     "sway while standing. <b>L<sub>k</sub> = 0 m</b>.")
+                      .arg(num(amplitude), num(d.least_stride_amplitude_mps2)));
+  }
+  out += section(QStringLiteral("length"), tr("2 · Step length (Weinberg)"), length);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "headway/pdr/pdr.hpp"
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -26,6 +27,25 @@ Track dead_reckon(const std::vector<Step>& steps, const std::vector<double>& hea
     t.y_m[i] = y;
   }
   return t;
+}
+
+double mark_non_strides(std::vector<Step>& steps, double ratio) {
+  if (!(ratio > 0.0) || steps.empty()) return 0.0;
+  std::vector<double> amp;
+  for (const Step& s : steps) {
+    if (s.integrated) amp.push_back(s.a_max_mps2 - s.a_min_mps2);
+  }
+  if (amp.empty()) {
+    for (const Step& s : steps) amp.push_back(s.a_max_mps2 - s.a_min_mps2);
+  }
+  const auto mid = amp.begin() + static_cast<std::ptrdiff_t>(amp.size() / 2);
+  std::nth_element(amp.begin(), mid, amp.end());
+  const double least = ratio * *mid;
+  for (Step& s : steps) {
+    s.stride = s.a_max_mps2 - s.a_min_mps2 >= least;
+    if (!s.stride) s.length_m = 0.0;
+  }
+  return least;
 }
 
 PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
@@ -85,6 +105,7 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
     s.integrated = s.t_s > r.start_time_s;
     r.steps.push_back(s);
   }
+  r.least_stride_amplitude_mps2 = mark_non_strides(r.steps, o.min_stride_amplitude_ratio);
   if (r.steps.empty()) {
     char span[32];
     std::snprintf(span, sizeof span, "%.1f", grid.t_s.empty() ? 0.0 : grid.t_s.back() - grid.t_s.front());

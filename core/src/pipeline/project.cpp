@@ -25,6 +25,7 @@ std::string project_to_json(const Project& p) {
   j["directions_deg"] = p.directions_deg ? json(*p.directions_deg) : json();
   if (p.directions_from_walk) j["directions_from_walk"] = true;
   j["pdr"] = {{"step_k", p.pdr.step_k},
+              {"min_stride_amplitude_ratio", p.pdr.min_stride_amplitude_ratio},
               {"heading_source", p.pdr.heading_source ? json(to_string(*p.pdr.heading_source)) : json()},
               {"declination_deg", p.pdr.declination_deg},
               {"fusion_weight", p.pdr.fusion_weight},
@@ -184,6 +185,10 @@ Project project_from_json(const std::string& text, const std::string& path) {
   }
   const json pdr = j.value("pdr", json::object());
   p.pdr.step_k = number(pdr, "step_k", p.pdr.step_k, path);
+  p.pdr.min_stride_amplitude_ratio = number(pdr, "min_stride_amplitude_ratio", p.pdr.min_stride_amplitude_ratio, path);
+  if (!(p.pdr.min_stride_amplitude_ratio >= 0.0 && p.pdr.min_stride_amplitude_ratio < 1.0)) {
+    throw InputError(path, 0, "pdr.min_stride_amplitude_ratio must be in [0, 1)");
+  }
   if (pdr.contains("heading_source") && pdr["heading_source"].is_string()) {
     p.pdr.heading_source = parse_heading_source(pdr["heading_source"].get<std::string>());
     if (!p.pdr.heading_source) throw InputError(path, 0, "unknown heading source");

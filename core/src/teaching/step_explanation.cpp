@@ -19,6 +19,8 @@ StepDetectionExplained explain_detection(const Analysis& a, const Step& s) {
   d.a_max_mps2 = s.a_max_mps2;
   d.a_min_mps2 = s.a_min_mps2;
   d.length_m = s.length_m;
+  d.stride = s.stride;
+  d.least_stride_amplitude_mps2 = a.pdr().least_stride_amplitude_mps2;
   d.weinberg_k = a.pdr_options.step_k;
   const std::vector<double>& t = a.pdr().series.t_s;
   if (!t.empty()) {

@@ -10,14 +10,27 @@
 
 namespace headway {
 
-/// Weinberg K, m per (m/s²)^(1/4), chosen by leave-one-group-out cross-validation on the 30 real
-/// walks of the benchmark set (`evaluate --sweep step-k=0.33,...,0.45 --folds group`: every fold
-/// chose 0.37 for OHD, LHD, KHD and RKHD, 0.39 for GHD; docs/methods.md, "Step length"). It was 0.45,
-/// chosen on one phyphox walk, 18 % too long for the MS walkers and 10 % for the IPIN one.
-inline constexpr double kDefaultWeinbergK = 0.37;
+/// Weinberg K, m per (m/s²)^(1/4), chosen together with kDefaultMinStrideAmplitudeRatio by
+/// leave-one-group-out cross-validation on the 30 real walks of the benchmark set (`evaluate
+/// --sweep min-stride-amplitude=0,0.4,0.5,0.6,0.7 --sweep step-k=0.33,...,0.45 --folds group`:
+/// RKHD's folds chose 0.6 and 0.39 in 14 of 15; docs/results.md). It was 0.45, chosen on one
+/// phyphox walk, then 0.37 while every detected step was a stride (the non-strides shortened the
+/// walks' legs, so a shorter K fitted the walks with them).
+inline constexpr double kDefaultWeinbergK = 0.39;
+
+/// A detected step whose amplitude (amax − amin) is below this fraction of the walk's median step
+/// amplitude is not a stride (a shuffle while turning on the spot, a sway while standing, the phone
+/// handled): it keeps its time and heading but walks no distance (length 0). Issue 13: on the
+/// benchmark's IPIN walks the walker stands 20–50 s at some marks, and the detector finds 2 to 22
+/// such "steps" there at a median 0.4 of the walking steps' amplitude (81 % of them below 0.6, 4 %
+/// of the IPIN walking steps). The median is the walk's own, so the rule needs no calibration per
+/// walker or phone (the MS phone's strides are 2.5 times the IPIN one's in amplitude). 0.6 was
+/// chosen with K by cross-validation (see kDefaultWeinbergK).
+inline constexpr double kDefaultMinStrideAmplitudeRatio = 0.6;
 
 struct PdrOptions {
   double step_k = kDefaultWeinbergK;            ///< Weinberg K: L = K · (amax − amin)^(1/4)
+  double min_stride_amplitude_ratio = kDefaultMinStrideAmplitudeRatio;  ///< see above; 0: every step is a stride
   std::optional<HeadingSource> heading_source;  ///< default: device if the log has it, else fused
   double declination_deg = 0.0;                 ///< added to magnetic headings, degrees east positive
   double fusion_weight = 0.02;                  ///< W of eq. 6, per sample of the IMU grid
@@ -30,7 +43,8 @@ struct PdrOptions {
 struct Step {
   double t_start_s = 0.0, t_peak_s = 0.0, t_s = 0.0;  ///< first valley, peak, end (closing valley)
   double a_max_mps2 = 0.0, a_min_mps2 = 0.0;
-  double length_m = 0.0;
+  double length_m = 0.0;         ///< Weinberg's length, 0 where the step is not a stride
+  bool stride = true;            ///< false: below min_stride_amplitude_ratio of the walk's median amplitude
   double heading_raw_deg = 0.0;  ///< ξ: circular mean of the heading at the step's three extremes
   double gyro_z_sum_deg = 0.0;   ///< SGyr: accumulated clockwise z-gyro over the step, degrees
   double gyro_yaw_deg = 0.0;     ///< the clockwise z-gyro integrated from the recording's start to the step
@@ -52,6 +66,7 @@ struct PdrResult {
   HeadingSource heading_source = HeadingSource::device;
   double start_x_m = 0.0, start_y_m = 0.0, start_time_s = 0.0;
   std::vector<Step> steps;
+  double least_stride_amplitude_mps2 = 0.0;  ///< below it a step is no stride (mark_non_strides)
   PdrSignals series;  ///< the per-sample signals behind the steps (named series: Qt reserves "signals")
   std::vector<Diagnostic> warnings;
 };
@@ -61,6 +76,11 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& options = {});
 
 /// Weinberg step length, metres. Amplitude below zero counts as zero.
 double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k);
+
+/// Marks the steps below `ratio` of the median amplitude of the steps after the start (all steps
+/// where none is) as not strides, with length 0; returns that least amplitude of a stride, m/s²
+/// (0 where `ratio` is 0: every step is a stride).
+double mark_non_strides(std::vector<Step>& steps, double ratio);
 
 /// Positions by eq. 5 (X += L sin α, Y += L cos α) for steps with the given headings, starting at
 /// (x0, y0); steps not `integrated` keep the start point. Returns x and y after each step.

@@ -16,7 +16,9 @@ struct StepDetectionExplained {
   double t_start_s = 0.0, t_peak_s = 0.0, t_end_s = 0.0;  ///< first valley, peak, closing valley
   double a_max_mps2 = 0.0, a_min_mps2 = 0.0;
   double weinberg_k = 0.0;
-  double length_m = 0.0;                   ///< L = K · (amax − amin)^(1/4)
+  double length_m = 0.0;                   ///< L = K · (amax − amin)^(1/4), 0 where no stride
+  bool stride = true;                      ///< the amplitude reached the walk's least stride amplitude
+  double least_stride_amplitude_mps2 = 0.0;  ///< that least amplitude (0: every step is a stride)
   std::size_t window_first = 0, window_last = 0;  ///< samples of PdrSignals to show around the step (inclusive)
 };
 

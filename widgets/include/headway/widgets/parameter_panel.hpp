@@ -41,6 +41,7 @@ class ParameterPanel : public QWidget {
   // The editors, for tests and teaching.
   QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }
   QDoubleSpinBox* step_k() const { return step_k_; }
+  QDoubleSpinBox* min_stride() const { return min_stride_; }
   QDoubleSpinBox* gate() const { return gate_; }
   QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
   QCheckBox* mpf_enabled() const { return mpf_enabled_; }
@@ -61,7 +62,7 @@ class ParameterPanel : public QWidget {
   void emit_edited();
   double profile_offset_deg_ = 0.0;  ///< the offset of the profile last applied
   bool filling_ = false;
-  QDoubleSpinBox *step_k_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
+  QDoubleSpinBox *step_k_, *min_stride_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
   QSpinBox* train_steps_;
   QCheckBox* rkhd_gyro_;
   QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_;
