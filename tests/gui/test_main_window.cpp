@@ -463,6 +463,37 @@ class MainWindowTest : public QObject {
     QVERIFY(w.parameters()->rkhd_gyro()->isChecked());
   }
 
+  void the_stride_threshold_and_the_gyro_bias_are_parameters_saved_with_the_project() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("strides.headway"));
+    MainWindow w(false);
+    open_sample(w);
+    const auto not_strides = [&w] {
+      int n = 0;
+      for (const auto& s : w.session().analysis()->pdr().steps) n += s.stride ? 0 : 1;
+      return n;
+    };
+    QCOMPARE(w.parameters()->min_stride()->value(), headway::kDefaultMinStrideAmplitudeRatio);
+    w.parameters()->min_stride()->setValue(0.95);  // nearly every step below the median is no stride
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(not_strides() > 0);
+    w.parameters()->min_stride()->setValue(0.0);  // every step a stride
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(not_strides(), 0);
+    QCOMPARE(w.session().project().pdr.min_stride_amplitude_ratio, 0.0);
+    QVERIFY(w.parameters()->rkhd_gyro_bias_sd()->value() > 0.0);
+    w.parameters()->rkhd_gyro_bias_sd()->setValue(0.0);  // no bias state
+    QVERIFY(wait_for_analysis(w));
+    for (double b : w.session().analysis()->robust->gyro_bias_dps) QCOMPARE(b, 0.0);
+    QVERIFY(w.save_to(path));
+    const headway::Project saved = headway::read_project(path.toStdString());
+    QCOMPARE(saved.pdr.min_stride_amplitude_ratio, 0.0);
+    QCOMPARE(saved.robust.gyro_bias_prior_sd_dps, 0.0);
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(w.parameters()->rkhd_gyro_bias_sd()->value() > 0.0);
+  }
+
   void a_walk_without_a_plan_takes_its_own_axes() {
     QTemporaryDir dir;  // the recording alone: no plan.json beside it
     QVERIFY(QFile::copy(QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/rectangle-3rd-floor/walk.txt"),

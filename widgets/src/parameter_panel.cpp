@@ -96,6 +96,10 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("RKHD"), rkhd_gyro_);
   form->addRow(tr("RKHD gate"), rkhd_gate_);
   form->addRow(tr("RKHD corridor sd"), rkhd_corridor_sd_);
+  rkhd_gyro_bias_sd_ = spin(0, 10, 2, 0.1, tr(" °/s"),
+                            tr("RKHD's filter estimates the z-gyro's bias as a state: its prior sd. 0: no bias state. "
+                               "Default 0.5 °/s."));
+  form->addRow(tr("RKHD gyro bias sd"), rkhd_gyro_bias_sd_);
   mpf_enabled_ = new QCheckBox(tr("run where the plan has walls"));
   mpf_enabled_->setToolTip(tr("MPF (Headway's map-matched particle filter): particles walk the steps and die at the "
                               "plan's walls (outlines). Default on."));
@@ -138,7 +142,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   set_options({}, {}, {}, {}, std::nullopt);
 
   for (QDoubleSpinBox* s : {step_k_, min_stride_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
-                            rkhd_corridor_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
+                            rkhd_corridor_sd_, rkhd_gyro_bias_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
   for (QSpinBox* s : {train_steps_, mpf_particles_, mpf_seed_}) connect(s, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
@@ -191,6 +195,7 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   rkhd_gyro_->setChecked(rk.gyro_propagation);
   rkhd_gate_->setValue(rk.gate_deg);
   rkhd_corridor_sd_->setValue(rk.corridor_sd_deg);
+  rkhd_gyro_bias_sd_->setValue(rk.gyro_bias_prior_sd_dps);
   mpf_enabled_->setChecked(mpf.enabled);
   mpf_particles_->setValue(static_cast<int>(mpf.filter.particle_count));
   mpf_heading_->setCurrentIndex(std::max(0, mpf_heading_->findData(QString::fromLatin1(to_string(mpf.heading_source)))));
@@ -222,6 +227,7 @@ RobustHeadingOptions ParameterPanel::robust_options() const {
   o.gyro_propagation = rkhd_gyro_->isChecked();
   o.gate_deg = rkhd_gate_->value();
   o.corridor_sd_deg = rkhd_corridor_sd_->value();
+  o.gyro_bias_prior_sd_dps = rkhd_gyro_bias_sd_->value();
   return o;
 }
 

@@ -44,6 +44,7 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox* min_stride() const { return min_stride_; }
   QDoubleSpinBox* gate() const { return gate_; }
   QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
+  QDoubleSpinBox* rkhd_gyro_bias_sd() const { return rkhd_gyro_bias_sd_; }
   QCheckBox* mpf_enabled() const { return mpf_enabled_; }
   QSpinBox* mpf_particles() const { return mpf_particles_; }
   QComboBox* mpf_heading() const { return mpf_heading_; }
@@ -65,7 +66,7 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox *step_k_, *min_stride_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
   QSpinBox* train_steps_;
   QCheckBox* rkhd_gyro_;
-  QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_;
+  QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_, *rkhd_gyro_bias_sd_;
   QCheckBox* mpf_enabled_;
   QSpinBox *mpf_particles_, *mpf_seed_;
   QComboBox* mpf_heading_;
