@@ -365,6 +365,7 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.robust.gyro_propagation = robust.gyro_propagation;  // the options the panel edits
   after.robust.gate_deg = robust.gate_deg;
   after.robust.corridor_sd_deg = robust.corridor_sd_deg;
+  after.robust.gyro_bias_prior_sd_dps = robust.gyro_bias_prior_sd_dps;
   after.mpf.enabled = mpf.enabled;  // likewise MPF's
   after.mpf.heading_source = mpf.heading_source;
   after.mpf.filter.particle_count = mpf.filter.particle_count;
