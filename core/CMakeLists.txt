@@ -46,6 +46,7 @@ add_library(headway_core STATIC
   src/evaluation/walk_manifest.cpp
   src/evaluation/set_statistics.cpp
   src/evaluation/walk_set.cpp
+  src/evaluation/walker_transfer.cpp
   src/evaluation/set_summary.cpp
   src/evaluation/set_tables.cpp
   src/teaching/step_explanation.cpp

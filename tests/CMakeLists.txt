@@ -28,6 +28,7 @@ headway_test(headway_numerics_tests
   core/test_step_explanation.cpp
   core/test_project.cpp
   core/test_walk_set.cpp
+  core/test_walker_transfer.cpp
   core/test_map_matching.cpp
   core/test_mpf_analysis.cpp
 )

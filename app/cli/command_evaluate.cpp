@@ -15,6 +15,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "headway/evaluation/set_tables.hpp"
+#include "headway/evaluation/walker_transfer.hpp"
 #include "floor_image.hpp"
 #include "headway/io/file_output.hpp"
 #include "headway/io/find_recordings.hpp"
@@ -31,7 +32,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N]\n"
-    "         [--sweep OPTION=V1,V2,...]... [--folds COLUMN] [--baseline METHOD] [--no-report]\n"
+    "         [--sweep OPTION=V1,V2,...]... [--folds COLUMN] [--calibrate-by COLUMN] [--baseline METHOD] [--no-report]\n"
     "  SET                   a walk manifest (CSV: recording, dataset, group, directions_deg, declination_deg,\n"
     "                        plan, profile, notes) or a folder searched for recordings\n"
     "  --methods LIST        methods to compare, e.g. ohd,ghd,rkhd (default: all)\n"
@@ -39,6 +40,9 @@ constexpr const char* kUsage =
     "  --jobs N              walks evaluated in parallel (default: the cores)\n"
     "  --sweep OPTION=V,...  evaluate every value of a numeric run option (repeat for a grid)\n"
     "  --folds COLUMN        with --sweep: leave-one-COLUMN-out cross-validation (group, dataset, ...)\n"
+    "  --calibrate-by COLUMN also score every walk with K calibrated on another walk: the median K fitted on the\n"
+    "                        straight truth legs of the walks with the same COLUMN (one walker and phone: dataset,\n"
+    "                        or a manifest column) in other groups (calibration.csv, a section of summary.md)\n"
     "  --no-report           skip report.html and the trajectory figures\n"
     "  --no-auto-plan        a row without plan or directions does not take the plan found beside its recording\n";
 
@@ -148,6 +152,37 @@ QByteArray trajectory_png(const Analysis& a, const AnalysisOptions& o, const Wal
   return widgets::plot_png(plot, 480, 380);
 }
 
+// The walk set again, each walk with K calibrated on the other groups' walks of its walker
+// (calibration.csv; summary.json "calibrated"); returns the section of summary.md.
+std::string calibrated_section(const std::vector<WalkEntry>& walks, const std::vector<std::optional<StraightLegFit>>& fits,
+                               const std::string& walker_column, const RunRequest& base, unsigned jobs,
+                               const std::vector<Method>& methods, Method baseline, const std::string& out,
+                               nlohmann::json& summary) {
+  const std::vector<TransferredStepK> k = step_k_from_other_walks(walks, fits, walker_column, "group");
+  std::vector<WalkEntry> calibrated = walks;
+  std::string csv = "dataset,group,recording,walker,own_fit_k,own_fit_legs,own_fit_truth_m,calibrated_k,from_walks\n";
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    calibrated[w].step_k = k[w].step_k;
+    const auto& f = fits[w];
+    csv += walks[w].dataset + ',' + walks[w].group + ',' + walks[w].recording + ',' + fold_of(walks[w], walker_column) + ',' +
+           (f ? format_fixed(f->step_k, 4) + ',' + std::to_string(f->legs) + ',' + format_fixed(f->truth_m, 1) : std::string(",,")) +
+           ',' + (k[w].step_k ? format_fixed(*k[w].step_k, 4) : std::string()) + ',' + std::to_string(k[w].from_walks) + '\n';
+  }
+  write_file_atomically(out + "/calibration.csv", csv);
+  const WalkSetResult r = evaluate_walk_set(calibrated, {base.options}, jobs, {}, base.auto_plan);
+  const std::vector<DatasetFigures> figures = summarise_walk_set(calibrated, r.scores[0], methods, baseline);
+  summary["calibrated"] = {{"by", walker_column}, {"figures", summary_json(figures, baseline)}};
+  std::size_t without = 0;
+  for (const TransferredStepK& t : k) without += t.step_k ? 0 : 1;
+  std::string md = "## Calibrated on another walk\n\nEach walk's K is the median of the K fitted on the straight truth legs of the "
+                   "walks with the same " + walker_column + " in the other groups (never the walk's own group); " +
+                   std::to_string(without) + " walks had none and kept the default (`calibration.csv`).\n\n";
+  std::string tables = summary_md(figures, baseline, "Calibrated on another walk");
+  const auto first = tables.find("\n### ");  // the tables, without their own title and legend
+  md += first == std::string::npos ? tables : tables.substr(first + 1);
+  return md;
+}
+
 }  // namespace
 
 int command_evaluate(const std::vector<std::string>& all_args) {
@@ -163,7 +198,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
     }
   }
   std::set<std::string> value_options = run_value_options();
-  value_options.insert({"out", "jobs", "methods", "folds", "baseline"});
+  value_options.insert({"out", "jobs", "methods", "folds", "baseline", "calibrate-by"});
   const Arguments a(args, value_options, {"help", "no-report", "no-auto-plan"});
   if (a.has("help")) {
     std::cout << kUsage << kRunOptionsHelp << kMethodOptionsHelp;
@@ -221,8 +256,11 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   progress.walk_done = [&](std::size_t done, std::size_t total, const WalkEntry& w) {
     if (terminal) std::cerr << "\r\033[K[" << done << "/" << total << "] " << w.name << std::flush;
   };
+  const std::optional<std::string> calibrate_by = a.get("calibrate-by");
+  std::vector<std::optional<StraightLegFit>> fits(walks.size());  // each walk's own, written by its worker
   progress.first_variant = [&](std::size_t index, const Analysis& an, const AnalysisOptions& o) {
     const WalkEntry& w = walks[index];
+    if (calibrate_by) fits[index] = fit_step_k_on_straight_legs(an.recording(), an.pdr(), o.pdr.step_k);
     write_run_outputs(an, o, *out + "/walks/" + w.name, {false, w.plan.value_or(""), {}});
     if (!report) return;
     const std::lock_guard guard(thumbs.lock);
@@ -345,6 +383,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
       }
     }
   }
+  if (calibrate_by) md += calibrated_section(walks, fits, *calibrate_by, base, jobs, methods, baseline, *out, summary);
   write_file_atomically(*out + "/summary.json", summary.dump(2) + "\n");
   write_file_atomically(*out + "/summary.md", md);
   write_file_atomically(*out + "/headline.md",

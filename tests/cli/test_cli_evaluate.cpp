@@ -150,11 +150,39 @@ TEST(CliEvaluate, TheBenchmarkSet) {
   }
 }
 
+TEST(CliEvaluate, CalibratedOnAnotherWalkTakesKFromTheWalkersOtherGroups) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string out = dir.file("out");
+  const auto r = run_cli("evaluate " + data + "/bench/walks.csv --out " + out + " --jobs 2 --no-report --calibrate-by dataset");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto rows = lines_of(read_file(out + "/calibration.csv"));
+  ASSERT_EQ(rows.size(), 31u);
+  EXPECT_EQ(rows[0], "dataset,group,recording,walker,own_fit_k,own_fit_legs,own_fit_truth_m,calibrated_k,from_walks");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    std::vector<std::string> c;
+    std::stringstream ss(rows[i]);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+    ASSERT_EQ(c.size(), 9u) << rows[i];
+    // Every walk of the set has a walker with other groups, and its K is a plausible walker's.
+    ASSERT_FALSE(c[7].empty()) << rows[i];
+    EXPECT_GT(std::stod(c[7]), 0.3) << rows[i];
+    EXPECT_LT(std::stod(c[7]), 0.6) << rows[i];
+    EXPECT_GT(std::stoi(c[8]), 0) << rows[i];
+  }
+  const auto summary = nlohmann::json::parse(read_file(out + "/summary.json"));
+  EXPECT_EQ(summary["calibrated"]["by"], "dataset");
+  EXPECT_EQ(summary["calibrated"]["figures"]["datasets"].size(), 3u);
+  const std::string md = read_file(out + "/summary.md");
+  EXPECT_NE(md.find("## Calibrated on another walk"), std::string::npos);
+  EXPECT_NE(md.find("never the walk's own group"), std::string::npos);
+}
+
 TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir dir;
   const std::string set = data + "/bench/walks.csv";
-  ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2").status, 0);
+  ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2 --calibrate-by dataset").status, 0);
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("step-k") +
                     " --no-report --jobs 2 --sweep min-stride-amplitude=0,0.4,0.5,0.6,0.7"
                     " --sweep step-k=0.33,0.35,0.37,0.39,0.41,0.43,0.45 --folds group")

@@ -23,6 +23,7 @@ AnalysisOptions options_for_walk(const WalkEntry& walk, AnalysisOptions o) {
   if (walk.declination_deg) o.pdr.declination_deg = *walk.declination_deg;
   if (walk.plan) o.plan = read_plan(*walk.plan);
   if (walk.profile) o.pdr = apply_profile(o.pdr, read_profile(*walk.profile));
+  if (walk.step_k) o.pdr.step_k = *walk.step_k;
   return o;
 }
 

@@ -21,6 +21,8 @@ struct WalkEntry {
   std::optional<std::vector<double>> directions_deg;
   std::optional<double> declination_deg;
   std::optional<std::string> plan, profile;  ///< resolved paths
+  std::optional<double> step_k;  ///< a K set by the caller, applied after the profile (evaluate's
+                                 ///< calibration on other walks); never read from a manifest
   std::string notes;
   std::map<std::string, std::string> other_columns;
   std::string source;      ///< the manifest (or folder) the walk came from
