@@ -4,6 +4,10 @@
 // the corridor-less walk ended 5.0° off where the raw compass is 1.2°). NOT YET: the 20°-off leg
 // (DISABLED_) is still matched to its corridor (16.4° mean error there where 3 is asked): the
 // leg-wise test falls back to the gate alone; see docs/rkhd.md for the fix tried and why it is not in.
+// Session 6: still matched with the gyro-bias state and with the cavity counting the gyro's noise
+// between each corridor update and the leg's middle (which helped the benchmark). Likely cause: the
+// first association pass has no corridor, so the heading is known only up to A and every leg
+// within the gate is taken; the compass model then bends to fit the wrong leg.
 #include <gtest/gtest.h>
 
 #include <cmath>
