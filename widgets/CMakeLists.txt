@@ -16,6 +16,7 @@ add_library(headway_widgets STATIC
   src/analysis_plots.cpp
   src/figure_export.cpp
   src/html_report.cpp
+  src/polyline_decimator.cpp
   src/map_view.cpp
   src/particle_replay.cpp
   src/particle_cloud_layer.cpp
