@@ -33,7 +33,7 @@ headway_test(headway_numerics_tests
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 # The map's drawing decimated to the screen (issue 18).
-headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp)
+headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp)
 target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 

@@ -17,6 +17,7 @@ add_library(headway_widgets STATIC
   src/figure_export.cpp
   src/html_report.cpp
   src/polyline_decimator.cpp
+  src/distinct_marks.cpp
   src/map_view.cpp
   src/particle_replay.cpp
   src/particle_cloud_layer.cpp
