@@ -32,9 +32,11 @@ headway_test(headway_numerics_tests
   core/test_mpf_analysis.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
-# The map's drawing decimated to the screen (issue 18).
-headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp)
+# The map's drawing decimated to the screen (issue 18): the decimation itself, and the curve drawn with it.
+headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp
+             widgets/test_decimated_curve.cpp)
 target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
+target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp

@@ -18,6 +18,7 @@ add_library(headway_widgets STATIC
   src/html_report.cpp
   src/polyline_decimator.cpp
   src/distinct_marks.cpp
+  src/decimated_curve.cpp
   src/map_view.cpp
   src/particle_replay.cpp
   src/particle_cloud_layer.cpp
