@@ -97,7 +97,7 @@ target_compile_definitions(headway_gui_long_log_tests PRIVATE HEADWAY_SHARED_DAT
 target_include_directories(headway_gui_long_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(headway_gui_long_log_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit_on_the_hour_recomputes_within_its_budget
-           cancel_stops_the_load_and_leaves_the_window_usable)
+           cancel_stops_the_load_and_leaves_the_window_usable teaching_on_the_hour_draws_the_trails_decimated)
   add_test(NAME gui.long_log.${fn} COMMAND headway_gui_long_log_tests ${fn})
   set_tests_properties(gui.long_log.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endforeach()

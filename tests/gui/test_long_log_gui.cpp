@@ -1,7 +1,7 @@
 // The desktop application on a long log (issue 18): an hour of IPIN trial 22 repeated opens with
 // the window responsive throughout (the event loop never stalls), the status bar's bar shows the
 // reader's progress, Cancel stops the load and leaves the window usable, and a corridor edit on the
-// hour recomputes within its budget.
+// hour recomputes within its budget; in teaching mode the map draws its trails decimated.
 #include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "headway/io/text_scan.hpp"
+#include "headway/widgets/map_view.hpp"
 #include "main_window.hpp"
 #include "synthetic_logs.hpp"
 
@@ -128,6 +129,49 @@ class LongLogGuiTest : public QObject {
     // Issue 18's budget: 50 ms per ~6 minutes of walk scaled to the length, at most 0.5 s for ten
     // hours; an hour's recomputation plus the edit's debounce stays well inside it.
     if (!kSanitized) QVERIFY2(ms < 500, qPrintable(QString::number(ms)));
+  }
+
+  // Playback on the hour: each trail covers every step so far but draws the few points the screen
+  // can tell apart, grows by the frame's steps, and a step back cuts it to what it was.
+  void teaching_on_the_hour_draws_the_trails_decimated() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    w.resize(1440, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.open_path(hour_);
+    QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr && !w.session().busy(), 120000);
+    const headway::Project& p = w.session().project();
+    w.session().set_options(p.pdr, p.methods, p.robust, p.mpf, std::vector<double>{339.264, 69.264, 159.264, 249.264});
+    QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis()->methods.has_value() && !w.session().busy(), 60000);
+    w.set_teaching(true);
+    const int half = static_cast<int>(w.session().analysis()->pdr().steps.size()) / 2;
+    auto marks_at = [&w](int step) {
+      w.playback_to_step(step);
+      w.map()->replot(QCustomPlot::rpImmediateRefresh);
+      return w.map()->walker_marks();
+    };
+    const auto at_half = marks_at(half);
+    QVERIFY(at_half.size() >= 5);  // the methods that run without a plan
+    for (const auto& m : at_half) {
+      QCOMPARE(m.trail_points, half + 2);  // the start, every step so far, the walker
+      QCOMPARE(m.trail_tip_x_m, m.x_m);
+      QVERIFY2(m.trail_points_drawn >= 3 && m.trail_points_drawn < m.trail_points / 4,
+               qPrintable(QStringLiteral("%1: %2 of %3").arg(m.name).arg(m.trail_points_drawn).arg(m.trail_points)));
+    }
+    for (int k = 1; k <= 30; ++k) marks_at(half + k);  // thirty frames on
+    const auto later = marks_at(half + 30);
+    for (std::size_t k = 0; k < later.size(); ++k) {
+      QCOMPARE(later[k].trail_points, half + 32);
+      QVERIFY(later[k].trail_points_drawn >= at_half[k].trail_points_drawn);
+      QVERIFY(later[k].trail_points_drawn <= at_half[k].trail_points_drawn + 31);
+    }
+    const auto back = marks_at(half);  // and back
+    for (std::size_t k = 0; k < back.size(); ++k) {
+      QCOMPARE(back[k].trail_points, at_half[k].trail_points);
+      QCOMPARE(back[k].trail_points_drawn, at_half[k].trail_points_drawn);
+      QCOMPARE(back[k].x_m, at_half[k].x_m);
+    }
   }
 
   void cancel_stops_the_load_and_leaves_the_window_usable() {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "decimated_curve.hpp"
 #include "headway/widgets/method_style.hpp"
 #include "legend_placement.hpp"
 #include "particle_cloud_layer.hpp"
@@ -19,6 +20,8 @@ MapView::MapView(QWidget* parent) : TrajectoryPlot(parent) {
   addLayer(QStringLiteral("walkers"), layer(QStringLiteral("particles")), QCustomPlot::limAbove);
   cloud_ = new ParticleCloudLayer(this, QStringLiteral("particles"));
 }
+
+QCPCurve* MapView::new_path_curve() { return new DecimatedCurve(xAxis, yAxis); }
 
 void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
   const QCPRange xr = xAxis->range(), yr = yAxis->range();
@@ -143,18 +146,20 @@ void MapView::set_cursor_progress(int step, double fraction) {
     }
     if (!trails_) continue;
     if (!w.trail) {
-      w.trail = new QCPCurve(xAxis, yAxis);
+      w.trail = new DecimatedCurve(xAxis, yAxis);
       w.trail->setName(w.name);
       if (w.full) w.full->removeFromLegend();
     }
-    const int points = shown ? step + 2 : 0;  // the start, the position after each earlier step, the walker
-    QVector<double> t(points), x(points), y(points);
-    for (int i = 0; i < points; ++i) {
-      t[i] = i;
-      x[i] = i == 0 ? w.x0_m : i == points - 1 ? hx : w.x_m[static_cast<std::size_t>(i - 1)];
-      y[i] = i == 0 ? w.y0_m : i == points - 1 ? hy : w.y_m[static_cast<std::size_t>(i - 1)];
+    // The start and the position after each earlier step, then the walker: only the steps since
+    // the last frame are added (a step back cuts the trail), so a frame costs the same at any length.
+    const std::size_t before_walker = shown ? static_cast<std::size_t>(step) + 1 : 0;
+    w.trail->truncate(before_walker);
+    for (std::size_t i = w.trail->points(); i < before_walker; ++i) {
+      w.trail->append(i == 0 ? w.x0_m : w.x_m[i - 1], i == 0 ? w.y0_m : w.y_m[i - 1]);
     }
-    w.trail->setData(t, x, y, true);
+    if (shown) w.trail->set_tip(hx, hy);
+    else w.trail->clear_tip();
+    const int points = shown ? step + 2 : 0;
     w.trail->setPen(QPen(w.color, points > 1500 ? 1.0 : 2.5));  // wide pens are slow on long curves
   }
   update_cloud(step);
@@ -256,6 +261,7 @@ std::vector<MapView::WalkerMark> MapView::walker_marks() const {
     m.x_m = w.head->data()->begin()->key;
     m.y_m = w.head->data()->begin()->value;
     m.trail_points = trails_ && w.trail ? w.trail->dataCount() : 0;
+    m.trail_points_drawn = trails_ && w.trail ? w.trail->drawn_points() : 0;
     if (m.trail_points > 0) {
       m.trail_tip_x_m = (w.trail->data()->constEnd() - 1)->key;
       m.trail_tip_y_m = (w.trail->data()->constEnd() - 1)->value;

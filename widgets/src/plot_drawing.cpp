@@ -80,7 +80,11 @@ void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVecto
 
 QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
                     const QString& name) {
-  auto* c = new QCPCurve(plot->xAxis, plot->yAxis);
+  return fill_curve(new QCPCurve(plot->xAxis, plot->yAxis), x, y, pen, name);
+}
+
+QCPCurve* fill_curve(QCPCurve* c, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                     const QString& name) {
   QVector<double> t(x.size());
   for (qsizetype i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i);
   c->setData(t, x, y, true);

@@ -24,6 +24,9 @@ void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVecto
 /// A parametric curve (x, y) in the order given.
 QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
                     const QString& name);
+/// The same into a curve already made (t: 0, 1, 2, …).
+QCPCurve* fill_curve(QCPCurve* c, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
+                     const QString& name);
 
 /// Pale dotted grid lines, no sub-grid.
 void style_axis_rect(QCPAxisRect* r);

@@ -49,7 +49,7 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
       x.push_back(p.x_m);
       y.push_back(p.y_m);
     }
-    QCPCurve* t = add_curve(this, x, y, QPen(kTruthColor, 1.5), QStringLiteral("truth (reference points)"));
+    QCPCurve* t = fill_curve(new_path_curve(), x, y, QPen(kTruthColor, 1.5), QStringLiteral("truth (reference points)"));
     t->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, kTruthColor, Qt::white, 6));
   }
   auto track_curve = [&](const Track& tr, const QPen& pen, const QString& name) {
@@ -59,7 +59,7 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
       x.push_back(tr.x_m[i]);
       y.push_back(tr.y_m[i]);
     }
-    add_curve(this, x, y, line_pen(pen.color(), pen.widthF(), x.size()), name);
+    fill_curve(new_path_curve(), x, y, line_pen(pen.color(), pen.widthF(), x.size()), name);
   };
   if (a.methods) {
     for (Method m : kMethods) {

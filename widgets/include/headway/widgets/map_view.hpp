@@ -10,6 +10,7 @@
 
 namespace headway::widgets {
 
+class DecimatedCurve;
 class ParticleCloudLayer;
 
 class MapView : public TrajectoryPlot {
@@ -38,6 +39,7 @@ class MapView : public TrajectoryPlot {
     QString name;
     double x_m = 0.0, y_m = 0.0;
     int trail_points = 0;  ///< 0 when trails are off
+    int trail_points_drawn = 0;  ///< of them, those the last draw drew (decimated to half a pixel)
     double trail_tip_x_m = 0.0, trail_tip_y_m = 0.0;  ///< the trail's last point (the walker, with trails on)
   };
   std::vector<WalkerMark> walker_marks() const;
@@ -75,6 +77,7 @@ class MapView : public TrajectoryPlot {
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void keyPressEvent(QKeyEvent* e) override;
+  QCPCurve* new_path_curve() override;  // drawn decimated to the screen
 
  private:
   std::optional<std::pair<int, int>> end_near(const QPointF& px) const;  // corridor, end
@@ -95,9 +98,9 @@ class MapView : public TrajectoryPlot {
     QColor color;
     std::vector<double> x_m, y_m;  // after each step
     double x0_m = 0.0, y0_m = 0.0;
-    QCPCurve* full = nullptr;      // the whole trajectory, drawn by TrajectoryPlot
+    QCPCurve* full = nullptr;      // the whole trajectory, drawn by TrajectoryPlot (a DecimatedCurve)
     QPen full_pen;
-    QCPCurve* trail = nullptr;
+    DecimatedCurve* trail = nullptr;  // grown step by step as the cursor moves on
     QCPCurve* head = nullptr;
   };
   std::vector<Walker> walkers_;

@@ -12,6 +12,10 @@ class TrajectoryPlot : public AnalysisPlot {
   void show_analysis(const Analysis& a, const PlotContext& ctx) override;
   QString figure_name() const override { return QStringLiteral("trajectories"); }
   void prepare_for_size(int width, int height) override;
+
+ protected:
+  /// The curve a trajectory or the truth is drawn with (the map's are decimated to the screen).
+  virtual QCPCurve* new_path_curve() { return new QCPCurve(xAxis, yAxis); }
 };
 
 }  // namespace headway::widgets
