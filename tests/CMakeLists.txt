@@ -33,6 +33,11 @@ headway_test(headway_numerics_tests
   core/test_mpf_analysis.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
+# The map's drawing decimated to the screen (issue 18): the decimation itself, and the curve drawn with it.
+headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp
+             widgets/test_decimated_curve.cpp)
+target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
+target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp
@@ -93,7 +98,7 @@ target_compile_definitions(headway_gui_long_log_tests PRIVATE HEADWAY_SHARED_DAT
 target_include_directories(headway_gui_long_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(headway_gui_long_log_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit_on_the_hour_recomputes_within_its_budget
-           cancel_stops_the_load_and_leaves_the_window_usable)
+           cancel_stops_the_load_and_leaves_the_window_usable teaching_on_the_hour_draws_the_trails_decimated)
   add_test(NAME gui.long_log.${fn} COMMAND headway_gui_long_log_tests ${fn})
   set_tests_properties(gui.long_log.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endforeach()
