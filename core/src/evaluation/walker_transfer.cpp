@@ -1,9 +1,9 @@
 #include "headway/evaluation/walker_transfer.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "headway/base/angles.hpp"
+#include "headway/evaluation/set_statistics.hpp"
 #include "headway/evaluation/set_tables.hpp"
 
 namespace headway {
@@ -46,10 +46,7 @@ std::vector<TransferredStepK> step_k_from_other_walks(const std::vector<WalkEntr
       k.push_back(fits[v]->step_k);
     }
     out[w].from_walks = k.size();
-    if (k.empty()) continue;
-    std::sort(k.begin(), k.end());
-    const std::size_t n = k.size();
-    out[w].step_k = n % 2 == 1 ? k[n / 2] : 0.5 * (k[n / 2 - 1] + k[n / 2]);
+    if (!k.empty()) out[w].step_k = median(std::move(k));
   }
   return out;
 }

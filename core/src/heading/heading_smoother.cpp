@@ -231,6 +231,9 @@ std::vector<std::optional<double>> assign(const Pass& s, const StepInputs& in, c
   std::vector<std::optional<double>> out(n);
   const double c2 = std::max(1e-6, o.corridor_sd_deg * o.corridor_sd_deg);
   const double vague = 1.0 / (o.prior_sd_offset_deg * o.prior_sd_offset_deg + 4.0 * o.prior_sd_trig_deg * o.prior_sd_trig_deg);
+  // The gyro's process variance summed from the first step: between steps j < k it is q_sum[k] − q_sum[j].
+  std::vector<double> q_sum(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) q_sum[i] = q_sum[i - 1] + in.process_var[i];
   *legs_rejected = 0;
   for (std::size_t a = 0; a < n;) {
     if (turning[a]) {
@@ -263,9 +266,7 @@ std::vector<std::optional<double>> assign(const Pass& s, const StepInputs& in, c
     double own = 0.0;
     for (std::size_t i = a; i <= b; ++i) {
       if (!s.matched[i]) continue;
-      double carried = 0.0;
-      for (std::size_t k = std::min(i, mid) + 1; k <= std::max(i, mid); ++k) carried += in.process_var[k];
-      own += 1.0 / (c2 + carried);
+      own += 1.0 / (c2 + std::abs(q_sum[i] - q_sum[mid]));
     }
     const double lambda = 1.0 / p_mid - own;
     bool ok = false;
