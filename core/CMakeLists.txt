@@ -23,6 +23,7 @@ add_library(headway_core STATIC
   src/pdr/heading_sources.cpp
   src/pdr/step_detection.cpp
   src/pdr/pdr.cpp
+  src/pdr/step_length.cpp
   src/heading/heading_error_model.cpp
   src/heading/heading_kalman.cpp
   src/heading/heading_methods.cpp

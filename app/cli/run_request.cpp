@@ -12,7 +12,7 @@
 namespace headway::cli {
 
 std::set<std::string> run_value_options() {
-  std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k", "min-stride-amplitude",
+  std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k", "step-length-model", "min-stride-amplitude",
                              "start",  "start-time",     "plan",        "trajectory-format", "profile",
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
                              "rkhd-pause-sd", "rkhd-gyro-bias-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
@@ -29,7 +29,9 @@ const char* const kRunOptionsHelp =
     "  --heading-source S    device | compass | fused (default: device where the log has it, else fused)\n"
     "  --declination DEG     magnetic declination added to headings, degrees east (default 0)\n"
     "  --fusion-weight W     eq. 6 weight of the compass per IMU sample (default 0.02)\n"
-    "  --step-k K            Weinberg K, m/(m/s^2)^(1/4) (default 0.39)\n"
+    "  --step-k K            the step length model's K, m/(m/s^2)^(1/4) (default 0.38)\n"
+    "  --step-length-model M excursion (default: K (A T^2/T0^2)^(1/4), T the step's period, T0 0.5 s) or\n"
+    "                        weinberg (the paper's: K A^(1/4)); A = amax - amin\n"
     "  --min-stride-amplitude R  a step below R times the walk's median amplitude is no stride: length 0\n"
     "                        (a shuffle on the spot, a sway while standing; default 0.6, 0: every step)\n"
     "  --start X,Y           start position, metres (default: the first truth point)\n"
@@ -104,6 +106,11 @@ RunRequest run_request(const Arguments& a) {
   if (auto v = a.number("step-k")) {
     if (*v <= 0) throw UsageError("--step-k must be positive");
     o.step_k = *v;
+  }
+  if (auto v = a.get("step-length-model")) {
+    const std::optional<StepLengthModel> m = parse_step_length_model(*v);
+    if (!m) throw UsageError("--step-length-model must be excursion or weinberg, not '" + *v + "'");
+    o.step_length_model = *m;
   }
   if (auto v = a.number("min-stride-amplitude")) {
     if (!(*v >= 0 && *v < 1)) throw UsageError("--min-stride-amplitude must be in [0, 1)");

@@ -184,8 +184,8 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   const std::string set = data + "/bench/walks.csv";
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2 --calibrate-by dataset").status, 0);
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("step-k") +
-                    " --no-report --jobs 2 --sweep min-stride-amplitude=0,0.4,0.5,0.6,0.7"
-                    " --sweep step-k=0.33,0.35,0.37,0.39,0.41,0.43,0.45 --folds group")
+                    " --no-report --jobs 2 --sweep min-stride-amplitude=0,0.5,0.6,0.7"
+                    " --sweep step-k=0.33,0.34,0.35,0.36,0.37,0.38,0.39,0.40,0.41,0.42,0.43 --folds group")
                 .status,
             0);
   // The block scripts/make-results writes.
@@ -195,8 +195,8 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   ASSERT_NE(cv_begin, std::string::npos);
   ASSERT_NE(cv_end, std::string::npos);
   const std::string block = read_file(dir.file("default/summary.md")) +
-                            "Step length, cross-validated (`--sweep min-stride-amplitude=0,0.4,...,0.7 --sweep "
-                            "step-k=0.33,0.35,...,0.45 --folds group`):\n\n" +
+                            "Step length, cross-validated (`--sweep min-stride-amplitude=0,0.5,0.6,0.7 --sweep "
+                            "step-k=0.33,0.34,...,0.43 --folds group`):\n\n" +
                             sweep.substr(cv_begin, cv_end - cv_begin);
   const std::string results = read_file(std::string(HEADWAY_SOURCE_DIR) + "/docs/results.md");
   EXPECT_NE(results.find("<!-- bench:begin -->\n" + block + "<!-- bench:end -->"), std::string::npos)

@@ -148,11 +148,11 @@ TEST(CliRun, RkhdTraceHasTheFiltersStateAtEveryStep) {
 TEST(CliRun, HeadingMethodsOnARealRecording) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir out;
-  // Issue 8's result was measured with K = 0.45, the rule-based RKHD and every step a stride, the
-  // defaults then.
+  // Issue 8's result was measured with Weinberg's K = 0.45, the rule-based RKHD and every step a
+  // stride, the defaults then.
   const Result r = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " +
                            out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules"
-                           " --min-stride-amplitude 0");
+                           " --min-stride-amplitude 0 --step-length-model weinberg");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto lines = lines_of(read_file(out.file("steps.csv")));
   EXPECT_EQ(lines[0],
@@ -183,7 +183,7 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   TempDir off;
   ASSERT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
                     " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules --rkhd-gyro off"
-                    " --min-stride-amplitude 0")
+                    " --min-stride-amplitude 0 --step-length-model weinberg")
                 .status,
             0);
   const auto s_off = nlohmann::json::parse(read_file(off.file("summary.json")));
@@ -194,6 +194,10 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
                     " --directions 0 --rkhd-gyro maybe")
                 .status,
             2);
+  const Result model = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
+                               " --step-length-model kim");
+  EXPECT_EQ(model.status, 2);
+  EXPECT_NE(model.output.find("--step-length-model must be excursion or weinberg, not 'kim'"), std::string::npos) << model.output;
 }
 
 TEST(CliHeadings, WritesTheSpecifiedColumns) {
@@ -250,7 +254,7 @@ TEST(CliCalibrate, FitsAProfileThatRunUses) {
   ASSERT_EQ(r.status, 0) << r.output;
   const auto profile = nlohmann::json::parse(read_file(dir.file("walker.json")));
   EXPECT_EQ(profile["format"], "headway-walker");
-  EXPECT_NEAR(profile["step_k"].get<double>(), 0.45, 0.03);  // the simulated walker's own K (SimScenario::weinberg_k)
+  EXPECT_NEAR(profile["step_k"].get<double>(), 0.45, 0.03);  // the simulated walker's own K (SimScenario::step_k)
   r = run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --out " + dir.file("out"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --step-k 0.5 --out " + dir.file("o2")).status, 2);

@@ -12,6 +12,7 @@ Project sample() {
   Project p;
   p.recording_path = "walk.txt";
   p.pdr.step_k = 0.41;
+  p.pdr.step_length_model = StepLengthModel::weinberg;
   p.pdr.declination_deg = -3.5;
   p.methods.gate_deg = 2.0;
   p.methods.train_steps = 5;
@@ -40,6 +41,7 @@ TEST(Project, WhatIsSavedComesBack) {
   const Project q = project_from_json(project_to_json(p), "p.headway");
   EXPECT_EQ(q.recording_path, "walk.txt");
   EXPECT_EQ(q.pdr.step_k, 0.41);
+  EXPECT_EQ(q.pdr.step_length_model, StepLengthModel::weinberg);
   EXPECT_EQ(q.pdr.declination_deg, -3.5);
   EXPECT_EQ(q.methods.gate_deg, 2.0);
   EXPECT_EQ(q.methods.train_steps, 5u);
@@ -65,6 +67,11 @@ TEST(Project, AnOlderProjectWithoutRkhdOrLessonGetsTheDefaults) {
   EXPECT_TRUE(q.robust.gyro_propagation);
   EXPECT_EQ(q.robust.gate_deg, RobustHeadingOptions{}.gate_deg);
   EXPECT_FALSE(q.lesson);
+  EXPECT_EQ(q.pdr.step_length_model, StepLengthModel::excursion);  // no pdr section: today's defaults
+  // A pdr section without a model was saved when Weinberg's was the only one: its K is for it.
+  const Project k = project_from_json(R"({"format": "headway-project", "recording": {"path": "w.txt"}, "pdr": {"step_k": 0.41}})",
+                                      "old.headway");
+  EXPECT_EQ(k.pdr.step_length_model, StepLengthModel::weinberg);
 }
 
 TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
@@ -81,4 +88,5 @@ TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
             std::string::npos);
   EXPECT_NE(message_of(head + R"("methods": {"train_steps": 2.5}})").find("train_steps"), std::string::npos);
   EXPECT_NE(message_of(head + R"("pdr": {"step_k": "big"}})").find("step_k"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("pdr": {"step_length_model": "kim"}})").find("pdr.step_length_model"), std::string::npos);
 }

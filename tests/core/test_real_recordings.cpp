@@ -36,11 +36,18 @@ TEST(RealRecordings, PhyphoxHallwayLoopStepsAndDistance) {
   EXPECT_EQ(p.heading_source, HeadingSource::fused);
   // The author's statement: one closed loop, 116 m, 168 steps.
   EXPECT_NEAR(static_cast<double>(p.steps.size()), 168.0, 5.0);
-  // With the default K (0.37, chosen on the benchmark's IPIN and MS walkers) this walker's loop
-  // measures 94 m: its K is about 0.46, the spread of K between walkers and phones that one
-  // constant cannot cover. With its own K the distance holds.
-  EXPECT_NEAR(walked_m(p, 1e300), 116.0 * kDefaultWeinbergK / 0.457, 0.05 * 116.0);
+  // A walker outside the benchmark set that K was chosen on. The default model (excursion, K 0.38)
+  // measures the loop at 107 m (−8 %); Weinberg's with the same K at 96 m (−17 %): this walker's
+  // slower steps cover more ground for the same bounce, which the step's period carries. With the
+  // walker's own Weinberg K the distance holds.
+  const double excursion_m = walked_m(p, 1e300);
+  PdrOptions weinberg;
+  weinberg.step_length_model = StepLengthModel::weinberg;
+  const double weinberg_m = walked_m(run_pdr(r, weinberg), 1e300);
+  EXPECT_NEAR(excursion_m, 116.0, 0.10 * 116.0);
+  EXPECT_LT(std::abs(excursion_m - 116.0), std::abs(weinberg_m - 116.0) - 5.0);
   PdrOptions own;
+  own.step_length_model = StepLengthModel::weinberg;
   own.step_k = 0.457;
   EXPECT_NEAR(walked_m(run_pdr(r, own), 1e300), 116.0, 0.03 * 116.0);
 }

@@ -27,7 +27,7 @@ TEST(Simulator, StepLengthsFollowTheWalkersK) {
   SimScenario s = scenario_by_name("rectangle-3rd-floor");
   const SimResult sim = simulate_walk(s);
   PdrOptions own;
-  own.step_k = s.weinberg_k;  // the simulated walker's own K
+  own.step_k = s.step_k;  // the simulated walker's own K
   const PdrResult pdr = run_pdr(read_ipin_log(sim.ipin_log, "sim"), own);
   double detected = 0.0;
   for (const auto& st : pdr.steps) detected += st.length_m;

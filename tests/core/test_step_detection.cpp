@@ -55,6 +55,58 @@ TEST(StepDetection, ConsecutiveStepsShareValleys) {
 TEST(StepLength, Weinberg) {
   EXPECT_DOUBLE_EQ(weinberg_length_m(3.0, -13.0, 0.5), 1.0);  // 0.5 * 16^(1/4)
   EXPECT_DOUBLE_EQ(weinberg_length_m(1.0, 2.0, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(step_length_m(StepLengthModel::weinberg, 3.0, -13.0, 0.9, 0.5), 1.0);  // the period plays no part
+}
+
+TEST(StepLength, ExcursionIsWeinbergOfAmplitudeTimesPeriodSquared) {
+  // At the reference period both models agree.
+  EXPECT_DOUBLE_EQ(excursion_length_m(3.0, -13.0, kReferenceStepPeriodS, 0.5), 1.0);
+  // L = K·(A·(T/T₀)²)^¼: a step 1.44 times as long in time is 1.2 times as long in space.
+  EXPECT_NEAR(excursion_length_m(3.0, -13.0, 1.44 * kReferenceStepPeriodS, 0.5), 1.2, 1e-12);
+  EXPECT_NEAR(excursion_length_m(3.0, -13.0, 0.64 * kReferenceStepPeriodS, 0.5), 0.8, 1e-12);
+  // The same length for a quarter of the amplitude at twice the period.
+  EXPECT_NEAR(excursion_length_m(4.0, 0.0, 0.3, 0.4), excursion_length_m(1.0, 0.0, 0.6, 0.4), 1e-12);
+  EXPECT_DOUBLE_EQ(excursion_length_m(1.0, 2.0, 0.5, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(step_length_m(StepLengthModel::excursion, 3.0, -13.0, 0.72, 0.5),
+                   excursion_length_m(3.0, -13.0, 0.72, 0.5));
+}
+
+TEST(StepLength, ExcursionHoldsThePeriodToAStride) {
+  // A valley-to-valley "step" of 3 s (the first after a stand) counts as the longest stride period.
+  EXPECT_DOUBLE_EQ(excursion_length_m(16.0, 0.0, 3.0, 0.5), excursion_length_m(16.0, 0.0, kLongestStepPeriodS, 0.5));
+  EXPECT_DOUBLE_EQ(excursion_length_m(16.0, 0.0, 0.05, 0.5), excursion_length_m(16.0, 0.0, kShortestStepPeriodS, 0.5));
+  EXPECT_DOUBLE_EQ(excursion_length_m(16.0, 0.0, std::nan(""), 0.5), 1.0);
+}
+
+TEST(StepLength, ModelNames) {
+  for (StepLengthModel m : {StepLengthModel::weinberg, StepLengthModel::excursion}) {
+    EXPECT_EQ(parse_step_length_model(to_string(m)), m);
+  }
+  EXPECT_FALSE(parse_step_length_model("Weinberg").has_value());
+  EXPECT_FALSE(parse_step_length_model("").has_value());
+}
+
+TEST(StepLength, ThePdrTakesTheStepsPeriod) {
+  // The steps of a walk at 0.72 s a step walk 1.2 times Weinberg's length for the same K.
+  Recording r;
+  const double rate = 100.0, period = 0.72;
+  for (int i = 0; i < static_cast<int>(20.0 * rate); ++i) {
+    const double t = i / rate;
+    const double a = t > 2.0 && t < 18.0 ? -1.5 * std::cos(2.0 * std::numbers::pi * (t - 2.0) / period) : 0.0;
+    r.accel.push_back({t, 0.0, 0.0, 9.81 + a});
+    r.gyro.push_back({t, 0.0, 0.0, 0.0});
+    r.mag.push_back({t, 20.0, 0.0, -40.0});
+  }
+  PdrOptions excursion, weinberg;
+  weinberg.step_length_model = StepLengthModel::weinberg;
+  excursion.min_stride_amplitude_ratio = weinberg.min_stride_amplitude_ratio = 0.0;
+  const PdrResult e = run_pdr(r, excursion), w = run_pdr(r, weinberg);
+  ASSERT_EQ(e.steps.size(), w.steps.size());
+  ASSERT_GE(e.steps.size(), 15u);
+  for (std::size_t k = 2; k + 2 < e.steps.size(); ++k) {
+    EXPECT_NEAR(e.steps[k].period_s, period, 0.03);
+    EXPECT_NEAR(e.steps[k].length_m / w.steps[k].length_m, std::sqrt(e.steps[k].period_s / kReferenceStepPeriodS), 1e-9);
+  }
 }
 
 TEST(DeadReckoning, Eq5NorthAndEast) {

@@ -3,6 +3,7 @@
 // paper's update (P shrinks, the gain is P hᵀ / S, the coefficients chain from update to update).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "headway/base/angles.hpp"
@@ -21,7 +22,7 @@ Analysis simulated_analysis(const std::string& scenario) {
   return analyse(read_ipin_log(sim.ipin_log, scenario + ".txt"), o);
 }
 
-TEST(StepExplanation, ReportsTheStepsDetectionAndWeinbergLength) {
+TEST(StepExplanation, ReportsTheStepsDetectionAndLength) {
   const Analysis a = simulated_analysis("rectangle-3rd-floor");
   ASSERT_GT(a.pdr().steps.size(), 50u);
   for (std::size_t i = 0; i < a.pdr().steps.size(); i += 7) {
@@ -29,7 +30,12 @@ TEST(StepExplanation, ReportsTheStepsDetectionAndWeinbergLength) {
     const Step& s = a.pdr().steps[i];
     EXPECT_EQ(e.step, i);
     EXPECT_DOUBLE_EQ(e.detection.length_m, s.length_m);
-    EXPECT_NEAR(e.detection.length_m, a.pdr_options.step_k * std::pow(s.a_max_mps2 - s.a_min_mps2, 0.25), 1e-12);
+    ASSERT_EQ(e.detection.step_length_model, StepLengthModel::excursion);
+    EXPECT_DOUBLE_EQ(e.detection.period_s, s.t_s - s.t_start_s);
+    if (s.stride) {  // K · ((amax − amin) · (T/T₀)²)^¼
+      const double t = std::clamp(s.t_s - s.t_start_s, kShortestStepPeriodS, kLongestStepPeriodS) / kReferenceStepPeriodS;
+      EXPECT_NEAR(e.detection.length_m, e.detection.step_k * std::pow((s.a_max_mps2 - s.a_min_mps2) * t * t, 0.25), 1e-12);
+    }
     const auto& t = a.pdr().series.t_s;
     EXPECT_LE(t[e.detection.window_first], s.t_start_s);  // the window shows the whole step
     EXPECT_GE(t[e.detection.window_last], s.t_s);

@@ -485,11 +485,23 @@ class MainWindowTest : public QObject {
     w.parameters()->rkhd_gyro_bias_sd()->setValue(0.0);  // no bias state
     QVERIFY(wait_for_analysis(w));
     for (double b : w.session().analysis()->robust->gyro_bias_dps) QCOMPARE(b, 0.0);
+    // The step length model: Weinberg's walks the same steps by another length.
+    QCOMPARE(w.parameters()->step_length_model()->currentData().toString(), QStringLiteral("excursion"));
+    const double excursion_m = w.session().analysis()->pdr().steps[5].length_m;
+    w.parameters()->step_length_model()->setCurrentIndex(w.parameters()->step_length_model()->findData(QStringLiteral("weinberg")));
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().project().pdr.step_length_model, headway::StepLengthModel::weinberg);
+    QVERIFY(w.session().analysis()->pdr().steps[5].length_m != excursion_m);
     QVERIFY(w.save_to(path));
     const headway::Project saved = headway::read_project(path.toStdString());
     QCOMPARE(saved.pdr.min_stride_amplitude_ratio, 0.0);
     QCOMPARE(saved.robust.gyro_bias_prior_sd_dps, 0.0);
-    w.undo_action()->trigger();
+    QCOMPARE(saved.pdr.step_length_model, headway::StepLengthModel::weinberg);
+    w.undo_action()->trigger();  // the model
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.parameters()->step_length_model()->currentData().toString(), QStringLiteral("excursion"));
+    QCOMPARE(w.session().analysis()->pdr().steps[5].length_m, excursion_m);
+    w.undo_action()->trigger();  // the gyro bias
     QVERIFY(wait_for_analysis(w));
     QVERIFY(w.parameters()->rkhd_gyro_bias_sd()->value() > 0.0);
   }

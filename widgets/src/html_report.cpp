@@ -88,7 +88,7 @@ QString html_report(const Analysis& a, const AnalysisOptions& o, const QString& 
   param(QStringLiteral("gate G (°)"), num(o.methods.gate_deg, 1));
   param(QStringLiteral("Kalman p0, q, r (deg²)"),
         QString::number(o.methods.kf_p0) + ", " + QString::number(o.methods.kf_q) + ", " + QString::number(o.methods.kf_r));
-  param(QStringLiteral("Weinberg K"), num(o.pdr.step_k, 3));
+  param(QStringLiteral("step length model, K"), QString::fromLatin1(to_string(o.pdr.step_length_model)) + ", " + num(o.pdr.step_k, 3));
   param(QStringLiteral("declination (°)"), num(o.pdr.declination_deg, 2));
   param(QStringLiteral("start (m, s)"), num(a.pdr().start_x_m) + ", " + num(a.pdr().start_y_m) + " at " + num(a.pdr().start_time_s, 3));
   h += QStringLiteral("</table>\n");

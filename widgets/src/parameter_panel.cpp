@@ -44,7 +44,15 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   heading_source_->addItem(tr("device orientation"), QStringLiteral("device"));
   heading_source_->addItem(tr("tilt-compensated compass"), QStringLiteral("compass"));
   heading_source_->addItem(tr("fused (eq. 6)"), QStringLiteral("fused"));
-  step_k_ = spin(0.05, 2.0, 3, 0.01, tr(" m/(m/s²)^¼"), tr("Weinberg K: L = K·(amax − amin)^¼. Default 0.39."));
+  step_length_model_ = new QComboBox;
+  step_length_model_->addItem(tr("excursion: K·((amax − amin)·(T/T₀)²)^¼"), QStringLiteral("excursion"));
+  step_length_model_->addItem(tr("Weinberg (paper): K·(amax − amin)^¼"), QStringLiteral("weinberg"));
+  step_length_model_->setToolTip(tr("How a stride's length follows from its acceleration amplitude and its period T "
+                                    "(valley to valley; T₀ = 0.5 s). Excursion, the default: the fourth root of the "
+                                    "step's vertical excursion, amplitude × period², so a slower cadence with the "
+                                    "same bounce walks further. Weinberg: the amplitude alone, as the paper."));
+  step_k_ = spin(0.05, 2.0, 3, 0.01, tr(" m/(m/s²)^¼"),
+                 tr("K of the step length model: the length of a stride of 1 m/s² amplitude and half a second. Default 0.38."));
   min_stride_ = spin(0, 0.95, 2, 0.05, QString(),
                      tr("A step below this fraction of the walk's median amplitude is no stride (a shuffle on the "
                         "spot, a sway while standing): it walks no distance. 0: every step. Default 0.6."));
@@ -64,7 +72,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   q_ = spin(0, 1e6, 6, 1e-4, tr(" deg²"), tr("Process noise q. Paper: 1e-4."));
   r_ = spin(1e-9, 1e6, 6, 1e-4, tr(" deg²"), tr("Measurement noise r. Paper: 1e-4."));
   form->addRow(tr("Heading source"), heading_source_);
-  form->addRow(tr("Weinberg K"), step_k_);
+  form->addRow(tr("Step length model"), step_length_model_);
+  form->addRow(tr("Step length K"), step_k_);
   form->addRow(tr("Least stride amplitude"), min_stride_);
   form->addRow(tr("Declination"), declination_);
   form->addRow(tr("Fusion weight W"), fusion_weight_);
@@ -147,7 +156,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   }
   for (QSpinBox* s : {train_steps_, mpf_particles_, mpf_seed_}) connect(s, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   for (QCheckBox* c : {rkhd_gyro_, mpf_enabled_}) connect(c, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
-  for (QComboBox* c : {heading_source_, mpf_heading_}) {
+  for (QComboBox* c : {heading_source_, step_length_model_, mpf_heading_}) {
     connect(c, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
   }
   connect(directions_, &QLineEdit::editingFinished, this, &ParameterPanel::emit_edited);
@@ -160,6 +169,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
 void ParameterPanel::apply_walker_profile(const std::string& path) {
   const WalkerProfile p = read_profile(path);
   filling_ = true;
+  step_length_model_->setCurrentIndex(step_length_model_->findData(QString::fromLatin1(to_string(p.step_length_model))));
   step_k_->setValue(p.step_k);
   // Replace the previous profile's offset, keep the rest of the declination.
   declination_->setValue(declination_->value() - profile_offset_deg_ + p.heading_offset_deg);
@@ -177,6 +187,7 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   filling_ = true;
   heading_source_->setCurrentIndex(
       pdr.heading_source ? heading_source_->findData(QString::fromLatin1(to_string(*pdr.heading_source))) : 0);
+  step_length_model_->setCurrentIndex(step_length_model_->findData(QString::fromLatin1(to_string(pdr.step_length_model))));
   step_k_->setValue(pdr.step_k);
   min_stride_->setValue(pdr.min_stride_amplitude_ratio);
   declination_->setValue(pdr.declination_deg);
@@ -235,6 +246,8 @@ PdrOptions ParameterPanel::pdr_options() const {
   PdrOptions o;
   const QString src = heading_source_->currentData().toString();
   if (!src.isEmpty()) o.heading_source = parse_heading_source(src.toStdString());
+  o.step_length_model = parse_step_length_model(step_length_model_->currentData().toString().toStdString())
+                            .value_or(StepLengthModel::excursion);
   o.step_k = step_k_->value();
   o.min_stride_amplitude_ratio = min_stride_->value();
   o.declination_deg = declination_->value();

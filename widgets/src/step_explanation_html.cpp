@@ -1,6 +1,7 @@
 #include "headway/widgets/step_explanation_html.hpp"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <cmath>
 
 #include "headway/base/angles.hpp"
@@ -46,16 +47,28 @@ QString detection_html(const StepExplanation& e) {
                    .arg(num(d.a_max_mps2), num(d.a_min_mps2), num(amplitude)));
   QString out = section(QStringLiteral("detection"), tr("1 · Step detection (section 3)"), body);
   QString length;
-  if (d.stride) {
+  if (d.stride && d.step_length_model == StepLengthModel::weinberg) {
     length = formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
-                         .arg(num(d.weinberg_k, 3), num(amplitude), num(d.length_m, 3)));
+                         .arg(num(d.step_k, 3), num(amplitude), num(d.length_m, 3)));
+  } else if (d.stride) {
+    const double held = std::clamp(d.period_s, kShortestStepPeriodS, kLongestStepPeriodS);
+    length = para(tr("The step's period T, valley to closing valley, is %1 s%2. Its vertical excursion scales as "
+                     "(a<sub>max</sub> − a<sub>min</sub>) · T², so the fourth root is taken of both, relative to "
+                     "T<sub>0</sub> = %3 s (Weinberg's formula when T = T<sub>0</sub>):")
+                     .arg(num(d.period_s, 3),
+                          held != d.period_s ? tr(" (taken as %1 s, the nearest period of a stride)").arg(num(held, 2)) : QString(),
+                          num(kReferenceStepPeriodS, 1)));
+    length += formula(QStringLiteral("L<sub>k</sub> = K · ⁴√((a<sub>max</sub> − a<sub>min</sub>) · (T / T<sub>0</sub>)²) = "
+                                     "%1 · ⁴√(%2 · (%3 / %4)²) = <b>%5 m</b>")
+                          .arg(num(d.step_k, 3), num(amplitude), num(held, 3), num(kReferenceStepPeriodS, 1),
+                               num(d.length_m, 3)));
   } else {
     length = para(tr("No stride: a<sub>max</sub> − a<sub>min</sub> = %1 m/s² is below %2 m/s², the least amplitude of a "
                      "stride on this walk (a fraction of its median step amplitude): a shuffle on the spot or a "
                      "sway while standing. <b>L<sub>k</sub> = 0 m</b>.")
                       .arg(num(amplitude), num(d.least_stride_amplitude_mps2)));
   }
-  out += section(QStringLiteral("length"), tr("2 · Step length (Weinberg)"), length);
+  out += section(QStringLiteral("length"), d.step_length_model == StepLengthModel::weinberg ? tr("2 · Step length (Weinberg)") : tr("2 · Step length (Weinberg on the step's excursion)"), length);
   return out;
 }
 

@@ -22,7 +22,7 @@ Analysis run_scenario(const SimScenario& s, std::optional<std::pair<double, doub
   const SimResult sim = simulate_walk(s);
   AnalysisOptions o;
   o.plan = sim.plan;
-  o.pdr.step_k = s.weinberg_k;  // the simulated walker's own K, as the paper calibrates K for its walkers
+  o.pdr.step_k = s.step_k;  // the simulated walker's own K, as the paper calibrates K for its walkers
   if (start) {
     o.pdr.start_x_m = start->first;
     o.pdr.start_y_m = start->second;

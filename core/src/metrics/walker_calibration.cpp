@@ -16,6 +16,7 @@ WalkerProfile calibrate_walker(const Recording& rec, const PdrOptions& options) 
   const PdrResult pdr = run_pdr(rec, options);
   WalkerProfile p;
   p.fitted_on = rec.source_path;
+  p.step_length_model = options.step_length_model;
   for (std::size_t i = 1; i < rec.truth.size(); ++i) {
     p.truth_distance_m += std::hypot(rec.truth[i].x_m - rec.truth[i - 1].x_m, rec.truth[i].y_m - rec.truth[i - 1].y_m);
   }
@@ -60,6 +61,7 @@ WalkerProfile calibrate_walker(const Recording& rec, const PdrOptions& options) 
 std::string profile_to_json(const WalkerProfile& p) {
   const nlohmann::json j = {{"format", "headway-walker"},         {"version", 1},
                             {"name", p.name},                     {"step_k", p.step_k},
+                            {"step_length_model", to_string(p.step_length_model)},
                             {"heading_offset_deg", p.heading_offset_deg}, {"fitted_on", p.fitted_on},
                             {"truth_distance_m", p.truth_distance_m},     {"pdr_distance_m", p.pdr_distance_m},
                             {"residual_m", p.residual_m}};
@@ -82,6 +84,11 @@ WalkerProfile profile_from_json(const std::string& text, const std::string& path
     throw InputError(path, 0, "step_k must be a positive number");
   }
   p.step_k = j["step_k"].get<double>();
+  // Profiles written before the excursion model existed were fitted with Weinberg's.
+  const nlohmann::json model = j.value("step_length_model", nlohmann::json("weinberg"));
+  const std::optional<StepLengthModel> m = model.is_string() ? parse_step_length_model(model.get<std::string>()) : std::nullopt;
+  if (!m) throw InputError(path, 0, "step_length_model must be \"excursion\" or \"weinberg\", not " + model.dump());
+  p.step_length_model = *m;
   const double offset = j.value("heading_offset_deg", 0.0);
   if (!std::isfinite(offset)) throw InputError(path, 0, "heading_offset_deg must be finite");
   p.heading_offset_deg = offset;
@@ -97,6 +104,7 @@ WalkerProfile read_profile(const std::string& path) { return profile_from_json(r
 void write_profile(const std::string& path, const WalkerProfile& p) { write_file_atomically(path, profile_to_json(p)); }
 
 PdrOptions apply_profile(PdrOptions o, const WalkerProfile& p) {
+  o.step_length_model = p.step_length_model;
   o.step_k = p.step_k;
   o.declination_deg += p.heading_offset_deg;
   return o;

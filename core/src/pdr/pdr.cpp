@@ -9,10 +9,6 @@
 
 namespace headway {
 
-double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k) {
-  return k * std::pow(std::max(0.0, a_max_mps2 - a_min_mps2), 0.25);
-}
-
 Track dead_reckon(const std::vector<Step>& steps, const std::vector<double>& heading_deg, double x0_m, double y0_m) {
   Track t;
   t.x_m.resize(steps.size());
@@ -96,7 +92,8 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
     s.t_s = grid.t_s[d.i_end];
     s.a_max_mps2 = d.a_max_mps2;
     s.a_min_mps2 = d.a_min_mps2;
-    s.length_m = weinberg_length_m(d.a_max_mps2, d.a_min_mps2, o.step_k);
+    s.period_s = s.t_s - s.t_start_s;
+    s.length_m = step_length_m(o.step_length_model, d.a_max_mps2, d.a_min_mps2, s.period_s, o.step_k);
     const std::array<double, 3> h{heading[d.i_start], heading[d.i_peak], heading[d.i_end]};
     s.heading_raw_deg = circular_mean(h);
     if (std::isnan(s.heading_raw_deg)) s.heading_raw_deg = heading[d.i_peak];

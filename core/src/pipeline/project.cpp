@@ -25,6 +25,7 @@ std::string project_to_json(const Project& p) {
   j["directions_deg"] = p.directions_deg ? json(*p.directions_deg) : json();
   if (p.directions_from_walk) j["directions_from_walk"] = true;
   j["pdr"] = {{"step_k", p.pdr.step_k},
+              {"step_length_model", to_string(p.pdr.step_length_model)},
               {"min_stride_amplitude_ratio", p.pdr.min_stride_amplitude_ratio},
               {"heading_source", p.pdr.heading_source ? json(to_string(*p.pdr.heading_source)) : json()},
               {"declination_deg", p.pdr.declination_deg},
@@ -185,6 +186,15 @@ Project project_from_json(const std::string& text, const std::string& path) {
   }
   const json pdr = j.value("pdr", json::object());
   p.pdr.step_k = number(pdr, "step_k", p.pdr.step_k, path);
+  // A project saved before the excursion model existed had its K for Weinberg's: it keeps that
+  // model, so it opens with the results it was saved with.
+  if (j.contains("pdr") && !pdr.contains("step_length_model")) p.pdr.step_length_model = StepLengthModel::weinberg;
+  if (pdr.contains("step_length_model")) {
+    const json& m = pdr["step_length_model"];
+    const std::optional<StepLengthModel> model = m.is_string() ? parse_step_length_model(m.get<std::string>()) : std::nullopt;
+    if (!model) throw InputError(path, 0, "pdr.step_length_model must be \"excursion\" or \"weinberg\", not " + m.dump());
+    p.pdr.step_length_model = *model;
+  }
   p.pdr.min_stride_amplitude_ratio = number(pdr, "min_stride_amplitude_ratio", p.pdr.min_stride_amplitude_ratio, path);
   if (!(p.pdr.min_stride_amplitude_ratio >= 0.0 && p.pdr.min_stride_amplitude_ratio < 1.0)) {
     throw InputError(path, 0, "pdr.min_stride_amplitude_ratio must be in [0, 1)");

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "headway/base/angles.hpp"
+#include "headway/pdr/step_length.hpp"
 
 namespace headway {
 namespace {
@@ -185,8 +186,11 @@ SimResult simulate_walk(const SimScenario& s) {
     prev_phone_heading = phone_heading;
 
     // Gait: vertical specific force with valleys at step boundaries; its peak − valley is the
-    // Weinberg amplitude of the step's length for this walker's K.
-    const double amp = walking ? std::pow(st.length_m / s.weinberg_k, 4.0) : 0.0;
+    // amplitude that gives the step's length by the default step length model (excursion) for this
+    // walker's K: L = K·(amp·(T/T₀)²)^¼, so amp = (L/K)⁴·(T₀/T)².
+    const double amp = walking ? std::pow(st.length_m / s.step_k, 4.0) *
+                                     std::pow(kReferenceStepPeriodS / st.period_s, 2.0)
+                               : 0.0;
     const double a_vert = -0.5 * amp * std::cos(2.0 * std::numbers::pi * phase);
     const double a_fwd = walking ? 0.3 * amp * std::sin(2.0 * std::numbers::pi * phase) : 0.0;
     const double jitter = walking ? s.tilt_jitter_deg * std::sin(2.0 * std::numbers::pi * phase) : 0.0;
@@ -303,7 +307,7 @@ std::vector<SimWalker> paper_walkers() {
 SimScenario with_walker(SimScenario s, const SimWalker& w) {
   s.step_length_m = 0.41 * w.height_m;
   s.step_period_s = w.step_period_s;
-  s.weinberg_k = w.weinberg_k;
+  s.step_k = w.step_k;
   return s;
 }
 

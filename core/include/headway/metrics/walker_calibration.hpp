@@ -1,5 +1,5 @@
 #pragma once
-// Fitting a walker to a recording with truth: the Weinberg K that makes the walked distance
+// Fitting a walker to a recording with truth: the step length model's K that makes the walked distance
 // match the truth, and the constant heading offset that best turns the raw track onto the truth.
 // Saved as a walker profile (JSON) that `run --profile` and projects use.
 #include <string>
@@ -11,7 +11,8 @@ namespace headway {
 
 struct WalkerProfile {
   std::string name;
-  double step_k = kDefaultWeinbergK;  ///< Weinberg K, m/(m/s²)^¼
+  StepLengthModel step_length_model = StepLengthModel::excursion;  ///< the model K was fitted for
+  double step_k = kDefaultStepK;      ///< the step length model's K, m/(m/s²)^¼
   double heading_offset_deg = 0.0;    ///< added to every heading (like a declination)
   std::string fitted_on;              ///< the recording it was fitted on
   double truth_distance_m = 0.0, pdr_distance_m = 0.0;
@@ -30,7 +31,7 @@ WalkerProfile profile_from_json(const std::string& text, const std::string& path
 WalkerProfile read_profile(const std::string& path);
 void write_profile(const std::string& path, const WalkerProfile& p);
 
-/// The options with the profile applied: its K, and its offset added to the declination.
+/// The options with the profile applied: its step length model and K, and its offset added to the declination.
 PdrOptions apply_profile(PdrOptions o, const WalkerProfile& p);
 
 }  // namespace headway

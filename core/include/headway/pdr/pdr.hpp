@@ -7,16 +7,18 @@
 #include "headway/pdr/heading_sources.hpp"
 #include "headway/io/recording.hpp"
 #include "headway/pdr/step_detection.hpp"
+#include "headway/pdr/step_length.hpp"
 
 namespace headway {
 
-/// Weinberg K, m per (m/s²)^(1/4), chosen together with kDefaultMinStrideAmplitudeRatio by
+/// K of the default step length model (excursion, step_length.hpp), m per (m/s²)^(1/4) at the
+/// reference step period, chosen together with kDefaultMinStrideAmplitudeRatio by
 /// leave-one-group-out cross-validation on the 30 real walks of the benchmark set (`evaluate
-/// --sweep min-stride-amplitude=0,0.4,0.5,0.6,0.7 --sweep step-k=0.33,...,0.45 --folds group`:
-/// RKHD's folds chose 0.6 and 0.39 in 14 of 15; docs/results.md). It was 0.45, chosen on one
-/// phyphox walk, then 0.37 while every detected step was a stride (the non-strides shortened the
-/// walks' legs, so a shorter K fitted the walks with them).
-inline constexpr double kDefaultWeinbergK = 0.39;
+/// --sweep step-k=0.33,0.34,...,0.43 --sweep min-stride-amplitude=0,0.5,0.6,0.7 --folds group`:
+/// RKHD's folds chose 0.38 and 0.6 in 14 of 15; docs/results.md). With Weinberg's model the same
+/// grid chose 0.39 (issue 13, session 6); before the non-strides 0.37; before the benchmark, 0.45
+/// on one phyphox walk.
+inline constexpr double kDefaultStepK = 0.38;
 
 /// A detected step whose amplitude (amax − amin) is below this fraction of the walk's median step
 /// amplitude is not a stride (a shuffle while turning on the spot, a sway while standing, the phone
@@ -25,11 +27,12 @@ inline constexpr double kDefaultWeinbergK = 0.39;
 /// such "steps" there at a median 0.4 of the walking steps' amplitude (81 % of them below 0.6, 4 %
 /// of the IPIN walking steps). The median is the walk's own, so the rule needs no calibration per
 /// walker or phone (the MS phone's strides are 2.5 times the IPIN one's in amplitude). 0.6 was
-/// chosen with K by cross-validation (see kDefaultWeinbergK).
+/// chosen with K by cross-validation (see kDefaultStepK).
 inline constexpr double kDefaultMinStrideAmplitudeRatio = 0.6;
 
 struct PdrOptions {
-  double step_k = kDefaultWeinbergK;            ///< Weinberg K: L = K · (amax − amin)^(1/4)
+  StepLengthModel step_length_model = StepLengthModel::excursion;  ///< see step_length.hpp
+  double step_k = kDefaultStepK;                ///< the model's K (step_length.hpp), m per (m/s²)^(1/4)
   double min_stride_amplitude_ratio = kDefaultMinStrideAmplitudeRatio;  ///< see above; 0: every step is a stride
   std::optional<HeadingSource> heading_source;  ///< default: device if the log has it, else fused
   double declination_deg = 0.0;                 ///< added to magnetic headings, degrees east positive
@@ -43,7 +46,8 @@ struct PdrOptions {
 struct Step {
   double t_start_s = 0.0, t_peak_s = 0.0, t_s = 0.0;  ///< first valley, peak, end (closing valley)
   double a_max_mps2 = 0.0, a_min_mps2 = 0.0;
-  double length_m = 0.0;         ///< Weinberg's length, 0 where the step is not a stride
+  double period_s = 0.0;         ///< T: first valley to closing valley, s
+  double length_m = 0.0;         ///< the step length model's, 0 where the step is not a stride
   bool stride = true;            ///< false: below min_stride_amplitude_ratio of the walk's median amplitude
   double heading_raw_deg = 0.0;  ///< ξ: circular mean of the heading at the step's three extremes
   double gyro_z_sum_deg = 0.0;   ///< SGyr: accumulated clockwise z-gyro over the step, degrees
@@ -73,9 +77,6 @@ struct PdrResult {
 
 /// Throws InputError when the recording lacks a sensor the options need.
 PdrResult run_pdr(const Recording& rec, const PdrOptions& options = {});
-
-/// Weinberg step length, metres. Amplitude below zero counts as zero.
-double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k);
 
 /// Marks the steps below `ratio` of the median amplitude of the steps after the start (all steps
 /// where none is) as not strides, with length 0; returns that least amplitude of a stride, m/s²

@@ -35,7 +35,7 @@ struct SimScenario {
   double step_period_s = 0.55, step_period_sd_s = 0.02;
   double leg_offset_sd_deg = 1.0;      ///< the walker's direction on a leg deviates from the corridor by N(0, sd)
   double sway_deg = 2.0;               ///< the phone yaws with the stride (period: two steps)
-  double weinberg_k = 0.45;            ///< the walker's true K: gait amplitude follows from the length
+  double step_k = 0.45;                ///< the walker's true K (excursion model): gait amplitude follows from the length
   double stand_start_s = 5.0, stand_end_s = 3.0;
   double rate_hz = 100.0;
   double pitch_deg = 8.0, roll_deg = -3.0, tilt_jitter_deg = 1.5;
@@ -56,7 +56,7 @@ struct SimWalker {
   std::string name;
   double height_m = 1.75;
   double step_period_s = 0.55;
-  double weinberg_k = 0.45;
+  double step_k = 0.45;
 };
 std::vector<SimWalker> paper_walkers();
 /// The scenario walked by a walker: step length 0.41 · height, pace and K from the walker.

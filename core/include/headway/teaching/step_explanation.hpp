@@ -1,6 +1,6 @@
 #pragma once
 // What the PDR chain and the heading methods did at one step, gathered for teaching: the step's
-// detection and Weinberg length, the turning test of eq. 7, the straight segment and its corridor
+// detection and length, the turning test of eq. 7, the straight segment and its corridor
 // match, the Kalman update when the step trains the filter, the correction δ when one is applied,
 // and every method's heading and position. It computes nothing new: it reads the analysis.
 #include <array>
@@ -15,8 +15,10 @@ namespace headway {
 struct StepDetectionExplained {
   double t_start_s = 0.0, t_peak_s = 0.0, t_end_s = 0.0;  ///< first valley, peak, closing valley
   double a_max_mps2 = 0.0, a_min_mps2 = 0.0;
-  double weinberg_k = 0.0;
-  double length_m = 0.0;                   ///< L = K · (amax − amin)^(1/4), 0 where no stride
+  double step_k = 0.0;                     ///< K of the step length model
+  StepLengthModel step_length_model = StepLengthModel::excursion;
+  double period_s = 0.0;                   ///< T, valley to closing valley, s
+  double length_m = 0.0;                   ///< the model's length (step_length.hpp), 0 where no stride
   bool stride = true;                      ///< the amplitude reached the walk's least stride amplitude
   double least_stride_amplitude_mps2 = 0.0;  ///< that least amplitude (0: every step is a stride)
   std::size_t window_first = 0, window_last = 0;  ///< samples of PdrSignals to show around the step (inclusive)

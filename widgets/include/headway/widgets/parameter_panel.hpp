@@ -41,6 +41,7 @@ class ParameterPanel : public QWidget {
   // The editors, for tests and teaching.
   QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }
   QDoubleSpinBox* step_k() const { return step_k_; }
+  QComboBox* step_length_model() const { return step_length_model_; }
   QDoubleSpinBox* min_stride() const { return min_stride_; }
   QDoubleSpinBox* gate() const { return gate_; }
   QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
@@ -71,7 +72,7 @@ class ParameterPanel : public QWidget {
   QSpinBox *mpf_particles_, *mpf_seed_;
   QComboBox* mpf_heading_;
   QDoubleSpinBox *mpf_offset_sd_, *mpf_drift_sd_, *mpf_scale_sd_;
-  QComboBox* heading_source_;
+  QComboBox *heading_source_, *step_length_model_;
   QLineEdit* directions_;
   QPushButton* use_walk_axes_;
 };

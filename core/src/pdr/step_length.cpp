@@ -1,0 +1,37 @@
+#include "headway/pdr/step_length.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace headway {
+
+const char* to_string(StepLengthModel m) {
+  switch (m) {
+    case StepLengthModel::weinberg: return "weinberg";
+    case StepLengthModel::excursion: return "excursion";
+  }
+  return "excursion";
+}
+
+std::optional<StepLengthModel> parse_step_length_model(const std::string& name) {
+  if (name == "weinberg") return StepLengthModel::weinberg;
+  if (name == "excursion") return StepLengthModel::excursion;
+  return std::nullopt;
+}
+
+double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k) {
+  return k * std::pow(std::max(0.0, a_max_mps2 - a_min_mps2), 0.25);
+}
+
+double excursion_length_m(double a_max_mps2, double a_min_mps2, double period_s, double k) {
+  // NaN compares false both ways: a period that is not a number takes the reference.
+  const double t = std::isnan(period_s) ? kReferenceStepPeriodS : std::clamp(period_s, kShortestStepPeriodS, kLongestStepPeriodS);
+  return weinberg_length_m(a_max_mps2, a_min_mps2, k) * std::sqrt(t / kReferenceStepPeriodS);
+}
+
+double step_length_m(StepLengthModel model, double a_max_mps2, double a_min_mps2, double period_s, double k) {
+  return model == StepLengthModel::weinberg ? weinberg_length_m(a_max_mps2, a_min_mps2, k)
+                                            : excursion_length_m(a_max_mps2, a_min_mps2, period_s, k);
+}
+
+}  // namespace headway
