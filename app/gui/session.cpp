@@ -362,7 +362,9 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.pdr.start_y_m = keep_start.start_y_m;
   after.pdr.start_time_s = keep_start.start_time_s;
   after.methods = methods;
-  after.robust.gyro_propagation = robust.gyro_propagation;  // the options the panel edits
+  after.robust.model = robust.model;  // the options the panel edits
+  after.robust.smoother = robust.smoother;
+  after.robust.gyro_propagation = robust.gyro_propagation;
   after.robust.gate_deg = robust.gate_deg;
   after.robust.corridor_sd_deg = robust.corridor_sd_deg;
   after.robust.gyro_bias_prior_sd_dps = robust.gyro_bias_prior_sd_dps;

@@ -506,6 +506,33 @@ class MainWindowTest : public QObject {
     QVERIFY(w.parameters()->rkhd_gyro_bias_sd()->value() > 0.0);
   }
 
+  void rkhds_model_and_smoother_are_parameters_saved_with_the_project() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("rkhd.headway"));
+    MainWindow w(false);
+    open_sample(w);
+    QCOMPARE(w.parameters()->rkhd_model()->currentData().toString(), QStringLiteral("filter"));
+    QVERIFY(w.parameters()->rkhd_smoother()->isChecked());
+    const std::vector<double> smoothed = w.session().analysis()->robust->heading_deg;
+    w.parameters()->rkhd_smoother()->setChecked(false);  // real time: each step from the steps before it
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(!w.session().project().robust.smoother);
+    QVERIFY(w.session().analysis()->robust->heading_deg != smoothed);
+    w.parameters()->rkhd_model()->setCurrentIndex(w.parameters()->rkhd_model()->findData(QStringLiteral("rules")));
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().project().robust.model, headway::RkhdModel::rules);
+    QVERIFY(w.save_to(path));
+    const headway::Project saved = headway::read_project(path.toStdString());
+    QCOMPARE(saved.robust.model, headway::RkhdModel::rules);
+    QVERIFY(!saved.robust.smoother);
+    w.undo_action()->trigger();
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.parameters()->rkhd_model()->currentData().toString(), QStringLiteral("filter"));
+    QVERIFY(w.parameters()->rkhd_smoother()->isChecked());
+    QCOMPARE(w.session().analysis()->robust->heading_deg, smoothed);
+  }
+
   void a_walk_without_a_plan_takes_its_own_axes() {
     QTemporaryDir dir;  // the recording alone: no plan.json beside it
     QVERIFY(QFile::copy(QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/rectangle-3rd-floor/walk.txt"),

@@ -102,6 +102,17 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   rkhd_gate_ = spin(0.1, 90, 1, 1, tr(" °"), tr("RKHD's gate: a step is matched to a corridor within it. Default 25°."));
   rkhd_corridor_sd_ = spin(0.1, 45, 1, 0.5, tr(" °"),
                            tr("RKHD: how far walkers stray from a corridor's axis (the corridor's weight). Default 2°."));
+  rkhd_model_ = new QComboBox;
+  rkhd_model_->addItem(tr("one filter (heading, compass model, gyro bias)"), QStringLiteral("filter"));
+  rkhd_model_->addItem(tr("rules (issue 8's)"), QStringLiteral("rules"));
+  rkhd_model_->setToolTip(tr("RKHD's model: one Kalman filter whose state holds the heading, the compass's error "
+                             "model and the gyro's bias (the default), or the earlier rule-based RKHD."));
+  rkhd_smoother_ = new QCheckBox(tr("smooth over the whole walk"));
+  rkhd_smoother_->setToolTip(tr("The filter run forward and backward (Rauch–Tung–Striebel), with the corridors "
+                                "assigned leg by leg: a corridor seen after a turn corrects the steps before it. "
+                                "Off: real time, each step from the steps before it only, as on a phone. Default on."));
+  form->addRow(tr("RKHD model"), rkhd_model_);
+  form->addRow(tr("RKHD smoother"), rkhd_smoother_);
   form->addRow(tr("RKHD"), rkhd_gyro_);
   form->addRow(tr("RKHD gate"), rkhd_gate_);
   form->addRow(tr("RKHD corridor sd"), rkhd_corridor_sd_);
@@ -155,8 +166,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
   for (QSpinBox* s : {train_steps_, mpf_particles_, mpf_seed_}) connect(s, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
-  for (QCheckBox* c : {rkhd_gyro_, mpf_enabled_}) connect(c, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
-  for (QComboBox* c : {heading_source_, step_length_model_, mpf_heading_}) {
+  for (QCheckBox* c : {rkhd_gyro_, rkhd_smoother_, mpf_enabled_}) connect(c, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
+  for (QComboBox* c : {heading_source_, step_length_model_, rkhd_model_, mpf_heading_}) {
     connect(c, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
   }
   connect(directions_, &QLineEdit::editingFinished, this, &ParameterPanel::emit_edited);
@@ -203,6 +214,8 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   p0_->setValue(m.kf_p0);
   q_->setValue(m.kf_q);
   r_->setValue(m.kf_r);
+  rkhd_model_->setCurrentIndex(rk.model == RkhdModel::rules ? 1 : 0);
+  rkhd_smoother_->setChecked(rk.smoother);
   rkhd_gyro_->setChecked(rk.gyro_propagation);
   rkhd_gate_->setValue(rk.gate_deg);
   rkhd_corridor_sd_->setValue(rk.corridor_sd_deg);
@@ -235,6 +248,8 @@ MpfOptions ParameterPanel::mpf_options() const {
 
 RobustHeadingOptions ParameterPanel::robust_options() const {
   RobustHeadingOptions o;
+  o.model = rkhd_model_->currentData().toString() == QStringLiteral("rules") ? RkhdModel::rules : RkhdModel::filter;
+  o.smoother = rkhd_smoother_->isChecked();
   o.gyro_propagation = rkhd_gyro_->isChecked();
   o.gate_deg = rkhd_gate_->value();
   o.corridor_sd_deg = rkhd_corridor_sd_->value();

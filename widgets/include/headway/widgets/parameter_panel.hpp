@@ -45,6 +45,8 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox* min_stride() const { return min_stride_; }
   QDoubleSpinBox* gate() const { return gate_; }
   QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
+  QComboBox* rkhd_model() const { return rkhd_model_; }
+  QCheckBox* rkhd_smoother() const { return rkhd_smoother_; }
   QDoubleSpinBox* rkhd_gyro_bias_sd() const { return rkhd_gyro_bias_sd_; }
   QCheckBox* mpf_enabled() const { return mpf_enabled_; }
   QSpinBox* mpf_particles() const { return mpf_particles_; }
@@ -66,13 +68,13 @@ class ParameterPanel : public QWidget {
   bool filling_ = false;
   QDoubleSpinBox *step_k_, *min_stride_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
   QSpinBox* train_steps_;
-  QCheckBox* rkhd_gyro_;
+  QCheckBox *rkhd_gyro_, *rkhd_smoother_;
   QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_, *rkhd_gyro_bias_sd_;
   QCheckBox* mpf_enabled_;
   QSpinBox *mpf_particles_, *mpf_seed_;
   QComboBox* mpf_heading_;
   QDoubleSpinBox *mpf_offset_sd_, *mpf_drift_sd_, *mpf_scale_sd_;
-  QComboBox *heading_source_, *step_length_model_;
+  QComboBox *heading_source_, *step_length_model_, *rkhd_model_;
   QLineEdit* directions_;
   QPushButton* use_walk_axes_;
 };
