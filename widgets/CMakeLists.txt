@@ -19,6 +19,9 @@ add_library(headway_widgets STATIC
   src/polyline_decimator.cpp
   src/distinct_marks.cpp
   src/decimated_curve.cpp
+  src/column_envelope.cpp
+  src/decimated_graph.cpp
+  src/shaded_windows.cpp
   src/map_view.cpp
   src/particle_replay.cpp
   src/particle_cloud_layer.cpp

@@ -5,6 +5,8 @@
 
 #include "headway/base/angles.hpp"
 #include "headway/widgets/method_style.hpp"
+#include "decimated_graph.hpp"
+#include "shaded_windows.hpp"
 #include "plot_drawing.hpp"
 
 namespace headway::widgets {
@@ -36,6 +38,10 @@ QVector<double> unwrap_near(const QVector<double>& azimuth, const QVector<double
   for (qsizetype i = 0; i < u.size(); ++i) u[i] = raw_unwrapped[i] + angle_diff(azimuth[i], raw[i]);
   return u;
 }
+// A graph of one point a step: on the screen it draws the few points a column of pixels needs
+// (a ten-hour walk has thirty steps a column), in PDF and SVG every point.
+QCPGraph* add_step_graph(QCustomPlot* plot) { return new DecimatedGraph(plot->xAxis, plot->yAxis); }
+
 // A gap (NaN) wherever a banded series folds back.
 void set_banded_data(QCPGraph* g, const QVector<double>& x, const QVector<double>& y) {
   QVector<double> xs, ys;
@@ -54,14 +60,14 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   QVector<double> raw;
   for (const Step& s : a.pdr().steps) raw.push_back(s.heading_raw_deg);
   const QVector<double> raw_u = unwrap(raw);
-  QCPGraph* rg = addGraph();
+  QCPGraph* rg = add_step_graph(this);
   set_banded_data(rg, x, raw_u);
   rg->setPen(line_pen(kRawColor, 2.5, x.size()));
   rg->setName(QStringLiteral("raw ξ (= OHD)"));
   if (a.methods) {
     for (Method m : kMethods) {
       if (m == Method::ohd || !a.has(m) || !ctx.visible_method(m)) continue;
-      QCPGraph* g = addGraph();
+      QCPGraph* g = add_step_graph(this);
       set_banded_data(g, x, unwrap_near(qvec(a.result(m).heading_deg), raw, raw_u));
       g->setPen(line_pen(method_color(m), 1.3, x.size()));
       g->setName(method_label(m));
@@ -72,7 +78,7 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
       tx.push_back(static_cast<double>(i));
       ty.push_back(raw_u[static_cast<qsizetype>(i)]);
     }
-    QCPGraph* t = addGraph();
+    QCPGraph* t = add_step_graph(this);
     t->setData(tx, ty, true);
     t->setLineStyle(QCPGraph::lsNone);
     t->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QPen(Qt::black), QBrush(Qt::white), 7));
@@ -95,11 +101,12 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     }
   }
   if (a.methods) {  // the training windows: yellow fitted, grey rejected by the gate
+    auto* windows = new ShadedWindows(this, lo, hi);
     for (const StraightSegment& seg : a.methods->segments) {
       if (!seg.mean_heading_deg) continue;
-      add_window(this, static_cast<double>(seg.training_steps.front()) - 0.5,
-                 static_cast<double>(seg.training_steps.back()) + 0.5, lo, hi,
-                 seg.fitted ? QColor(255, 238, 196) : QColor(234, 234, 234));
+      windows->add(static_cast<double>(seg.training_steps.front()) - 0.5,
+                   static_cast<double>(seg.training_steps.back()) + 0.5,
+                   seg.fitted ? QColor(255, 238, 196) : QColor(234, 234, 234));
     }
   }
   QSharedPointer<AzimuthTicker> ticker(new AzimuthTicker);

@@ -104,20 +104,6 @@ void style_axis_rect(QCPAxisRect* r) {
 // segments; at 1 px Qt uses its fast cosmetic stroker. Long series get the thin pen.
 QPen line_pen(const QColor& c, double width, qsizetype points) { return QPen(c, points > 1500 ? 1.0 : width); }
 
-// An x range shaded across the whole value range, behind the grid and the lines. The colour is
-// opaque on purpose: Qt's raster engine blends translucent fills slowly (a hundred translucent
-// windows took 40 ms to draw on a one-hour walk, opaque ones 1 ms), and on the white background
-// a pale opaque colour looks the same. Rectangles stay vector in PDF and SVG.
-void add_window(QCustomPlot* plot, double x0, double x1, double lo, double hi, const QColor& colour) {
-  auto* r = new QCPItemRect(plot);
-  r->topLeft->setCoords(x0, hi);
-  r->bottomRight->setCoords(x1, lo);
-  r->setPen(Qt::NoPen);
-  r->setBrush(colour);
-  r->setLayer(QStringLiteral("background"));
-  r->setSelectable(false);
-}
-
 // Step indices to x values of a per-step series.
 QVector<double> step_axis(std::size_t n) {
   QVector<double> x(static_cast<qsizetype>(n));

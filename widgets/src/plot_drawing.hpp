@@ -1,6 +1,6 @@
 #pragma once
 // Drawing helpers shared by the analysis plots: long series decimated, angle series cut where they
-// wrap, curves, pens, shaded windows. Private to headway_widgets.
+// wrap, curves, pens. Private to headway_widgets.
 #include <vector>
 
 #include <qcustomplot.h>
@@ -33,9 +33,6 @@ void style_axis_rect(QCPAxisRect* r);
 
 /// The pen for a series of `points` points: 1 px beyond 1500 (Qt's fast cosmetic stroker).
 QPen line_pen(const QColor& c, double width, qsizetype points);
-
-/// An x range shaded across the whole value range, behind the grid and the lines (opaque).
-void add_window(QCustomPlot* plot, double x0, double x1, double lo, double hi, const QColor& colour);
 
 /// Step indices to x values of a per-step series.
 QVector<double> step_axis(std::size_t n);
