@@ -188,6 +188,7 @@ TEST(DecimatedGraph, SvgGetsEveryPoint) {
 // The turning-step triangles: thousands stacked along ten hours draw as the whole set does, each
 // place once (the one drawn last, on top).
 TEST(DecimatedGraph, MarkersLookTheSameDrawnOnceAPlace) {
+  app();  // a scatter style holds a pixmap
   const Series s = walk_headings(38000, 5);
   Series turns;
   for (qsizetype i = 1; i < s.step.size(); ++i) {
@@ -215,7 +216,7 @@ TEST(DecimatedGraph, MarkersLookTheSameDrawnOnceAPlace) {
 }
 
 // On the screen a redraw at the same scale (a playback frame moving the cursor) draws the image
-// kept from the last draw: the same pixels as drawn afresh; a zoom draws afresh.
+// kept from an earlier draw: the same pixels as drawn afresh; a drag draws afresh at each scale.
 TEST(DecimatedGraph, ARedrawWithNothingChangedDrawsTheKeptImage) {
   const Series s = walk_headings(38000, 6);
   Plot p(38000);
@@ -231,9 +232,10 @@ TEST(DecimatedGraph, ARedrawWithNothingChangedDrawsTheKeptImage) {
     return p.plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
   };
   p.plot.grab();  // a hidden widget takes its size at its first grab
-  const QImage first = on_screen();
+  const QImage first = on_screen();  // drawn alike more than once: kept
   const int fills = g->cache_fills();
-  ASSERT_EQ(fills, marks->cache_fills());
+  ASSERT_EQ(fills, 1);
+  ASSERT_EQ(marks->cache_fills(), 1);
   for (int frame = 0; frame < 5; ++frame) {
     cursor->point1->setCoords(1000.0 * frame, 0.0);
     cursor->point2->setCoords(1000.0 * frame, 1.0);
@@ -253,10 +255,15 @@ TEST(DecimatedGraph, ARedrawWithNothingChangedDrawsTheKeptImage) {
   ASSERT_EQ(kept.size(), afresh.size());
   EXPECT_LT(pixels_differing(kept.copy(inside), afresh.copy(inside), 2), 50);
   EXPECT_EQ(pixels_differing(kept.copy(inside), afresh.copy(inside), 32), 0);
-  p.plot.xAxis->setRange(5000.0, 6000.0);
-  on_screen();
+  for (int frame = 0; frame < 5; ++frame) {  // a drag: a new scale each frame, drawn afresh
+    p.plot.xAxis->setRange(5000.0 + 10.0 * frame, 6000.0 + 10.0 * frame);
+    p.plot.replot();
+  }
+  EXPECT_EQ(g->cache_fills(), fills);
+  on_screen();  // the drag stopped: kept
   EXPECT_EQ(g->cache_fills(), fills + 1);
   g->setPen(QPen(Qt::red));
+  on_screen();
   on_screen();
   EXPECT_EQ(g->cache_fills(), fills + 2);
 }

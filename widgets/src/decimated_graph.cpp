@@ -136,7 +136,14 @@ void DecimatedGraph::draw(QCPPainter* painter) {
   const Look now = look(painter);
   // The layer clips each child to its clip rect one pixel up (QCPLayer::draw): the image covers that.
   const QRect area = now.clip.translated(0, -1);
-  if (cache_.isNull() || !(now == cached_look_)) {
+  const bool kept = !cache_.isNull() && now == cached_look_;
+  if (!kept && !(now == last_look_)) {  // a new look (a drag, a zoom step): drawn afresh, not kept yet
+    cache_ = QImage();
+    last_look_ = now;
+    draw_reduced(painter);
+    return;
+  }
+  if (!kept) {  // drawn a second time alike: likely again (playback, hover), so kept
     const double ratio = now.device_pixel_ratio;
     cache_ = QImage(QSize(static_cast<int>(std::ceil(area.width() * ratio)), static_cast<int>(std::ceil(area.height() * ratio))),
                     QImage::Format_ARGB32_Premultiplied);

@@ -11,8 +11,9 @@
 // fewer, every point is drawn; PDF and SVG (vector, zoomed into) draw every point. The data is
 // meant to be set once (setData); call data_changed() after changing it in place.
 //
-// On the screen, what it drew is also kept as an image of the axis rect, and a redraw with nothing
-// changed (the same scale, clip, styles and data: a playback frame that moves only the cursor)
+// On the screen, once it has drawn twice alike (the same scale, clip, styles and data: playback
+// or the hover moving only the cursor; a drag or a zoom changes the scale each time and is drawn
+// afresh), what it drew is kept as an image of the axis rect, and each redraw with nothing changed
 // draws that image: one copy of the rect, however many lines and markers it holds (a ten-hour
 // walk's thousands of turning-step markers cost as much as the hour's). Exports (pmNoCaching) draw
 // afresh.
@@ -66,7 +67,7 @@ class DecimatedGraph : public QCPGraph {
   double key0_ = 0.0, key1_ = 0.0, value0_ = 0.0, value1_ = 0.0;
   QSharedPointer<QCPGraphDataContainer> line_, marks_;
   QImage cache_;  // the axis rect as last drawn, premultiplied, transparent where nothing is
-  Look cached_look_{};
+  Look cached_look_{}, last_look_{};  // the image's; the last draw's
   int cache_fills_ = 0;
 };
 
