@@ -12,6 +12,7 @@
 
 #include "headway/io/read_recording.hpp"
 #include "headway/simulation/simulator.hpp"
+#include "headway/widgets/analysis_plots.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
 #include "main_window.hpp"
@@ -131,6 +132,32 @@ void BM_PlaybackFrame(benchmark::State& state, int part) {  // part: 0 all, 1 ma
   }
 }
 
+// The GUI thread's part of a corridor or direction edit (MainWindow::refresh_views without the
+// queued replots): the map and every plot take the new analysis. The analyses before and after
+// the edit are made once; each iteration shows the other one, as an edit and its undo.
+void BM_ShowAnalysisAfterEdit(benchmark::State& state) {
+  const Hour& h = hour();
+  headway::AnalysisOptions edited = h.options;
+  if (edited.plan) edited.plan->corridors[1].x1_m += 0.5;
+  else (*edited.directions_deg)[1] += 0.5;
+  const headway::Analysis after = headway::reanalyse(*h.analysis, edited);
+  headway::widgets::PlotContext ctx;
+  ctx.plan = bench_plan();
+  headway::widgets::MapView map;
+  map.resize(900, 560);
+  auto plots = headway::widgets::make_all_plots();
+  plots.erase(plots.begin());  // the window's map is the MapView
+  for (auto& p : plots) p->resize(1280, 260);
+  map.show_analysis(*h.analysis, ctx);
+  for (auto& p : plots) p->show_analysis(*h.analysis, ctx);
+  int k = 0;
+  for (auto _ : state) {
+    const headway::Analysis& a = k++ % 2 ? *h.analysis : after;
+    map.show_analysis(a, ctx);
+    for (auto& p : plots) p->show_analysis(a, ctx);
+  }
+}
+
 // From opening the sample project to a complete window (analysis shown and painted).
 void BM_OpenSampleProject(benchmark::State& state) {
   for (auto _ : state) {
@@ -161,6 +188,7 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("BM_PlaybackFrame/map", BM_PlaybackFrame, 1)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_PlaybackFrame/headings", BM_PlaybackFrame, 2)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_PlaybackFrame/panel", BM_PlaybackFrame, 3)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_ShowAnalysisAfterEdit", BM_ShowAnalysisAfterEdit)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_OpenSampleProject", BM_OpenSampleProject)
       ->Unit(benchmark::kMillisecond)
       ->UseManualTime()

@@ -24,13 +24,21 @@ const Qt::Alignment kCorners[4] = {Qt::AlignTop | Qt::AlignLeft, Qt::AlignTop | 
 Corners corners_of(QCustomPlot& plot) {
   Corners k;
   QCPAxisRect* r = plot.axisRect();
+  // The axes looked up once (a lookup per point was most of the time on a ten-hour walk).
+  const QCPAxis* x_axis = r->axis(QCPAxis::atBottom);
+  const QCPAxis* y_axis = r->axis(QCPAxis::atLeft);
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  std::size_t count = 0;
+  for (int i = 0; i < plot.plottableCount(); ++i) {
+    if (auto* c = qobject_cast<QCPCurve*>(plot.plottable(i)); c && is_trajectory(c)) count += static_cast<std::size_t>(c->dataCount());
+  }
+  k.points.reserve(count);
   for (int i = 0; i < plot.plottableCount(); ++i) {
     auto* c = qobject_cast<QCPCurve*>(plot.plottable(i));
     if (!c || !is_trajectory(c)) continue;
     for (const QCPCurveData& d : *c->data()) {
       if (std::isnan(d.key) || std::isnan(d.value)) continue;
-      const QPointF p(r->axis(QCPAxis::atBottom)->coordToPixel(d.key), r->axis(QCPAxis::atLeft)->coordToPixel(d.value));
+      const QPointF p(x_axis->coordToPixel(d.key), y_axis->coordToPixel(d.value));
       k.points.push_back(p);
       x0 = std::min(x0, p.x());
       x1 = std::max(x1, p.x());

@@ -6,7 +6,11 @@
 
 namespace headway::widgets {
 
-QVector<double> qvec(const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); }
+QVector<double> qvec(const std::vector<double>& v) {
+  QVector<double> q(static_cast<qsizetype>(v.size()));  // sized once and copied: signals of millions of samples
+  std::copy(v.begin(), v.end(), q.begin());
+  return q;
+}
 
 // A long, uniformly sampled series reduced to its min/max envelope in `buckets` buckets (each keeps
 // its extremes in time order), so that a one-hour recording draws as fast as a minute and looks
@@ -51,17 +55,23 @@ void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double
 // A gap (NaN) wherever an angle series jumps by more than half a turn: it wrapped across north
 // (or, for a banded series, folded back into its band).
 void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVector<double>& xs, QVector<double>& ys) {
-  xs.clear();
-  ys.clear();
-  xs.reserve(x.size() + 16);
-  ys.reserve(y.size() + 16);
+  // Counted first, then written through raw pointers: a ten-hour signal has millions of samples,
+  // and QList's append checks its capacity and sharing at each one.
+  qsizetype gaps = 0;
+  for (qsizetype i = 1; i < x.size(); ++i) gaps += std::abs(y[i] - y[i - 1]) > 180.0;
+  xs.resize(x.size() + gaps);
+  ys.resize(y.size() + gaps);
+  double* xo = xs.data();
+  double* yo = ys.data();
+  const double* xi = x.constData();
+  const double* yi = y.constData();
   for (qsizetype i = 0; i < x.size(); ++i) {
-    if (i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
-      xs.push_back(0.5 * (x[i] + x[i - 1]));
-      ys.push_back(std::nan(""));
+    if (i > 0 && std::abs(yi[i] - yi[i - 1]) > 180.0) {
+      *xo++ = 0.5 * (xi[i] + xi[i - 1]);
+      *yo++ = std::nan("");
     }
-    xs.push_back(x[i]);
-    ys.push_back(y[i]);
+    *xo++ = xi[i];
+    *yo++ = yi[i];
   }
 }
 

@@ -24,12 +24,17 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
               qOverload<const QCPRange&>(&QCPAxis::setRange));
     }
   }
-  reset(ctx.title + QStringLiteral(": signals and detected steps"));
+  const QString title = ctx.title + QStringLiteral(": signals and detected steps");
+  if (a.pdr_data && shown_pdr_.lock() == a.pdr_data && title == shown_title_) return;  // the same PDR: nothing to redraw
+  shown_pdr_ = a.pdr_data;
+  shown_title_ = title;
+  reset(title);
   const PdrSignals& s = a.pdr().series;
   const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
+  step_times_.reserve(a.pdr().steps.size());
   for (const Step& st : a.pdr().steps) step_times_.push_back(st.t_s - t0);
-  QVector<double> t;
-  for (double v : s.t_s) t.push_back(v - t0);
+  QVector<double> t(static_cast<qsizetype>(s.t_s.size()));
+  std::transform(s.t_s.begin(), s.t_s.end(), t.begin(), [t0](double v) { return v - t0; });
   xAxis->setLabel(QString());
   yAxis->setLabel(QStringLiteral("|a| − g (m/s²)"));
   QVector<double> dx, dy;
