@@ -268,4 +268,19 @@ TEST(DecimatedGraph, ARedrawWithNothingChangedDrawsTheKeptImage) {
   EXPECT_EQ(g->cache_fills(), fills + 2);
 }
 
+// Styles changed after a draw are drawn: a line turned on at the same scale is reduced then.
+TEST(DecimatedGraph, ALineTurnedOnAfterADrawIsDrawn) {
+  const Series s = walk_headings(20000, 7);
+  Plot p(20000);
+  auto* g = add<DecimatedGraph>(p, s);
+  g->setLineStyle(QCPGraph::lsNone);
+  g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 4));
+  p.render();
+  EXPECT_EQ(g->drawn_points(), 0);
+  EXPECT_GT(g->drawn_marks(), 0);
+  g->setLineStyle(QCPGraph::lsLine);
+  p.render();
+  EXPECT_GT(g->drawn_points(), 1000);
+}
+
 }  // namespace

@@ -22,16 +22,17 @@ void DecimatedGraph::update_drawn(double device_px_per_px) {
   const double k0 = key->coordToPixel(0.0) * device_px_per_px, k1 = key->coordToPixel(1.0) * device_px_per_px;
   const double v0 = value->coordToPixel(0.0) * device_px_per_px, v1 = value->coordToPixel(1.0) * device_px_per_px;
   const bool want_marks = !mScatterStyle.isNone();
-  const bool same_key = built_ && built_size_ == mDataContainer->size() && k0 == key0_ && k1 == key1_;
+  const bool want_line = mLineStyle != lsNone;
+  const bool same_key = built_ && built_size_ == mDataContainer->size() && built_line_ == want_line && k0 == key0_ && k1 == key1_;
   const bool same_marks = !want_marks || (built_marks_ && v0 == value0_ && v1 == value1_);
   if (same_key && same_marks) return;
   const double per_key = k1 - k0, per_value = v1 - v0;
   const bool laid_out = std::isfinite(per_key) && per_key != 0.0 && std::isfinite(per_value) && per_value != 0.0;
   auto begin = mDataContainer->constBegin();
   const auto n = static_cast<std::size_t>(mDataContainer->size());
-  if (!same_key || !built_) {
+  if (!same_key) {
     line_->clear();
-    if (mLineStyle != lsNone) {
+    if (want_line) {
       QVector<QCPGraphData> kept;
       if (!laid_out) {  // not laid out yet: every point
         kept = QVector<QCPGraphData>(begin, mDataContainer->constEnd());
@@ -63,6 +64,7 @@ void DecimatedGraph::update_drawn(double device_px_per_px) {
   built_ = true;
   built_size_ = mDataContainer->size();
   built_marks_ = want_marks;
+  built_line_ = want_line;
   key0_ = k0, key1_ = k1, value0_ = v0, value1_ = v1;
 }
 

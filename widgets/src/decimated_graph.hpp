@@ -62,7 +62,7 @@ class DecimatedGraph : public QCPGraph {
 
   bool built_ = false;
   int built_size_ = -1;
-  bool built_marks_ = false;
+  bool built_marks_ = false, built_line_ = false;  // what was reduced: the markers, the line
   // The scale the reduction was made at: device pixels of key and value 0 and 1.
   double key0_ = 0.0, key1_ = 0.0, value0_ = 0.0, value1_ = 0.0;
   QSharedPointer<QCPGraphDataContainer> line_, marks_;
