@@ -123,10 +123,12 @@ void BM_PlaybackFrame(benchmark::State& state, int part) {  // part: 0 all, 1 ma
     }
     if (part == 0 || part == 3) panel.show_step(*h.analysis, step);
   }
-  // HEADWAY_BENCH_SAVE_DIR=DIR: the heading plot's last frame as drawn, whole and zoomed in to 400
-  // steps around the cursor, to compare versions by eye.
+  // HEADWAY_BENCH_SAVE_DIR=DIR: the heading plot's last frame as exported (drawn afresh) and as on
+  // the screen, and zoomed in to 400 steps around the cursor, to compare versions by eye.
   if (const char* dir = std::getenv("HEADWAY_BENCH_SAVE_DIR"); dir && part == 2) {
     headings.toPixmap(1280, 260).save(QString::fromUtf8(dir) + QStringLiteral("/headings_frame.png"));
+    headings.replot(QCustomPlot::rpImmediateRefresh);  // on the screen: drawn alike twice, the kept image
+    headings.grab().save(QString::fromUtf8(dir) + QStringLiteral("/headings_screen.png"));
     headings.xAxis->setRange(step - 200.0, step + 200.0);
     headings.toPixmap(1280, 260).save(QString::fromUtf8(dir) + QStringLiteral("/headings_zoomed.png"));
   }
