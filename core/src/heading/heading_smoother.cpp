@@ -45,11 +45,15 @@ double update(StateVec& x, StateMat& p, const StateRow& h, double nu, double r, 
     r = nu * nu / gate - (s0 - r);
     *downweighted = true;
   }
-  const double s = (h * p * h.transpose())(0, 0) + r;
-  const StateVec k = p * h.transpose() / s;
+  const StateVec ph = p * h.transpose();
+  const double s = h.dot(ph.transpose()) + r;
+  const StateVec k = ph / s;
   x += k * nu;
-  const StateMat a = StateMat::Identity() - k * h;
-  p = a * p * a.transpose() + r * k * k.transpose();
+  // Joseph form, (I − k h) P (I − k h)ᵀ + r k kᵀ, by rank-one updates instead of 7×7 products:
+  // (I − k h) P = P − k (P hᵀ)ᵀ for a symmetric P, then the same from the right.
+  const StateMat ap = p - k * ph.transpose();
+  const StateVec aph = ap * h.transpose();
+  p = ap - aph * k.transpose() + r * k * k.transpose();
   return nis;
 }
 
@@ -139,12 +143,15 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
   return in;
 }
 
-// The forward filter. `assigned` holds each step's corridor (offline), or is empty (real time: a
-// straight step is matched on the predicted heading).
-Pass forward(std::span<const double> xi, std::span<const double> directions, const std::vector<bool>& turning,
-             const StepInputs& in, const std::vector<std::optional<double>>& assigned, const RobustHeadingOptions& o) {
+// The forward filter, into `f` (whose storage the association passes reuse: on a ten-hour walk a
+// pass holds some 50 MB). `assigned` holds each step's corridor (offline), or is empty (real time:
+// a straight step is matched on the predicted heading).
+void forward(std::span<const double> xi, std::span<const double> directions, const std::vector<bool>& turning,
+             const StepInputs& in, const std::vector<std::optional<double>>& assigned, const RobustHeadingOptions& o,
+             Pass& f) {
   const std::size_t n = xi.size();
-  Pass f;
+  f.compass_updates = f.corridor_updates = f.downweighted = 0;
+  f.nis_sum = 0.0;
   f.x_pred.resize(n);
   f.x_filt.resize(n);
   f.p_pred.resize(n);
@@ -169,9 +176,9 @@ Pass forward(std::span<const double> xi, std::span<const double> directions, con
     f.dt_s[i] = dt;
     x(0) += in.rotation_deg[i] - x(kBias) * dt;
     if (dt > 0.0) {
-      StateMat fm = StateMat::Identity();
-      fm(0, kBias) = -dt;
-      p = fm * p * fm.transpose();
+      // F P Fᵀ for F = I − dt·e₀e_bᵀ, as two row and column updates instead of 7×7 products.
+      p.row(0) -= dt * p.row(kBias);
+      p.col(0) -= dt * p.col(kBias);
       p(kBias, kBias) += o.gyro_bias_drift_sd_dps * o.gyro_bias_drift_sd_dps * dt;
     }
     p(0, 0) += in.process_var[i];
@@ -204,7 +211,6 @@ Pass forward(std::span<const double> xi, std::span<const double> directions, con
     f.x_filt[i] = x;
     f.p_filt[i] = p;
   }
-  return f;
 }
 
 // Rauch–Tung–Striebel: the transition is the identity but for the bias's column, F(h, b) = −dt (the
@@ -215,9 +221,11 @@ void smooth(Pass& f) {
   f.p_smooth = f.p_filt;
   for (std::size_t k = n; k-- > 1;) {
     const std::size_t i = k - 1;
-    StateMat fm = StateMat::Identity();
-    fm(0, kBias) = -f.dt_s[k];
-    const StateMat g = f.p_filt[i] * fm.transpose() * f.p_pred[k].ldlt().solve(StateMat::Identity());
+    // G = P_filt Fᵀ P_pred⁻¹; P_filt Fᵀ is P_filt with its heading column less dt × its bias column,
+    // and Gᵀ = P_pred⁻¹ (F P_filt) solves for it without the inverse (both P symmetric).
+    StateMat pf = f.p_filt[i];
+    pf.col(0) -= f.dt_s[k] * pf.col(kBias);
+    const StateMat g = f.p_pred[k].ldlt().solve(pf.transpose()).transpose();
     f.x_smooth[i] = f.x_filt[i] + g * (f.x_smooth[k] - f.x_pred[k]);
     f.p_smooth[i] = f.p_filt[i] + g * (f.p_smooth[k] - f.p_pred[k]) * g.transpose();
   }
@@ -312,7 +320,7 @@ RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const 
   if (o.smoother) {
     std::vector<std::optional<double>> assigned(n);
     for (int pass = 0; pass <= o.association_passes; ++pass) {
-      f = forward(xi, directions, r.turning, in, assigned, o);
+      forward(xi, directions, r.turning, in, assigned, o, f);
       smooth(f);
       if (pass == o.association_passes) break;
       auto next = assign(f, in, r.turning, directions, o, &legs_rejected);
@@ -320,7 +328,7 @@ RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const 
       assigned = std::move(next);
     }
   } else {
-    f = forward(xi, directions, r.turning, in, {}, o);
+    forward(xi, directions, r.turning, in, {}, o, f);
     f.x_smooth = f.x_filt;
     f.p_smooth = f.p_filt;
   }
