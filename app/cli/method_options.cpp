@@ -100,7 +100,7 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
             {"corridor_sd_deg", o.corridor_sd_deg}, {"gyro_propagation", o.gyro_propagation},
             {"gyro_sd_per_step_deg", o.gyro_sd_per_step_deg}, {"gyro_scale_sd", o.gyro_scale_sd},
             {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}, {"estimate_jitter", o.estimate_jitter},
-            {"model", o.model == RkhdModel::filter ? "filter" : "rules"}, {"smoother", o.smoother},
+            {"model", to_string(o.model)}, {"smoother", o.smoother},
             {"pause_after_s", o.pause_after_s}, {"pause_sd_deg", o.pause_sd_deg},
             {"gyro_bias_prior_sd_dps", o.gyro_bias_prior_sd_dps}, {"gyro_bias_drift_sd_dps", o.gyro_bias_drift_sd_dps},
             {"association_passes", o.association_passes}}}};

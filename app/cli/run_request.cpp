@@ -147,8 +147,9 @@ RunRequest run_request(const Arguments& a) {
   }
   RobustHeadingOptions& rk = r.options.robust;
   if (auto m = a.get("rkhd-model")) {
-    if (*m != "filter" && *m != "rules") throw UsageError("--rkhd-model must be filter or rules, not '" + *m + "'");
-    rk.model = *m == "filter" ? RkhdModel::filter : RkhdModel::rules;
+    const std::optional<RkhdModel> model = parse_rkhd_model(*m);
+    if (!model) throw UsageError("--rkhd-model must be filter or rules, not '" + *m + "'");
+    rk.model = *model;
   }
   if (auto g = a.get("rkhd-smoother")) {
     if (*g != "on" && *g != "off") throw UsageError("--rkhd-smoother must be on or off, not '" + *g + "'");

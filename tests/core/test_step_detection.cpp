@@ -104,8 +104,8 @@ TEST(StepLength, ThePdrTakesTheStepsPeriod) {
   ASSERT_EQ(e.steps.size(), w.steps.size());
   ASSERT_GE(e.steps.size(), 15u);
   for (std::size_t k = 2; k + 2 < e.steps.size(); ++k) {
-    EXPECT_NEAR(e.steps[k].period_s, period, 0.03);
-    EXPECT_NEAR(e.steps[k].length_m / w.steps[k].length_m, std::sqrt(e.steps[k].period_s / kReferenceStepPeriodS), 1e-9);
+    EXPECT_NEAR(e.steps[k].period_s(), period, 0.03);
+    EXPECT_NEAR(e.steps[k].length_m / w.steps[k].length_m, std::sqrt(e.steps[k].period_s() / kReferenceStepPeriodS), 1e-9);
   }
 }
 

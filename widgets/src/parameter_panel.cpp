@@ -103,8 +103,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   rkhd_corridor_sd_ = spin(0.1, 45, 1, 0.5, tr(" °"),
                            tr("RKHD: how far walkers stray from a corridor's axis (the corridor's weight). Default 2°."));
   rkhd_model_ = new QComboBox;
-  rkhd_model_->addItem(tr("one filter (heading, compass model, gyro bias)"), QStringLiteral("filter"));
-  rkhd_model_->addItem(tr("rules (issue 8's)"), QStringLiteral("rules"));
+  rkhd_model_->addItem(tr("one filter (heading, compass model, gyro bias)"), QString::fromLatin1(to_string(RkhdModel::filter)));
+  rkhd_model_->addItem(tr("rules (issue 8's)"), QString::fromLatin1(to_string(RkhdModel::rules)));
   rkhd_model_->setToolTip(tr("RKHD's model: one Kalman filter whose state holds the heading, the compass's error "
                              "model and the gyro's bias (the default), or the earlier rule-based RKHD."));
   rkhd_smoother_ = new QCheckBox(tr("smooth over the whole walk"));
@@ -214,7 +214,7 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   p0_->setValue(m.kf_p0);
   q_->setValue(m.kf_q);
   r_->setValue(m.kf_r);
-  rkhd_model_->setCurrentIndex(rk.model == RkhdModel::rules ? 1 : 0);
+  rkhd_model_->setCurrentIndex(rkhd_model_->findData(QString::fromLatin1(to_string(rk.model))));
   rkhd_smoother_->setChecked(rk.smoother);
   rkhd_gyro_->setChecked(rk.gyro_propagation);
   rkhd_gate_->setValue(rk.gate_deg);
@@ -248,7 +248,7 @@ MpfOptions ParameterPanel::mpf_options() const {
 
 RobustHeadingOptions ParameterPanel::robust_options() const {
   RobustHeadingOptions o;
-  o.model = rkhd_model_->currentData().toString() == QStringLiteral("rules") ? RkhdModel::rules : RkhdModel::filter;
+  o.model = parse_rkhd_model(rkhd_model_->currentData().toString().toStdString()).value_or(RkhdModel::filter);
   o.smoother = rkhd_smoother_->isChecked();
   o.gyro_propagation = rkhd_gyro_->isChecked();
   o.gate_deg = rkhd_gate_->value();

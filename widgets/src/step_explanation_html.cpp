@@ -1,7 +1,6 @@
 #include "headway/widgets/step_explanation_html.hpp"
 
 #include <QCoreApplication>
-#include <algorithm>
 #include <cmath>
 
 #include "headway/base/angles.hpp"
@@ -51,7 +50,7 @@ QString detection_html(const StepExplanation& e) {
     length = formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
                          .arg(num(d.step_k, 3), num(amplitude), num(d.length_m, 3)));
   } else if (d.stride) {
-    const double held = std::clamp(d.period_s, kShortestStepPeriodS, kLongestStepPeriodS);
+    const double held = held_step_period_s(d.period_s);
     length = para(tr("The step's period T, valley to closing valley, is %1 s%2. Its vertical excursion scales as "
                      "(a<sub>max</sub> − a<sub>min</sub>) · T², so the fourth root is taken of both, relative to "
                      "T<sub>0</sub> = %3 s (Weinberg's formula when T = T<sub>0</sub>):")

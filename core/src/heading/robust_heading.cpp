@@ -10,6 +10,15 @@
 #include "headway/heading/heading_smoother.hpp"
 
 namespace headway {
+
+const char* to_string(RkhdModel m) { return m == RkhdModel::filter ? "filter" : "rules"; }
+
+std::optional<RkhdModel> parse_rkhd_model(const std::string& name) {
+  if (name == "filter") return RkhdModel::filter;
+  if (name == "rules") return RkhdModel::rules;
+  return std::nullopt;
+}
+
 namespace {
 
 // A scalar Kalman update of a heading h (variance ph) by a measurement at innovation nu with

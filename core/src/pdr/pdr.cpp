@@ -92,8 +92,7 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
     s.t_s = grid.t_s[d.i_end];
     s.a_max_mps2 = d.a_max_mps2;
     s.a_min_mps2 = d.a_min_mps2;
-    s.period_s = s.t_s - s.t_start_s;
-    s.length_m = step_length_m(o.step_length_model, d.a_max_mps2, d.a_min_mps2, s.period_s, o.step_k);
+    s.length_m = step_length_m(o.step_length_model, d.a_max_mps2, d.a_min_mps2, s.period_s(), o.step_k);
     const std::array<double, 3> h{heading[d.i_start], heading[d.i_peak], heading[d.i_end]};
     s.heading_raw_deg = circular_mean(h);
     if (std::isnan(s.heading_raw_deg)) s.heading_raw_deg = heading[d.i_peak];

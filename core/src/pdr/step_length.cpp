@@ -23,10 +23,13 @@ double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k) {
   return k * std::pow(std::max(0.0, a_max_mps2 - a_min_mps2), 0.25);
 }
 
+double held_step_period_s(double period_s) {
+  // NaN compares false both ways, so std::clamp would pass it through.
+  return std::isnan(period_s) ? kReferenceStepPeriodS : std::clamp(period_s, kShortestStepPeriodS, kLongestStepPeriodS);
+}
+
 double excursion_length_m(double a_max_mps2, double a_min_mps2, double period_s, double k) {
-  // NaN compares false both ways: a period that is not a number takes the reference.
-  const double t = std::isnan(period_s) ? kReferenceStepPeriodS : std::clamp(period_s, kShortestStepPeriodS, kLongestStepPeriodS);
-  return weinberg_length_m(a_max_mps2, a_min_mps2, k) * std::sqrt(t / kReferenceStepPeriodS);
+  return weinberg_length_m(a_max_mps2, a_min_mps2, k) * std::sqrt(held_step_period_s(period_s) / kReferenceStepPeriodS);
 }
 
 double step_length_m(StepLengthModel model, double a_max_mps2, double a_min_mps2, double period_s, double k) {

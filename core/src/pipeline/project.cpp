@@ -39,7 +39,7 @@ std::string project_to_json(const Project& p) {
   j["rkhd"] = {{"gyro_propagation", p.robust.gyro_propagation},
                {"gate_deg", p.robust.gate_deg},
                {"corridor_sd_deg", p.robust.corridor_sd_deg},
-               {"model", p.robust.model == RkhdModel::filter ? "filter" : "rules"},
+               {"model", to_string(p.robust.model)},
                {"smoother", p.robust.smoother},
                {"pause_sd_deg", p.robust.pause_sd_deg},
                {"gyro_bias_sd_dps", p.robust.gyro_bias_prior_sd_dps}};
@@ -228,8 +228,9 @@ Project project_from_json(const std::string& text, const std::string& path) {
   p.robust.smoother = boolean(rk, "smoother", p.robust.smoother, path, "rkhd");
   if (rk.contains("model")) {
     const json& model = rk["model"];
-    if (!model.is_string() || (model != "filter" && model != "rules")) throw InputError(path, 0, "rkhd.model must be \"filter\" or \"rules\"");
-    p.robust.model = model == "filter" ? RkhdModel::filter : RkhdModel::rules;
+    const std::optional<RkhdModel> m = model.is_string() ? parse_rkhd_model(model.get<std::string>()) : std::nullopt;
+    if (!m) throw InputError(path, 0, "rkhd.model must be \"filter\" or \"rules\"");
+    p.robust.model = *m;
   }
   p.robust.pause_sd_deg = number(rk, "pause_sd_deg", p.robust.pause_sd_deg, path);
   if (!(p.robust.pause_sd_deg >= 0.0)) throw InputError(path, 0, "rkhd.pause_sd_deg must not be negative");

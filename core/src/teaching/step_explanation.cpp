@@ -23,7 +23,7 @@ StepDetectionExplained explain_detection(const Analysis& a, const Step& s) {
   d.least_stride_amplitude_mps2 = a.pdr().least_stride_amplitude_mps2;
   d.step_k = a.pdr_options.step_k;
   d.step_length_model = a.pdr_options.step_length_model;
-  d.period_s = s.period_s;
+  d.period_s = s.period_s();
   const std::vector<double>& t = a.pdr().series.t_s;
   if (!t.empty()) {
     const double span = std::max(0.2, s.t_s - s.t_start_s);  // a step's worth of context on each side

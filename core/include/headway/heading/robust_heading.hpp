@@ -28,6 +28,7 @@
 //      heading is the previous one plus the turn, not the lagging compass.
 #include <array>
 #include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -40,6 +41,9 @@ namespace headway {
 /// cross-validation on the 30 benchmark walks (all 15 folds chose it; IPIN 3.49 → 3.27 m, MS
 /// 4.41 → 3.70 m, mean of the walks' mean errors; docs/rkhd.md).
 enum class RkhdModel { rules, filter };
+
+const char* to_string(RkhdModel m);                                   ///< "rules" or "filter"
+std::optional<RkhdModel> parse_rkhd_model(const std::string& name);  ///< nullopt for any other name
 
 struct RobustHeadingOptions {
   RkhdModel model = RkhdModel::filter;

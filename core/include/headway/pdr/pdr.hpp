@@ -46,7 +46,6 @@ struct PdrOptions {
 struct Step {
   double t_start_s = 0.0, t_peak_s = 0.0, t_s = 0.0;  ///< first valley, peak, end (closing valley)
   double a_max_mps2 = 0.0, a_min_mps2 = 0.0;
-  double period_s = 0.0;         ///< T: first valley to closing valley, s
   double length_m = 0.0;         ///< the step length model's, 0 where the step is not a stride
   bool stride = true;            ///< false: below min_stride_amplitude_ratio of the walk's median amplitude
   double heading_raw_deg = 0.0;  ///< ξ: circular mean of the heading at the step's three extremes
@@ -55,6 +54,7 @@ struct Step {
                                  ///< (mean over its three extremes, as ξ): differences are the rotation
                                  ///< between steps, gaps between steps included
   bool integrated = false;       ///< false for steps ending before the start time
+  double period_s() const { return t_s - t_start_s; }  ///< T: first valley to closing valley, s
 };
 
 struct PdrSignals {

@@ -20,6 +20,10 @@ inline constexpr double kReferenceStepPeriodS = 0.5;
 inline constexpr double kShortestStepPeriodS = 0.25;
 inline constexpr double kLongestStepPeriodS = 1.2;
 
+/// The period the excursion model takes for a step's measured one: held in [kShortestStepPeriodS,
+/// kLongestStepPeriodS]; a period that is not a number takes the reference.
+double held_step_period_s(double period_s);
+
 const char* to_string(StepLengthModel m);
 std::optional<StepLengthModel> parse_step_length_model(const std::string& name);
 
@@ -30,7 +34,7 @@ double weinberg_length_m(double a_max_mps2, double a_min_mps2, double k);
 /// step's vertical excursion, amplitude × period² (a sinusoid of peak-to-peak acceleration a and
 /// period T moves the phone by a·T²/4π² peak to peak), instead of the acceleration alone: two
 /// walkers with the same bounce in acceleration but different cadences cover different distances.
-/// The period is held in [kShortestStepPeriodS, kLongestStepPeriodS].
+/// The period is held_step_period_s(period_s).
 double excursion_length_m(double a_max_mps2, double a_min_mps2, double period_s, double k);
 
 /// The model's step length, metres.
