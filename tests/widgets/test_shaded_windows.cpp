@@ -10,17 +10,13 @@
 
 #include "shaded_windows.hpp"
 
+#include "widgets_test_support.hpp"
+
 namespace {
 
 using headway::widgets::ShadedWindows;
 
-QApplication& app() {
-  static int argc = 1;
-  static char name[] = "headway_widgets_tests";
-  static char* argv[] = {name, nullptr};
-  static QApplication a(argc, argv);
-  return a;
-}
+QApplication& app() { return headway::test::widgets_test_app(); }
 
 struct Window {
   double x0, x1;

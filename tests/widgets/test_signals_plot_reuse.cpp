@@ -9,15 +9,11 @@
 #include "headway/simulation/simulator.hpp"
 #include "headway/widgets/signals_plot.hpp"
 
+#include "widgets_test_support.hpp"
+
 namespace {
 
-QApplication& app() {
-  static int argc = 1;
-  static char name[] = "headway_widgets_tests";
-  static char* argv[] = {name, nullptr};
-  static QApplication a(argc, argv);
-  return a;
-}
+QApplication& app() { return headway::test::widgets_test_app(); }
 
 TEST(SignalsPlot, ACorridorEditKeepsTheSignalsAsDrawn) {
   app();
