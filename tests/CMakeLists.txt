@@ -36,7 +36,8 @@ headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 # The map's drawing decimated to the screen (issue 18): the decimation itself, and the curve drawn with it.
 headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp
              widgets/test_decimated_curve.cpp widgets/test_column_envelope.cpp widgets/test_decimated_graph.cpp
-             widgets/test_shaded_windows.cpp widgets/test_signals_plot_reuse.cpp)
+             widgets/test_shaded_windows.cpp widgets/test_signals_plot_reuse.cpp
+             widgets/test_series_envelope.cpp)
 target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
 target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
@@ -53,7 +54,7 @@ set_target_properties(headway_gui_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_tests PRIVATE headway_gui Qt6::Test headway_warnings)
-foreach(fn opens_the_sample_project draws_a_corridor_and_undoes_it one_drag_is_one_undo_step
+foreach(fn opens_the_sample_project an_opened_file_is_remembered_in_the_recent_files draws_a_corridor_and_undoes_it one_drag_is_one_undo_step
            deletes_the_selected_corridor a_parameter_change_recomputes_and_undoes saves_and_reopens_the_project
            rejects_a_malformed_recording_with_a_message autosaves_unsaved_changes
            plan_tools_suggest_scale_move_and_turn imports_the_msilc_geojson_floor applies_a_walker_profile

@@ -1,6 +1,7 @@
 # headway: the desktop application.
 add_library(headway_gui STATIC
   session.cpp session.hpp
+  settings_writer.cpp settings_writer.hpp
   data_paths.cpp data_paths.hpp
   edit_commands.cpp
   main_window.cpp main_window.hpp

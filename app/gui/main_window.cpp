@@ -6,7 +6,6 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QProgressBar>
-#include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTime>
@@ -85,11 +84,10 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   connect(&autosave_timer_, &QTimer::timeout, &session_, &Session::autosave);
   autosave_timer_.start();
 
-  QSettings settings;
   resize(1440, 900);
-  if (settings.contains(QStringLiteral("window/geometry"))) {
-    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  if (settings_.contains(QStringLiteral("window/geometry"))) {
+    restoreGeometry(settings_.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings_.value(QStringLiteral("window/state")).toByteArray());
   }
   set_teaching(false);  // the layout is restored, teaching mode is not: it starts off (a lesson turns it on)
   pipeline_dock_->hide();

@@ -9,6 +9,7 @@
 #include "headway/evaluation/walk_manifest.hpp"
 #include "headway/plan/plan_import.hpp"
 #include "session.hpp"
+#include "settings_writer.hpp"
 
 class QAction;
 class QComboBox;
@@ -133,6 +134,7 @@ class MainWindow : public QMainWindow {
   QToolButton* cancel_ = nullptr;
   QLabel* status_ = nullptr;
   QTimer autosave_timer_;
+  SettingsWriter settings_;  ///< recent files, the last folder, the layout: written off the GUI thread
   widgets::PlaybackBar* playback_ = nullptr;
   widgets::PipelinePanel* pipeline_ = nullptr;
   QTextBrowser* lesson_ = nullptr;

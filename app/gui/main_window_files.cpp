@@ -5,7 +5,6 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QSettings>
 
 #include "headway/io/find_recordings.hpp"
 #include "main_window.hpp"
@@ -14,7 +13,7 @@ namespace headway::gui {
 
 void MainWindow::open_path(const QString& path) {
   if (!maybe_save()) return;
-  QSettings().setValue(QStringLiteral("paths/last"), QFileInfo(path).absolutePath());
+  settings_.set(QStringLiteral("paths/last"), QFileInfo(path).absolutePath());
   if (path.endsWith(QStringLiteral(".headway"))) {
     const QString autosave = path + QStringLiteral(".autosave");
     QString to_open = path;
@@ -77,9 +76,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
-  QSettings s;
-  s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  s.setValue(QStringLiteral("window/state"), saveState());
+  settings_.set(QStringLiteral("window/geometry"), saveGeometry());
+  settings_.set(QStringLiteral("window/state"), saveState());
   e->accept();
 }
 

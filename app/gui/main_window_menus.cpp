@@ -7,7 +7,6 @@
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSettings>
 #include <QTabWidget>
 #include <QToolBar>
 #include <QUndoStack>
@@ -25,9 +24,8 @@ namespace headway::gui {
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open recording or project…"), QKeySequence::Open, this, [this] {
-    QSettings s;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open a recording or a project"),
-                                                      s.value(QStringLiteral("paths/last")).toString(),
+                                                      settings_.value(QStringLiteral("paths/last")).toString(),
                                                       tr("Recordings and projects (*.txt *.csv *.headway);;All files (*)"));
     if (!path.isEmpty()) open_path(path);
   });
@@ -119,18 +117,17 @@ void MainWindow::build_menus() {
 }
 
 void MainWindow::add_recent(const QString& path) {
-  QSettings s;
-  QStringList recent = s.value(QStringLiteral("recent")).toStringList();
+  QStringList recent = settings_.value(QStringLiteral("recent")).toStringList();
   recent.removeAll(QFileInfo(path).absoluteFilePath());
   recent.prepend(QFileInfo(path).absoluteFilePath());
   while (recent.size() > 10) recent.removeLast();
-  s.setValue(QStringLiteral("recent"), recent);
+  settings_.set(QStringLiteral("recent"), recent);
   rebuild_recent_menu();
 }
 
 void MainWindow::rebuild_recent_menu() {
   recent_menu_->clear();
-  const QStringList recent = QSettings().value(QStringLiteral("recent")).toStringList();
+  const QStringList recent = settings_.value(QStringLiteral("recent")).toStringList();
   for (const QString& p : recent) recent_menu_->addAction(p, this, [this, p] { open_path(p); });
   recent_menu_->setEnabled(!recent.isEmpty());
 }

@@ -4,7 +4,6 @@
 #include <QFileDialog>
 #include <QMenu>
 #include <QMessageBox>
-#include <QSettings>
 #include <QTimer>
 
 #include "headway/plan/plan.hpp"
@@ -43,8 +42,7 @@ void MainWindow::build_walk_set(QMenu* file) {
   addDockWidget(Qt::BottomDockWidgetArea, walk_set_dock_);
   walk_set_dock_->hide();  // shown, beside the plots, when a set is opened
   file->addAction(tr("Open &walk set (manifest)…"), this, [this] {
-    QSettings s;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a walk set"), s.value(QStringLiteral("paths/last")).toString(),
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a walk set"), settings_.value(QStringLiteral("paths/last")).toString(),
                                                       tr("Walk manifests (*.csv);;All files (*)"));
     if (!path.isEmpty()) open_walk_set(path);
   });

@@ -29,6 +29,7 @@ struct LoadCancelled {};
 struct ComputeResult {
   int generation = 0;
   std::shared_ptr<const Analysis> analysis;
+  std::vector<double> proposed_directions;  ///< the walk's own directions, where it has no corridors
   QString error;
 };
 
@@ -284,8 +285,7 @@ void Session::start_recompute() {
     if (r.analysis) {
       analysis_ = r.analysis;
       analysis_options_ = options;
-      proposed_directions_.clear();
-      if (!analysis_->methods) proposed_directions_ = directions_from_walk(analysis_->pdr(), analysis_->raw_track);
+      proposed_directions_ = r.proposed_directions;
     }
     else Q_EMIT message(r.error, true);
     if (recompute_pending_) {
@@ -301,6 +301,8 @@ void Session::start_recompute() {
     r.generation = generation;
     try {
       r.analysis = std::make_shared<const Analysis>(previous ? reanalyse(*previous, options) : analyse(*rec, options));
+      // Found here, not on the GUI thread: on a ten-hour walk it takes a noticeable moment.
+      if (!r.analysis->methods) r.proposed_directions = directions_from_walk(r.analysis->pdr(), r.analysis->raw_track);
     } catch (const std::exception& e) {
       r.error = QString::fromStdString(e.what());
     }

@@ -42,18 +42,23 @@ class StallMeter {
     timer_.setInterval(10);
     QObject::connect(&timer_, &QTimer::timeout, [this] {
       const qint64 now = clock_.elapsed();
-      longest_ms_ = std::max(longest_ms_, now - last_ms_);
+      if (now - last_ms_ > longest_ms_) {
+        longest_ms_ = now - last_ms_;
+        longest_at_ms_ = last_ms_;
+      }
       last_ms_ = now;
     });
     clock_.start();
     timer_.start();
   }
   qint64 longest_ms() const { return longest_ms_; }
+  /// When the longest stall began, from the meter's start.
+  qint64 longest_at_ms() const { return longest_at_ms_; }
 
  private:
   QTimer timer_;
   QElapsedTimer clock_;
-  qint64 last_ms_ = 0, longest_ms_ = 0;
+  qint64 last_ms_ = 0, longest_ms_ = 0, longest_at_ms_ = 0;
 };
 }  // namespace
 
@@ -85,12 +90,14 @@ class LongLogGuiTest : public QObject {
     clock.start();
     StallMeter stalls;
     w.open_path(hour_);
+    const qint64 returned_ms = clock.elapsed();  // the reading runs in the background
     QVERIFY(ready.wait(120000));
     const qint64 opened_ms = clock.elapsed();
     QTest::qWait(200);  // the views drawn after the analysis arrived
     const qint64 longest_ms = stalls.longest_ms();
-    qInfo("the log (%lld MB): opened in %lld ms, the longest stall of the event loop %lld ms, %lld progress reports",
-          QFileInfo(hour_).size() / 1000000, opened_ms, longest_ms, static_cast<long long>(progress.size()));
+    qInfo("the log (%lld MB): open returned in %lld ms, opened in %lld ms, the longest stall of the event loop %lld ms (from %lld ms), %lld progress reports",
+          QFileInfo(hour_).size() / 1000000, returned_ms, opened_ms, longest_ms, stalls.longest_at_ms(),
+          static_cast<long long>(progress.size()));
     QVERIFY(w.session().analysis()->pdr().steps.size() > 3000);
     // The reader reports every 4 MB: more than ten steps, rising, below 100 until it is done.
     QList<int> read;

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QPlainTextEdit>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -103,6 +104,28 @@ class MainWindowTest : public QObject {
     QVERIFY(w.map()->plottableCount() > 5);
     QCOMPARE(w.corridor_table()->rowCount(), 4);
     QVERIFY(!w.session().modified());
+  }
+
+  // The recent files and the last folder are written off the GUI thread (SettingsWriter): the
+  // menu shows the file at once, and the settings file has it once the window is gone.
+  void an_opened_file_is_remembered_in_the_recent_files() {
+    QSettings().remove(QStringLiteral("recent"));
+    const QString project = QFileInfo(kProject).absoluteFilePath();
+    {
+      MainWindow w(false);
+      open_sample(w);
+      QMenu* recent = nullptr;
+      for (QMenu* m : w.findChildren<QMenu*>()) {
+        if (m->title() == QStringLiteral("Open &recent")) recent = m;
+      }
+      QVERIFY(recent != nullptr);
+      QVERIFY(recent->isEnabled());
+      QCOMPARE(recent->actions().front()->text(), project);
+    }
+    const QStringList saved = QSettings().value(QStringLiteral("recent")).toStringList();
+    QVERIFY(!saved.isEmpty());
+    QCOMPARE(saved.front(), project);
+    QCOMPARE(QSettings().value(QStringLiteral("paths/last")).toString(), QFileInfo(kProject).absolutePath());
   }
 
   void draws_a_corridor_and_undoes_it() {

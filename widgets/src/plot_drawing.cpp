@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace headway::widgets {
 
@@ -11,6 +12,65 @@ QVector<double> qvec(const std::vector<double>& v) {
   std::copy(v.begin(), v.end(), q.begin());
   return q;
 }
+
+namespace {
+// The min/max envelope of a series streamed point by point into buckets of `per` points (each
+// bucket keeps its lowest and highest point in time order, and a NaN after the first where it held
+// a gap), so a series of millions of samples is reduced in one pass without a copy of it.
+class EnvelopeBuckets {
+ public:
+  EnvelopeBuckets(qsizetype per, QVector<double>& xo, QVector<double>& yo) : per_(per), xo_(xo), yo_(yo) {
+    xo_.clear();
+    yo_.clear();
+  }
+  void push(double x, double y) {
+    if (n_ == 0) {
+      lo_ = hi_ = {x, y, 0};
+      gap_ = false;
+    }
+    if (std::isnan(y)) {
+      gap_ = true;
+    } else {
+      if (std::isnan(lo_.y) || y < lo_.y) lo_ = {x, y, n_};
+      if (std::isnan(hi_.y) || y > hi_.y) hi_ = {x, y, n_};
+    }
+    if (++n_ == per_) flush();
+  }
+  void flush() {
+    if (n_ == 0) return;
+    const Point& first = lo_.i <= hi_.i ? lo_ : hi_;
+    const Point& second = lo_.i <= hi_.i ? hi_ : lo_;
+    xo_.push_back(first.x);
+    yo_.push_back(first.y);
+    if (gap_) {
+      xo_.push_back(first.x);
+      yo_.push_back(std::nan(""));
+    }
+    if (second.i != first.i) {
+      xo_.push_back(second.x);
+      yo_.push_back(second.y);
+    }
+    n_ = 0;
+  }
+
+ private:
+  struct Point {
+    double x, y;
+    qsizetype i;  // within the bucket
+  };
+  qsizetype per_, n_ = 0;
+  Point lo_{}, hi_{};
+  bool gap_ = false;
+  QVector<double>& xo_;
+  QVector<double>& yo_;
+};
+
+qsizetype wrap_count(std::span<const double> y) {
+  qsizetype gaps = 0;
+  for (std::size_t i = 1; i < y.size(); ++i) gaps += std::abs(y[i] - y[i - 1]) > 180.0;
+  return gaps;
+}
+}  // namespace
 
 // A long, uniformly sampled series reduced to its min/max envelope in `buckets` buckets (each keeps
 // its extremes in time order), so that a one-hour recording draws as fast as a minute and looks
@@ -22,35 +82,40 @@ void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double
     yo = y;
     return;
   }
-  xo.clear();
-  yo.clear();
-  const qsizetype per = (x.size() + buckets - 1) / buckets;
-  for (qsizetype b = 0; b < x.size(); b += per) {
-    const qsizetype e = std::min(x.size(), b + per);
-    qsizetype lo = b, hi = b;
-    bool gap = false;
-    for (qsizetype i = b; i < e; ++i) {
-      if (std::isnan(y[i])) {
-        gap = true;
-        continue;
-      }
-      if (std::isnan(y[lo]) || y[i] < y[lo]) lo = i;
-      if (std::isnan(y[hi]) || y[i] > y[hi]) hi = i;
-    }
-    const qsizetype first = std::min(lo, hi), second = std::max(lo, hi);
-    xo.push_back(x[first]);
-    yo.push_back(y[first]);
-    if (gap) {
-      xo.push_back(x[first]);
-      yo.push_back(std::nan(""));
-    }
-    if (second != first) {
-      xo.push_back(x[second]);
-      yo.push_back(y[second]);
-    }
-  }
+  EnvelopeBuckets env((x.size() + buckets - 1) / buckets, xo, yo);
+  for (qsizetype i = 0; i < x.size(); ++i) env.push(x[i], y[i]);
+  env.flush();
 }
 
+void decimate_series(std::span<const double> t_s, double t0_s, std::span<const double> y, bool wrap_gaps,
+                     QVector<double>& xo, QVector<double>& yo, qsizetype buckets) {
+  const std::size_t n = std::min(t_s.size(), y.size());
+  t_s = t_s.first(n);
+  y = y.first(n);
+  const qsizetype total = static_cast<qsizetype>(n) + (wrap_gaps ? wrap_count(y) : 0);
+  if (total <= 2 * buckets) {  // short: every point (and gap) as it is
+    xo.clear();
+    yo.clear();
+    xo.reserve(total);
+    yo.reserve(total);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (wrap_gaps && i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
+        xo.push_back(0.5 * ((t_s[i] - t0_s) + (t_s[i - 1] - t0_s)));
+        yo.push_back(std::nan(""));
+      }
+      xo.push_back(t_s[i] - t0_s);
+      yo.push_back(y[i]);
+    }
+    return;
+  }
+  EnvelopeBuckets env((total + buckets - 1) / buckets, xo, yo);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (wrap_gaps && i > 0 && std::abs(y[i] - y[i - 1]) > 180.0)
+      env.push(0.5 * ((t_s[i] - t0_s) + (t_s[i - 1] - t0_s)), std::nan(""));
+    env.push(t_s[i] - t0_s, y[i]);
+  }
+  env.flush();
+}
 
 // A gap (NaN) wherever an angle series jumps by more than half a turn: it wrapped across north
 // (or, for a banded series, folded back into its band).
@@ -73,19 +138,6 @@ void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVecto
     *xo++ = xi[i];
     *yo++ = yi[i];
   }
-}
-
-// Azimuths plotted in [0, 360) with a gap where the series wraps across north.
-void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
-                       const QString& name, QCPAxis* key, QCPAxis* value) {
-  QVector<double> xs, ys;
-  insert_wrap_gaps(x, y, xs, ys);
-  QVector<double> xd, yd;
-  decimate(xs, ys, xd, yd);
-  QCPGraph* g = plot->addGraph(key, value);
-  g->setData(xd, yd, true);
-  g->setPen(pen);
-  g->setName(name);
 }
 
 QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,

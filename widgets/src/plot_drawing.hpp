@@ -1,6 +1,7 @@
 #pragma once
 // Drawing helpers shared by the analysis plots: long series decimated, angle series cut where they
 // wrap, curves, pens. Private to headway_widgets.
+#include <span>
 #include <vector>
 
 #include <qcustomplot.h>
@@ -17,9 +18,11 @@ void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double
 /// A gap (NaN) wherever an angle series jumps by more than half a turn.
 void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVector<double>& xs, QVector<double>& ys);
 
-/// Azimuths plotted in [0, 360) with a gap where the series wraps across north.
-void add_azimuth_graph(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,
-                       const QString& name, QCPAxis* key = nullptr, QCPAxis* value = nullptr);
+/// The same read straight from a recording's series (x = t_s − t0_s), without a copy of it: with
+/// `wrap_gaps`, an angle series gets a gap (NaN, halfway in time) wherever it jumps by more than half
+/// a turn, as insert_wrap_gaps then decimate would give.
+void decimate_series(std::span<const double> t_s, double t0_s, std::span<const double> y, bool wrap_gaps,
+                     QVector<double>& xo, QVector<double>& yo, qsizetype buckets = 4000);
 
 /// A parametric curve (x, y) in the order given.
 QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,

@@ -33,17 +33,17 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   const double t0 = s.t_s.empty() ? 0.0 : s.t_s.front();
   step_times_.reserve(a.pdr().steps.size());
   for (const Step& st : a.pdr().steps) step_times_.push_back(st.t_s - t0);
-  QVector<double> t(static_cast<qsizetype>(s.t_s.size()));
-  std::transform(s.t_s.begin(), s.t_s.end(), t.begin(), [t0](double v) { return v - t0; });
+  // Every series is reduced straight from the analysis (no copy of millions of samples on the GUI
+  // thread: a ten-hour log's four copies and their page faults were most of its first drawing).
   xAxis->setLabel(QString());
   yAxis->setLabel(QStringLiteral("|a| − g (m/s²)"));
   QVector<double> dx, dy;
-  decimate(t, qvec(s.acc_dynamic_mps2), dx, dy);
+  decimate_series(s.t_s, t0, s.acc_dynamic_mps2, false, dx, dy);
   QCPGraph* raw = addGraph();
   raw->setData(dx, dy, true);
   raw->setPen(QPen(QColor(190, 190, 190), 0.8));
   raw->setName(QStringLiteral("|a| − g"));
-  decimate(t, qvec(s.acc_filtered_mps2), dx, dy);
+  decimate_series(s.t_s, t0, s.acc_filtered_mps2, false, dx, dy);
   QCPGraph* filt = addGraph();
   filt->setData(dx, dy, true);
   filt->setPen(line_pen(QColor(31, 119, 180), 1.3, dx.size()));
@@ -51,7 +51,7 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   QVector<double> vx, vy, px, py;
   auto value_at = [&](double time) {
     const auto i = static_cast<qsizetype>(std::llround((time - t0) * s.rate_hz));
-    return s.acc_filtered_mps2[static_cast<std::size_t>(std::clamp<qsizetype>(i, 0, t.size() - 1))];
+    return s.acc_filtered_mps2[static_cast<std::size_t>(std::clamp<qsizetype>(i, 0, static_cast<qsizetype>(s.acc_filtered_mps2.size()) - 1))];
   };
   for (const Step& st : a.pdr().steps) {
     vx.push_back(st.t_start_s - t0);
@@ -84,7 +84,7 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   QCPAxis* gx = gyro_rect_->axis(QCPAxis::atBottom);
   QCPAxis* gy = gyro_rect_->axis(QCPAxis::atLeft);
   gy->setLabel(QStringLiteral("yaw rate (°/s, clockwise)"));
-  decimate(t, qvec(s.yaw_rate_cw_dps), dx, dy);
+  decimate_series(s.t_s, t0, s.yaw_rate_cw_dps, false, dx, dy);
   QCPGraph* gyro = addGraph(gx, gy);
   gyro->setData(dx, dy, true);
   gyro->setPen(QPen(QColor(255, 127, 14), 1.0));
@@ -95,8 +95,11 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   QCPAxis* hy = heading_rect_->axis(QCPAxis::atLeft);
   hx->setLabel(QStringLiteral("time since the log's first sample (s)"));
   hy->setLabel(QStringLiteral("heading (°) [%1]").arg(QString::fromLatin1(to_string(a.pdr().heading_source))));
-  add_azimuth_graph(this, t, qvec(s.heading_deg), QPen(QColor(148, 103, 189), 1.0), QString(), hx, hy);
-  graph(graphCount() - 1)->removeFromLegend();
+  decimate_series(s.t_s, t0, s.heading_deg, true, dx, dy);  // azimuths in [0, 360), cut where they wrap
+  QCPGraph* heading = addGraph(hx, hy);
+  heading->setData(dx, dy, true);
+  heading->setPen(QPen(QColor(148, 103, 189), 1.0));
+  heading->removeFromLegend();
   hx->setRange(xAxis->range());
   gx->setRange(xAxis->range());
   hy->setRange(0.0, 360.0);
