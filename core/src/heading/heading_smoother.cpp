@@ -213,6 +213,35 @@ void forward(std::span<const double> xi, std::span<const double> directions, con
   }
 }
 
+// X = A⁻¹ B for a symmetric positive definite 7 × 7 A, by A = L D Lᵀ without pivoting in loops of
+// the fixed size: the smoother solves one a step and pass, and Eigen's pivoting LDLT, written for
+// any size, was a fifth of an edit's recomputation. False where a pivot is not positive (A not
+// definite to rounding): the caller takes the pivoting solver then.
+bool solve_definite(const StateMat& a, const StateMat& b, StateMat& x) {
+  StateMat l = StateMat::Zero();
+  StateVec d;
+  for (int j = 0; j < 7; ++j) {
+    double dj = a(j, j);
+    for (int k = 0; k < j; ++k) dj -= l(j, k) * l(j, k) * d(k);
+    if (!(dj > 1e-12 * std::abs(a(j, j))) || !std::isfinite(dj)) return false;
+    d(j) = dj;
+    for (int i = j + 1; i < 7; ++i) {
+      double v = a(i, j);
+      for (int k = 0; k < j; ++k) v -= l(i, k) * l(j, k) * d(k);
+      l(i, j) = v / dj;
+    }
+  }
+  x = b;
+  for (int i = 1; i < 7; ++i) {  // L y = b
+    for (int k = 0; k < i; ++k) x.row(i) -= l(i, k) * x.row(k);
+  }
+  for (int i = 0; i < 7; ++i) x.row(i) /= d(i);  // D z = y
+  for (int i = 5; i >= 0; --i) {  // Lᵀ x = z
+    for (int k = i + 1; k < 7; ++k) x.row(i) -= l(k, i) * x.row(k);
+  }
+  return true;
+}
+
 // Rauch–Tung–Striebel: the transition is the identity but for the bias's column, F(h, b) = −dt (the
 // gyro's rotation is a known input).
 void smooth(Pass& f) {
@@ -225,7 +254,9 @@ void smooth(Pass& f) {
     // and Gᵀ = P_pred⁻¹ (F P_filt) solves for it without the inverse (both P symmetric).
     StateMat pf = f.p_filt[i];
     pf.col(0) -= f.dt_s[k] * pf.col(kBias);
-    const StateMat g = f.p_pred[k].ldlt().solve(pf.transpose()).transpose();
+    StateMat gt;
+    if (!solve_definite(f.p_pred[k], pf.transpose(), gt)) gt = f.p_pred[k].ldlt().solve(pf.transpose());
+    const StateMat g = gt.transpose();
     f.x_smooth[i] = f.x_filt[i] + g * (f.x_smooth[k] - f.x_pred[k]);
     f.p_smooth[i] = f.p_filt[i] + g * (f.p_smooth[k] - f.p_pred[k]) * g.transpose();
   }
