@@ -15,7 +15,7 @@ std::set<std::string> run_value_options() {
   std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k", "step-length-model", "min-stride-amplitude",
                              "start",  "start-time",     "plan",        "trajectory-format", "profile",
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
-                             "rkhd-pause-sd", "rkhd-gyro-bias-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
+                             "rkhd-pause-sd", "rkhd-pause-after", "rkhd-gyro-bias-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
                              "mpf-heading-offset-sd", "mpf-heading-drift-sd", "mpf-length-scale-sd",
                              "mpf-length-scale-mean"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
@@ -50,6 +50,7 @@ const char* const kRunOptionsHelp =
     "  --rkhd-corridor-sd DEG  RKHD: walkers' deviation from a corridor's axis (default 2)\n"
     "  --rkhd-nis-gate X     RKHD: largest normalised innovation squared of a measurement (default 9)\n"
     "  --rkhd-pause-sd DEG   filter: heading sd added per square-root second of a pause (default 2)\n"
+    "  --rkhd-pause-after S  filter: a step interval longer than S seconds is a pause (default 1.5)\n"
     "  --rkhd-gyro-bias-sd DPS  filter: prior sd of the z-gyro's bias, a state it estimates, deg/s (default 0.5; 0: none)\n"
     "  --mpf on|off          MPF, the map-matched particle filter, where the plan has walls (default on)\n"
     "  --mpf-particles N     MPF: number of particles (default 1000)\n"
@@ -167,6 +168,10 @@ RunRequest run_request(const Arguments& a) {
   if (auto v = a.number("rkhd-pause-sd")) {
     if (!(*v >= 0)) throw UsageError("--rkhd-pause-sd must be zero or positive");
     rk.pause_sd_deg = *v;
+  }
+  if (auto v = a.number("rkhd-pause-after")) {
+    if (!(*v >= 0)) throw UsageError("--rkhd-pause-after must be zero or positive");
+    rk.pause_after_s = *v;
   }
   if (auto v = a.number("rkhd-gyro-bias-sd")) {
     if (!(*v >= 0)) throw UsageError("--rkhd-gyro-bias-sd must be zero or positive");

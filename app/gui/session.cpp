@@ -370,6 +370,8 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.robust.gate_deg = robust.gate_deg;
   after.robust.corridor_sd_deg = robust.corridor_sd_deg;
   after.robust.gyro_bias_prior_sd_dps = robust.gyro_bias_prior_sd_dps;
+  after.robust.pause_after_s = robust.pause_after_s;
+  after.robust.pause_sd_deg = robust.pause_sd_deg;
   after.mpf.enabled = mpf.enabled;  // likewise MPF's
   after.mpf.heading_source = mpf.heading_source;
   after.mpf.filter.particle_count = mpf.filter.particle_count;

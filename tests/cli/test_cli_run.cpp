@@ -198,6 +198,10 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
                                " --step-length-model kim");
   EXPECT_EQ(model.status, 2);
   EXPECT_NE(model.output.find("--step-length-model must be excursion or weinberg, not 'kim'"), std::string::npos) << model.output;
+  const Result pause = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
+                               " --rkhd-pause-after -2");
+  EXPECT_EQ(pause.status, 2);
+  EXPECT_NE(pause.output.find("--rkhd-pause-after must be zero or positive"), std::string::npos) << pause.output;
 }
 
 TEST(CliHeadings, WritesTheSpecifiedColumns) {

@@ -21,6 +21,8 @@ Project sample() {
   p.robust.gyro_propagation = false;
   p.robust.gate_deg = 30.0;
   p.robust.corridor_sd_deg = 3.5;
+  p.robust.pause_after_s = 2.5;
+  p.robust.pause_sd_deg = 4.0;
   p.lesson = Lesson{"A title", "One.\n\nTwo.", {Method::ohd, Method::khd}};
   p.view["layout"] = "kept";
   return p;
@@ -50,6 +52,8 @@ TEST(Project, WhatIsSavedComesBack) {
   EXPECT_FALSE(q.robust.gyro_propagation);
   EXPECT_EQ(q.robust.gate_deg, 30.0);
   EXPECT_EQ(q.robust.corridor_sd_deg, 3.5);
+  EXPECT_EQ(q.robust.pause_after_s, 2.5);
+  EXPECT_EQ(q.robust.pause_sd_deg, 4.0);
   ASSERT_TRUE(q.lesson);
   EXPECT_EQ(q.lesson->title, "A title");
   EXPECT_EQ(q.lesson->text, "One.\n\nTwo.");
@@ -82,6 +86,7 @@ TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
   const std::string head = R"({"format": "headway-project", "recording": {"path": "w.txt"}, )";
   EXPECT_NE(message_of(head + R"("rkhd": {"gyro_propagation": "yes"}})").find("rkhd.gyro_propagation"), std::string::npos);
   EXPECT_NE(message_of(head + R"("rkhd": {"gate_deg": -1}})").find("must be positive"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("rkhd": {"pause_after_s": -1}})").find("rkhd.pause_after_s"), std::string::npos);
   EXPECT_NE(message_of(head + R"("directions_from_walk": 1})").find("directions_from_walk"), std::string::npos);
   EXPECT_NE(message_of(head + R"("lesson": {"title": "t"}})").find("lesson.text"), std::string::npos);
   EXPECT_NE(message_of(head + R"("lesson": {"title": "t", "text": "x", "methods_shown": ["pdr"]}})").find("unknown method 'pdr'"),

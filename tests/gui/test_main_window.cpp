@@ -556,6 +556,33 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.session().analysis()->robust->heading_deg, smoothed);
   }
 
+  // Issue 13: the pause rule's two options in the panel, saved with the project, undone.
+  void rkhds_pause_options_are_parameters_saved_with_the_project() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("pause.headway"));
+    MainWindow w(false);
+    open_sample(w);
+    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), 1.5);
+    QCOMPARE(w.parameters()->rkhd_pause_sd()->value(), 2.0);
+    const std::vector<double> before = w.session().analysis()->robust->heading_deg;
+    w.parameters()->rkhd_pause_after()->setValue(0.2);  // every step interval is a pause now
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().project().robust.pause_after_s, 0.2);
+    w.parameters()->rkhd_pause_sd()->setValue(8.0);
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().project().robust.pause_sd_deg, 8.0);
+    QVERIFY(w.session().analysis()->robust->heading_deg != before);
+    QVERIFY(w.save_to(path));
+    const headway::Project saved = headway::read_project(path.toStdString());
+    QCOMPARE(saved.robust.pause_after_s, 0.2);
+    QCOMPARE(saved.robust.pause_sd_deg, 8.0);
+    w.undo_action()->trigger();
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), 1.5);
+    QCOMPARE(w.session().analysis()->robust->heading_deg, before);
+  }
+
   void a_walk_without_a_plan_takes_its_own_axes() {
     QTemporaryDir dir;  // the recording alone: no plan.json beside it
     QVERIFY(QFile::copy(QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/rectangle-3rd-floor/walk.txt"),

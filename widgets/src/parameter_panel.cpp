@@ -120,6 +120,14 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                             tr("RKHD's filter estimates the z-gyro's bias as a state: its prior sd. 0: no bias state. "
                                "Default 0.5 °/s."));
   form->addRow(tr("RKHD gyro bias sd"), rkhd_gyro_bias_sd_);
+  rkhd_pause_after_ = spin(0.1, 60, 1, 0.5, tr(" s"),
+                           tr("RKHD's filter: a step interval longer than this is a pause (the walker stood, the phone "
+                              "may have turned in the hand). Default 1.5 s."));
+  rkhd_pause_sd_ = spin(0, 30, 1, 0.5, tr(" °/√s"),
+                        tr("RKHD's filter: the heading's sd added per square-root second of a pause beyond the "
+                           "interval above (0: a pause changes nothing). Default 2 °/√s."));
+  form->addRow(tr("RKHD pause after"), rkhd_pause_after_);
+  form->addRow(tr("RKHD pause sd"), rkhd_pause_sd_);
   mpf_enabled_ = new QCheckBox(tr("run where the plan has walls"));
   mpf_enabled_->setToolTip(tr("MPF (Headway's map-matched particle filter): particles walk the steps and die at the "
                               "plan's walls (outlines). Default on."));
@@ -162,7 +170,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   set_options({}, {}, {}, {}, std::nullopt);
 
   for (QDoubleSpinBox* s : {step_k_, min_stride_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
-                            rkhd_corridor_sd_, rkhd_gyro_bias_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
+                            rkhd_corridor_sd_, rkhd_gyro_bias_sd_, rkhd_pause_after_, rkhd_pause_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
   for (QSpinBox* s : {train_steps_, mpf_particles_, mpf_seed_}) connect(s, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
@@ -220,6 +228,8 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   rkhd_gate_->setValue(rk.gate_deg);
   rkhd_corridor_sd_->setValue(rk.corridor_sd_deg);
   rkhd_gyro_bias_sd_->setValue(rk.gyro_bias_prior_sd_dps);
+  rkhd_pause_after_->setValue(rk.pause_after_s);
+  rkhd_pause_sd_->setValue(rk.pause_sd_deg);
   mpf_enabled_->setChecked(mpf.enabled);
   mpf_particles_->setValue(static_cast<int>(mpf.filter.particle_count));
   mpf_heading_->setCurrentIndex(std::max(0, mpf_heading_->findData(QString::fromLatin1(to_string(mpf.heading_source)))));
@@ -254,6 +264,8 @@ RobustHeadingOptions ParameterPanel::robust_options() const {
   o.gate_deg = rkhd_gate_->value();
   o.corridor_sd_deg = rkhd_corridor_sd_->value();
   o.gyro_bias_prior_sd_dps = rkhd_gyro_bias_sd_->value();
+  o.pause_after_s = rkhd_pause_after_->value();
+  o.pause_sd_deg = rkhd_pause_sd_->value();
   return o;
 }
 

@@ -41,6 +41,7 @@ std::string project_to_json(const Project& p) {
                {"corridor_sd_deg", p.robust.corridor_sd_deg},
                {"model", to_string(p.robust.model)},
                {"smoother", p.robust.smoother},
+               {"pause_after_s", p.robust.pause_after_s},
                {"pause_sd_deg", p.robust.pause_sd_deg},
                {"gyro_bias_sd_dps", p.robust.gyro_bias_prior_sd_dps}};
   const MapMatchingOptions& f = p.mpf.filter;
@@ -234,6 +235,8 @@ Project project_from_json(const std::string& text, const std::string& path) {
   }
   p.robust.pause_sd_deg = number(rk, "pause_sd_deg", p.robust.pause_sd_deg, path);
   if (!(p.robust.pause_sd_deg >= 0.0)) throw InputError(path, 0, "rkhd.pause_sd_deg must not be negative");
+  p.robust.pause_after_s = number(rk, "pause_after_s", p.robust.pause_after_s, path);
+  if (!(p.robust.pause_after_s >= 0.0)) throw InputError(path, 0, "rkhd.pause_after_s must not be negative");
   p.robust.gyro_bias_prior_sd_dps = number(rk, "gyro_bias_sd_dps", p.robust.gyro_bias_prior_sd_dps, path);
   if (!(p.robust.gyro_bias_prior_sd_dps >= 0.0)) throw InputError(path, 0, "rkhd.gyro_bias_sd_dps must not be negative");
   p.robust.gate_deg = number(rk, "gate_deg", p.robust.gate_deg, path);

@@ -48,6 +48,8 @@ class ParameterPanel : public QWidget {
   QComboBox* rkhd_model() const { return rkhd_model_; }
   QCheckBox* rkhd_smoother() const { return rkhd_smoother_; }
   QDoubleSpinBox* rkhd_gyro_bias_sd() const { return rkhd_gyro_bias_sd_; }
+  QDoubleSpinBox* rkhd_pause_after() const { return rkhd_pause_after_; }
+  QDoubleSpinBox* rkhd_pause_sd() const { return rkhd_pause_sd_; }
   QCheckBox* mpf_enabled() const { return mpf_enabled_; }
   QSpinBox* mpf_particles() const { return mpf_particles_; }
   QComboBox* mpf_heading() const { return mpf_heading_; }
@@ -69,7 +71,7 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox *step_k_, *min_stride_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
   QSpinBox* train_steps_;
   QCheckBox *rkhd_gyro_, *rkhd_smoother_;
-  QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_, *rkhd_gyro_bias_sd_;
+  QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_, *rkhd_gyro_bias_sd_, *rkhd_pause_after_, *rkhd_pause_sd_;
   QCheckBox* mpf_enabled_;
   QSpinBox *mpf_particles_, *mpf_seed_;
   QComboBox* mpf_heading_;
