@@ -50,6 +50,7 @@ nlohmann::json describe_pdr(const PdrResult& pdr) {
           {"steps_after_start", integrated},
           {"steps_not_strides", not_strides},
           {"least_stride_amplitude_mps2", pdr.least_stride_amplitude_mps2},
+          {"stride_ramp_mps2", pdr.stride_ramp_mps2},
           {"distance_m", distance},
           {"start", {{"x_m", pdr.start_x_m}, {"y_m", pdr.start_y_m}, {"t_s", pdr.start_time_s}}}};
 }

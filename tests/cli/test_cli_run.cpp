@@ -202,6 +202,10 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
                                " --rkhd-pause-after -2");
   EXPECT_EQ(pause.status, 2);
   EXPECT_NE(pause.output.find("--rkhd-pause-after must be zero or positive"), std::string::npos) << pause.output;
+  const Result ramp = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
+                              " --stride-ramp 1");
+  EXPECT_EQ(ramp.status, 2);
+  EXPECT_NE(ramp.output.find("--stride-ramp must be in [0, 1)"), std::string::npos) << ramp.output;
 }
 
 TEST(CliHeadings, WritesTheSpecifiedColumns) {

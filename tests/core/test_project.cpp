@@ -21,6 +21,7 @@ Project sample() {
   p.robust.gyro_propagation = false;
   p.robust.gate_deg = 30.0;
   p.robust.corridor_sd_deg = 3.5;
+  p.pdr.stride_ramp = 0.15;
   p.robust.pause_after_s = 2.5;
   p.robust.pause_sd_deg = 4.0;
   p.lesson = Lesson{"A title", "One.\n\nTwo.", {Method::ohd, Method::khd}};
@@ -53,6 +54,7 @@ TEST(Project, WhatIsSavedComesBack) {
   EXPECT_EQ(q.robust.gate_deg, 30.0);
   EXPECT_EQ(q.robust.corridor_sd_deg, 3.5);
   EXPECT_EQ(q.robust.pause_after_s, 2.5);
+  EXPECT_EQ(q.pdr.stride_ramp, 0.15);
   EXPECT_EQ(q.robust.pause_sd_deg, 4.0);
   ASSERT_TRUE(q.lesson);
   EXPECT_EQ(q.lesson->title, "A title");
@@ -76,6 +78,7 @@ TEST(Project, AnOlderProjectWithoutRkhdOrLessonGetsTheDefaults) {
   const Project k = project_from_json(R"({"format": "headway-project", "recording": {"path": "w.txt"}, "pdr": {"step_k": 0.41}})",
                                       "old.headway");
   EXPECT_EQ(k.pdr.step_length_model, StepLengthModel::weinberg);
+  EXPECT_EQ(k.pdr.stride_ramp, 0.0);  // the hard stride threshold, the default
 }
 
 TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
@@ -94,4 +97,5 @@ TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
   EXPECT_NE(message_of(head + R"("methods": {"train_steps": 2.5}})").find("train_steps"), std::string::npos);
   EXPECT_NE(message_of(head + R"("pdr": {"step_k": "big"}})").find("step_k"), std::string::npos);
   EXPECT_NE(message_of(head + R"("pdr": {"step_length_model": "kim"}})").find("pdr.step_length_model"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("pdr": {"stride_ramp": 1.5}})").find("pdr.stride_ramp"), std::string::npos);
 }

@@ -135,9 +135,9 @@ TEST(StepLength, AStepWellBelowTheWalksMedianAmplitudeIsNoStride) {
     steps.push_back(s);
   }
   std::vector<Step> none = steps;
-  EXPECT_EQ(mark_non_strides(none, 0.0), 0.0);
+  EXPECT_EQ(mark_non_strides(none, 0.0).least_mps2, 0.0);
   for (const Step& s : none) EXPECT_TRUE(s.stride);
-  const double least = mark_non_strides(steps, 0.6);
+  const double least = mark_non_strides(steps, 0.6).least_mps2;
   EXPECT_NEAR(least, 0.6 * 3.9, 1e-12);  // the median of the ten amplitudes (upper middle)
   int not_strides = 0;
   for (const Step& s : steps) {
@@ -152,6 +152,40 @@ TEST(StepLength, AStepWellBelowTheWalksMedianAmplitudeIsNoStride) {
   EXPECT_EQ(not_strides, 3);
 }
 
+TEST(StepLength, AStepNearTheThresholdWalksPartOfItsLength) {
+  // Strides of amplitude 4 m/s² (the median) and steps at 0.45, 0.5, 0.55, 0.6, 0.65, 0.7 and 0.75 of
+  // it: with the threshold 0.6 and the ramp 0.1, they walk 0, 0, ¼, ½, ¾, all and all of their length.
+  std::vector<Step> steps;
+  const std::vector<double> ratios{0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75};
+  for (int i = 0; i < 9; ++i) steps.emplace_back().a_max_mps2 = 4.0;  // a_min 0: the amplitude is a_max
+  for (double r : ratios) steps.emplace_back().a_max_mps2 = 4.0 * r;
+  for (Step& s : steps) {
+    s.length_m = 0.7;
+    s.integrated = true;
+  }
+  const StrideThreshold t = mark_non_strides(steps, 0.6, 0.1);
+  EXPECT_NEAR(t.least_mps2, 2.4, 1e-12);
+  EXPECT_NEAR(t.ramp_mps2, 0.4, 1e-12);
+  const std::vector<double> want{0.0, 0.0, 0.25, 0.5, 0.75, 1.0, 1.0};
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    const Step& s = steps[9 + k];
+    EXPECT_NEAR(s.stride_weight, want[k], 1e-9) << ratios[k];
+    EXPECT_NEAR(s.length_m, 0.7 * want[k], 1e-9) << ratios[k];
+    EXPECT_EQ(s.stride, want[k] > 0.0);
+  }
+  for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(steps[k].length_m, 0.7);
+  // The ramp moves the length continuously with the threshold: no jump at any step's ratio.
+  double last = -1.0;
+  for (double ratio = 0.40; ratio <= 0.80; ratio += 0.005) {
+    std::vector<Step> copy = steps;
+    mark_non_strides(copy, ratio, 0.1);
+    double total = 0.0;
+    for (const Step& s : copy) total += s.length_m;
+    if (last >= 0.0) EXPECT_LT(std::abs(total - last), 0.7 * 0.05 * 7 + 1e-9) << ratio;
+    last = total;
+  }
+}
+
 TEST(StepLength, TheMedianIsTheWalksStepsAfterTheStart) {
   // Handling before the start (many weak "steps") must not lower the walk's median.
   std::vector<Step> steps;
@@ -164,6 +198,6 @@ TEST(StepLength, TheMedianIsTheWalksStepsAfterTheStart) {
     s.integrated = walking;
     steps.push_back(s);
   }
-  EXPECT_NEAR(mark_non_strides(steps, 0.6), 0.6 * 4.0, 1e-12);
+  EXPECT_NEAR(mark_non_strides(steps, 0.6).least_mps2, 0.6 * 4.0, 1e-12);
   for (int i = 0; i < 30; ++i) EXPECT_EQ(steps[static_cast<std::size_t>(i)].stride, i >= 20);
 }

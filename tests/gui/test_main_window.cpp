@@ -556,6 +556,42 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.session().analysis()->robust->heading_deg, smoothed);
   }
 
+  // Issue 13: the stride ramp in the panel, saved, and explained at a step that walks part of its length.
+  void the_stride_ramp_is_a_parameter_and_the_panel_explains_a_part_stride() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("ramp.headway"));
+    MainWindow w(false);
+    open_sample(w);
+    QCOMPARE(w.parameters()->stride_ramp()->value(), headway::kDefaultStrideRamp);
+    w.parameters()->min_stride()->setValue(0.9);  // the threshold among the walk's strides: many on the ramp
+    QVERIFY(wait_for_analysis(w));
+    w.parameters()->stride_ramp()->setValue(0.2);
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().project().pdr.stride_ramp, 0.2);
+    const auto& steps = w.session().analysis()->pdr().steps;
+    int part = -1, none = -1;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      if (steps[i].stride_weight > 0.05 && steps[i].stride_weight < 0.95 && part < 0) part = static_cast<int>(i);
+      if (steps[i].stride_weight == 0.0 && steps[i].integrated && none < 0) none = static_cast<int>(i);
+    }
+    QVERIFY(part >= 0);
+    QVERIFY(none >= 0);
+    w.set_teaching(true);
+    w.playback_to_step(part);
+    QVERIFY2(w.pipeline()->text().contains(QStringLiteral("Perhaps a stride")), qPrintable(w.pipeline()->text().left(400)));
+    QVERIFY(w.pipeline()->text().contains(QStringLiteral("%1 %").arg(std::lround(100.0 * steps[static_cast<std::size_t>(part)].stride_weight))));
+    w.playback_to_step(none);
+    QVERIFY(w.pipeline()->text().contains(QStringLiteral("No stride")));
+    w.parameters()->stride_ramp()->setValue(0.0);  // the hard threshold: every weight 0 or 1
+    QVERIFY(wait_for_analysis(w));
+    for (const auto& st : w.session().analysis()->pdr().steps) QVERIFY(st.stride_weight == 0.0 || st.stride_weight == 1.0);
+    QVERIFY(w.save_to(path));
+    QCOMPARE(headway::read_project(path.toStdString()).pdr.stride_ramp, 0.0);
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.parameters()->stride_ramp()->value(), 0.2);
+  }
+
   // Issue 13: the pause rule's two options in the panel, saved with the project, undone.
   void rkhds_pause_options_are_parameters_saved_with_the_project() {
     QTemporaryDir dir;

@@ -48,7 +48,7 @@ QString detection_html(const StepExplanation& e) {
   QString length;
   if (d.stride && d.step_length_model == StepLengthModel::weinberg) {
     length = formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
-                         .arg(num(d.step_k, 3), num(amplitude), num(d.length_m, 3)));
+                         .arg(num(d.step_k, 3), num(amplitude), num(d.model_length_m, 3)));
   } else if (d.stride) {
     const double held = held_step_period_s(d.period_s);
     length = para(tr("The step's period T, valley to closing valley, is %1 s%2. Its vertical excursion scales as "
@@ -60,12 +60,19 @@ QString detection_html(const StepExplanation& e) {
     length += formula(QStringLiteral("L<sub>k</sub> = K · ⁴√((a<sub>max</sub> − a<sub>min</sub>) · (T / T<sub>0</sub>)²) = "
                                      "%1 · ⁴√(%2 · (%3 / %4)²) = <b>%5 m</b>")
                           .arg(num(d.step_k, 3), num(amplitude), num(held, 3), num(kReferenceStepPeriodS, 1),
-                               num(d.length_m, 3)));
+                               num(d.model_length_m, 3)));
   } else {
     length = para(tr("No stride: a<sub>max</sub> − a<sub>min</sub> = %1 m/s² is below %2 m/s², the least amplitude of a "
                      "stride on this walk (a fraction of its median step amplitude): a shuffle on the spot or a "
                      "sway while standing. <b>L<sub>k</sub> = 0 m</b>.")
-                      .arg(num(amplitude), num(d.least_stride_amplitude_mps2)));
+                      .arg(num(amplitude), num(d.least_stride_amplitude_mps2 - d.stride_ramp_mps2)));
+  }
+  if (d.stride && d.stride_weight < 1.0) {
+    length += para(tr("Perhaps a stride: the amplitude %1 m/s² lies within %2 m/s² of this walk's stride threshold "
+                      "%3 m/s², where strides and shuffles overlap, so the step walks %4 % of that length: "
+                      "<b>L<sub>k</sub> = %5 m</b>.")
+                       .arg(num(amplitude), num(d.stride_ramp_mps2), num(d.least_stride_amplitude_mps2),
+                            num(100.0 * d.stride_weight, 0), num(d.length_m, 3)));
   }
   out += section(QStringLiteral("length"), d.step_length_model == StepLengthModel::weinberg ? tr("2 · Step length (Weinberg)") : tr("2 · Step length (Weinberg on the step's excursion)"), length);
   return out;

@@ -25,8 +25,8 @@ Track dead_reckon(const std::vector<Step>& steps, const std::vector<double>& hea
   return t;
 }
 
-double mark_non_strides(std::vector<Step>& steps, double ratio) {
-  if (!(ratio > 0.0) || steps.empty()) return 0.0;
+StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double ramp) {
+  if (!(ratio > 0.0) || steps.empty()) return {};
   std::vector<double> amp;
   for (const Step& s : steps) {
     if (s.integrated) amp.push_back(s.a_max_mps2 - s.a_min_mps2);
@@ -36,12 +36,19 @@ double mark_non_strides(std::vector<Step>& steps, double ratio) {
   }
   const auto mid = amp.begin() + static_cast<std::ptrdiff_t>(amp.size() / 2);
   std::nth_element(amp.begin(), mid, amp.end());
-  const double least = ratio * *mid;
+  const double median = *mid;
+  const double least = ratio * median;
   for (Step& s : steps) {
-    s.stride = s.a_max_mps2 - s.a_min_mps2 >= least;
-    if (!s.stride) s.length_m = 0.0;
+    const double amplitude = s.a_max_mps2 - s.a_min_mps2;
+    if (ramp > 0.0 && median > 0.0) {
+      s.stride_weight = std::clamp((amplitude / median - (ratio - ramp)) / (2.0 * ramp), 0.0, 1.0);
+    } else {
+      s.stride_weight = amplitude >= least ? 1.0 : 0.0;
+    }
+    s.stride = s.stride_weight > 0.0;
+    s.length_m *= s.stride_weight;
   }
-  return least;
+  return {least, ramp > 0.0 ? ramp * median : 0.0};
 }
 
 PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
@@ -101,7 +108,9 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
     s.integrated = s.t_s > r.start_time_s;
     r.steps.push_back(s);
   }
-  r.least_stride_amplitude_mps2 = mark_non_strides(r.steps, o.min_stride_amplitude_ratio);
+  const StrideThreshold stride = mark_non_strides(r.steps, o.min_stride_amplitude_ratio, o.stride_ramp);
+  r.least_stride_amplitude_mps2 = stride.least_mps2;
+  r.stride_ramp_mps2 = stride.ramp_mps2;
   if (r.steps.empty()) {
     char span[32];
     std::snprintf(span, sizeof span, "%.1f", grid.t_s.empty() ? 0.0 : grid.t_s.back() - grid.t_s.front());

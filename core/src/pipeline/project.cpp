@@ -27,6 +27,7 @@ std::string project_to_json(const Project& p) {
   j["pdr"] = {{"step_k", p.pdr.step_k},
               {"step_length_model", to_string(p.pdr.step_length_model)},
               {"min_stride_amplitude_ratio", p.pdr.min_stride_amplitude_ratio},
+              {"stride_ramp", p.pdr.stride_ramp},
               {"heading_source", p.pdr.heading_source ? json(to_string(*p.pdr.heading_source)) : json()},
               {"declination_deg", p.pdr.declination_deg},
               {"fusion_weight", p.pdr.fusion_weight},
@@ -200,6 +201,8 @@ Project project_from_json(const std::string& text, const std::string& path) {
   if (!(p.pdr.min_stride_amplitude_ratio >= 0.0 && p.pdr.min_stride_amplitude_ratio < 1.0)) {
     throw InputError(path, 0, "pdr.min_stride_amplitude_ratio must be in [0, 1)");
   }
+  p.pdr.stride_ramp = number(pdr, "stride_ramp", p.pdr.stride_ramp, path);
+  if (!(p.pdr.stride_ramp >= 0.0 && p.pdr.stride_ramp < 1.0)) throw InputError(path, 0, "pdr.stride_ramp must be in [0, 1)");
   if (pdr.contains("heading_source") && pdr["heading_source"].is_string()) {
     p.pdr.heading_source = parse_heading_source(pdr["heading_source"].get<std::string>());
     if (!p.pdr.heading_source) throw InputError(path, 0, "unknown heading source");

@@ -30,10 +30,25 @@ inline constexpr double kDefaultStepK = 0.38;
 /// chosen with K by cross-validation (see kDefaultStepK).
 inline constexpr double kDefaultMinStrideAmplitudeRatio = 0.6;
 
+/// The threshold as a ramp instead of a sharp line (an option, off by default): the walk's stride
+/// amplitudes spread down to the threshold (amplitude grows as the stride's length to the fourth
+/// power, so a stride 12 % short of the median is at 0.6; a quarter of the benchmark's steps lie
+/// below 0.8 of their walk's median, 8 % between 0.5 and 0.7), and a step whose amplitude ratio lies
+/// within this half-width of the threshold walks that fraction of its length, rising linearly from
+/// 0 at (threshold − w) to all of it at (threshold + w): the expected length where stride and
+/// shuffle overlap, and no jump in the result as the threshold moves (IPIN trial 26 rep. 3: 0.65,
+/// 1.01, 2.69 m at 0.5, 0.6, 0.7 with the hard cut). Measured in session 8 (docs/methods.md): with the
+/// ramp fixed at 0.1 every cross-validation fold chose the same threshold and K (RKHD IPIN 2.07 →
+/// 1.90 m cross-validated), but with the ramp itself among the swept options (0, 0.1, 0.2) the
+/// folds chose 0 and the cross-validated figure is the hard cut's again (in-sample the hard cut is
+/// 0.01–0.03 m better, GHD 0.07 m): not confirmed, so the default stays the hard threshold.
+inline constexpr double kDefaultStrideRamp = 0.0;
+
 struct PdrOptions {
   StepLengthModel step_length_model = StepLengthModel::excursion;  ///< see step_length.hpp
   double step_k = kDefaultStepK;                ///< the model's K (step_length.hpp), m per (m/s²)^(1/4)
   double min_stride_amplitude_ratio = kDefaultMinStrideAmplitudeRatio;  ///< see above; 0: every step is a stride
+  double stride_ramp = kDefaultStrideRamp;  ///< see above; half-width, a fraction of the median amplitude
   std::optional<HeadingSource> heading_source;  ///< default: device if the log has it, else fused
   double declination_deg = 0.0;                 ///< added to magnetic headings, degrees east positive
   double fusion_weight = 0.02;                  ///< W of eq. 6, per sample of the IMU grid
@@ -46,8 +61,10 @@ struct PdrOptions {
 struct Step {
   double t_start_s = 0.0, t_peak_s = 0.0, t_s = 0.0;  ///< first valley, peak, end (closing valley)
   double a_max_mps2 = 0.0, a_min_mps2 = 0.0;
-  double length_m = 0.0;         ///< the step length model's, 0 where the step is not a stride
-  bool stride = true;            ///< false: below min_stride_amplitude_ratio of the walk's median amplitude
+  double length_m = 0.0;         ///< the step length model's × stride_weight
+  double stride_weight = 1.0;    ///< the fraction of the model's length it walks (kDefaultStrideRamp): 0 below
+                                 ///< the ramp under min_stride_amplitude_ratio of the walk's median amplitude
+  bool stride = true;            ///< stride_weight > 0
   double heading_raw_deg = 0.0;  ///< ξ: circular mean of the heading at the step's three extremes
   double gyro_z_sum_deg = 0.0;   ///< SGyr: accumulated clockwise z-gyro over the step, degrees
   double gyro_yaw_deg = 0.0;     ///< the clockwise z-gyro integrated from the recording's start to the step
@@ -70,7 +87,8 @@ struct PdrResult {
   HeadingSource heading_source = HeadingSource::device;
   double start_x_m = 0.0, start_y_m = 0.0, start_time_s = 0.0;
   std::vector<Step> steps;
-  double least_stride_amplitude_mps2 = 0.0;  ///< below it a step is no stride (mark_non_strides)
+  double least_stride_amplitude_mps2 = 0.0;  ///< the threshold: min_stride_amplitude_ratio × the median amplitude
+  double stride_ramp_mps2 = 0.0;             ///< the ramp's half-width around it, m/s² (0: a hard threshold)
   PdrSignals series;  ///< the per-sample signals behind the steps (named series: Qt reserves "signals")
   std::vector<Diagnostic> warnings;
 };
@@ -78,10 +96,15 @@ struct PdrResult {
 /// Throws InputError when the recording lacks a sensor the options need.
 PdrResult run_pdr(const Recording& rec, const PdrOptions& options = {});
 
-/// Marks the steps below `ratio` of the median amplitude of the steps after the start (all steps
-/// where none is) as not strides, with length 0; returns that least amplitude of a stride, m/s²
-/// (0 where `ratio` is 0: every step is a stride).
-double mark_non_strides(std::vector<Step>& steps, double ratio);
+struct StrideThreshold {
+  double least_mps2 = 0.0;  ///< `ratio` × the median amplitude (0 where `ratio` is 0: every step is a stride)
+  double ramp_mps2 = 0.0;   ///< `ramp` × the median amplitude
+};
+/// Weighs each step as a stride by its amplitude against `ratio` of the median amplitude of the
+/// steps after the start (all steps where none is): with `ramp` 0, 1 at or above it and 0 below;
+/// else rising linearly from 0 at (ratio − ramp) to 1 at (ratio + ramp) of the median
+/// (kDefaultStrideRamp). Each step's length is multiplied by its weight (0: no stride).
+StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double ramp = 0.0);
 
 /// Positions by eq. 5 (X += L sin α, Y += L cos α) for steps with the given headings, starting at
 /// (x0, y0); steps not `integrated` keep the start point. Returns x and y after each step.
