@@ -180,7 +180,7 @@ target_link_libraries(headway_gui_reliability_tests PRIVATE headway_gui Qt6::Tes
 add_dependencies(headway_gui_reliability_tests headway_gui_crash_helper)
 foreach(fn the_autosave_after_a_crash_is_offered_and_restores_the_edit declining_the_autosave_opens_the_saved_project
            a_save_to_a_read_only_folder_says_so_and_keeps_the_edit a_save_to_a_full_disk_says_so_and_keeps_the_edit
-           a_malformed_project_plan_or_geojson_leaves_the_window_as_it_was)
+           an_autosave_on_a_full_disk_says_so_and_keeps_the_edit a_malformed_project_plan_or_geojson_leaves_the_window_as_it_was)
   add_test(NAME gui.reliability.${fn} COMMAND headway_gui_reliability_tests ${fn})
   set_tests_properties(gui.reliability.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endforeach()

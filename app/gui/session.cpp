@@ -11,6 +11,7 @@
 
 #include "edit_commands.hpp"
 #include "headway/base/angles.hpp"
+#include "headway/io/file_output.hpp"
 #include "headway/io/read_recording.hpp"
 #include "headway/plan/plan_beside.hpp"
 
@@ -36,6 +37,7 @@ struct ComputeResult {
 }  // namespace
 
 Session::Session(QObject* parent) : QObject(parent) {
+  autosave_writer_.setMaxThreadCount(1);
   debounce_.setSingleShot(true);
   debounce_.setInterval(120);
   connect(&debounce_, &QTimer::timeout, this, &Session::start_recompute);
@@ -150,6 +152,7 @@ bool Session::save(const QString& path) {
   project_path_ = QFileInfo(path).absoluteFilePath();
   unsaved_new_ = false;
   undo_.setClean();
+  wait_for_autosave();  // one still being written would come back after the remove
   QFile::remove(autosave_path());
   Q_EMIT projectChanged();
   Q_EMIT message(tr("Saved %1").arg(project_path_), false);
@@ -167,11 +170,17 @@ void Session::autosave() {
   QDir().mkpath(QFileInfo(autosave_path()).absolutePath());
   Project p = project_;
   p.recording_path = recording_path().toStdString();  // absolute: the autosave may live elsewhere
-  try {
-    write_project(autosave_path().toStdString(), p);
-  } catch (const std::exception& e) {  // the edit is still in memory; say why the autosave is missing
-    Q_EMIT message(tr("autosave failed: %1").arg(QString::fromStdString(e.what())), true);
-  }
+  std::string content = project_to_json(p);
+  autosave_writer_.start([this, path = autosave_path().toStdString(), content = std::move(content)] {
+    try {
+      write_file_atomically(path, content);
+    } catch (const std::exception& e) {  // the edit is still in memory; say why the autosave is missing
+      const QString why = QString::fromStdString(e.what());
+      // Queued to the GUI thread; the Session outlives the job (its pool waits in the destructor).
+      QMetaObject::invokeMethod(this, [this, why] { Q_EMIT message(tr("autosave failed: %1").arg(why), true); },
+                                Qt::QueuedConnection);
+    }
+  });
 }
 
 void Session::cancel() {

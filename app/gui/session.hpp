@@ -5,6 +5,7 @@
 #include <QFutureWatcher>
 #include <QImage>
 #include <QObject>
+#include <QThreadPool>
 #include <QTimer>
 #include <QUndoStack>
 #include <atomic>
@@ -49,8 +50,12 @@ class Session : public QObject {
   void set_plan(const Plan& plan, const QString& label);
   /// Atomically (core's write_project); false and a message on failure.
   bool save(const QString& path);
-  /// Writes the autosave file beside the project (or in the app data folder when untitled).
+  /// Writes the autosave file beside the project (or in the app data folder when untitled): the
+  /// project as it is now, written on a thread of its own (the atomic write's fsync would stall the
+  /// window while the disk is busy); a failure is reported by message().
   void autosave();
+  /// Waits until the autosave scheduled last is on disk (tests; before a save removes it).
+  void wait_for_autosave() { autosave_writer_.waitForDone(); }
   QString autosave_path() const;
   /// Abandons the load or computation under way (its result is dropped).
   void cancel();
@@ -99,6 +104,7 @@ class Session : public QObject {
   bool loading_ = false, computing_ = false, recompute_pending_ = false;
   int load_generation_ = 0, compute_generation_ = 0;
   std::shared_ptr<std::atomic<bool>> load_cancelled_;  ///< set to stop the load under way
+  QThreadPool autosave_writer_;  ///< one thread; last, so it is gone (its writes done) before the rest
 };
 
 }  // namespace headway::gui

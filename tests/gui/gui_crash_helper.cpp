@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   if (!ready.wait(60000)) return 3;
   w.session().delete_corridor(0);
   w.session().autosave();  // what the 30 s autosave timer does
+  w.session().wait_for_autosave();  // written on its own thread: the crash comes after it is on disk
   std::raise(SIGKILL);
   return 4;
 }

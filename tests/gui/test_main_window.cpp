@@ -728,6 +728,7 @@ class MainWindowTest : public QObject {
     QVERIFY(w.save_to(path));
     w.session().delete_corridor(0);
     w.session().autosave();
+    w.session().wait_for_autosave();
     QVERIFY(QFileInfo::exists(path + QStringLiteral(".autosave")));
     const auto restored = headway::read_project((path + QStringLiteral(".autosave")).toStdString());
     QCOMPARE(restored.plan->corridors.size(), std::size_t(3));

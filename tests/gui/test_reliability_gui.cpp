@@ -140,6 +140,7 @@ class ReliabilityGuiTest : public QObject {
       open_and_wait(w, project);
       w.session().delete_corridor(0);
       w.session().autosave();
+      w.session().wait_for_autosave();
     }
     MainWindow again(true);
     answer_next_dialog(QMessageBox::No);
@@ -190,6 +191,33 @@ class ReliabilityGuiTest : public QObject {
     QCOMPARE(read_bytes(project), saved_before);  // the file on disk is the old one, whole
     QVERIFY(w.save_to(project));  // with room again, the same save works
     QCOMPARE(headway::read_project(project.toStdString()).plan->corridors.size(), std::size_t(3));
+  }
+
+  // The autosave is written on a thread of its own; when it cannot be written the window says so
+  // (on the GUI thread) and the edit stays in memory.
+  void an_autosave_on_a_full_disk_says_so_and_keeps_the_edit() {
+    QTemporaryDir dir;
+    const QString project = copy_sample(dir);
+    MainWindow w(false);
+    open_and_wait(w, project);
+    w.session().delete_corridor(0);
+    rlimit before{};
+    getrlimit(RLIMIT_FSIZE, &before);
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit tiny{256, before.rlim_max};
+    setrlimit(RLIMIT_FSIZE, &tiny);
+    w.session().autosave();
+    w.session().wait_for_autosave();
+    setrlimit(RLIMIT_FSIZE, &before);
+    std::signal(SIGXFSZ, old_handler);
+    QTRY_VERIFY2(w.log_panel()->toPlainText().contains(QStringLiteral("autosave failed")),
+                 qPrintable(w.log_panel()->toPlainText().right(300)));
+    QVERIFY(!QFileInfo::exists(project + QStringLiteral(".autosave")));  // no partial file left
+    QVERIFY(w.session().modified());
+    QCOMPARE(corridor_count(w), std::size_t(3));
+    w.session().autosave();  // with room again
+    w.session().wait_for_autosave();
+    QCOMPARE(headway::read_project((project + QStringLiteral(".autosave")).toStdString()).plan->corridors.size(), std::size_t(3));
   }
 
   void a_malformed_project_plan_or_geojson_leaves_the_window_as_it_was() {
