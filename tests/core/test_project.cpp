@@ -79,6 +79,12 @@ TEST(Project, AnOlderProjectWithoutRkhdOrLessonGetsTheDefaults) {
                                       "old.headway");
   EXPECT_EQ(k.pdr.step_length_model, StepLengthModel::weinberg);
   EXPECT_EQ(k.pdr.stride_ramp, 0.0);  // the hard stride threshold, the default
+  // An rkhd section without the pause's onset was saved when it was 1.5 s.
+  const Project r = project_from_json(R"({"format": "headway-project", "recording": {"path": "w.txt"}, "rkhd": {"pause_sd_deg": 2}})",
+                                      "old.headway");
+  EXPECT_EQ(r.robust.pause_after_s, 1.5);
+  EXPECT_EQ(r.robust.pause_sd_deg, 2.0);
+  EXPECT_EQ(q.robust.pause_after_s, RobustHeadingOptions{}.pause_after_s);
 }
 
 TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QPlainTextEdit>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -109,6 +110,13 @@ class MainWindowTest : public QObject {
   // The recent files and the last folder are written off the GUI thread (SettingsWriter): the
   // menu shows the file at once, and the settings file has it once the window is gone.
   void an_opened_file_is_remembered_in_the_recent_files() {
+    // A settings file of its own: the other GUI tests, run in parallel, open files too.
+    const QString app_name = QCoreApplication::applicationName();
+    QCoreApplication::setApplicationName(app_name + QStringLiteral("-recent-%1").arg(QCoreApplication::applicationPid()));
+    const auto restore = qScopeGuard([&] {
+      QFile::remove(QSettings().fileName());
+      QCoreApplication::setApplicationName(app_name);
+    });
     QSettings().remove(QStringLiteral("recent"));
     const QString project = QFileInfo(kProject).absoluteFilePath();
     {
@@ -598,8 +606,8 @@ class MainWindowTest : public QObject {
     const QString path = dir.filePath(QStringLiteral("pause.headway"));
     MainWindow w(false);
     open_sample(w);
-    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), 1.5);
-    QCOMPARE(w.parameters()->rkhd_pause_sd()->value(), 2.0);
+    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), headway::RobustHeadingOptions{}.pause_after_s);
+    QCOMPARE(w.parameters()->rkhd_pause_sd()->value(), headway::RobustHeadingOptions{}.pause_sd_deg);
     const std::vector<double> before = w.session().analysis()->robust->heading_deg;
     w.parameters()->rkhd_pause_after()->setValue(0.2);  // every step interval is a pause now
     QVERIFY(wait_for_analysis(w));
@@ -615,7 +623,7 @@ class MainWindowTest : public QObject {
     w.undo_action()->trigger();
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), 1.5);
+    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), headway::RobustHeadingOptions{}.pause_after_s);
     QCOMPARE(w.session().analysis()->robust->heading_deg, before);
   }
 

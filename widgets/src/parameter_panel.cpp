@@ -127,10 +127,10 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("RKHD gyro bias sd"), rkhd_gyro_bias_sd_);
   rkhd_pause_after_ = spin(0.1, 60, 1, 0.5, tr(" s"),
                            tr("RKHD's filter: a step interval longer than this is a pause (the walker stood, the phone "
-                              "may have turned in the hand). Default 1.5 s."));
+                              "may have turned in the hand). Default 3 s."));
   rkhd_pause_sd_ = spin(0, 30, 1, 0.5, tr(" °/√s"),
                         tr("RKHD's filter: the heading's sd added per square-root second of a pause beyond the "
-                           "interval above (0: a pause changes nothing). Default 2 °/√s."));
+                           "interval above (0: a pause changes nothing). Default 3 °/√s."));
   form->addRow(tr("RKHD pause after"), rkhd_pause_after_);
   form->addRow(tr("RKHD pause sd"), rkhd_pause_sd_);
   mpf_enabled_ = new QCheckBox(tr("run where the plan has walls"));

@@ -238,6 +238,8 @@ Project project_from_json(const std::string& text, const std::string& path) {
   }
   p.robust.pause_sd_deg = number(rk, "pause_sd_deg", p.robust.pause_sd_deg, path);
   if (!(p.robust.pause_sd_deg >= 0.0)) throw InputError(path, 0, "rkhd.pause_sd_deg must not be negative");
+  // A project saved before the pause's onset was an option had 1.5 s (session 8 made it 3 s): kept.
+  if (j.contains("rkhd") && !rk.contains("pause_after_s")) p.robust.pause_after_s = 1.5;
   p.robust.pause_after_s = number(rk, "pause_after_s", p.robust.pause_after_s, path);
   if (!(p.robust.pause_after_s >= 0.0)) throw InputError(path, 0, "rkhd.pause_after_s must not be negative");
   p.robust.gyro_bias_prior_sd_dps = number(rk, "gyro_bias_sd_dps", p.robust.gyro_bias_prior_sd_dps, path);

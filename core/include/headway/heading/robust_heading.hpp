@@ -48,8 +48,12 @@ std::optional<RkhdModel> parse_rkhd_model(const std::string& name);  ///< nullop
 struct RobustHeadingOptions {
   RkhdModel model = RkhdModel::filter;
   bool smoother = true;              ///< filter: forward-backward (RTS) with leg-wise corridors; off: real time
-  double pause_after_s = 1.5;        ///< filter: a step interval beyond this is a pause …
-  double pause_sd_deg = 2.0;         ///< … adding pause_sd² per second of it to the heading's variance, deg²/s
+  /// filter: a step interval beyond this is a pause … (3 s and 3°/√s chosen by leave-one-group-out
+  /// cross-validation with K and the stride threshold, every fold; they were 1.5 s and 2°/√s, set
+  /// before measuring: a walker stands at a mark for tens of seconds and handles the phone there,
+  /// while the intervals of a turn on the spot, 1–2 s, are steps; docs/rkhd.md, session 8)
+  double pause_after_s = 3.0;
+  double pause_sd_deg = 3.0;         ///< … adding pause_sd² per second of it to the heading's variance, deg²/s
   int association_passes = 5;        ///< filter: at most this many re-assignments of the corridors
   double leg_bend_deg = 10.0;        ///< filter: a leg ends where its heading has bent this far from its start
   int turn_window_steps = 3;         ///< the gyro is summed over steps i−w … i+w
