@@ -42,7 +42,7 @@ nlohmann::json describe_pdr(const PdrResult& pdr) {
     if (!s.integrated) continue;
     distance += s.length_m;
     ++integrated;
-    not_strides += s.stride ? 0 : 1;
+    not_strides += s.stride() ? 0 : 1;
   }
   return {{"heading_source", to_string(pdr.heading_source)},
           {"imu_grid_rate_hz", pdr.series.rate_hz},

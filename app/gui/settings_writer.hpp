@@ -24,8 +24,6 @@ class SettingsWriter {
   /// The value set in this run, else the settings file's, else `fallback`.
   QVariant value(const QString& key, const QVariant& fallback = {}) const;
   bool contains(const QString& key) const;
-  /// Waits until every value set has been written (tests; the destructor).
-  void wait() { writer_.waitForDone(); }
 
  private:
   mutable QMutex mutex_;

@@ -136,12 +136,12 @@ TEST(StepLength, AStepWellBelowTheWalksMedianAmplitudeIsNoStride) {
   }
   std::vector<Step> none = steps;
   EXPECT_EQ(mark_non_strides(none, 0.0).least_mps2, 0.0);
-  for (const Step& s : none) EXPECT_TRUE(s.stride);
+  for (const Step& s : none) EXPECT_TRUE(s.stride());
   const double least = mark_non_strides(steps, 0.6).least_mps2;
   EXPECT_NEAR(least, 0.6 * 3.9, 1e-12);  // the median of the ten amplitudes (upper middle)
   int not_strides = 0;
   for (const Step& s : steps) {
-    if (!s.stride) {
+    if (!s.stride()) {
       ++not_strides;
       EXPECT_EQ(s.length_m, 0.0);
       EXPECT_LT(s.a_max_mps2 - s.a_min_mps2, least);
@@ -171,7 +171,7 @@ TEST(StepLength, AStepNearTheThresholdWalksPartOfItsLength) {
     const Step& s = steps[9 + k];
     EXPECT_NEAR(s.stride_weight, want[k], 1e-9) << ratios[k];
     EXPECT_NEAR(s.length_m, 0.7 * want[k], 1e-9) << ratios[k];
-    EXPECT_EQ(s.stride, want[k] > 0.0);
+    EXPECT_EQ(s.stride(), want[k] > 0.0);
   }
   for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(steps[k].length_m, 0.7);
   // The ramp moves the length continuously with the threshold: no jump at any step's ratio.
@@ -181,7 +181,9 @@ TEST(StepLength, AStepNearTheThresholdWalksPartOfItsLength) {
     mark_non_strides(copy, ratio, 0.1);
     double total = 0.0;
     for (const Step& s : copy) total += s.length_m;
-    if (last >= 0.0) EXPECT_LT(std::abs(total - last), 0.7 * 0.05 * 7 + 1e-9) << ratio;
+    if (last >= 0.0) {
+      EXPECT_LT(std::abs(total - last), 0.7 * 0.05 * 7 + 1e-9) << ratio;
+    }
     last = total;
   }
 }
@@ -199,5 +201,5 @@ TEST(StepLength, TheMedianIsTheWalksStepsAfterTheStart) {
     steps.push_back(s);
   }
   EXPECT_NEAR(mark_non_strides(steps, 0.6).least_mps2, 0.6 * 4.0, 1e-12);
-  for (int i = 0; i < 30; ++i) EXPECT_EQ(steps[static_cast<std::size_t>(i)].stride, i >= 20);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(steps[static_cast<std::size_t>(i)].stride(), i >= 20);
 }

@@ -32,7 +32,7 @@ TEST(StepExplanation, ReportsTheStepsDetectionAndLength) {
     EXPECT_DOUBLE_EQ(e.detection.length_m, s.length_m);
     ASSERT_EQ(e.detection.step_length_model, StepLengthModel::excursion);
     EXPECT_DOUBLE_EQ(e.detection.period_s, s.t_s - s.t_start_s);
-    if (s.stride) {  // K · ((amax − amin) · (T/T₀)²)^¼
+    if (s.stride()) {  // K · ((amax − amin) · (T/T₀)²)^¼
       const double t = std::clamp(s.t_s - s.t_start_s, kShortestStepPeriodS, kLongestStepPeriodS) / kReferenceStepPeriodS;
       EXPECT_NEAR(e.detection.model_length_m, e.detection.step_k * std::pow((s.a_max_mps2 - s.a_min_mps2) * t * t, 0.25), 1e-12);
       EXPECT_NEAR(e.detection.length_m, e.detection.model_length_m * s.stride_weight, 1e-12);  // near the threshold, part of it

@@ -501,7 +501,7 @@ class MainWindowTest : public QObject {
     open_sample(w);
     const auto not_strides = [&w] {
       int n = 0;
-      for (const auto& s : w.session().analysis()->pdr().steps) n += s.stride ? 0 : 1;
+      for (const auto& s : w.session().analysis()->pdr().steps) n += s.stride() ? 0 : 1;
       return n;
     };
     QCOMPARE(w.parameters()->min_stride()->value(), headway::kDefaultMinStrideAmplitudeRatio);

@@ -34,6 +34,27 @@ QString copy_sample(const QTemporaryDir& dir) {
   return dir.filePath(QStringLiteral("project.headway"));
 }
 
+// A full disk, faked by a file size limit while it lives: a write past `bytes` fails (EFBIG, as
+// ENOSPC would), SIGXFSZ ignored so the write returns the error instead of killing the test.
+class FullDisk {
+ public:
+  explicit FullDisk(rlim_t bytes) : old_handler_(std::signal(SIGXFSZ, SIG_IGN)) {
+    getrlimit(RLIMIT_FSIZE, &before_);
+    const rlimit tiny{bytes, before_.rlim_max};
+    setrlimit(RLIMIT_FSIZE, &tiny);
+  }
+  FullDisk(const FullDisk&) = delete;
+  FullDisk& operator=(const FullDisk&) = delete;
+  ~FullDisk() {
+    setrlimit(RLIMIT_FSIZE, &before_);
+    std::signal(SIGXFSZ, old_handler_);
+  }
+
+ private:
+  rlimit before_{};
+  void (*old_handler_)(int);
+};
+
 QByteArray read_bytes(const QString& path) {
   QFile f(path);
   f.open(QIODevice::ReadOnly);
@@ -174,15 +195,11 @@ class ReliabilityGuiTest : public QObject {
     open_and_wait(w, project);
     w.session().delete_corridor(0);
     const QByteArray saved_before = read_bytes(project);
-    // A full disk, faked by a file size limit: a write past 256 bytes fails (EFBIG, as ENOSPC would).
-    rlimit before{};
-    getrlimit(RLIMIT_FSIZE, &before);
-    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit tiny{256, before.rlim_max};
-    setrlimit(RLIMIT_FSIZE, &tiny);
-    const bool saved = w.save_to(project);
-    setrlimit(RLIMIT_FSIZE, &before);
-    std::signal(SIGXFSZ, old_handler);
+    bool saved = true;
+    {
+      const FullDisk full(256);
+      saved = w.save_to(project);
+    }
     QVERIFY(!saved);
     QVERIFY2(w.log_panel()->toPlainText().contains(project + QStringLiteral(": cannot save")),
              qPrintable(w.log_panel()->toPlainText().right(300)));
@@ -201,15 +218,11 @@ class ReliabilityGuiTest : public QObject {
     MainWindow w(false);
     open_and_wait(w, project);
     w.session().delete_corridor(0);
-    rlimit before{};
-    getrlimit(RLIMIT_FSIZE, &before);
-    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-    const rlimit tiny{256, before.rlim_max};
-    setrlimit(RLIMIT_FSIZE, &tiny);
-    w.session().autosave();
-    w.session().wait_for_autosave();
-    setrlimit(RLIMIT_FSIZE, &before);
-    std::signal(SIGXFSZ, old_handler);
+    {
+      const FullDisk full(256);
+      w.session().autosave();
+      w.session().wait_for_autosave();
+    }
     QTRY_VERIFY2(w.log_panel()->toPlainText().contains(QStringLiteral("autosave failed")),
                  qPrintable(w.log_panel()->toPlainText().right(300)));
     QVERIFY(!QFileInfo::exists(project + QStringLiteral(".autosave")));  // no partial file left

@@ -1,7 +1,7 @@
 // A recording's series reduced for the signals plot straight from its samples (decimate_series):
 // the same points as the series copied, cut where an angle wraps (insert_wrap_gaps) and decimated
-// (decimate), for short and long series, with gaps and wraps; the envelope keeps every bucket's
-// extremes.
+// bucket by bucket as before (reference_decimate), for short and long series, with gaps and wraps;
+// the envelope keeps every bucket's extremes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,6 +33,43 @@ Series wrapping_heading(int n, unsigned seed) {
   return s;
 }
 
+// The reduction decimate_series replaced (a copy of the series, then per bucket of `per` points
+// its lowest and highest point in time order and a NaN after the first where the bucket held a
+// gap), written out index by index as the reference.
+void reference_decimate(const QVector<double>& x, const QVector<double>& y, QVector<double>& xo, QVector<double>& yo,
+                        qsizetype buckets) {
+  if (x.size() <= 2 * buckets) {
+    xo = x;
+    yo = y;
+    return;
+  }
+  const qsizetype per = (x.size() + buckets - 1) / buckets;
+  for (qsizetype b = 0; b < x.size(); b += per) {
+    const qsizetype e = std::min(x.size(), b + per);
+    qsizetype lo = b, hi = b;
+    bool gap = false;
+    for (qsizetype i = b; i < e; ++i) {
+      if (std::isnan(y[i])) {
+        gap = true;
+        continue;
+      }
+      if (std::isnan(y[lo]) || y[i] < y[lo]) lo = i;
+      if (std::isnan(y[hi]) || y[i] > y[hi]) hi = i;
+    }
+    const qsizetype first = std::min(lo, hi), second = std::max(lo, hi);
+    xo.push_back(x[first]);
+    yo.push_back(y[first]);
+    if (gap) {
+      xo.push_back(x[first]);
+      yo.push_back(std::nan(""));
+    }
+    if (second != first) {
+      xo.push_back(x[second]);
+      yo.push_back(y[second]);
+    }
+  }
+}
+
 void expect_same(const QVector<double>& a, const QVector<double>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (qsizetype i = 0; i < a.size(); ++i) {
@@ -51,7 +88,7 @@ void expect_as_copied(const Series& s, bool wrap, qsizetype buckets) {
   QVector<double> xs = x, ys = y;
   if (wrap) insert_wrap_gaps(x, y, xs, ys);
   QVector<double> want_x, want_y, got_x, got_y;
-  decimate(xs, ys, want_x, want_y, buckets);
+  reference_decimate(xs, ys, want_x, want_y, buckets);
   decimate_series(s.t_s, t0, s.y, wrap, got_x, got_y, buckets);
   expect_same(got_x, want_x);
   expect_same(got_y, want_y);

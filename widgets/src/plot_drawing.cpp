@@ -65,79 +65,64 @@ class EnvelopeBuckets {
   QVector<double>& yo_;
 };
 
-qsizetype wrap_count(std::span<const double> y) {
+// An angle series wraps between two samples where it jumps by more than half a turn: it crossed
+// north (or, for a banded series, folded back into its band).
+bool wraps(double before, double after) { return std::abs(after - before) > 180.0; }
+
+// Calls out(x, y) for each of the n points of a series (x(i), y[i]), and, with cut_wraps, for a
+// gap (halfway in x, NaN) before each point where the series wraps.
+template <class X, class Emit>
+void each_point(std::size_t n, X&& x, const double* y, bool cut_wraps, Emit&& out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cut_wraps && i > 0 && wraps(y[i - 1], y[i])) out(0.5 * (x(i) + x(i - 1)), std::nan(""));
+    out(x(i), y[i]);
+  }
+}
+
+qsizetype wrap_count(std::size_t n, const double* y) {
   qsizetype gaps = 0;
-  for (std::size_t i = 1; i < y.size(); ++i) gaps += std::abs(y[i] - y[i - 1]) > 180.0;
+  for (std::size_t i = 1; i < n; ++i) gaps += wraps(y[i - 1], y[i]);
   return gaps;
 }
 }  // namespace
 
-// A long, uniformly sampled series reduced to its min/max envelope in `buckets` buckets (each keeps
-// its extremes in time order), so that a one-hour recording draws as fast as a minute and looks
-// the same at any screen resolution. Short series pass unchanged; NaN gaps are kept.
-void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double>& xo, QVector<double>& yo,
-              qsizetype buckets) {
-  if (x.size() <= 2 * buckets) {
-    xo = x;
-    yo = y;
-    return;
-  }
-  EnvelopeBuckets env((x.size() + buckets - 1) / buckets, xo, yo);
-  for (qsizetype i = 0; i < x.size(); ++i) env.push(x[i], y[i]);
-  env.flush();
-}
-
+// The series' min/max envelope in `buckets` buckets (each keeps its extremes in time order), so
+// that a ten-hour recording draws as fast as a minute and looks the same at any screen resolution;
+// a series of up to 2 × buckets points (gaps included) passes whole.
 void decimate_series(std::span<const double> t_s, double t0_s, std::span<const double> y, bool wrap_gaps,
                      QVector<double>& xo, QVector<double>& yo, qsizetype buckets) {
   const std::size_t n = std::min(t_s.size(), y.size());
-  t_s = t_s.first(n);
-  y = y.first(n);
-  const qsizetype total = static_cast<qsizetype>(n) + (wrap_gaps ? wrap_count(y) : 0);
+  const auto x = [&t_s, t0_s](std::size_t i) { return t_s[i] - t0_s; };
+  const qsizetype total = static_cast<qsizetype>(n) + (wrap_gaps ? wrap_count(n, y.data()) : 0);
   if (total <= 2 * buckets) {  // short: every point (and gap) as it is
     xo.clear();
     yo.clear();
     xo.reserve(total);
     yo.reserve(total);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (wrap_gaps && i > 0 && std::abs(y[i] - y[i - 1]) > 180.0) {
-        xo.push_back(0.5 * ((t_s[i] - t0_s) + (t_s[i - 1] - t0_s)));
-        yo.push_back(std::nan(""));
-      }
-      xo.push_back(t_s[i] - t0_s);
-      yo.push_back(y[i]);
-    }
+    each_point(n, x, y.data(), wrap_gaps, [&](double px, double py) {
+      xo.push_back(px);
+      yo.push_back(py);
+    });
     return;
   }
   EnvelopeBuckets env((total + buckets - 1) / buckets, xo, yo);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (wrap_gaps && i > 0 && std::abs(y[i] - y[i - 1]) > 180.0)
-      env.push(0.5 * ((t_s[i] - t0_s) + (t_s[i - 1] - t0_s)), std::nan(""));
-    env.push(t_s[i] - t0_s, y[i]);
-  }
+  each_point(n, x, y.data(), wrap_gaps, [&env](double px, double py) { env.push(px, py); });
   env.flush();
 }
 
-// A gap (NaN) wherever an angle series jumps by more than half a turn: it wrapped across north
-// (or, for a banded series, folded back into its band).
 void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVector<double>& xs, QVector<double>& ys) {
-  // Counted first, then written through raw pointers: a ten-hour signal has millions of samples,
-  // and QList's append checks its capacity and sharing at each one.
-  qsizetype gaps = 0;
-  for (qsizetype i = 1; i < x.size(); ++i) gaps += std::abs(y[i] - y[i - 1]) > 180.0;
+  // Counted first, then written through raw pointers: QList's append checks its capacity and
+  // sharing at each point.
+  const auto n = static_cast<std::size_t>(x.size());
+  const qsizetype gaps = wrap_count(n, y.constData());
   xs.resize(x.size() + gaps);
   ys.resize(y.size() + gaps);
-  double* xo = xs.data();
-  double* yo = ys.data();
-  const double* xi = x.constData();
-  const double* yi = y.constData();
-  for (qsizetype i = 0; i < x.size(); ++i) {
-    if (i > 0 && std::abs(yi[i] - yi[i - 1]) > 180.0) {
-      *xo++ = 0.5 * (xi[i] + xi[i - 1]);
-      *yo++ = std::nan("");
-    }
-    *xo++ = xi[i];
-    *yo++ = yi[i];
-  }
+  double* xw = xs.data();
+  double* yw = ys.data();
+  each_point(n, [xi = x.constData()](std::size_t i) { return xi[i]; }, y.constData(), true, [&](double px, double py) {
+    *xw++ = px;
+    *yw++ = py;
+  });
 }
 
 QCPCurve* add_curve(QCustomPlot* plot, const QVector<double>& x, const QVector<double>& y, const QPen& pen,

@@ -10,17 +10,13 @@ namespace headway::widgets {
 
 QVector<double> qvec(const std::vector<double>& v);
 
-/// A long, uniformly sampled series reduced to its min/max envelope in `buckets` buckets (each
-/// keeps its extremes in time order); short series pass unchanged; NaN gaps are kept.
-void decimate(const QVector<double>& x, const QVector<double>& y, QVector<double>& xo, QVector<double>& yo,
-              qsizetype buckets = 4000);
-
-/// A gap (NaN) wherever an angle series jumps by more than half a turn.
+/// A gap (NaN, halfway in x) wherever an angle series jumps by more than half a turn.
 void insert_wrap_gaps(const QVector<double>& x, const QVector<double>& y, QVector<double>& xs, QVector<double>& ys);
 
-/// The same read straight from a recording's series (x = t_s − t0_s), without a copy of it: with
-/// `wrap_gaps`, an angle series gets a gap (NaN, halfway in time) wherever it jumps by more than half
-/// a turn, as insert_wrap_gaps then decimate would give.
+/// A long, uniformly sampled series of a recording (x = t_s − t0_s) reduced to its min/max envelope
+/// in `buckets` buckets (each keeps its extremes in time order), read straight from the series
+/// without a copy of it; short series pass whole; NaN gaps are kept. With `wrap_gaps`, an angle
+/// series first gets insert_wrap_gaps' gaps.
 void decimate_series(std::span<const double> t_s, double t0_s, std::span<const double> y, bool wrap_gaps,
                      QVector<double>& xo, QVector<double>& yo, qsizetype buckets = 4000);
 

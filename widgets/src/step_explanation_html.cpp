@@ -46,10 +46,10 @@ QString detection_html(const StepExplanation& e) {
                    .arg(num(d.a_max_mps2), num(d.a_min_mps2), num(amplitude)));
   QString out = section(QStringLiteral("detection"), tr("1 · Step detection (section 3)"), body);
   QString length;
-  if (d.stride && d.step_length_model == StepLengthModel::weinberg) {
+  if (d.stride() && d.step_length_model == StepLengthModel::weinberg) {
     length = formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
                          .arg(num(d.step_k, 3), num(amplitude), num(d.model_length_m, 3)));
-  } else if (d.stride) {
+  } else if (d.stride()) {
     const double held = held_step_period_s(d.period_s);
     length = para(tr("The step's period T, valley to closing valley, is %1 s%2. Its vertical excursion scales as "
                      "(a<sub>max</sub> − a<sub>min</sub>) · T², so the fourth root is taken of both, relative to "
@@ -67,7 +67,7 @@ QString detection_html(const StepExplanation& e) {
                      "sway while standing. <b>L<sub>k</sub> = 0 m</b>.")
                       .arg(num(amplitude), num(d.least_stride_amplitude_mps2 - d.stride_ramp_mps2)));
   }
-  if (d.stride && d.stride_weight < 1.0) {
+  if (d.stride() && d.stride_weight < 1.0) {
     length += para(tr("Perhaps a stride: the amplitude %1 m/s² lies within %2 m/s² of this walk's stride threshold "
                       "%3 m/s², where strides and shuffles overlap, so the step walks %4 % of that length: "
                       "<b>L<sub>k</sub> = %5 m</b>.")

@@ -45,7 +45,6 @@ StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double 
     } else {
       s.stride_weight = amplitude >= least ? 1.0 : 0.0;
     }
-    s.stride = s.stride_weight > 0.0;
     s.length_m *= s.stride_weight;
   }
   return {least, ramp > 0.0 ? ramp * median : 0.0};

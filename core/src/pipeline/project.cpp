@@ -232,9 +232,9 @@ Project project_from_json(const std::string& text, const std::string& path) {
   p.robust.smoother = boolean(rk, "smoother", p.robust.smoother, path, "rkhd");
   if (rk.contains("model")) {
     const json& model = rk["model"];
-    const std::optional<RkhdModel> m = model.is_string() ? parse_rkhd_model(model.get<std::string>()) : std::nullopt;
-    if (!m) throw InputError(path, 0, "rkhd.model must be \"filter\" or \"rules\"");
-    p.robust.model = *m;
+    const std::optional<RkhdModel> parsed = model.is_string() ? parse_rkhd_model(model.get<std::string>()) : std::nullopt;
+    if (!parsed) throw InputError(path, 0, "rkhd.model must be \"filter\" or \"rules\"");
+    p.robust.model = *parsed;
   }
   p.robust.pause_sd_deg = number(rk, "pause_sd_deg", p.robust.pause_sd_deg, path);
   if (!(p.robust.pause_sd_deg >= 0.0)) throw InputError(path, 0, "rkhd.pause_sd_deg must not be negative");

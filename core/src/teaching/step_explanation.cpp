@@ -19,7 +19,6 @@ StepDetectionExplained explain_detection(const Analysis& a, const Step& s) {
   d.a_max_mps2 = s.a_max_mps2;
   d.a_min_mps2 = s.a_min_mps2;
   d.length_m = s.length_m;
-  d.stride = s.stride;
   d.stride_weight = s.stride_weight;
   d.model_length_m = s.stride_weight > 0.0 ? s.length_m / s.stride_weight : 0.0;
   d.least_stride_amplitude_mps2 = a.pdr().least_stride_amplitude_mps2;

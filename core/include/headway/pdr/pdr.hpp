@@ -64,7 +64,6 @@ struct Step {
   double length_m = 0.0;         ///< the step length model's × stride_weight
   double stride_weight = 1.0;    ///< the fraction of the model's length it walks (kDefaultStrideRamp): 0 below
                                  ///< the ramp under min_stride_amplitude_ratio of the walk's median amplitude
-  bool stride = true;            ///< stride_weight > 0
   double heading_raw_deg = 0.0;  ///< ξ: circular mean of the heading at the step's three extremes
   double gyro_z_sum_deg = 0.0;   ///< SGyr: accumulated clockwise z-gyro over the step, degrees
   double gyro_yaw_deg = 0.0;     ///< the clockwise z-gyro integrated from the recording's start to the step
@@ -72,6 +71,7 @@ struct Step {
                                  ///< between steps, gaps between steps included
   bool integrated = false;       ///< false for steps ending before the start time
   double period_s() const { return t_s - t_start_s; }  ///< T: first valley to closing valley, s
+  bool stride() const { return stride_weight > 0.0; }  ///< false: it walks no distance
 };
 
 struct PdrSignals {

@@ -20,8 +20,8 @@ struct StepDetectionExplained {
   double period_s = 0.0;                   ///< T, valley to closing valley, s
   double length_m = 0.0;                   ///< the length walked: the model's (step_length.hpp) × stride_weight
   double model_length_m = 0.0;             ///< the model's length before the stride weight
-  bool stride = true;                      ///< stride_weight > 0
   double stride_weight = 1.0;              ///< the fraction of the model's length walked (kDefaultStrideRamp)
+  bool stride() const { return stride_weight > 0.0; }
   double least_stride_amplitude_mps2 = 0.0;  ///< the walk's stride threshold (0: every step is a stride)
   double stride_ramp_mps2 = 0.0;           ///< the ramp's half-width around it (0: a hard threshold)
   std::size_t window_first = 0, window_last = 0;  ///< samples of PdrSignals to show around the step (inclusive)
