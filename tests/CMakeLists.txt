@@ -99,7 +99,7 @@ endforeach()
 add_executable(headway_gui_long_log_tests gui/test_long_log_gui.cpp)
 set_target_properties(headway_gui_long_log_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_long_log_tests PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
-target_include_directories(headway_gui_long_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_include_directories(headway_gui_long_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(headway_gui_long_log_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit_on_the_hour_recomputes_within_its_budget
            cancel_stops_the_load_and_leaves_the_window_usable teaching_on_the_hour_draws_the_trails_decimated)
@@ -112,6 +112,7 @@ add_executable(headway_gui_mpf_tests gui/test_mpf_gui.cpp)
 set_target_properties(headway_gui_mpf_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_mpf_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_include_directories(headway_gui_mpf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(headway_gui_mpf_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
            the_replay_reproduces_the_analysis_step_by_step teaching_mode_draws_the_particle_cloud_of_the_step

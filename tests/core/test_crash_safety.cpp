@@ -19,6 +19,7 @@
 
 #include "headway/pipeline/project.hpp"
 #include "read_only_folder.hpp"
+#include "sanitized_build.hpp"
 #include "save_loop_projects.hpp"
 #include "test_support.hpp"
 
@@ -52,11 +53,10 @@ std::size_t leftover_temporaries(const std::string& dir) {
 }  // namespace
 
 TEST(CrashSafety, AKilledSaveLeavesTheOldOrTheNewFileComplete) {
-#if defined(__SANITIZE_ADDRESS__)
   // What this checks is the file system's atomic rename, which the release suite runs; under ASan
   // one save of this project takes seconds and the 100 rounds about six minutes.
-  GTEST_SKIP() << "the crash test runs in the release suite (scripts/test), not under the sanitizers";
-#endif
+  if (headway::test::kSanitizedBuild)
+    GTEST_SKIP() << "the crash test runs in the release suite (scripts/test), not under the sanitizers";
   TempDir dir;
   const std::string path = dir.file("p.headway");
   const std::string old_text = project_to_json(headway::test::crash_test_project(0));

@@ -14,6 +14,7 @@
 #include "headway/io/text_scan.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "main_window.hpp"
+#include "sanitized_build.hpp"
 #include "synthetic_logs.hpp"
 
 using headway::gui::MainWindow;
@@ -22,11 +23,7 @@ namespace {
 const QString kData = QStringLiteral(HEADWAY_SHARED_DATA_DIR);
 const QString kTrial = kData + QStringLiteral("/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt");
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;  // ten times slower: the timing budgets are not checked
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = headway::test::kSanitizedBuild;  // the timing budgets are not checked there
 
 #define REQUIRE_SHARED_DATA()                                                                              \
   if (!QFileInfo::exists(kTrial)) {                                                                        \
