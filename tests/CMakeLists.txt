@@ -16,6 +16,7 @@ headway_test(headway_numerics_tests
   core/test_text_scan.cpp
   core/test_signal.cpp
   core/test_step_detection.cpp
+  core/test_hurried_steps.cpp
   core/test_heading_sources.cpp
   core/test_heading_methods.cpp
   core/test_metrics.cpp
@@ -65,6 +66,7 @@ foreach(fn opens_the_sample_project an_opened_file_is_remembered_in_the_recent_f
            a_walk_without_a_plan_takes_its_own_axes the_stride_threshold_and_the_gyro_bias_are_parameters_saved_with_the_project
            rkhds_model_and_smoother_are_parameters_saved_with_the_project rkhds_pause_options_are_parameters_saved_with_the_project
            the_stride_ramp_is_a_parameter_and_the_panel_explains_a_part_stride
+           the_least_stride_period_is_a_parameter_and_the_panel_explains_a_hurried_step
            a_walk_set_evaluates_sorts_and_opens_a_walk)
   add_test(NAME gui.${fn} COMMAND headway_gui_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)

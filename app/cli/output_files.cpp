@@ -37,12 +37,13 @@ nlohmann::json describe_recording(const Recording& rec) {
 
 nlohmann::json describe_pdr(const PdrResult& pdr) {
   double distance = 0.0;
-  std::size_t integrated = 0, not_strides = 0;
+  std::size_t integrated = 0, not_strides = 0, hurried = 0;
   for (const Step& s : pdr.steps) {
     if (!s.integrated) continue;
     distance += s.length_m;
     ++integrated;
     not_strides += s.stride() ? 0 : 1;
+    hurried += s.hurried ? 1 : 0;
   }
   return {{"heading_source", to_string(pdr.heading_source)},
           {"imu_grid_rate_hz", pdr.series.rate_hz},
@@ -51,6 +52,8 @@ nlohmann::json describe_pdr(const PdrResult& pdr) {
           {"steps_not_strides", not_strides},
           {"least_stride_amplitude_mps2", pdr.least_stride_amplitude_mps2},
           {"stride_ramp_mps2", pdr.stride_ramp_mps2},
+          {"steps_hurried", hurried},
+          {"least_stride_period_s", pdr.least_stride_period_s},
           {"distance_m", distance},
           {"start", {{"x_m", pdr.start_x_m}, {"y_m", pdr.start_y_m}, {"t_s", pdr.start_time_s}}}};
 }

@@ -12,7 +12,7 @@
 namespace headway::cli {
 
 std::set<std::string> run_value_options() {
-  std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k", "step-length-model", "min-stride-amplitude", "stride-ramp",
+  std::set<std::string> s = {"format", "heading-source", "declination", "fusion-weight", "step-k", "step-length-model", "min-stride-amplitude", "stride-ramp", "min-stride-period",
                              "start",  "start-time",     "plan",        "trajectory-format", "profile",
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
                              "rkhd-pause-sd", "rkhd-pause-after", "rkhd-gyro-bias-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
@@ -36,6 +36,8 @@ const char* const kRunOptionsHelp =
     "                        (a shuffle on the spot, a sway while standing; default 0.6, 0: every step)\n"
     "  --stride-ramp W       a step within W of that threshold (fractions of the median amplitude) walks\n"
     "                        part of its length, 0 at R - W to all at R + W (default 0: a hard threshold)\n"
+    "  --min-stride-period P a step whose period, or the next step's, is below P times the walk's median\n"
+    "                        stride period is no stride (hurried feet turning on the spot; default 0: off)\n"
     "  --start X,Y           start position, metres (default: the first truth point)\n"
     "  --start-time T        start time, seconds on the log's clock (default: the first truth point's)\n"
     "  --plan PLAN.json      a Headway plan: its corridor directions, and its frame for headings and positions\n"
@@ -122,6 +124,10 @@ RunRequest run_request(const Arguments& a) {
   if (auto v = a.number("stride-ramp")) {
     if (!(*v >= 0 && *v < 1)) throw UsageError("--stride-ramp must be in [0, 1)");
     o.stride_ramp = *v;
+  }
+  if (auto v = a.number("min-stride-period")) {
+    if (!(*v >= 0 && *v < 1)) throw UsageError("--min-stride-period must be in [0, 1)");
+    o.min_stride_period_ratio = *v;
   }
   if (auto v = a.get("heading-source")) {
     o.heading_source = parse_heading_source(*v);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sanitized_build.hpp"
 #include "test_support.hpp"
 
 using headway::test::read_file;
@@ -179,12 +180,15 @@ TEST(CliEvaluate, CalibratedOnAnotherWalkTakesKFromTheWalkersOtherGroups) {
 }
 
 TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
+  // What this checks is the docs, not the code: the release suite does; under ASan the sweep's 220
+  // runs of the 30 walks would take most of an hour.
+  if (headway::test::kSanitizedBuild) GTEST_SKIP() << "the docs' results are checked in the release suite (scripts/test)";
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir dir;
   const std::string set = data + "/bench/walks.csv";
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2 --calibrate-by dataset").status, 0);
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("step-k") +
-                    " --no-report --jobs 2 --sweep min-stride-amplitude=0,0.5,0.6,0.7"
+                    " --no-report --jobs 2 --sweep min-stride-period=0,0.6,0.65,0.7,0.75 --sweep min-stride-amplitude=0,0.5,0.6,0.7"
                     " --sweep step-k=0.33,0.34,0.35,0.36,0.37,0.38,0.39,0.40,0.41,0.42,0.43 --folds group")
                 .status,
             0);
@@ -195,7 +199,8 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   ASSERT_NE(cv_begin, std::string::npos);
   ASSERT_NE(cv_end, std::string::npos);
   const std::string block = read_file(dir.file("default/summary.md")) +
-                            "Step length, cross-validated (`--sweep min-stride-amplitude=0,0.5,0.6,0.7 --sweep "
+                            "Step length, cross-validated (`--sweep min-stride-period=0,0.6,0.65,0.7,0.75 --sweep "
+                            "min-stride-amplitude=0,0.5,0.6,0.7 --sweep "
                             "step-k=0.33,0.34,...,0.43 --folds group`):\n\n" +
                             sweep.substr(cv_begin, cv_end - cv_begin);
   const std::string results = read_file(std::string(HEADWAY_SOURCE_DIR) + "/docs/results.md");

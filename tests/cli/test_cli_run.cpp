@@ -206,6 +206,10 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
                               " --stride-ramp 1");
   EXPECT_EQ(ramp.status, 2);
   EXPECT_NE(ramp.output.find("--stride-ramp must be in [0, 1)"), std::string::npos) << ramp.output;
+  const Result period = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
+                                " --min-stride-period 1.2");
+  EXPECT_EQ(period.status, 2);
+  EXPECT_NE(period.output.find("--min-stride-period must be in [0, 1)"), std::string::npos) << period.output;
 }
 
 TEST(CliHeadings, WritesTheSpecifiedColumns) {

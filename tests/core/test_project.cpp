@@ -22,6 +22,7 @@ Project sample() {
   p.robust.gate_deg = 30.0;
   p.robust.corridor_sd_deg = 3.5;
   p.pdr.stride_ramp = 0.15;
+  p.pdr.min_stride_period_ratio = 0.55;
   p.robust.pause_after_s = 2.5;
   p.robust.pause_sd_deg = 4.0;
   p.lesson = Lesson{"A title", "One.\n\nTwo.", {Method::ohd, Method::khd}};
@@ -55,6 +56,7 @@ TEST(Project, WhatIsSavedComesBack) {
   EXPECT_EQ(q.robust.corridor_sd_deg, 3.5);
   EXPECT_EQ(q.robust.pause_after_s, 2.5);
   EXPECT_EQ(q.pdr.stride_ramp, 0.15);
+  EXPECT_EQ(q.pdr.min_stride_period_ratio, 0.55);
   EXPECT_EQ(q.robust.pause_sd_deg, 4.0);
   ASSERT_TRUE(q.lesson);
   EXPECT_EQ(q.lesson->title, "A title");
@@ -74,11 +76,13 @@ TEST(Project, AnOlderProjectWithoutRkhdOrLessonGetsTheDefaults) {
   EXPECT_EQ(q.robust.gate_deg, RobustHeadingOptions{}.gate_deg);
   EXPECT_FALSE(q.lesson);
   EXPECT_EQ(q.pdr.step_length_model, StepLengthModel::excursion);  // no pdr section: today's defaults
+  EXPECT_EQ(q.pdr.min_stride_period_ratio, kDefaultMinStridePeriodRatio);
   // A pdr section without a model was saved when Weinberg's was the only one: its K is for it.
   const Project k = project_from_json(R"({"format": "headway-project", "recording": {"path": "w.txt"}, "pdr": {"step_k": 0.41}})",
                                       "old.headway");
   EXPECT_EQ(k.pdr.step_length_model, StepLengthModel::weinberg);
   EXPECT_EQ(k.pdr.stride_ramp, 0.0);  // the hard stride threshold, the default
+  EXPECT_EQ(k.pdr.min_stride_period_ratio, 0.0);  // saved before the period rule: without it
   // An rkhd section without the pause's onset was saved when it was 1.5 s.
   const Project r = project_from_json(R"({"format": "headway-project", "recording": {"path": "w.txt"}, "rkhd": {"pause_sd_deg": 2}})",
                                       "old.headway");
@@ -104,4 +108,6 @@ TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
   EXPECT_NE(message_of(head + R"("pdr": {"step_k": "big"}})").find("step_k"), std::string::npos);
   EXPECT_NE(message_of(head + R"("pdr": {"step_length_model": "kim"}})").find("pdr.step_length_model"), std::string::npos);
   EXPECT_NE(message_of(head + R"("pdr": {"stride_ramp": 1.5}})").find("pdr.stride_ramp"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("pdr": {"min_stride_period_ratio": -0.1}})").find("pdr.min_stride_period_ratio"),
+            std::string::npos);
 }

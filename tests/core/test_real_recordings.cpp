@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "headway/pdr/pdr.hpp"
 #include "headway/io/read_recording.hpp"
@@ -75,8 +76,9 @@ TEST(RealRecordings, Ipin2023Trial22LoadsAndMatchesTruth) {
 TEST(RealRecordings, StandingAtAMarkWalksLittle) {
   // IPIN trial 27 rep. 4: the walker stands at a mark from 86.1 s to 118.9 s (the truth does not
   // move), turning on the spot; the detector finds 22 "steps" there. Counted as strides they walk
-  // 10.3 m (K 0.39); 45 % of that is below 0.6 of the walk's median amplitude, no stride (the
-  // shuffles of the turn on the spot are nearly as strong as strides, which amplitude cannot tell).
+  // 11.2 m; half of that is below 0.6 of the walk's median amplitude, no stride. The shuffles of
+  // the turn on the spot are nearly as strong as strides, which amplitude cannot tell; their
+  // hurried periods can (kDefaultMinStridePeriodRatio): 1.1 m are left.
   HEADWAY_REQUIRE_SHARED_DATA(data);
   const Recording r = read_recording(data + "/bench/ipin2023-t3/IPIN2023_T3_TrainingTrial27_repetition04.txt");
   const auto walked_between = [](const PdrResult& p, double a_s, double b_s) {
@@ -86,12 +88,22 @@ TEST(RealRecordings, StandingAtAMarkWalksLittle) {
   };
   PdrOptions every;
   every.min_stride_amplitude_ratio = 0.0;
+  every.min_stride_period_ratio = 0.0;
+  PdrOptions amplitude_only;
+  amplitude_only.min_stride_period_ratio = 0.0;
   const PdrResult all = run_pdr(r, every);
+  const PdrResult weak_out = run_pdr(r, amplitude_only);
   const PdrResult strides = run_pdr(r);
-  EXPECT_GT(walked_between(all, 86.2, 118.8), 8.0);
-  EXPECT_LT(walked_between(strides, 86.2, 118.8), 0.6 * walked_between(all, 86.2, 118.8));
+  const double at_mark = walked_between(all, 86.2, 118.8);
+  EXPECT_GT(at_mark, 8.0);
+  EXPECT_LT(walked_between(weak_out, 86.2, 118.8), 0.6 * at_mark);
+  EXPECT_LT(walked_between(strides, 86.2, 118.8), 0.15 * at_mark);
   // The walking legs keep (nearly) every step: 9 m from 118.9 s to 127.5 s.
   EXPECT_GT(walked_between(strides, 118.9, 127.5), 0.9 * walked_between(all, 118.9, 127.5));
+  std::size_t hurried = 0;
+  for (const auto& s : strides.steps) hurried += s.hurried ? 1 : 0;
+  std::printf("at the mark: %.2f m every step, %.2f m without the weak ones, %.2f m without the hurried too (%zu hurried in the walk)\n",
+              at_mark, walked_between(weak_out, 86.2, 118.8), walked_between(strides, 86.2, 118.8), hurried);
 }
 
 TEST(RealRecordings, MsilcSite1F1LoadsAndMatchesTruth) {

@@ -600,6 +600,36 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.parameters()->stride_ramp()->value(), 0.2);
   }
 
+  // Issue 13: the period rule in the panel, saved, and explained at a hurried step.
+  void the_least_stride_period_is_a_parameter_and_the_panel_explains_a_hurried_step() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("period.headway"));
+    MainWindow w(false);
+    open_sample(w);
+    QCOMPARE(w.parameters()->min_stride_period()->value(), headway::kDefaultMinStridePeriodRatio);
+    w.parameters()->min_stride_period()->setValue(0.95);  // among the walk's own strides: some are hurried
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().project().pdr.min_stride_period_ratio, 0.95);
+    const auto& steps = w.session().analysis()->pdr().steps;
+    int hurried = -1;
+    for (std::size_t i = 0; i < steps.size() && hurried < 0; ++i) {
+      if (steps[i].hurried && steps[i].integrated) hurried = static_cast<int>(i);
+    }
+    QVERIFY(hurried >= 0);
+    QCOMPARE(steps[static_cast<std::size_t>(hurried)].length_m, 0.0);
+    w.set_teaching(true);
+    w.playback_to_step(hurried);
+    QVERIFY2(w.pipeline()->text().contains(QStringLiteral("feet hurried")), qPrintable(w.pipeline()->text().left(600)));
+    w.parameters()->min_stride_period()->setValue(0.0);  // off: no step is hurried
+    QVERIFY(wait_for_analysis(w));
+    for (const auto& st : w.session().analysis()->pdr().steps) QVERIFY(!st.hurried);
+    QVERIFY(w.save_to(path));
+    QCOMPARE(headway::read_project(path.toStdString()).pdr.min_stride_period_ratio, 0.0);
+    w.undo_action()->trigger();
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.parameters()->min_stride_period()->value(), 0.95);
+  }
+
   // Issue 13: the pause rule's two options in the panel, saved with the project, undone.
   void rkhds_pause_options_are_parameters_saved_with_the_project() {
     QTemporaryDir dir;

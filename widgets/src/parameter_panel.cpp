@@ -60,6 +60,11 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                       tr("A step within this much of the threshold above (fractions of the median amplitude) walks "
                          "part of its length: none at the threshold less it, all at the threshold plus it, so the "
                          "distance does not jump where strides and shuffles overlap. 0: a hard threshold (the default)."));
+  min_stride_period_ = spin(0, 0.95, 2, 0.05, QString(),
+                           tr("A step whose period, or the next step's, is below this fraction of the median period "
+                              "of the strides around it (30 on either side) is no stride: feet hurried while turning "
+                              "on the spot or shuffling at a mark. 0: off. Default %1.")
+                               .arg(headway::kDefaultMinStridePeriodRatio));
   declination_ = spin(-180, 180, 2, 0.5, tr(" °"), tr("Magnetic declination, east positive. Default 0."));
   fusion_weight_ = spin(0, 1, 3, 0.005, QString(), tr("W of eq. 6, per IMU sample. Default 0.02."));
   directions_ = new QLineEdit;
@@ -80,6 +85,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Step length K"), step_k_);
   form->addRow(tr("Least stride amplitude"), min_stride_);
   form->addRow(tr("Stride ramp"), stride_ramp_);
+  form->addRow(tr("Least stride period"), min_stride_period_);
   form->addRow(tr("Declination"), declination_);
   form->addRow(tr("Fusion weight W"), fusion_weight_);
   use_walk_axes_ = new QPushButton(tr("Use the walk's axes"));
@@ -174,7 +180,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   layout->addStretch();
   set_options({}, {}, {}, {}, std::nullopt);
 
-  for (QDoubleSpinBox* s : {step_k_, min_stride_, stride_ramp_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
+  for (QDoubleSpinBox* s : {step_k_, min_stride_, stride_ramp_, min_stride_period_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
                             rkhd_corridor_sd_, rkhd_gyro_bias_sd_, rkhd_pause_after_, rkhd_pause_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
@@ -215,6 +221,7 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   step_k_->setValue(pdr.step_k);
   min_stride_->setValue(pdr.min_stride_amplitude_ratio);
   stride_ramp_->setValue(pdr.stride_ramp);
+  min_stride_period_->setValue(pdr.min_stride_period_ratio);
   declination_->setValue(pdr.declination_deg);
   fusion_weight_->setValue(pdr.fusion_weight);
   QStringList d;
@@ -284,6 +291,7 @@ PdrOptions ParameterPanel::pdr_options() const {
   o.step_k = step_k_->value();
   o.min_stride_amplitude_ratio = min_stride_->value();
   o.stride_ramp = stride_ramp_->value();
+  o.min_stride_period_ratio = min_stride_period_->value();
   o.declination_deg = declination_->value();
   o.fusion_weight = fusion_weight_->value();
   return o;

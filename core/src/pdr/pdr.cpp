@@ -50,6 +50,52 @@ StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double 
   return {least, ramp > 0.0 ? ramp * median : 0.0};
 }
 
+double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t window) {
+  for (Step& s : steps) s.least_stride_period_s = 0.0;
+  if (!(ratio > 0.0) || steps.empty()) return 0.0;
+  // The strides' periods in order; each step is held against the median of the strides around it.
+  std::vector<double> period;
+  std::vector<std::size_t> before(steps.size());  // how many strides come before step i
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    before[i] = period.size();
+    if (steps[i].stride()) period.push_back(steps[i].period_s());
+  }
+  if (period.empty()) return 0.0;
+  std::vector<double> scratch;
+  auto median_of = [&](std::size_t lo, std::size_t hi) {
+    scratch.assign(period.begin() + static_cast<std::ptrdiff_t>(lo), period.begin() + static_cast<std::ptrdiff_t>(hi));
+    const auto mid = scratch.begin() + static_cast<std::ptrdiff_t>(scratch.size() / 2);
+    std::nth_element(scratch.begin(), mid, scratch.end());
+    return *mid;
+  };
+  const std::size_t span = 2 * window + 1;
+  const double overall = median_of(0, period.size());
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (span >= period.size()) {
+      steps[i].least_stride_period_s = ratio * overall;
+      continue;
+    }
+    // `span` strides centred on the step, shifted inwards at the walk's ends.
+    const std::size_t lo = std::min(before[i] > window ? before[i] - window : 0, period.size() - span);
+    steps[i].least_stride_period_s = ratio * median_of(lo, lo + span);
+  }
+  std::vector<char> hurried(steps.size(), 0);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Step& s = steps[i];
+    const bool own = s.period_s() < s.least_stride_period_s;
+    const bool next = i + 1 < steps.size() && steps[i + 1].t_start_s == s.t_s &&
+                      steps[i + 1].period_s() < steps[i + 1].least_stride_period_s;
+    hurried[i] = own || next;
+  }
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (!hurried[i]) continue;
+    steps[i].stride_weight = 0.0;
+    steps[i].length_m = 0.0;
+    steps[i].hurried = true;
+  }
+  return ratio * overall;
+}
+
 PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   DiagnosticSink sink;
   PdrResult r;
@@ -110,6 +156,7 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   const StrideThreshold stride = mark_non_strides(r.steps, o.min_stride_amplitude_ratio, o.stride_ramp);
   r.least_stride_amplitude_mps2 = stride.least_mps2;
   r.stride_ramp_mps2 = stride.ramp_mps2;
+  r.least_stride_period_s = mark_hurried_steps(r.steps, o.min_stride_period_ratio);
   if (r.steps.empty()) {
     char span[32];
     std::snprintf(span, sizeof span, "%.1f", grid.t_s.empty() ? 0.0 : grid.t_s.back() - grid.t_s.front());

@@ -254,7 +254,7 @@ bool same_pdr_inputs(const AnalysisOptions& p, const AnalysisOptions& o) {
   const auto& dx = x.detection;
   const auto& dy = y.detection;
   return x.step_k == y.step_k && x.step_length_model == y.step_length_model && x.min_stride_amplitude_ratio == y.min_stride_amplitude_ratio &&
-         x.stride_ramp == y.stride_ramp &&
+         x.stride_ramp == y.stride_ramp && x.min_stride_period_ratio == y.min_stride_period_ratio &&
          x.heading_source == y.heading_source && x.declination_deg == y.declination_deg &&
          x.fusion_weight == y.fusion_weight && x.gravity_window_s == y.gravity_window_s &&
          x.start_x_m == y.start_x_m && x.start_y_m == y.start_y_m && x.start_time_s == y.start_time_s &&

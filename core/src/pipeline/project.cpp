@@ -28,6 +28,7 @@ std::string project_to_json(const Project& p) {
               {"step_length_model", to_string(p.pdr.step_length_model)},
               {"min_stride_amplitude_ratio", p.pdr.min_stride_amplitude_ratio},
               {"stride_ramp", p.pdr.stride_ramp},
+              {"min_stride_period_ratio", p.pdr.min_stride_period_ratio},
               {"heading_source", p.pdr.heading_source ? json(to_string(*p.pdr.heading_source)) : json()},
               {"declination_deg", p.pdr.declination_deg},
               {"fusion_weight", p.pdr.fusion_weight},
@@ -203,6 +204,12 @@ Project project_from_json(const std::string& text, const std::string& path) {
   }
   p.pdr.stride_ramp = number(pdr, "stride_ramp", p.pdr.stride_ramp, path);
   if (!(p.pdr.stride_ramp >= 0.0 && p.pdr.stride_ramp < 1.0)) throw InputError(path, 0, "pdr.stride_ramp must be in [0, 1)");
+  // A pdr section saved before the period rule existed keeps what it computed then: no rule.
+  p.pdr.min_stride_period_ratio =
+      number(pdr, "min_stride_period_ratio", j.contains("pdr") ? 0.0 : p.pdr.min_stride_period_ratio, path);
+  if (!(p.pdr.min_stride_period_ratio >= 0.0 && p.pdr.min_stride_period_ratio < 1.0)) {
+    throw InputError(path, 0, "pdr.min_stride_period_ratio must be in [0, 1)");
+  }
   if (pdr.contains("heading_source") && pdr["heading_source"].is_string()) {
     p.pdr.heading_source = parse_heading_source(pdr["heading_source"].get<std::string>());
     if (!p.pdr.heading_source) throw InputError(path, 0, "unknown heading source");

@@ -11,7 +11,8 @@
 namespace headway {
 namespace {
 
-StepDetectionExplained explain_detection(const Analysis& a, const Step& s) {
+StepDetectionExplained explain_detection(const Analysis& a, std::size_t step) {
+  const Step& s = a.pdr().steps[step];
   StepDetectionExplained d;
   d.t_start_s = s.t_start_s;
   d.t_peak_s = s.t_peak_s;
@@ -26,6 +27,11 @@ StepDetectionExplained explain_detection(const Analysis& a, const Step& s) {
   d.step_k = a.pdr_options.step_k;
   d.step_length_model = a.pdr_options.step_length_model;
   d.period_s = s.period_s();
+  d.hurried = s.hurried;
+  d.least_stride_period_s = s.least_stride_period_s;
+  if (step + 1 < a.pdr().steps.size() && a.pdr().steps[step + 1].t_start_s == s.t_s) {
+    d.next_period_s = a.pdr().steps[step + 1].period_s();
+  }
   const std::vector<double>& t = a.pdr().series.t_s;
   if (!t.empty()) {
     const double span = std::max(0.2, s.t_s - s.t_start_s);  // a step's worth of context on each side
@@ -51,7 +57,7 @@ StepExplanation explain_step(const Analysis& a, std::size_t step) {
   e.step = step;
   e.step_count = steps.size();
   e.raw_heading_deg = s.heading_raw_deg;
-  e.detection = explain_detection(a, s);
+  e.detection = explain_detection(a, step);
 
   if (!a.methods) {
     MethodAtStep raw;

@@ -1,6 +1,7 @@
 #pragma once
 // The PDR chain of the paper (sections 2 and 3): attitude, step detection, Weinberg step length,
 // heading per step, accumulated z-gyro per step, and positions by eq. 5.
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -15,7 +16,8 @@ namespace headway {
 /// reference step period, chosen together with kDefaultMinStrideAmplitudeRatio by
 /// leave-one-group-out cross-validation on the 30 real walks of the benchmark set (`evaluate
 /// --sweep step-k=0.33,0.34,...,0.43 --sweep min-stride-amplitude=0,0.5,0.6,0.7 --folds group`:
-/// RKHD's folds chose 0.38 and 0.6 in 14 of 15; docs/results.md). With Weinberg's model the same
+/// RKHD's folds chose 0.38 and 0.6 in 14 of 15; with the period rule swept as well, session 9, in
+/// all 15; docs/results.md). With Weinberg's model the same
 /// grid chose 0.39 (issue 13, session 6); before the non-strides 0.37; before the benchmark, 0.45
 /// on one phyphox walk.
 inline constexpr double kDefaultStepK = 0.38;
@@ -44,11 +46,30 @@ inline constexpr double kDefaultMinStrideAmplitudeRatio = 0.6;
 /// 0.01–0.03 m better, GHD 0.07 m): not confirmed, so the default stays the hard threshold.
 inline constexpr double kDefaultStrideRamp = 0.0;
 
+/// A step whose period (first valley to closing valley), or the period of the step that follows
+/// it directly, is below this fraction of the walk's median stride period is not a stride either:
+/// in walking, consecutive steps take nearly the same time (the cadence varies by some 10 % from
+/// step to step), while a walker turning on the spot or shuffling at a mark puts the feet down at
+/// irregular, often hurried intervals (IPIN trial 27 rep. 4 at a mark: periods 0.38, 0.36, 0.70,
+/// 0.36, 0.66 s against its walking 0.63 s; each passes the detector's 0.35 s and the amplitude
+/// rule), and the step beside a hurried one belongs to the same shuffle. The median is taken over
+/// the kHurriedStepWindowStrides strides on either side of the step (the whole walk where it is
+/// shorter): a walker who changes pace keeps every stride, since the cadence follows the pace over
+/// tens of seconds, while a mark's shuffle (2 to 22 steps on the benchmark's IPIN walks) stays a
+/// minority of 61 strides. 0: the rule is off. 0.7 was chosen by cross-validation with K and the
+/// amplitude ratio (session 9: `--sweep min-stride-period=0,0.6,0.65,0.7,0.75` with the grid of
+/// kDefaultStepK; RKHD's folds chose 0.7 in 13 of 15 and 0.65 in 2, K and the amplitude ratio
+/// unchanged; RKHD IPIN 1.83 -> 1.64 m in-sample, 2.01 -> 1.68 cross-validated). Of the IPIN
+/// strides' step intervals 2.6 % lie below 0.7 of their walk's median, of MS 0.1 %.
+inline constexpr double kDefaultMinStridePeriodRatio = 0.7;
+inline constexpr std::size_t kHurriedStepWindowStrides = 30;
+
 struct PdrOptions {
   StepLengthModel step_length_model = StepLengthModel::excursion;  ///< see step_length.hpp
   double step_k = kDefaultStepK;                ///< the model's K (step_length.hpp), m per (m/s²)^(1/4)
   double min_stride_amplitude_ratio = kDefaultMinStrideAmplitudeRatio;  ///< see above; 0: every step is a stride
   double stride_ramp = kDefaultStrideRamp;  ///< see above; half-width, a fraction of the median amplitude
+  double min_stride_period_ratio = kDefaultMinStridePeriodRatio;  ///< see above; 0: off
   std::optional<HeadingSource> heading_source;  ///< default: device if the log has it, else fused
   double declination_deg = 0.0;                 ///< added to magnetic headings, degrees east positive
   double fusion_weight = 0.02;                  ///< W of eq. 6, per sample of the IMU grid
@@ -70,6 +91,8 @@ struct Step {
                                  ///< (mean over its three extremes, as ξ): differences are the rotation
                                  ///< between steps, gaps between steps included
   bool integrated = false;       ///< false for steps ending before the start time
+  bool hurried = false;          ///< no stride because its period, or the next step's, is below the least
+  double least_stride_period_s = 0.0;  ///< the least period of a stride around this step (0: the rule is off)
   double period_s() const { return t_s - t_start_s; }  ///< T: first valley to closing valley, s
   bool stride() const { return stride_weight > 0.0; }  ///< false: it walks no distance
 };
@@ -89,6 +112,7 @@ struct PdrResult {
   std::vector<Step> steps;
   double least_stride_amplitude_mps2 = 0.0;  ///< the threshold: min_stride_amplitude_ratio × the median amplitude
   double stride_ramp_mps2 = 0.0;             ///< the ramp's half-width around it, m/s² (0: a hard threshold)
+  double least_stride_period_s = 0.0;        ///< min_stride_period_ratio × the walk's median stride period (0: off)
   PdrSignals series;  ///< the per-sample signals behind the steps (named series: Qt reserves "signals")
   std::vector<Diagnostic> warnings;
 };
@@ -105,6 +129,14 @@ struct StrideThreshold {
 /// else rising linearly from 0 at (ratio − ramp) to 1 at (ratio + ramp) of the median
 /// (kDefaultStrideRamp). Each step's length is multiplied by its weight (0: no stride).
 StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double ramp = 0.0);
+
+/// Makes every step no stride (weight and length 0, `hurried`) whose period, or the period of the
+/// step that follows it directly (sharing its closing valley), is below its `least_stride_period_s`:
+/// `ratio` × the median period of the `window` strides on either side of it (of all strides where
+/// the walk has no more than 2 × window + 1; kDefaultMinStridePeriodRatio). Steps already no
+/// stride by their amplitude do not count in the median. Returns `ratio` × the walk's median
+/// stride period, s (0 where `ratio` is 0 or there is no stride).
+double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t window = kHurriedStepWindowStrides);
 
 /// Positions by eq. 5 (X += L sin α, Y += L cos α) for steps with the given headings, starting at
 /// (x0, y0); steps not `integrated` keep the start point. Returns x and y after each step.

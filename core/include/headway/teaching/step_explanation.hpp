@@ -24,6 +24,9 @@ struct StepDetectionExplained {
   bool stride() const { return stride_weight > 0.0; }
   double least_stride_amplitude_mps2 = 0.0;  ///< the walk's stride threshold (0: every step is a stride)
   double stride_ramp_mps2 = 0.0;           ///< the ramp's half-width around it (0: a hard threshold)
+  bool hurried = false;                    ///< no stride by the period rule (kDefaultMinStridePeriodRatio)
+  double least_stride_period_s = 0.0;      ///< the least period of a stride around the step (0: the rule is off)
+  std::optional<double> next_period_s;     ///< the period of the step that follows directly, where one does
   std::size_t window_first = 0, window_last = 0;  ///< samples of PdrSignals to show around the step (inclusive)
 };
 

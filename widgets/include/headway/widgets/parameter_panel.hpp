@@ -44,6 +44,7 @@ class ParameterPanel : public QWidget {
   QComboBox* step_length_model() const { return step_length_model_; }
   QDoubleSpinBox* min_stride() const { return min_stride_; }
   QDoubleSpinBox* stride_ramp() const { return stride_ramp_; }
+  QDoubleSpinBox* min_stride_period() const { return min_stride_period_; }
   QDoubleSpinBox* gate() const { return gate_; }
   QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
   QComboBox* rkhd_model() const { return rkhd_model_; }
@@ -69,7 +70,7 @@ class ParameterPanel : public QWidget {
   void emit_edited();
   double profile_offset_deg_ = 0.0;  ///< the offset of the profile last applied
   bool filling_ = false;
-  QDoubleSpinBox *step_k_, *min_stride_, *stride_ramp_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
+  QDoubleSpinBox *step_k_, *min_stride_, *stride_ramp_, *min_stride_period_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
   QSpinBox* train_steps_;
   QCheckBox *rkhd_gyro_, *rkhd_smoother_;
   QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_, *rkhd_gyro_bias_sd_, *rkhd_pause_after_, *rkhd_pause_sd_;
