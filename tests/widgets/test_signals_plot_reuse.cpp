@@ -1,7 +1,9 @@
 // The signals plot shows the PDR's signals only: after a corridor edit (the PDR reused) it keeps
 // what it drew instead of rebuilding millions of samples on a long log; a new PDR or a new title
-// draws it anew.
+// draws it anew. The peaks of steps that walk no distance are drawn apart.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <QApplication>
 
@@ -48,6 +50,35 @@ TEST(SignalsPlot, ACorridorEditKeepsTheSignalsAsDrawn) {
   plot.show_analysis(anew, ctx);
   EXPECT_TRUE(rebuilt());
   EXPECT_EQ(plot.graph(0)->dataCount(), points);
+}
+
+TEST(SignalsPlot, StepsThatAreNoStridesHaveMarkersOfTheirOwn) {
+  app();
+  const headway::SimResult sim = headway::simulate_walk(headway::scenario_by_name("rectangle-3rd-floor"));
+  headway::AnalysisOptions o;
+  o.plan = sim.plan;
+  o.pdr.min_stride_amplitude_ratio = 0.95;  // among the walk's own strides: some fall below
+  const headway::Analysis a = headway::analyse(headway::read_ipin_log(sim.ipin_log, "walk.txt"), o);
+  const auto& steps = a.pdr().steps;
+  const auto none = std::count_if(steps.begin(), steps.end(), [](const headway::Step& s) { return !s.stride(); });
+  ASSERT_GT(none, 0);
+  headway::widgets::SignalsPlot plot;
+  plot.show_analysis(a, {});
+  QCPGraph* strides = nullptr;
+  QCPGraph* no_strides = nullptr;
+  for (int i = 0; i < plot.graphCount(); ++i) {
+    if (plot.graph(i)->name().startsWith(QStringLiteral("peaks"))) strides = plot.graph(i);
+    if (plot.graph(i)->name().startsWith(QStringLiteral("no stride"))) no_strides = plot.graph(i);
+  }
+  ASSERT_TRUE(strides && no_strides);
+  EXPECT_EQ(no_strides->dataCount(), none);
+  EXPECT_EQ(strides->dataCount() + no_strides->dataCount(), static_cast<int>(steps.size()));
+  EXPECT_TRUE(no_strides->name().contains(QString::number(none)));
+  o.pdr.min_stride_amplitude_ratio = 0.0;  // every step a stride: no such markers
+  o.pdr.min_stride_period_ratio = 0.0;
+  headway::widgets::SignalsPlot all;
+  all.show_analysis(headway::analyse(headway::read_ipin_log(sim.ipin_log, "walk.txt"), o), {});
+  for (int i = 0; i < all.graphCount(); ++i) EXPECT_FALSE(all.graph(i)->name().startsWith(QStringLiteral("no stride")));
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   filt->setData(dx, dy, true);
   filt->setPen(line_pen(QColor(31, 119, 180), 1.3, dx.size()));
   filt->setName(QStringLiteral("FIR low-pass"));
-  QVector<double> vx, vy, px, py;
+  QVector<double> vx, vy, px, py, nx, ny;  // valleys, the peaks of strides, of steps that walk no distance
   auto value_at = [&](double time) {
     const auto i = static_cast<qsizetype>(std::llround((time - t0) * s.rate_hz));
     return s.acc_filtered_mps2[static_cast<std::size_t>(std::clamp<qsizetype>(i, 0, static_cast<qsizetype>(s.acc_filtered_mps2.size()) - 1))];
@@ -56,8 +56,8 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   for (const Step& st : a.pdr().steps) {
     vx.push_back(st.t_start_s - t0);
     vy.push_back(value_at(st.t_start_s));
-    px.push_back(st.t_peak_s - t0);
-    py.push_back(value_at(st.t_peak_s));
+    (st.stride() ? px : nx).push_back(st.t_peak_s - t0);
+    (st.stride() ? py : ny).push_back(value_at(st.t_peak_s));
   }
   if (!a.pdr().steps.empty()) {
     vx.push_back(a.pdr().steps.back().t_s - t0);
@@ -68,6 +68,8 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     vy.clear();
     px.clear();
     py.clear();
+    nx.clear();
+    ny.clear();
   }
   QCPGraph* valleys = addGraph();
   valleys->setData(vx, vy, true);
@@ -79,6 +81,14 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   peaks->setLineStyle(QCPGraph::lsNone);
   peaks->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QColor(44, 160, 44), 6));
   peaks->setName(QStringLiteral("peaks (%1 steps)").arg(a.pdr().steps.size()));
+  const auto no_strides = std::count_if(a.pdr().steps.begin(), a.pdr().steps.end(), [](const Step& st) { return !st.stride(); });
+  if (no_strides > 0) {  // too weak or too hurried for a stride (pdr.hpp): they walk no distance
+    QCPGraph* none = addGraph();
+    none->setData(nx, ny, true);
+    none->setLineStyle(QCPGraph::lsNone);
+    none->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QPen(QColor(120, 120, 120), 1.2), Qt::white, 7));
+    none->setName(QStringLiteral("no stride (%1: weak or hurried)").arg(no_strides));
+  }
   rescaleAxes();
 
   QCPAxis* gx = gyro_rect_->axis(QCPAxis::atBottom);
