@@ -97,4 +97,5 @@ TEST(HurriedSteps, OffAtZeroAndBlindToStepsThatAreNoStrides) {
   EXPECT_TRUE(with_sways[10].hurried);
   EXPECT_TRUE(with_sways[9].hurried);  // followed directly by the hurried one
   EXPECT_FALSE(with_sways[11].hurried);
+  EXPECT_FALSE(with_sways.back().hurried);  // too weak for a stride already: explained by its amplitude
 }

@@ -51,7 +51,10 @@ StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double 
 }
 
 double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t window) {
-  for (Step& s : steps) s.least_stride_period_s = 0.0;
+  for (Step& s : steps) {
+    s.least_stride_period_s = 0.0;
+    s.hurried = false;
+  }
   if (!(ratio > 0.0) || steps.empty()) return 0.0;
   // The strides' periods in order; each step is held against the median of the strides around it.
   std::vector<double> period;
@@ -85,7 +88,7 @@ double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t wi
     const bool own = s.period_s() < s.least_stride_period_s;
     const bool next = i + 1 < steps.size() && steps[i + 1].t_start_s == s.t_s &&
                       steps[i + 1].period_s() < steps[i + 1].least_stride_period_s;
-    hurried[i] = own || next;
+    hurried[i] = s.stride() && (own || next);  // a step already too weak for a stride stays explained by that
   }
   for (std::size_t i = 0; i < steps.size(); ++i) {
     if (!hurried[i]) continue;

@@ -130,7 +130,7 @@ struct StrideThreshold {
 /// (kDefaultStrideRamp). Each step's length is multiplied by its weight (0: no stride).
 StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double ramp = 0.0);
 
-/// Makes every step no stride (weight and length 0, `hurried`) whose period, or the period of the
+/// Makes every stride no stride (weight and length 0, `hurried`) whose period, or the period of the
 /// step that follows it directly (sharing its closing valley), is below its `least_stride_period_s`:
 /// `ratio` × the median period of the `window` strides on either side of it (of all strides where
 /// the walk has no more than 2 × window + 1; kDefaultMinStridePeriodRatio). Steps already no
