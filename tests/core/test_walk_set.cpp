@@ -7,6 +7,7 @@
 #include "headway/base/diagnostics.hpp"
 #include "headway/evaluation/set_statistics.hpp"
 #include "headway/evaluation/set_summary.hpp"
+#include "headway/evaluation/set_tables.hpp"
 #include "headway/evaluation/walk_manifest.hpp"
 
 using namespace headway;
@@ -159,6 +160,7 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   walks[0].group = "a1";
   walks[1].group = "a2";
   walks[2].group = "b1";
+  for (int w = 0; w < 3; ++w) walks[w].name = "walk" + std::to_string(w);
   std::vector<WalkScore> scores(3);
   auto set = [](WalkScore& s, Method m, std::vector<double> errors) {
     s.ok = true;
@@ -187,4 +189,14 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   EXPECT_FALSE(ghd.minus_baseline_m);
   const MethodSetFigures& rkhd = f[2].methods[2];
   EXPECT_EQ(rkhd.worse_than_ohd_ghd, 3u);  // 10 m against 1 to 2 m
+  ASSERT_EQ(rkhd.worse_walks.size(), 3u);
+  EXPECT_EQ(rkhd.worse_walks[2].name, walks[2].name);
+  EXPECT_DOUBLE_EQ(rkhd.worse_walks[2].mean_m, 10.0);
+  EXPECT_DOUBLE_EQ(rkhd.worse_walks[2].better_of_ohd_ghd_m, 2.0);
+  EXPECT_TRUE(f[0].methods[1].worse_walks.empty());
+  // The summary names them once, under their dataset, not again under "all".
+  const std::string md = summary_md(f, Method::ghd, "Walk set");
+  const std::string line = "- rkhd: " + walks[0].name + " 10.00 (1.00), " + walks[1].name + " 10.00 (1.50)\n";
+  EXPECT_NE(md.find(line), std::string::npos) << md;
+  EXPECT_EQ(md.find(line, md.find(line) + 1), std::string::npos) << md;
 }

@@ -125,6 +125,9 @@ nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method b
                           {"reference_points", f.pooled_errors_m.size()},
                           {"best_on_walks", f.best_on},
                           {"worse_than_better_of_ohd_ghd", f.worse_than_ohd_ghd}};
+      nlohmann::json worse = nlohmann::json::array();
+      for (const auto& v : f.worse_walks) worse.push_back({{"walk", v.name}, {"mean_m", v.mean_m}, {"better_of_ohd_ghd_m", v.better_of_ohd_ghd_m}});
+      m["worse_walks"] = worse;
       if (f.walks == 0) m = {{"walks", 0}, {"note", "no walk with a position error"}};
       if (f.minus_baseline_m) {
         m["minus_" + std::string(to_string(baseline)) + "_m"] = {{"mean", f.minus_baseline_m->mean},
@@ -185,6 +188,22 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
       md += " |\n";
     }
     md += "\n";
+    // Which walks fail the robustness criterion (once, under their dataset; not again under "all").
+    if (d.dataset == "all" && figures.size() > 1) continue;
+    std::string worse;
+    for (const MethodSetFigures& f : d.methods) {
+      if (f.worse_walks.empty() || f.method == Method::ohd || f.method == Method::ghd) continue;
+      worse += "- " + std::string(to_string(f.method)) + ":";
+      for (std::size_t k = 0; k < f.worse_walks.size(); ++k) {
+        const auto& v = f.worse_walks[k];
+        const std::string prefix = d.dataset + "_";  // under its dataset's heading: the name without it
+        const std::string name = v.name.rfind(prefix, 0) == 0 ? v.name.substr(prefix.size()) : v.name;
+        worse += std::string(k ? "," : "") + " " + name + " " + format_fixed(v.mean_m, 2) + " (" +
+                 format_fixed(v.better_of_ohd_ghd_m, 2) + ")";
+      }
+      worse += "\n";
+    }
+    if (!worse.empty()) md += "Worse than the better of OHD and GHD (m; that one in brackets):\n\n" + worse + "\n";
   }
   return md;
 }

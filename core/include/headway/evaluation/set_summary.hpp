@@ -20,6 +20,12 @@ struct MethodSetFigures {
   /// Walks on which the method is worse than the better of OHD and GHD by more than 30 % and
   /// 0.5 m together (the robustness criterion of Headway's own method).
   std::size_t worse_than_ohd_ghd = 0;
+  struct WorseWalk {
+    std::string name;                ///< the walk (WalkEntry::name)
+    double mean_m = 0.0;             ///< the method's mean error on it
+    double better_of_ohd_ghd_m = 0.0;
+  };
+  std::vector<WorseWalk> worse_walks;  ///< those walks, in the set's order
   /// Paired with the baseline: the mean over walks of (this − baseline) walk mean errors, with a
   /// 95 % bootstrap interval that resamples whole groups. Absent for the baseline itself.
   std::optional<MeanInterval> minus_baseline_m;
