@@ -53,7 +53,9 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
     const auto i = static_cast<qsizetype>(std::llround((time - t0) * s.rate_hz));
     return s.acc_filtered_mps2[static_cast<std::size_t>(std::clamp<qsizetype>(i, 0, static_cast<qsizetype>(s.acc_filtered_mps2.size()) - 1))];
   };
+  qsizetype no_strides = 0;  // counted here: the markers are dropped on long walks, the count is not
   for (const Step& st : a.pdr().steps) {
+    no_strides += st.stride() ? 0 : 1;
     vx.push_back(st.t_start_s - t0);
     vy.push_back(value_at(st.t_start_s));
     (st.stride() ? px : nx).push_back(st.t_peak_s - t0);
@@ -81,7 +83,6 @@ void SignalsPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   peaks->setLineStyle(QCPGraph::lsNone);
   peaks->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssTriangle, QColor(44, 160, 44), 6));
   peaks->setName(QStringLiteral("peaks (%1 steps)").arg(a.pdr().steps.size()));
-  const auto no_strides = std::count_if(a.pdr().steps.begin(), a.pdr().steps.end(), [](const Step& st) { return !st.stride(); });
   if (no_strides > 0) {  // too weak or too hurried for a stride (pdr.hpp): they walk no distance
     QCPGraph* none = addGraph();
     none->setData(nx, ny, true);

@@ -50,13 +50,12 @@ QString detection_html(const StepExplanation& e) {
     length = formula(QStringLiteral("L<sub>k</sub> = K · ⁴√(a<sub>max</sub> − a<sub>min</sub>) = %1 · ⁴√%2 = <b>%3 m</b>")
                          .arg(num(d.step_k, 3), num(amplitude), num(d.model_length_m, 3)));
   } else if (d.hurried) {
-    const bool own = d.period_s < d.least_stride_period_s;
     length = para(tr("No stride: %1 is below %2 s, the least period of a stride here (a fraction of the median period "
                      "of the strides around it). Walking puts the feet down at a steady cadence; feet hurried "
                      "like this are a turn on the spot or a shuffle at a mark. <b>L<sub>k</sub> = 0 m</b>.")
-                      .arg(own ? tr("its period T = %1 s").arg(num(d.period_s, 3))
-                               : tr("the next step's period, %1 s,").arg(num(d.next_period_s.value_or(0.0), 3)),
-                           num(d.least_stride_period_s, 3)));
+                      .arg(d.hurried_by_next ? tr("the next step's period, %1 s,").arg(num(d.hurried_period_s, 3))
+                                             : tr("its period T = %1 s").arg(num(d.hurried_period_s, 3)),
+                           num(d.hurried_least_s, 3)));
   } else if (d.stride()) {
     const double held = held_step_period_s(d.period_s);
     length = para(tr("The step's period T, valley to closing valley, is %1 s%2. Its vertical excursion scales as "

@@ -191,12 +191,12 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
     // Which walks fail the robustness criterion (once, under their dataset; not again under "all").
     if (d.dataset == "all" && figures.size() > 1) continue;
     std::string worse;
+    const std::string prefix = d.dataset + "_";  // under its dataset's heading: the names without it
     for (const MethodSetFigures& f : d.methods) {
       if (f.worse_walks.empty() || f.method == Method::ohd || f.method == Method::ghd) continue;
       worse += "- " + std::string(to_string(f.method)) + ":";
       for (std::size_t k = 0; k < f.worse_walks.size(); ++k) {
         const auto& v = f.worse_walks[k];
-        const std::string prefix = d.dataset + "_";  // under its dataset's heading: the name without it
         const std::string name = v.name.rfind(prefix, 0) == 0 ? v.name.substr(prefix.size()) : v.name;
         worse += std::string(k ? "," : "") + " " + name + " " + format_fixed(v.mean_m, 2) + " (" +
                  format_fixed(v.better_of_ohd_ghd_m, 2) + ")";

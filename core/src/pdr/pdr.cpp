@@ -82,19 +82,15 @@ double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t wi
     const std::size_t lo = std::min(before[i] > window ? before[i] - window : 0, period.size() - span);
     steps[i].least_stride_period_s = ratio * median_of(lo, lo + span);
   }
-  std::vector<char> hurried(steps.size(), 0);
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    const Step& s = steps[i];
-    const bool own = s.period_s() < s.least_stride_period_s;
-    const bool next = i + 1 < steps.size() && steps[i + 1].t_start_s == s.t_s &&
-                      steps[i + 1].period_s() < steps[i + 1].least_stride_period_s;
-    hurried[i] = s.stride() && (own || next);  // a step already too weak for a stride stays explained by that
-  }
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    if (!hurried[i]) continue;
-    steps[i].stride_weight = 0.0;
-    steps[i].length_m = 0.0;
-    steps[i].hurried = true;
+    Step& s = steps[i];
+    const bool next = i + 1 < steps.size() && steps[i + 1].t_start_s == s.t_s && steps[i + 1].hurried_period();
+    // A step already too weak for a stride stays explained by that. Marking in place is safe: a
+    // step's test reads only its own stride weight and the periods and thresholds of it and the next.
+    if (!s.stride() || !(s.hurried_period() || next)) continue;
+    s.stride_weight = 0.0;
+    s.length_m = 0.0;
+    s.hurried = true;
   }
   return ratio * overall;
 }

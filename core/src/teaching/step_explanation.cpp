@@ -29,8 +29,11 @@ StepDetectionExplained explain_detection(const Analysis& a, std::size_t step) {
   d.period_s = s.period_s();
   d.hurried = s.hurried;
   d.least_stride_period_s = s.least_stride_period_s;
-  if (step + 1 < a.pdr().steps.size() && a.pdr().steps[step + 1].t_start_s == s.t_s) {
-    d.next_period_s = a.pdr().steps[step + 1].period_s();
+  if (s.hurried) {
+    d.hurried_by_next = !s.hurried_period();
+    const Step& decided = d.hurried_by_next ? a.pdr().steps[step + 1] : s;
+    d.hurried_period_s = decided.period_s();
+    d.hurried_least_s = decided.least_stride_period_s;
   }
   const std::vector<double>& t = a.pdr().series.t_s;
   if (!t.empty()) {

@@ -94,6 +94,7 @@ struct Step {
   bool hurried = false;          ///< no stride because its period, or the next step's, is below the least
   double least_stride_period_s = 0.0;  ///< the least period of a stride around this step (0: the rule is off)
   double period_s() const { return t_s - t_start_s; }  ///< T: first valley to closing valley, s
+  bool hurried_period() const { return period_s() < least_stride_period_s; }  ///< faster than a stride here
   bool stride() const { return stride_weight > 0.0; }  ///< false: it walks no distance
 };
 

@@ -26,7 +26,9 @@ struct StepDetectionExplained {
   double stride_ramp_mps2 = 0.0;           ///< the ramp's half-width around it (0: a hard threshold)
   bool hurried = false;                    ///< no stride by the period rule (kDefaultMinStridePeriodRatio)
   double least_stride_period_s = 0.0;      ///< the least period of a stride around the step (0: the rule is off)
-  std::optional<double> next_period_s;     ///< the period of the step that follows directly, where one does
+  bool hurried_by_next = false;            ///< hurried through the step that follows it directly, not its own period
+  double hurried_period_s = 0.0;           ///< the period that decided (its own or the next step's), s
+  double hurried_least_s = 0.0;            ///< and the least period of a stride it was held against, s
   std::size_t window_first = 0, window_last = 0;  ///< samples of PdrSignals to show around the step (inclusive)
 };
 
