@@ -31,13 +31,15 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N]\n"
+    "usage: headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N] [--mpf-seeds N]\n"
     "         [--sweep OPTION=V1,V2,...]... [--folds COLUMN] [--calibrate-by COLUMN] [--baseline METHOD] [--no-report]\n"
     "  SET                   a walk manifest (CSV: recording, dataset, group, directions_deg, declination_deg,\n"
     "                        plan, profile, notes) or a folder searched for recordings\n"
     "  --methods LIST        methods to compare, e.g. ohd,ghd,rkhd (default: all)\n"
     "  --baseline METHOD     the paired comparison's reference (default ghd)\n"
     "  --jobs N              walks evaluated in parallel (default: the cores)\n"
+    "  --mpf-seeds N         MPF runs N times per walk (seeds S, S+1, ...) and is scored by its mean error at each\n"
+    "                        truth point over the runs (default 1; the walk's own outputs are seed S's)\n"
     "  --sweep OPTION=V,...  evaluate every value of a numeric run option (repeat for a grid)\n"
     "  --folds COLUMN        with --sweep: leave-one-COLUMN-out cross-validation (group, dataset, ...)\n"
     "  --calibrate-by COLUMN also score every walk with K calibrated on another walk: the median K fitted on the\n"
@@ -155,7 +157,7 @@ QByteArray trajectory_png(const Analysis& a, const AnalysisOptions& o, const Wal
 // The walk set again, each walk with K calibrated on the other groups' walks of its walker
 // (calibration.csv; summary.json "calibrated"); returns the section of summary.md.
 std::string calibrated_section(const std::vector<WalkEntry>& walks, const std::vector<std::optional<StraightLegFit>>& fits,
-                               const std::string& walker_column, const RunRequest& base, unsigned jobs,
+                               const std::string& walker_column, const RunRequest& base, unsigned jobs, int mpf_seeds,
                                const std::vector<Method>& methods, Method baseline, const std::string& out,
                                nlohmann::json& summary) {
   const std::vector<TransferredStepK> k = step_k_from_other_walks(walks, fits, walker_column, "group");
@@ -169,7 +171,7 @@ std::string calibrated_section(const std::vector<WalkEntry>& walks, const std::v
            ',' + (k[w].step_k ? format_fixed(*k[w].step_k, 4) : std::string()) + ',' + std::to_string(k[w].from_walks) + '\n';
   }
   write_file_atomically(out + "/calibration.csv", csv);
-  const WalkSetResult r = evaluate_walk_set(calibrated, {base.options}, jobs, {}, base.auto_plan);
+  const WalkSetResult r = evaluate_walk_set(calibrated, {base.options}, jobs, {}, base.auto_plan, mpf_seeds);
   const std::vector<DatasetFigures> figures = summarise_walk_set(calibrated, r.scores[0], methods, baseline);
   summary["calibrated"] = {{"by", walker_column}, {"figures", summary_json(figures, baseline)}};
   std::size_t without = 0;
@@ -198,7 +200,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
     }
   }
   std::set<std::string> value_options = run_value_options();
-  value_options.insert({"out", "jobs", "methods", "folds", "baseline", "calibrate-by"});
+  value_options.insert({"out", "jobs", "mpf-seeds", "methods", "folds", "baseline", "calibrate-by"});
   const Arguments a(args, value_options, {"help", "no-report", "no-auto-plan"});
   if (a.has("help")) {
     std::cout << kUsage << kRunOptionsHelp << kMethodOptionsHelp;
@@ -212,6 +214,11 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   if (auto j = a.number("jobs")) {
     if (*j < 1 || *j != std::floor(*j)) throw UsageError("--jobs must be a whole number >= 1");
     jobs = static_cast<unsigned>(*j);
+  }
+  int mpf_seeds = 1;
+  if (auto n = a.number("mpf-seeds")) {
+    if (*n < 1 || *n > 1000 || *n != std::floor(*n)) throw UsageError("--mpf-seeds must be a whole number from 1 to 1000");
+    mpf_seeds = static_cast<int>(*n);
   }
   // Every run option that takes a number can be swept.
   std::set<std::string> numeric = run_value_options();
@@ -269,7 +276,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   };
   WalkSetResult result;
   std::thread runner([&] {
-    result = evaluate_walk_set(walks, variants, jobs, progress, base.auto_plan);
+    result = evaluate_walk_set(walks, variants, jobs, progress, base.auto_plan, mpf_seeds);
     const std::lock_guard guard(thumbs.lock);
     thumbs.finished = true;
     thumbs.ready.notify_one();
@@ -317,7 +324,16 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   summary["command"] = command;
   summary["walks"] = walks.size();
   summary["failed"] = failed;
+  summary["mpf_seeds"] = mpf_seeds;
   std::string md = summary_md(figures, baseline, "Walk set: " + std::to_string(walks.size()) + " walks");
+  if (mpf_seeds > 1) {  // after the title and legend, before the first table
+    const std::string note = "MPF's figures are its mean error at each truth point over " + std::to_string(mpf_seeds) +
+                             " runs (seeds " + std::to_string(base.options.mpf.filter.seed) + " to " +
+                             std::to_string(base.options.mpf.filter.seed + static_cast<std::uint64_t>(mpf_seeds) - 1) +
+                             "; the walks' own outputs are the first seed's).\n\n";
+    const auto first = md.find("\n### ");
+    md.insert(first == std::string::npos ? md.size() : first + 1, note);
+  }
   std::vector<QByteArray> sweep_pngs;
   if (!grid.empty()) {
     std::vector<std::vector<DatasetFigures>> sweep_figures;
@@ -383,7 +399,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
       }
     }
   }
-  if (calibrate_by) md += calibrated_section(walks, fits, *calibrate_by, base, jobs, methods, baseline, *out, summary);
+  if (calibrate_by) md += calibrated_section(walks, fits, *calibrate_by, base, jobs, mpf_seeds, methods, baseline, *out, summary);
   write_file_atomically(*out + "/summary.json", summary.dump(2) + "\n");
   write_file_atomically(*out + "/summary.md", md);
   write_file_atomically(*out + "/headline.md",

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
+#include <map>
 #include <sstream>
 
 #include "sanitized_build.hpp"
@@ -151,6 +153,49 @@ TEST(CliEvaluate, TheBenchmarkSet) {
   }
 }
 
+// MPF over several seeds: each walk's MPF error is the mean of the single-seed runs', the other
+// methods unchanged, and the summary says so.
+TEST(CliEvaluate, MpfSeedsScoreTheMeanOverRuns) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string set = write_file(dir.file("walks.csv"),
+                                     "recording,dataset,group,directions_deg\n" + data +
+                                         "/bench/msilc2020/site1-F1/5dd9e7c29191710006b57061.txt,ms,a,\"11.7 101.7 191.7 281.7\"\n" + data +
+                                         "/bench/msilc2020/site2-B1/5dd506b6d48f840006f1481a.txt,ms,b,\"40 130 220 310\"\n");
+  auto mean_by_walk = [&](const std::string& out, const std::string& method) {
+    std::map<std::string, double> m;
+    for (const std::string& row : lines_of(read_file(out + "/walks.csv"))) {
+      std::vector<std::string> cells;
+      std::stringstream ss(row);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      if (cells.size() > 7 && cells[3] == method) m[cells[2]] = std::stod(cells[7]);
+    }
+    return m;
+  };
+  std::map<std::string, double> sum;
+  for (int seed : {3, 4, 5}) {
+    const std::string out = dir.file("seed" + std::to_string(seed));
+    ASSERT_EQ(run_cli("evaluate " + set + " --out " + out + " --no-report --jobs 2 --methods rkhd,mpf --mpf-seed " + std::to_string(seed)).status, 0);
+    for (const auto& [walk, e] : mean_by_walk(out, "mpf")) sum[walk] += e / 3.0;
+  }
+  const std::string out = dir.file("three");
+  const auto r = run_cli("evaluate " + set + " --out " + out + " --no-report --jobs 2 --methods rkhd,mpf --mpf-seed 3 --mpf-seeds 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto three = mean_by_walk(out, "mpf");
+  ASSERT_EQ(three.size(), 2u);
+  bool differ = false;
+  for (const auto& [walk, e] : three) {
+    EXPECT_NEAR(e, sum[walk], 0.0015) << walk;  // walks.csv keeps 3 decimals
+    differ = differ || std::abs(e - mean_by_walk(dir.file("seed3"), "mpf")[walk]) > 0.01;
+  }
+  EXPECT_TRUE(differ) << "the seeds gave the same errors: the test does not test the mean";
+  EXPECT_EQ(mean_by_walk(out, "rkhd"), mean_by_walk(dir.file("seed3"), "rkhd"));
+  EXPECT_NE(read_file(out + "/summary.md").find("over 3 runs (seeds 3 to 5"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(read_file(out + "/summary.json"))["mpf_seeds"], 3);
+  EXPECT_EQ(run_cli("evaluate " + set + " --out " + out + " --mpf-seeds 0").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + set + " --out " + out + " --mpf-seeds 1.5").status, 2);
+}
+
 TEST(CliEvaluate, CalibratedOnAnotherWalkTakesKFromTheWalkersOtherGroups) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir dir;
@@ -186,9 +231,9 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir dir;
   const std::string set = data + "/bench/walks.csv";
-  ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2 --calibrate-by dataset").status, 0);
+  ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2 --mpf-seeds 4 --calibrate-by dataset").status, 0);
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("step-k") +
-                    " --no-report --jobs 2 --sweep min-stride-period=0,0.6,0.65,0.7,0.75 --sweep min-stride-amplitude=0,0.5,0.6,0.7"
+                    " --no-report --jobs 2 --mpf-seeds 4 --sweep min-stride-period=0,0.6,0.65,0.7,0.75 --sweep min-stride-amplitude=0,0.5,0.6,0.7"
                     " --sweep step-k=0.33,0.34,0.35,0.36,0.37,0.38,0.39,0.40,0.41,0.42,0.43 --folds group")
                 .status,
             0);

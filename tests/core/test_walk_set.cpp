@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "headway/base/diagnostics.hpp"
 #include "headway/evaluation/set_statistics.hpp"
 #include "headway/evaluation/set_summary.hpp"
 #include "headway/evaluation/set_tables.hpp"
 #include "headway/evaluation/walk_manifest.hpp"
+#include "headway/evaluation/walk_set.hpp"
+#include "headway/metrics/metrics.hpp"
 
 using namespace headway;
 
@@ -199,4 +202,32 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   const std::string line = "- rkhd: " + walks[0].name + " 10.00 (1.00), " + walks[1].name + " 10.00 (1.50)\n";
   EXPECT_NE(md.find(line), std::string::npos) << md;
   EXPECT_EQ(md.find(line, md.find(line) + 1), std::string::npos) << md;
+}
+
+// MPF scored over several seeds: the mean error at each truth point, its statistics from those means.
+TEST(MeanOverRuns, AveragesEachTruthPointAndTheHeadingError) {
+  auto run = [](std::vector<double> e, double heading) {
+    WalkMethodScore s;
+    s.ran = true;
+    s.position_errors_m = e;
+    s.position_m = error_stats(e);
+    s.heading_vs_truth_deg = error_stats({heading});
+    return s;
+  };
+  const WalkMethodScore m = mean_over_runs({run({1.0, 2.0, 6.0}, 4.0), run({3.0, 2.0, 2.0}, 8.0)});
+  ASSERT_TRUE(m.ran);
+  EXPECT_EQ(m.position_errors_m, (std::vector<double>{2.0, 2.0, 4.0}));
+  ASSERT_TRUE(m.position_m);
+  EXPECT_DOUBLE_EQ(m.position_m->mean, 8.0 / 3.0);
+  EXPECT_DOUBLE_EQ(m.position_m->max, 4.0);  // the mean's max, not the larger of the runs' (6)
+  ASSERT_TRUE(m.heading_vs_truth_deg);
+  EXPECT_DOUBLE_EQ(m.heading_vs_truth_deg->mean, 6.0);
+  // One run is itself.
+  const WalkMethodScore one = mean_over_runs({run({1.0, 5.0}, 3.0)});
+  EXPECT_EQ(one.position_errors_m, (std::vector<double>{1.0, 5.0}));
+  EXPECT_DOUBLE_EQ(one.position_m->mean, 3.0);
+  // Runs that scored different truth points, or none, cannot be averaged.
+  EXPECT_THROW(mean_over_runs({run({1.0, 2.0}, 1.0), run({1.0}, 1.0)}), std::invalid_argument);
+  EXPECT_THROW(mean_over_runs({}), std::invalid_argument);
+  EXPECT_THROW(mean_over_runs({WalkMethodScore{}}), std::invalid_argument);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "headway/io/read_recording.hpp"
@@ -50,11 +51,36 @@ WalkScore score_analysis(const Analysis& a) {
   return s;
 }
 
+WalkMethodScore mean_over_runs(const std::vector<WalkMethodScore>& runs) {
+  if (runs.empty() || !runs.front().ran) throw std::invalid_argument("no run of the method to average");
+  WalkMethodScore out = runs.front();
+  const std::size_t points = out.position_errors_m.size();
+  double heading = 0.0;
+  std::size_t headings = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const WalkMethodScore& run = runs[r];
+    if (!run.ran || run.position_errors_m.size() != points) {
+      throw std::invalid_argument("the runs to average differ in their truth points");
+    }
+    if (r > 0) {
+      for (std::size_t k = 0; k < points; ++k) out.position_errors_m[k] += run.position_errors_m[k];
+    }
+    if (run.heading_vs_truth_deg) {
+      heading += run.heading_vs_truth_deg->mean;
+      ++headings;
+    }
+  }
+  for (double& e : out.position_errors_m) e /= static_cast<double>(runs.size());
+  if (points > 0) out.position_m = error_stats(out.position_errors_m);
+  if (out.heading_vs_truth_deg && headings > 0) out.heading_vs_truth_deg->mean = heading / static_cast<double>(headings);
+  return out;
+}
+
 namespace {
 
 // One walk under every variant; the PDR result is reused between variants with the same PDR inputs.
 std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, const std::vector<AnalysisOptions>& variants,
-                                     const WalkSetProgress& progress, bool auto_plan) {
+                                     const WalkSetProgress& progress, bool auto_plan, int mpf_seeds) {
   std::vector<WalkScore> out(variants.size());
   try {
     const Recording recording = read_recording(walk.recording);
@@ -79,6 +105,17 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
       out[v].plan_source = plan_source;
       out[v].plan_walls_only = walls_only;
       if (v == 0 && progress.first_variant) progress.first_variant(index, a, o);
+      WalkMethodScore& mpf = out[v].methods[static_cast<std::size_t>(Method::mpf)];
+      if (mpf_seeds > 1 && mpf.ran) {  // the other seeds, on the same PDR and heading methods
+        std::vector<WalkMethodScore> runs{mpf};
+        AnalysisOptions other = o;
+        for (int k = 1; k < mpf_seeds; ++k) {
+          other.mpf.filter.seed = o.mpf.filter.seed + static_cast<std::uint64_t>(k);
+          rerun_mpf(a, other);
+          runs.push_back(score_analysis(a).methods[static_cast<std::size_t>(Method::mpf)]);
+        }
+        mpf = mean_over_runs(runs);
+      }
       previous = std::move(a);
       previous_options = o;
     }
@@ -94,7 +131,8 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
 }  // namespace
 
 WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants, unsigned jobs,
-                                const WalkSetProgress& progress, bool auto_plan) {
+                                const WalkSetProgress& progress, bool auto_plan, int mpf_seeds) {
+  if (mpf_seeds < 1) throw std::invalid_argument("MPF's seeds per walk must be at least 1");
   WalkSetResult r;
   r.walks = std::move(walks);
   r.scores.assign(variants.size(), std::vector<WalkScore>(r.walks.size()));
@@ -104,7 +142,7 @@ WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<
   auto worker = [&] {
     for (std::size_t i = next++; i < r.walks.size(); i = next++) {
       if (progress.cancel && progress.cancel->load()) return;
-      std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress, auto_plan);
+      std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress, auto_plan, mpf_seeds);
       const std::lock_guard guard(lock);
       for (std::size_t v = 0; v < variants.size(); ++v) r.scores[v][i] = std::move(s[v]);
       ++done;

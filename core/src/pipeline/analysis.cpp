@@ -273,4 +273,11 @@ Analysis reanalyse(const Analysis& previous, const AnalysisOptions& o) {
   return a;
 }
 
+void rerun_mpf(Analysis& a, const AnalysisOptions& o) {
+  a.mpf = MethodResult{};
+  a.map_matching.reset();
+  a.walls.reset();
+  if (a.methods) run_mpf(a, o);
+}
+
 }  // namespace headway

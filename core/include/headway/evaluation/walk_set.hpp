@@ -68,7 +68,17 @@ struct WalkSetResult {
 /// its WalkScore (the others still run); never throws for a bad recording. With `auto_plan`, a walk
 /// whose row and variant give neither a plan nor directions takes the plan found beside its
 /// recording (find_plan_beside: an MS ILC floor, a .cal), named in WalkScore::plan_source.
+/// MPF, a particle filter, draws random numbers: with `mpf_seeds` > 1 each variant's MPF runs that
+/// many times (seeds s, s + 1, … from its options' seed) and is scored by its mean error at each truth
+/// point over the runs (and the mean of the runs' mean heading errors), so that a table does not
+/// rest on one seed's luck. The walk's own outputs (first_variant) are the first seed's.
 WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants,
-                                unsigned jobs, const WalkSetProgress& progress = {}, bool auto_plan = true);
+                                unsigned jobs, const WalkSetProgress& progress = {}, bool auto_plan = true,
+                                int mpf_seeds = 1);
+
+/// The score of MPF over several runs of it on one walk (each run's score, the same truth points):
+/// the mean error at each truth point, its statistics, and the mean of the runs' mean heading
+/// errors. Throws std::invalid_argument when the runs differ in their truth points or none ran.
+WalkMethodScore mean_over_runs(const std::vector<WalkMethodScore>& runs);
 
 }  // namespace headway
