@@ -67,7 +67,7 @@ foreach(fn opens_the_sample_project an_opened_file_is_remembered_in_the_recent_f
            rkhds_model_and_smoother_are_parameters_saved_with_the_project rkhds_pause_options_are_parameters_saved_with_the_project
            the_stride_ramp_is_a_parameter_and_the_panel_explains_a_part_stride
            the_least_stride_period_is_a_parameter_and_the_panel_explains_a_hurried_step
-           a_walk_set_evaluates_sorts_and_opens_a_walk)
+           a_walk_set_evaluates_sorts_and_opens_a_walk the_walk_sets_mpf_is_scored_over_the_seeds_asked_for)
   add_test(NAME gui.${fn} COMMAND headway_gui_tests ${fn})
   set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endforeach()

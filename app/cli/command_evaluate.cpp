@@ -325,15 +325,8 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   summary["walks"] = walks.size();
   summary["failed"] = failed;
   summary["mpf_seeds"] = mpf_seeds;
-  std::string md = summary_md(figures, baseline, "Walk set: " + std::to_string(walks.size()) + " walks");
-  if (mpf_seeds > 1) {  // after the title and legend, before the first table
-    const std::string note = "MPF's figures are its mean error at each truth point over " + std::to_string(mpf_seeds) +
-                             " runs (seeds " + std::to_string(base.options.mpf.filter.seed) + " to " +
-                             std::to_string(base.options.mpf.filter.seed + static_cast<std::uint64_t>(mpf_seeds) - 1) +
-                             "; the walks' own outputs are the first seed's).\n\n";
-    const auto first = md.find("\n### ");
-    md.insert(first == std::string::npos ? md.size() : first + 1, note);
-  }
+  std::string md = with_mpf_seeds_note(summary_md(figures, baseline, "Walk set: " + std::to_string(walks.size()) + " walks"),
+                                       mpf_seeds, base.options.mpf.filter.seed);
   std::vector<QByteArray> sweep_pngs;
   if (!grid.empty()) {
     std::vector<std::vector<DatasetFigures>> sweep_figures;

@@ -7,6 +7,7 @@
 #include <QPlainTextEdit>
 #include <QScopeGuard>
 #include <QSettings>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -756,6 +757,41 @@ class MainWindowTest : public QObject {
     w.walk_set()->export_report(dir.path());
     QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("report.html"))));
     QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("walks.csv"))));
+  }
+
+  void the_walk_sets_mpf_is_scored_over_the_seeds_asked_for() {
+    const QString data = QStringLiteral(HEADWAY_SHARED_DATA_DIR);
+    const QString trace = data + QStringLiteral("/bench/msilc2020/site2-B1/5dd506b6d48f840006f1481a.txt");
+    if (!QFileInfo::exists(trace)) {
+      if (qEnvironmentVariable("CI") == QLatin1String("true")) QFAIL("CI=true but the shared data is missing");
+      QSKIP("shared recordings not found beside the checkout");
+    }
+    QTemporaryDir dir;
+    QFile manifest(dir.filePath(QStringLiteral("walks.csv")));
+    QVERIFY(manifest.open(QIODevice::WriteOnly));
+    manifest.write(QStringLiteral("recording,dataset,group,directions_deg\n%1,ms,b1,\"40 130 220 310\"\n").arg(trace).toUtf8());
+    manifest.close();
+    MainWindow w(false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy evaluated(w.walk_set(), &headway::widgets::WalkSetPanel::evaluated);
+    QVERIFY(w.open_walk_set(manifest.fileName()));
+    QVERIFY(evaluated.wait(30000));
+    const int mpf_column = 4 + 5;  // dataset, group, walk, steps, then ohd, ghd, lhd, khd, rkhd, mpf
+    QTableWidget* table = w.walk_set()->table();
+    const double one_seed = table->item(0, mpf_column)->data(Qt::DisplayRole).toDouble();
+    const double rkhd = table->item(0, mpf_column - 1)->data(Qt::DisplayRole).toDouble();
+    QVERIFY(one_seed > 0.0);
+    // Three seeds: the set is evaluated again, MPF's error moves (its mean over the runs), RKHD's does not.
+    w.walk_set()->mpf_seeds()->setValue(3);
+    QVERIFY(evaluated.wait(30000));
+    QVERIFY(std::abs(table->item(0, mpf_column)->data(Qt::DisplayRole).toDouble() - one_seed) > 0.005);
+    QCOMPARE(table->item(0, mpf_column - 1)->data(Qt::DisplayRole).toDouble(), rkhd);
+    QCOMPARE(w.walk_set()->result()->walks.size(), std::size_t{1});
+    w.walk_set()->export_report(dir.path());
+    QFile summary(dir.filePath(QStringLiteral("summary.md")));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    QVERIFY(QString::fromUtf8(summary.readAll()).contains(QStringLiteral("over 3 runs")));
   }
 
   void autosaves_unsaved_changes() {

@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTextBrowser>
@@ -66,7 +67,14 @@ WalkSetPanel::WalkSetPanel(QWidget* parent) : QWidget(parent) {
   cancel_button_->setVisible(false);
   export_button_ = new QPushButton(tr("Export report…"), this);
   export_button_->setEnabled(false);
+  // MPF draws random numbers: its figures over several seeds, not one seed's luck (evaluate --mpf-seeds).
+  mpf_seeds_ = new QSpinBox(this);
+  mpf_seeds_->setRange(1, 16);
+  mpf_seeds_->setValue(1);
+  mpf_seeds_->setPrefix(tr("MPF seeds: "));
+  mpf_seeds_->setToolTip(tr("MPF runs this many times per walk (seeds S, S+1, …) and is scored by its mean error at each truth point"));
   bar->addWidget(status_, 1);
+  bar->addWidget(mpf_seeds_);
   bar->addWidget(progress_);
   bar->addWidget(cancel_button_);
   bar->addWidget(export_button_);
@@ -107,6 +115,9 @@ WalkSetPanel::WalkSetPanel(QWidget* parent) : QWidget(parent) {
     Q_EMIT evaluated();
   });
   connect(cancel_button_, &QPushButton::clicked, this, &WalkSetPanel::cancel);
+  connect(mpf_seeds_, &QSpinBox::valueChanged, this, [this] {
+    if (last_options_ && !walks_.empty()) evaluate(*last_options_);
+  });
   connect(export_button_, &QPushButton::clicked, this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the walk set's report to"));
     if (dir.isEmpty()) return;
@@ -155,6 +166,7 @@ void WalkSetPanel::open_set(const QString& path) {
 }
 
 void WalkSetPanel::evaluate(const AnalysisOptions& options) {
+  last_options_ = options;
   if (walks_.empty()) return;
   cancel();
   watcher_->waitForFinished();
@@ -169,11 +181,14 @@ void WalkSetPanel::evaluate(const AnalysisOptions& options) {
   auto cancel = cancel_;
   auto done = done_;
   const unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
-  watcher_->setFuture(QtConcurrent::run([walks, options, cancel, done, jobs] {
+  const int seeds = mpf_seeds_->value();
+  evaluated_seeds_ = seeds;
+  evaluated_first_seed_ = options.mpf.filter.seed;
+  watcher_->setFuture(QtConcurrent::run([walks, options, cancel, done, jobs, seeds] {
     WalkSetProgress p;
     p.cancel = cancel.get();
     p.walk_done = [done](std::size_t n, std::size_t, const WalkEntry&) { done->store(n); };
-    return evaluate_walk_set(walks, {options}, jobs, p);
+    return evaluate_walk_set(walks, {options}, jobs, p, true, seeds);
   }));
 }
 
@@ -228,14 +243,16 @@ void WalkSetPanel::show_result() {
                        .arg(failed ? tr(", %1 failed (hover the row)").arg(failed) : QString()));
   if (!figures_.empty()) cdf_->show_figures(figures_.size() > 1 ? figures_.back() : figures_.front());
   cdf_->replot();
-  summary_->setHtml(markdown_tables_to_html(QString::fromStdString(summary_md(figures_, Method::ghd, "Walk set"))));
+  summary_->setHtml(markdown_tables_to_html(QString::fromStdString(
+      with_mpf_seeds_note(summary_md(figures_, Method::ghd, "Walk set"), evaluated_seeds_, evaluated_first_seed_))));
   export_button_->setEnabled(true);
 }
 
 void WalkSetPanel::export_report(const QString& folder) const {
   if (!result_) throw std::runtime_error("the walk set has not been evaluated yet");
   const std::string dir = folder.toStdString();
-  const std::string md = summary_md(figures_, Method::ghd, "Walk set: " + std::to_string(walks_.size()) + " walks");
+  const std::string md = with_mpf_seeds_note(summary_md(figures_, Method::ghd, "Walk set: " + std::to_string(walks_.size()) + " walks"),
+                                             evaluated_seeds_, evaluated_first_seed_);
   write_file_atomically(dir + "/walks.csv", walks_csv(walks_, result_->scores[0], kAll));
   write_file_atomically(dir + "/summary.md", md);
   WalkSetReport r;

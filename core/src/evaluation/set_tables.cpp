@@ -154,6 +154,17 @@ std::size_t most_walks(const DatasetFigures& d) {
 }
 }  // namespace
 
+std::string with_mpf_seeds_note(std::string md, int mpf_seeds, std::uint64_t first_seed) {
+  if (mpf_seeds <= 1) return md;
+  const std::string note = "MPF's figures are its mean error at each truth point over " + std::to_string(mpf_seeds) +
+                           " runs (seeds " + std::to_string(first_seed) + " to " +
+                           std::to_string(first_seed + static_cast<std::uint64_t>(mpf_seeds) - 1) +
+                           "; the walks' own outputs are the first seed's).\n\n";
+  const auto first = md.find("\n### ");
+  md.insert(first == std::string::npos ? md.size() : first + 1, note);
+  return md;
+}
+
 std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseline, const std::string& title) {
   const std::string b = to_string(baseline);
   std::string md = "## " + title + "\n\n";

@@ -3,6 +3,7 @@
 // summary.json and summary.md (per dataset and method, the paired comparison with the baseline),
 // and for a sweep sweep.csv and the cross-validation.
 #include <nlohmann/json.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
 
 nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method baseline);
 std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseline, const std::string& title);
+/// summary_md's text with, when MPF was scored over several seeds (evaluate_walk_set's mpf_seeds),
+/// a line saying so after its title and legend, before the first table.
+std::string with_mpf_seeds_note(std::string md, int mpf_seeds, std::uint64_t first_seed);
 
 /// One table for a front page: a row per dataset, the mean of the walks' mean errors per method
 /// (the best in bold), and each method's paired difference to the baseline with its 95 % interval

@@ -5,6 +5,7 @@
 // asks to open that walk; the set's report exports as `headway-cli evaluate` writes it.
 #include <QWidget>
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -18,6 +19,7 @@ class QTabWidget;
 class QTextBrowser;
 template <class T>
 class QFutureWatcher;
+class QSpinBox;
 
 namespace headway::widgets {
 
@@ -43,6 +45,8 @@ class WalkSetPanel : public QWidget {
   /// Writes report.html, summary.md and walks.csv into a folder; throws std::runtime_error.
   void export_report(const QString& folder) const;
   QTableWidget* table() const { return table_; }
+  /// How many seeds MPF is scored over (the panel's spin box; a change re-evaluates the set).
+  QSpinBox* mpf_seeds() const { return mpf_seeds_; }
 
  Q_SIGNALS:
   /// The user asked to open this walk (a double-click on its row).
@@ -68,6 +72,10 @@ class WalkSetPanel : public QWidget {
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_button_ = nullptr;
   QPushButton* export_button_ = nullptr;
+  QSpinBox* mpf_seeds_ = nullptr;
+  std::optional<AnalysisOptions> last_options_;  ///< what the set was last evaluated with
+  int evaluated_seeds_ = 1;                       ///< MPF's seeds in the result shown
+  std::uint64_t evaluated_first_seed_ = 1;
 };
 
 }  // namespace headway::widgets
