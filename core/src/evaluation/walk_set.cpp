@@ -112,7 +112,9 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
         for (int k = 1; k < mpf_seeds; ++k) {
           other.mpf.filter.seed = o.mpf.filter.seed + static_cast<std::uint64_t>(k);
           rerun_mpf(a, other);
-          runs.push_back(score_analysis(a).methods[static_cast<std::size_t>(Method::mpf)]);
+          // A run that gave nothing (every particle lost, its warning says why) is not averaged in.
+          WalkMethodScore run = score_analysis(a).methods[static_cast<std::size_t>(Method::mpf)];
+          if (run.ran) runs.push_back(std::move(run));
         }
         mpf = mean_over_runs(runs);
       }

@@ -71,7 +71,8 @@ struct WalkSetResult {
 /// MPF, a particle filter, draws random numbers: with `mpf_seeds` > 1 each variant's MPF runs that
 /// many times (seeds s, s + 1, … from its options' seed) and is scored by its mean error at each truth
 /// point over the runs (and the mean of the runs' mean heading errors), so that a table does not
-/// rest on one seed's luck. The walk's own outputs (first_variant) are the first seed's.
+/// rest on one seed's luck (a run that gave no trajectory is left out of the mean). The walk's own
+/// outputs (first_variant) are the first seed's.
 WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants,
                                 unsigned jobs, const WalkSetProgress& progress = {}, bool auto_plan = true,
                                 int mpf_seeds = 1);
