@@ -182,8 +182,6 @@ void WalkSetPanel::evaluate(const AnalysisOptions& options) {
   auto done = done_;
   const unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   const int seeds = mpf_seeds_->value();
-  evaluated_seeds_ = seeds;
-  evaluated_first_seed_ = options.mpf.filter.seed;
   watcher_->setFuture(QtConcurrent::run([walks, options, cancel, done, jobs, seeds] {
     WalkSetProgress p;
     p.cancel = cancel.get();
@@ -244,7 +242,7 @@ void WalkSetPanel::show_result() {
   if (!figures_.empty()) cdf_->show_figures(figures_.size() > 1 ? figures_.back() : figures_.front());
   cdf_->replot();
   summary_->setHtml(markdown_tables_to_html(QString::fromStdString(
-      with_mpf_seeds_note(summary_md(figures_, Method::ghd, "Walk set"), evaluated_seeds_, evaluated_first_seed_))));
+      with_mpf_seeds_note(summary_md(figures_, Method::ghd, "Walk set"), result_->mpf_seeds, result_->mpf_first_seed))));
   export_button_->setEnabled(true);
 }
 
@@ -252,7 +250,7 @@ void WalkSetPanel::export_report(const QString& folder) const {
   if (!result_) throw std::runtime_error("the walk set has not been evaluated yet");
   const std::string dir = folder.toStdString();
   const std::string md = with_mpf_seeds_note(summary_md(figures_, Method::ghd, "Walk set: " + std::to_string(walks_.size()) + " walks"),
-                                             evaluated_seeds_, evaluated_first_seed_);
+                                             result_->mpf_seeds, result_->mpf_first_seed);
   write_file_atomically(dir + "/walks.csv", walks_csv(walks_, result_->scores[0], kAll));
   write_file_atomically(dir + "/summary.md", md);
   WalkSetReport r;

@@ -28,6 +28,19 @@ AnalysisOptions options_for_walk(const WalkEntry& walk, AnalysisOptions o) {
   return o;
 }
 
+namespace {
+WalkMethodScore score_method(const Analysis& a, Method m) {
+  WalkMethodScore out;
+  out.ran = a.has(m);
+  if (!out.ran) return out;
+  const MethodResult& r = a.result(m);
+  out.position_m = r.position_error_m;
+  out.position_errors_m = r.position_errors_m;
+  out.heading_vs_truth_deg = r.heading_error_vs_truth_deg;
+  return out;
+}
+}  // namespace
+
 WalkScore score_analysis(const Analysis& a) {
   WalkScore s;
   s.ok = true;
@@ -39,14 +52,9 @@ WalkScore score_analysis(const Analysis& a) {
   s.has_methods = a.methods.has_value();
   if (!s.has_methods) return s;
   for (Method m : kMethods) {
-    const MethodResult& r = a.result(m);
     WalkMethodScore& out = s.methods[static_cast<std::size_t>(m)];
-    out.ran = a.has(m);
-    if (!out.ran) continue;
-    out.position_m = r.position_error_m;
-    out.position_errors_m = r.position_errors_m;
-    out.heading_vs_truth_deg = r.heading_error_vs_truth_deg;
-    s.truth_points = std::max(s.truth_points, r.position_errors_m.size());
+    out = score_method(a, m);
+    s.truth_points = std::max(s.truth_points, out.position_errors_m.size());
   }
   return s;
 }
@@ -113,7 +121,7 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
           other.mpf.filter.seed = o.mpf.filter.seed + static_cast<std::uint64_t>(k);
           rerun_mpf(a, other);
           // A run that gave nothing (every particle lost, its warning says why) is not averaged in.
-          WalkMethodScore run = score_analysis(a).methods[static_cast<std::size_t>(Method::mpf)];
+          WalkMethodScore run = score_method(a, Method::mpf);
           if (run.ran) runs.push_back(std::move(run));
         }
         mpf = mean_over_runs(runs);
@@ -136,6 +144,8 @@ WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<
                                 const WalkSetProgress& progress, bool auto_plan, int mpf_seeds) {
   if (mpf_seeds < 1) throw std::invalid_argument("MPF's seeds per walk must be at least 1");
   WalkSetResult r;
+  r.mpf_seeds = mpf_seeds;
+  r.mpf_first_seed = variants.empty() ? 1 : variants.front().mpf.filter.seed;
   r.walks = std::move(walks);
   r.scores.assign(variants.size(), std::vector<WalkScore>(r.walks.size()));
   std::atomic<std::size_t> next{0};

@@ -127,11 +127,12 @@ std::vector<double> track_heading_deg(const Track& t, double x0, double y0, cons
 
 // MPF: the steps walked by particles that may not cross the plan's walls, with the heading of the
 // method the options name. Runs where the plan has outlines; a plan without them gives a warning.
-void run_mpf(Analysis& a, const AnalysisOptions& o) {
+// `walls`, when given, is the plan's wall index already built (another run on the same plan).
+void run_mpf(Analysis& a, const AnalysisOptions& o, std::shared_ptr<const WallIndex> walls = nullptr) {
   validate(o.mpf);
   a.mpf_options = o.mpf;
   if (!o.mpf.enabled || !o.plan) return;
-  auto walls = std::make_shared<const WallIndex>(o.plan->outlines);
+  if (!walls) walls = std::make_shared<const WallIndex>(o.plan->outlines);
   if (walls->empty()) {
     a.warnings.push_back({Severity::warning, {}, 0, "the plan has no walls (outlines, e.g. from a GeoJSON floor): MPF did not run"});
     return;
@@ -274,10 +275,11 @@ Analysis reanalyse(const Analysis& previous, const AnalysisOptions& o) {
 }
 
 void rerun_mpf(Analysis& a, const AnalysisOptions& o) {
+  std::shared_ptr<const WallIndex> walls = std::move(a.walls);  // the same plan: its index is kept
   a.mpf = MethodResult{};
   a.map_matching.reset();
   a.walls.reset();
-  if (a.methods) run_mpf(a, o);
+  if (a.methods) run_mpf(a, o, std::move(walls));
 }
 
 }  // namespace headway

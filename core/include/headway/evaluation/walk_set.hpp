@@ -4,6 +4,7 @@
 // sweep reruns only the heading methods).
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -62,6 +63,8 @@ struct WalkSetResult {
   std::vector<WalkEntry> walks;
   std::vector<std::vector<WalkScore>> scores;  ///< [variant][walk]
   bool cancelled = false;
+  int mpf_seeds = 1;                 ///< MPF's runs per walk the scores average (evaluate_walk_set's mpf_seeds)
+  std::uint64_t mpf_first_seed = 1;  ///< the first variant's seed, the first of those runs
 };
 
 /// Evaluates every walk under every variant on `jobs` threads. A walk that fails is reported in

@@ -152,8 +152,9 @@ bool same_pdr_inputs(const AnalysisOptions& previous, const AnalysisOptions& opt
 /// copied). Only valid when same_pdr_inputs(previous options, options).
 Analysis reanalyse(const Analysis& previous, const AnalysisOptions& options);
 
-/// MPF run again on an analysis with `options`' MPF options (another seed): its MPF result, details
-/// and walls replaced, every other method kept (evaluate's mean over seeds).
+/// MPF run again on an analysis with `options`' MPF options (another seed; the same plan, whose wall
+/// index is reused): its MPF result and details replaced, every other method kept (evaluate's mean
+/// over seeds).
 void rerun_mpf(Analysis& a, const AnalysisOptions& options);
 
 }  // namespace headway

@@ -5,7 +5,6 @@
 // asks to open that walk; the set's report exports as `headway-cli evaluate` writes it.
 #include <QWidget>
 #include <atomic>
-#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -74,8 +73,6 @@ class WalkSetPanel : public QWidget {
   QPushButton* export_button_ = nullptr;
   QSpinBox* mpf_seeds_ = nullptr;
   std::optional<AnalysisOptions> last_options_;  ///< what the set was last evaluated with
-  int evaluated_seeds_ = 1;                       ///< MPF's seeds in the result shown
-  std::uint64_t evaluated_first_seed_ = 1;
 };
 
 }  // namespace headway::widgets
