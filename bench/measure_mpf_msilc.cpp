@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   const char* names[] = {"OHD", "GHD", "LHD", "KHD", "RKHD", "MPF"};
   std::printf("%-44s", "trace");
   for (const char* n : names) std::printf(" %6s", n);
-  std::printf("  jitter  died%%  resampled  recovered  ignored\n");
+  std::printf("  jitter  died%%  resampled  recovered  ignored  crossings\n");
   std::vector<double> sums(6, 0.0);
   int traces = 0, mpf_best = 0;
   while (std::getline(lines, line)) {
@@ -145,11 +145,13 @@ int main(int argc, char** argv) {
     e.push_back(mpf_mean);
     std::size_t died = 0, before = 0, resampled = 0;
     for (const auto& s : r.steps) died += s.died, before += s.alive_before, resampled += s.resampled;
+    std::size_t crossings = 0;  // steps of the reported track that cross a wall
+    for (std::size_t i = 1; i < r.x_m.size(); ++i) crossings += walls.crosses(r.x_m[i - 1], r.y_m[i - 1], r.x_m[i], r.y_m[i]);
     const std::string label = trace.parent_path().filename().string() + "/" + trace.filename().string();
     std::printf("%-44s", label.c_str());
     for (double v : e) std::printf(" %6.2f", v);
-    std::printf("  %5.2f°  %5.1f  %9zu  %9zu  %7zu\n", a.robust->jitter_sd_deg, 100.0 * static_cast<double>(died) / static_cast<double>(std::max<std::size_t>(1, before)),
-                resampled, r.recovered_steps, r.walls_ignored_steps);
+    std::printf("  %5.2f°  %5.1f  %9zu  %9zu  %7zu  %9zu\n", a.robust->jitter_sd_deg, 100.0 * static_cast<double>(died) / static_cast<double>(std::max<std::size_t>(1, before)),
+                resampled, r.recovered_steps, r.walls_ignored_steps, crossings);
     if (const char* dump = std::getenv("MPF_DUMP_DIR")) {  // for looking at a trace: walls, tracks, truth
       const std::string stem = std::string(dump) + "/" + trace.stem().string();
       std::FILE* out = std::fopen((stem + ".csv").c_str(), "w");

@@ -127,7 +127,7 @@ nlohmann::json describe_mpf(const Analysis& a) {
                   {"jitter_from_data", o.jitter_from_data}, {"start_sd_m", f.start_sd_m},
                   {"heading_jitter_sd_deg", f.heading_jitter_sd_deg}, {"heading_offset_sd_deg", f.heading_offset_sd_deg},
                   {"heading_drift_sd_deg", f.heading_drift_sd_deg}, {"length_scale_sd", f.length_scale_sd}, {"length_scale_mean", f.length_scale_mean},
-                  {"length_scale_drift", f.length_scale_drift}, {"length_jitter", f.length_jitter},
+                  {"length_scale_drift", f.length_scale_drift}, {"length_jitter", f.length_jitter}, {"track", track_name(f)},
                   {"resample_below", f.resample_below}, {"cluster_cell_m", f.cluster_cell_m}};
   if (!a.map_matching) return j;
   const MapMatchingResult& r = *a.map_matching;

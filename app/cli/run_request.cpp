@@ -17,7 +17,7 @@ std::set<std::string> run_value_options() {
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
                              "rkhd-pause-sd", "rkhd-pause-after", "rkhd-gyro-bias-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
                              "mpf-heading-offset-sd", "mpf-heading-drift-sd", "mpf-length-scale-sd",
-                             "mpf-length-scale-mean"};
+                             "mpf-length-scale-mean", "mpf-length-scale-drift", "mpf-track"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   return s;
 }
@@ -63,8 +63,11 @@ const char* const kRunOptionsHelp =
     "  --mpf-heading M       MPF: the method whose heading the particles walk: ohd|ghd|lhd|khd|rkhd (default rkhd)\n"
     "  --mpf-heading-offset-sd DEG  MPF: prior sd of a particle's heading offset (default 5)\n"
     "  --mpf-heading-drift-sd DEG   MPF: random walk of the offset per step (default 0.5)\n"
-    "  --mpf-length-scale-sd S      MPF: prior sd of a particle's step-length scale (default 0.1)\n"
-    "  --mpf-length-scale-mean S    MPF: centre of that prior, a factor on the steps' length (default 1.1)\n";
+    "  --mpf-length-scale-sd S      MPF: prior sd of a particle's step-length scale (default 0.05)\n"
+    "  --mpf-length-scale-mean S    MPF: centre of that prior, a factor on the steps' length (default 1)\n"
+    "  --mpf-length-scale-drift S   MPF: random walk of a particle's scale per step (default 0.005)\n"
+    "  --mpf-track T         MPF: the track it reports: mean (default: each step's posterior mean given the whole\n"
+    "                        walk), lineage (one surviving particle's path) or filtered (the real-time estimate)\n";
 
 namespace {
 void mpf_options(const Arguments& a, MpfOptions& m) {
@@ -95,6 +98,10 @@ void mpf_options(const Arguments& a, MpfOptions& m) {
   non_negative("mpf-heading-offset-sd", m.filter.heading_offset_sd_deg);
   non_negative("mpf-heading-drift-sd", m.filter.heading_drift_sd_deg);
   non_negative("mpf-length-scale-sd", m.filter.length_scale_sd);
+  non_negative("mpf-length-scale-drift", m.filter.length_scale_drift);
+  if (auto t = a.get("mpf-track")) {
+    if (!set_track(m.filter, *t)) throw UsageError("--mpf-track must be mean, lineage or filtered, not '" + *t + "'");
+  }
   if (auto v = a.number("mpf-length-scale-mean")) {
     if (!(*v >= 0.3 && *v <= 2.0)) throw UsageError("--mpf-length-scale-mean must be between 0.3 and 2");
     m.filter.length_scale_mean = *v;

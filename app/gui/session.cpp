@@ -388,6 +388,9 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.mpf.filter.heading_offset_sd_deg = mpf.filter.heading_offset_sd_deg;
   after.mpf.filter.heading_drift_sd_deg = mpf.filter.heading_drift_sd_deg;
   after.mpf.filter.length_scale_sd = mpf.filter.length_scale_sd;
+  after.mpf.filter.length_scale_mean = mpf.filter.length_scale_mean;
+  after.mpf.filter.smoother = mpf.filter.smoother;
+  after.mpf.filter.smoother_mean = mpf.filter.smoother_mean;
   after.directions_deg = typed_directions;
   after.directions_from_walk = directions_from_walk;
   if (project_to_json(after) == project_to_json(project_)) return;

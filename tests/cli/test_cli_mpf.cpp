@@ -48,6 +48,12 @@ TEST(CliMpf, RunWritesItsColumnsAndSummaryAndTheSameSeedTheSameFiles) {
   EXPECT_EQ(read_file(b.file("steps.csv")), steps);
   ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-seed 7 --out " + c.str()).status, 0);
   EXPECT_NE(read_file(c.file("steps.csv")), steps);
+  EXPECT_EQ(s["mpf"]["options"]["track"].get<std::string>(), "mean");
+  // --mpf-track lineage: another track from the same particles; the summary names it.
+  TempDir d;
+  ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-track lineage --out " + d.str()).status, 0);
+  EXPECT_NE(read_file(d.file("steps.csv")), steps);
+  EXPECT_EQ(nlohmann::json::parse(read_file(d.file("summary.json")))["mpf"]["options"]["track"].get<std::string>(), "lineage");
 }
 
 TEST(CliMpf, BadOptionsAreRefusedByName) {
@@ -58,7 +64,9 @@ TEST(CliMpf, BadOptionsAreRefusedByName) {
            {"--mpf-particles 0", "--mpf-particles"},
            {"--mpf-particles 1.5", "--mpf-particles"},
            {"--mpf maybe", "--mpf must be on or off"},
-           {"--mpf-heading-offset-sd -2", "--mpf-heading-offset-sd"}}) {
+           {"--mpf-heading-offset-sd -2", "--mpf-heading-offset-sd"},
+           {"--mpf-length-scale-drift -0.1", "--mpf-length-scale-drift"},
+           {"--mpf-track median", "--mpf-track must be mean, lineage or filtered"}}) {
     TempDir out;
     const auto r = run_cli("run " + data + kTrace + " " + args + " --out " + out.str());
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;

@@ -244,7 +244,9 @@ TEST(MapMatching, TheSmoothedTrackIsOneLineageThatNeverCrossesAWall) {
   const WallIndex walls = l_corridor();
   const Walk w = l_walk(5.0);
   MapMatchingOptions o;
+  ASSERT_TRUE(set_track(o, "lineage"));
   ASSERT_TRUE(o.smoother);
+  ASSERT_FALSE(o.smoother_mean);
   const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
   ASSERT_EQ(r.x_m.size(), 80u);
   ASSERT_EQ(r.filtered_x_m.size(), 80u);
@@ -276,6 +278,50 @@ TEST(MapMatching, TheSmoothedTrackIsOneLineageThatNeverCrossesAWall) {
   std::vector<double> sx, sy;
   step.smoothed_track(sx, sy);
   EXPECT_TRUE(sx.empty());
+}
+
+TEST(MapMatching, TheMeanTrackIsAtEachStepAMeanOfThatStepsLiveParticles) {
+  // The default track: at each step the weighted mean of the positions there of the final cluster's
+  // ancestors. Those are live particles of that step, so the mean lies within their bounding box;
+  // at the last step the ancestors are the final particles themselves: the forward estimate.
+  const WallIndex walls = l_corridor();
+  const Walk w = l_walk(5.0);
+  MapMatchingOptions o;
+  EXPECT_STREQ(track_name(o), "mean");
+  MapMatchingFilter f(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  std::vector<std::array<double, 4>> box;  // lo x, hi x, lo y, hi y of the live particles after each step
+  while (!f.done()) {
+    f.advance();
+    std::array<double, 4> b{INFINITY, -INFINITY, INFINITY, -INFINITY};
+    for (const Particle& p : f.particles()) {
+      if (!(p.weight > 0.0)) continue;
+      b = {std::min(b[0], p.x_m), std::max(b[1], p.x_m), std::min(b[2], p.y_m), std::max(b[3], p.y_m)};
+    }
+    box.push_back(b);
+  }
+  std::vector<double> x, y;
+  f.smoothed_track(x, y);
+  ASSERT_EQ(x.size(), w.length_m.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ASSERT_GE(x[i], box[i][0] - 1e-4) << "step " << i;  // the history keeps positions as float
+    ASSERT_LE(x[i], box[i][1] + 1e-4) << "step " << i;
+    ASSERT_GE(y[i], box[i][2] - 1e-4) << "step " << i;
+    ASSERT_LE(y[i], box[i][3] + 1e-4) << "step " << i;
+  }
+  EXPECT_NEAR(x.back(), f.estimate_x_m(), 1e-4);
+  EXPECT_NEAR(y.back(), f.estimate_y_m(), 1e-4);
+  // The run gives the same track, round the corner and along the east leg.
+  const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+  EXPECT_EQ(r.x_m, x);
+  EXPECT_GT(r.x_m.back(), 15.0);
+  EXPECT_NEAR(r.y_m.back(), 30.0, 2.0);
+  // The names: mean, lineage, filtered; anything else leaves the options as they were.
+  for (const char* name : {"lineage", "filtered", "mean"}) {
+    ASSERT_TRUE(set_track(o, name));
+    EXPECT_STREQ(track_name(o), name);
+  }
+  EXPECT_FALSE(set_track(o, "median"));
+  EXPECT_STREQ(track_name(o), "mean");
 }
 
 TEST(MapMatching, TheSmootherPrunesItsHistoryOnALongWalkAndStaysInside) {

@@ -74,7 +74,8 @@ TEST(MpfAnalysis, OnAnMsFloorItRunsInsideTheWallsAndChangesNoOtherMethod) {
   ASSERT_EQ(a.mpf.track.x_m.size(), n);
   ASSERT_EQ(a.mpf.heading_deg.size(), n);
   ASSERT_EQ(a.map_matching->steps.size(), n);
-  // The smoothed track is one particle's lineage: no step of it crosses a wall.
+  // The smoothed track (each step's posterior mean) crosses no wall on this walk (a mean of
+  // positions could: none does on the 19 MS traces for seeds 1 to 5, bench/measure_mpf_msilc).
   double x = a.pdr().start_x_m, y = a.pdr().start_y_m;
   std::size_t crossings = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -134,7 +135,9 @@ TEST(MpfAnalysis, TheProjectFileKeepsItsOptionsAndRefusesBadOnes) {
   p.mpf.filter.particle_count = 250;
   p.mpf.filter.seed = 42;
   p.mpf.filter.heading_offset_sd_deg = 7.5;
+  ASSERT_TRUE(set_track(p.mpf.filter, "lineage"));
   const Project q = project_from_json(project_to_json(p), "p.headway");
+  EXPECT_STREQ(track_name(q.mpf.filter), "lineage");
   EXPECT_FALSE(q.mpf.enabled);
   EXPECT_EQ(q.mpf.heading_source, Method::ghd);
   EXPECT_EQ(q.mpf.filter.particle_count, 250u);
@@ -149,6 +152,7 @@ TEST(MpfAnalysis, TheProjectFileKeepsItsOptionsAndRefusesBadOnes) {
            {R"({"heading_source": "north"})", "mpf.heading_source"},
            {R"({"enabled": "yes"})", "mpf.enabled"},
            {R"({"heading_offset_sd_deg": -1})", "heading offset"},
+           {R"({"track": "median"})", "mpf.track"},
            {R"([1, 2])", "mpf must be an object"}}) {
     try {
       project_from_json(head + bad + "}", "p.headway");

@@ -99,11 +99,24 @@ class MpfGuiTest : public QObject {
     w.parameters()->mpf_heading()->setCurrentIndex(w.parameters()->mpf_heading()->findData(QStringLiteral("ghd")));
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->mpf_options.heading_source, Method::ghd);
-    w.undo_action()->trigger();
-    QVERIFY(wait_for_analysis(w));
-    w.undo_action()->trigger();
+    // The track reported: the mean by default; the filtered one is the forward estimate itself.
+    QCOMPARE(w.parameters()->mpf_track()->currentData().toString(), QStringLiteral("mean"));
+    w.parameters()->mpf_track()->setCurrentIndex(w.parameters()->mpf_track()->findData(QStringLiteral("filtered")));
     QVERIFY(wait_for_analysis(w));
     a = w.session().analysis();
+    QVERIFY(!a->mpf_options.filter.smoother);
+    QCOMPARE(a->mpf.track.x_m, a->map_matching->filtered_x_m);
+    QCOMPARE(w.session().project().mpf.filter.smoother, false);
+    w.parameters()->mpf_scale_mean()->setValue(1.1);
+    QVERIFY(wait_for_analysis(w));
+    QCOMPARE(w.session().analysis()->mpf_options.filter.length_scale_mean, 1.1);
+    for (int k = 0; k < 4; ++k) {
+      w.undo_action()->trigger();
+      QVERIFY(wait_for_analysis(w));
+    }
+    a = w.session().analysis();
+    QCOMPARE(w.parameters()->mpf_track()->currentData().toString(), QStringLiteral("mean"));
+    QCOMPARE(a->mpf_options.filter.length_scale_mean, 1.0);
     QCOMPARE(a->mpf_options.filter.particle_count, std::size_t(1000));
     QCOMPARE(a->mpf_options.heading_source, Method::rkhd);
     QCOMPARE(w.parameters()->mpf_particles()->value(), 1000);
@@ -165,15 +178,20 @@ class MpfGuiTest : public QObject {
     QCOMPARE(shown.live_points, static_cast<int>(info.alive_after));
     QCOMPARE(shown.killed_moves, static_cast<int>(info.died));
     QVERIFY2(shown.caption.contains(QStringLiteral("%1 died at a wall").arg(info.died)), qPrintable(shown.caption));
-    {  // MPF's walker (the smoothed track: one particle's lineage) stands on a particle of the cloud
+    {  // MPF's walker (the smoothed track: a weighted mean of that step's particles that have
+       // descendants at the end) stands within the step's cloud
       headway::widgets::ParticleReplay own;
       own.reset(*a);
       const auto* f = own.seek(static_cast<std::size_t>(k));
-      double nearest_m = INFINITY;
+      double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
       for (const auto& p : f->particles()) {
-        if (p.weight > 0.0) nearest_m = std::min(nearest_m, std::hypot(p.x_m - a->mpf.track.x_m[k], p.y_m - a->mpf.track.y_m[k]));
+        if (!(p.weight > 0.0)) continue;
+        lo_x = std::min(lo_x, p.x_m), hi_x = std::max(hi_x, p.x_m);
+        lo_y = std::min(lo_y, p.y_m), hi_y = std::max(hi_y, p.y_m);
       }
-      QVERIFY2(nearest_m < 1e-3, qPrintable(QString::number(nearest_m)));
+      const double x = a->mpf.track.x_m[k], y = a->mpf.track.y_m[k];
+      QVERIFY2(x >= lo_x - 1e-3 && x <= hi_x + 1e-3 && y >= lo_y - 1e-3 && y <= hi_y + 1e-3,
+               qPrintable(QStringLiteral("%1, %2 outside [%3, %4] x [%5, %6]").arg(x).arg(y).arg(lo_x).arg(hi_x).arg(lo_y).arg(hi_y)));
     }
     // The explanation has the step's numbers.
     const QString text = w.pipeline()->text();

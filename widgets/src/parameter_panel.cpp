@@ -152,8 +152,16 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   mpf_seed_ = int_spin(0, 2147483647, tr("MPF: the random seed; the same seed, the same run. Default 1."));
   mpf_offset_sd_ = spin(0, 45, 1, 0.5, tr(" °"), tr("MPF: prior sd of a particle's heading offset. Default 5°."));
   mpf_drift_sd_ = spin(0, 10, 2, 0.05, tr(" °"), tr("MPF: random walk of the heading offset per step. Default 0.5°."));
-  mpf_scale_sd_ = spin(0, 1, 3, 0.01, QString(), tr("MPF: prior sd of the step-length scale (Weinberg's K between walkers). "
-                                                    "Default 0.1."));
+  mpf_scale_sd_ = spin(0, 1, 3, 0.01, QString(), tr("MPF: prior sd of the step-length scale, what the step-length model "
+                                                    "gets wrong for one walker. Default 0.05."));
+  mpf_scale_mean_ = spin(0.3, 2, 3, 0.01, QString(), tr("MPF: centre of the step-length scale's prior, a factor on the "
+                                                        "steps' length. Default 1."));
+  mpf_track_ = new QComboBox;
+  mpf_track_->setToolTip(tr("MPF: the track it reports. Mean (default): each step's posterior mean given the whole walk; "
+                            "lineage: one surviving particle's path; filtered: the real-time estimate."));
+  mpf_track_->addItem(tr("mean (smoothed)"), QStringLiteral("mean"));
+  mpf_track_->addItem(tr("one lineage"), QStringLiteral("lineage"));
+  mpf_track_->addItem(tr("filtered (real time)"), QStringLiteral("filtered"));
   form->addRow(tr("MPF"), mpf_enabled_);
   form->addRow(tr("MPF particles"), mpf_particles_);
   form->addRow(tr("MPF heading"), mpf_heading_);
@@ -161,6 +169,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("MPF offset sd"), mpf_offset_sd_);
   form->addRow(tr("MPF drift sd"), mpf_drift_sd_);
   form->addRow(tr("MPF scale sd"), mpf_scale_sd_);
+  form->addRow(tr("MPF scale centre"), mpf_scale_mean_);
+  form->addRow(tr("MPF track"), mpf_track_);
   auto* profile = new QPushButton(tr("Load a walker profile…"));
   profile->setToolTip(tr("A profile from `headway-cli calibrate`: the walker's K and heading offset."));
   auto* reset = new QPushButton(tr("Reset to the paper's defaults"));
@@ -181,12 +191,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   set_options({}, {}, {}, {}, std::nullopt);
 
   for (QDoubleSpinBox* s : {step_k_, min_stride_, stride_ramp_, min_stride_period_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
-                            rkhd_corridor_sd_, rkhd_gyro_bias_sd_, rkhd_pause_after_, rkhd_pause_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_}) {
+                            rkhd_corridor_sd_, rkhd_gyro_bias_sd_, rkhd_pause_after_, rkhd_pause_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_, mpf_scale_mean_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
   for (QSpinBox* s : {train_steps_, mpf_particles_, mpf_seed_}) connect(s, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   for (QCheckBox* c : {rkhd_gyro_, rkhd_smoother_, mpf_enabled_}) connect(c, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
-  for (QComboBox* c : {heading_source_, step_length_model_, rkhd_model_, mpf_heading_}) {
+  for (QComboBox* c : {heading_source_, step_length_model_, rkhd_model_, mpf_heading_, mpf_track_}) {
     connect(c, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
   }
   connect(directions_, &QLineEdit::editingFinished, this, &ParameterPanel::emit_edited);
@@ -250,8 +260,10 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   mpf_offset_sd_->setValue(mpf.filter.heading_offset_sd_deg);
   mpf_drift_sd_->setValue(mpf.filter.heading_drift_sd_deg);
   mpf_scale_sd_->setValue(mpf.filter.length_scale_sd);
+  mpf_scale_mean_->setValue(mpf.filter.length_scale_mean);
+  mpf_track_->setCurrentIndex(std::max(0, mpf_track_->findData(QString::fromLatin1(track_name(mpf.filter)))));
   for (QWidget* w : std::initializer_list<QWidget*>{mpf_particles_, mpf_heading_, mpf_seed_, mpf_offset_sd_, mpf_drift_sd_,
-                                                     mpf_scale_sd_}) {
+                                                     mpf_scale_sd_, mpf_scale_mean_, mpf_track_}) {
     w->setEnabled(mpf.enabled);
   }
   filling_ = false;
@@ -266,6 +278,8 @@ MpfOptions ParameterPanel::mpf_options() const {
   o.filter.heading_offset_sd_deg = mpf_offset_sd_->value();
   o.filter.heading_drift_sd_deg = mpf_drift_sd_->value();
   o.filter.length_scale_sd = mpf_scale_sd_->value();
+  o.filter.length_scale_mean = mpf_scale_mean_->value();
+  set_track(o.filter, mpf_track_->currentData().toString().toStdString());
   return o;
 }
 

@@ -15,6 +15,24 @@ constexpr std::size_t kMaxGridCells = 1u << 16;
 constexpr double kMinScale = 0.3, kMaxScale = 2.0;
 }  // namespace
 
+const char* track_name(const MapMatchingOptions& o) {
+  if (!o.smoother) return "filtered";
+  return o.smoother_mean ? "mean" : "lineage";
+}
+
+bool set_track(MapMatchingOptions& o, std::string_view name) {
+  if (name == "mean" || name == "lineage") {
+    o.smoother = true;
+    o.smoother_mean = name == "mean";
+    return true;
+  }
+  if (name == "filtered") {
+    o.smoother = false;
+    return true;
+  }
+  return false;
+}
+
 MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const double> length_m,
                                      std::span<const double> heading_deg, std::vector<bool> integrated,
                                      double start_x_m, double start_y_m, const MapMatchingOptions& options)

@@ -111,8 +111,8 @@ void fill(MethodResult& out, const std::vector<double>& heading, const Analysis&
 
 // MPF's heading at each step: the bearing of its track's move, or the forward cloud's heading
 // where the step did not move (not integrated) or the cloud was re-seeded (a recovery: the move
-// then holds the re-seed's jump too). The smoothed track is one particle's lineage, so elsewhere the
-// bearing is that particle's heading at the step.
+// then holds the re-seed's jump too). With the lineage track the bearing is that particle's heading
+// at the step; with the mean track (the default) it is the posterior mean position's move.
 std::vector<double> track_heading_deg(const Track& t, double x0, double y0, const MapMatchingResult& r) {
   std::vector<double> out(t.x_m.size());
   for (std::size_t i = 0; i < t.x_m.size(); ++i) {

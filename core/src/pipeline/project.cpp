@@ -59,7 +59,8 @@ std::string project_to_json(const Project& p) {
               {"length_scale_sd", f.length_scale_sd},
               {"length_scale_mean", f.length_scale_mean},
               {"length_scale_drift", f.length_scale_drift},
-              {"length_jitter", f.length_jitter}};
+              {"length_jitter", f.length_jitter},
+              {"track", track_name(f)}};
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
   return j.dump(2) + "\n";
@@ -144,6 +145,10 @@ MpfOptions mpf_from_json(const json& m, const std::string& path) {
   f.length_scale_mean = number(m, "length_scale_mean", f.length_scale_mean, path);
   f.length_scale_drift = number(m, "length_scale_drift", f.length_scale_drift, path);
   f.length_jitter = number(m, "length_jitter", f.length_jitter, path);
+  if (m.contains("track")) {
+    const std::string name = m["track"].is_string() ? m["track"].get<std::string>() : m["track"].dump();
+    if (!set_track(f, name)) throw InputError(path, 0, "mpf.track must be mean, lineage or filtered, not '" + name + "'");
+  }
   try {
     validate(o);
   } catch (const std::invalid_argument& e) {

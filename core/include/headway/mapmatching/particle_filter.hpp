@@ -14,9 +14,11 @@
 // widened (×2, ×4, ×8); after a few such recoveries in a run, or with recovery_spread_m 0, only the
 // widening; when that fails too, the survivors move ignoring the walls (the plan lacks a door, or
 // the walk left it) and the result says so.
-// Offline (options.smoother, the default), the result's track is the lineage of the final particle
-// nearest the estimate: each step's positions and parent slots are kept, so the walk is explained by
-// one hypothesis whose every step passed the wall test. The forward estimate is kept beside it.
+// Offline (options.smoother, the default), each step's positions and parent slots are kept, and the
+// result's track is, at each step, the weighted mean of the positions there of the final heaviest
+// cluster's ancestors (the posterior mean given the whole walk; options.smoother_mean), or the one
+// lineage of the final particle nearest the estimate, a hypothesis whose every step passed the wall
+// test. The forward estimate is kept beside it.
 // Figures and what was tried: docs/mpf.md.
 #include <array>
 #include <cstddef>
@@ -24,6 +26,7 @@
 #include <deque>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "headway/base/diagnostics.hpp"
@@ -42,13 +45,14 @@ struct MapMatchingOptions {
                                        ///< source's error after its own compass correction (RKHD's; 10° is an
                                        ///< uncorrected compass's, and lets wrong turns survive)
   double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
-  double length_scale_sd = 0.1;        ///< prior sd of the step-length scale: Weinberg's K between walkers
-                                       ///< (±15–20 % as a ±2 sd range; wider lets slow particles take over)
-  /// Centre of the scale's prior. Walls select short strides (a particle that moves less hits fewer
-  /// walls), so the cloud's scale drifts below the walker's; a centre of 1.1 offsets that (chosen by
-  /// leave-one-group-out cross-validation on the MS traces over 1.0–1.3: 1.1 in 12 folds of 15,
-  /// 1.2 in 3; docs/map_matching.md).
-  double length_scale_mean = 1.1;
+  double length_scale_sd = 0.05;       ///< prior sd of the step-length scale: what the step-length model gets
+                                       ///< wrong for one walker (sd 0.056 over the 19 MS walkers' straight legs;
+                                       ///< wider lets the walls pick the particles that step short)
+  /// Centre of the scale's prior: 1, the step-length model as it is (its K is cross-validated
+  /// across walkers). With the old wide prior (sd 0.1) the walls selected short strides and a centre
+  /// of 1.1 offset that; with the prior at the walkers' spread there is no drift to offset
+  /// (docs/map_matching.md, "Session 11").
+  double length_scale_mean = 1.0;
   double length_scale_drift = 0.005;   ///< random walk of the scale per step
   double scale_limit_sd = 3.0;         ///< the scale stays within length_scale_mean ± this × length_scale_sd (0: only [0.3, 2])
   double length_jitter = 0.05;         ///< per-step length noise, a fraction of the step (stride variability)
@@ -59,9 +63,10 @@ struct MapMatchingOptions {
   /// positions and parents kept, float; the settled past is pruned to one path as lineages coalesce),
   /// a path whose every step passed the wall test. Off: the forward (filtered) estimate, as in real time.
   bool smoother = true;
-  /// With the smoother: the weight-averaged lineage of the final heaviest cluster (false: the one
-  /// lineage of the final particle nearest the estimate, which never crosses a wall).
-  bool smoother_mean = false;
+  /// With the smoother: the weight-averaged lineages of the final heaviest cluster, the posterior
+  /// mean of each step's position (false: the one lineage of the final particle nearest the estimate,
+  /// a single sample of the posterior: it never crosses a wall but carries that particle's noise).
+  bool smoother_mean = true;
   /// When every particle dies: the cloud is drawn again around the previous step's survivors, a
   /// position spread of this × 2^(k−1) at attempt k (never across a wall) and the offsets spread by
   /// recovery_offset_sd_deg × 2^(k−1), before the step is tried with the noise widened ×2^k. 0: only widen.
@@ -70,6 +75,12 @@ struct MapMatchingOptions {
   int recovery_patience = 3;           ///< recoveries in a run (< 10 steps apart) re-seeded before a wall is taken
                                        ///< for a missing door (then only widening, then ignoring the walls)
 };
+
+/// The track a run reports, by name: "mean" (smoother and smoother_mean, the default), "lineage"
+/// (the smoother's one lineage) or "filtered" (no smoother: the forward estimate, as in real time).
+const char* track_name(const MapMatchingOptions& o);
+/// Sets smoother and smoother_mean from a track name; false, the options untouched, for any other name.
+bool set_track(MapMatchingOptions& o, std::string_view name);
 
 struct Particle {
   double x_m = 0.0, y_m = 0.0;
