@@ -17,7 +17,8 @@ std::set<std::string> run_value_options() {
                              "rkhd-gyro", "rkhd-model", "rkhd-smoother", "rkhd-gate", "rkhd-corridor-sd",
                              "rkhd-pause-sd", "rkhd-pause-after", "rkhd-gyro-bias-sd", "rkhd-nis-gate", "mpf", "mpf-particles", "mpf-seed", "mpf-heading",
                              "mpf-heading-offset-sd", "mpf-heading-drift-sd", "mpf-length-scale-sd",
-                             "mpf-length-scale-mean", "mpf-length-scale-drift", "mpf-track"};
+                             "mpf-length-scale-mean", "mpf-length-scale-drift", "mpf-track",
+                             "mpf-alternative", "mpf-alternative-share"};
   s.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
   return s;
 }
@@ -67,7 +68,10 @@ const char* const kRunOptionsHelp =
     "  --mpf-length-scale-mean S    MPF: centre of that prior, a factor on the steps' length (default 1)\n"
     "  --mpf-length-scale-drift S   MPF: random walk of a particle's scale per step (default 0.005)\n"
     "  --mpf-track T         MPF: the track it reports: mean (default: each step's posterior mean given the whole\n"
-    "                        walk), lineage (one surviving particle's path) or filtered (the real-time estimate)\n";
+    "                        walk), lineage (one surviving particle's path) or filtered (the real-time estimate)\n"
+    "  --mpf-alternative M   MPF: the heading a share of the particles walk instead of --mpf-heading's, for where\n"
+    "                        that method's correction is wrong: ohd|ghd|lhd|khd|rkhd|none (default ohd, the raw compass)\n"
+    "  --mpf-alternative-share F  MPF: that share, 0 to 1 (default 0.1)\n";
 
 namespace {
 void mpf_options(const Arguments& a, MpfOptions& m) {
@@ -99,6 +103,19 @@ void mpf_options(const Arguments& a, MpfOptions& m) {
   non_negative("mpf-heading-drift-sd", m.filter.heading_drift_sd_deg);
   non_negative("mpf-length-scale-sd", m.filter.length_scale_sd);
   non_negative("mpf-length-scale-drift", m.filter.length_scale_drift);
+  if (auto h = a.get("mpf-alternative")) {
+    if (*h == "none") {
+      m.alternative_source.reset();
+    } else {
+      const std::optional<Method> alt = parse_mpf_heading_source(*h);
+      if (!alt) throw UsageError("--mpf-alternative must be ohd, ghd, lhd, khd, rkhd or none, not '" + *h + "'");
+      m.alternative_source = *alt;
+    }
+  }
+  if (auto v = a.number("mpf-alternative-share")) {
+    if (!(*v >= 0 && *v <= 1)) throw UsageError("--mpf-alternative-share must be between 0 and 1");
+    m.filter.alternative_share = *v;
+  }
   if (auto t = a.get("mpf-track")) {
     if (!set_track(m.filter, *t)) throw UsageError("--mpf-track must be mean, lineage or filtered, not '" + *t + "'");
   }

@@ -391,6 +391,8 @@ void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& met
   after.mpf.filter.length_scale_mean = mpf.filter.length_scale_mean;
   after.mpf.filter.smoother = mpf.filter.smoother;
   after.mpf.filter.smoother_mean = mpf.filter.smoother_mean;
+  after.mpf.alternative_source = mpf.alternative_source;
+  after.mpf.filter.alternative_share = mpf.filter.alternative_share;
   after.directions_deg = typed_directions;
   after.directions_from_walk = directions_from_walk;
   if (project_to_json(after) == project_to_json(project_)) return;

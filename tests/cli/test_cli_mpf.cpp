@@ -49,6 +49,18 @@ TEST(CliMpf, RunWritesItsColumnsAndSummaryAndTheSameSeedTheSameFiles) {
   ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-seed 7 --out " + c.str()).status, 0);
   EXPECT_NE(read_file(c.file("steps.csv")), steps);
   EXPECT_EQ(s["mpf"]["options"]["track"].get<std::string>(), "mean");
+  EXPECT_EQ(s["mpf"]["options"]["alternative_source"].get<std::string>(), "ohd");
+  EXPECT_DOUBLE_EQ(s["mpf"]["options"]["alternative_share"].get<double>(), 0.1);
+  const double final_weight = s["mpf"]["alternative_weight_final"].get<double>();
+  EXPECT_GE(final_weight, 0.0);
+  EXPECT_LE(final_weight, 1.0);
+  // --mpf-alternative none: every particle walks RKHD's heading, another run.
+  TempDir e;
+  ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-alternative none --out " + e.str()).status, 0);
+  EXPECT_NE(read_file(e.file("steps.csv")), steps);
+  const auto se = nlohmann::json::parse(read_file(e.file("summary.json")));
+  EXPECT_EQ(se["mpf"]["options"]["alternative_source"].get<std::string>(), "none");
+  EXPECT_FALSE(se["mpf"].contains("alternative_weight_final"));
   // --mpf-track lineage: another track from the same particles; the summary names it.
   TempDir d;
   ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-track lineage --out " + d.str()).status, 0);
@@ -66,7 +78,9 @@ TEST(CliMpf, BadOptionsAreRefusedByName) {
            {"--mpf maybe", "--mpf must be on or off"},
            {"--mpf-heading-offset-sd -2", "--mpf-heading-offset-sd"},
            {"--mpf-length-scale-drift -0.1", "--mpf-length-scale-drift"},
-           {"--mpf-track median", "--mpf-track must be mean, lineage or filtered"}}) {
+           {"--mpf-track median", "--mpf-track must be mean, lineage or filtered"},
+           {"--mpf-alternative mpf", "--mpf-alternative must be"},
+           {"--mpf-alternative-share 1.5", "--mpf-alternative-share must be between 0 and 1"}}) {
     TempDir out;
     const auto r = run_cli("run " + data + kTrace + " " + args + " --out " + out.str());
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;

@@ -324,6 +324,42 @@ TEST(MapMatching, TheMeanTrackIsAtEachStepAMeanOfThatStepsLiveParticles) {
   EXPECT_STREQ(track_name(o), "mean");
 }
 
+TEST(MapMatching, WhereTheSourcesHeadingIsWrongTheParticlesWalkingTheAlternativeSurvive) {
+  // Up the L's first leg the heading source is 25° off (its correction is wrong there: 28 m at 25°
+  // leaves a 4 m corridor, past what a 5° offset prior can take back); the alternative, the raw
+  // heading, is right. A tenth of the particles walk it; the walls choose them.
+  const WallIndex walls = l_corridor();
+  const Walk right = l_walk(0.0);
+  Walk source = right;
+  for (int i = 0; i < 40; ++i) source.heading_deg[i] += 25.0;
+  MapMatchingOptions o;
+  ASSERT_DOUBLE_EQ(o.alternative_share, 0.1);
+  const MapMatchingResult r = run_map_matching(walls, source.length_m, source.heading_deg, source.integrated, 0.0, 0.0, o,
+                                               right.heading_deg);
+  EXPECT_NEAR(r.steps.front().alternative_weight, 0.1, 0.05);  // the share at the start
+  EXPECT_GT(r.steps[39].alternative_weight, 0.95);             // the walls chose the alternative
+  EXPECT_EQ(r.walls_ignored_steps, 0u);
+  EXPECT_NEAR(r.x_m[39], 0.0, 1.5);  // up the first leg
+  EXPECT_GT(r.x_m.back(), 15.0);     // round the corner and along the east leg
+  EXPECT_NEAR(r.y_m.back(), 30.0, 2.0);
+  // Without the alternative the same source's cloud cannot follow the first leg without dying.
+  const MapMatchingResult alone = run_map_matching(walls, source.length_m, source.heading_deg, source.integrated, 0.0, 0.0, o);
+  EXPECT_GT(alone.recovered_steps + alone.walls_ignored_steps, 0u);
+  EXPECT_EQ(alone.steps.back().alternative_weight, 0.0);
+  // A share of 0 draws no number for it: the run is the one without an alternative.
+  o.alternative_share = 0.0;
+  const MapMatchingResult none = run_map_matching(walls, source.length_m, source.heading_deg, source.integrated, 0.0, 0.0, o,
+                                                  right.heading_deg);
+  EXPECT_EQ(none.x_m, alone.x_m);
+  o.alternative_share = 1.5;
+  EXPECT_THROW(run_map_matching(walls, source.length_m, source.heading_deg, source.integrated, 0.0, 0.0, o, right.heading_deg),
+               std::invalid_argument);
+  o.alternative_share = 0.1;
+  const std::vector<double> short_alternative(10, 0.0);
+  EXPECT_THROW(run_map_matching(walls, source.length_m, source.heading_deg, source.integrated, 0.0, 0.0, o, short_alternative),
+               std::invalid_argument);
+}
+
 TEST(MapMatching, TheSmootherPrunesItsHistoryOnALongWalkAndStaysInside) {
   // 2,000 steps up and down a 4 m × 100 m corridor (heading 3° off): the lineages coalesce, the
   // settled past is kept as one path, and that path is the same as the unpruned lineage would be:

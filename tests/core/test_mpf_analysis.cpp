@@ -136,8 +136,15 @@ TEST(MpfAnalysis, TheProjectFileKeepsItsOptionsAndRefusesBadOnes) {
   p.mpf.filter.seed = 42;
   p.mpf.filter.heading_offset_sd_deg = 7.5;
   ASSERT_TRUE(set_track(p.mpf.filter, "lineage"));
+  p.mpf.alternative_source.reset();
+  p.mpf.filter.alternative_share = 0.25;
   const Project q = project_from_json(project_to_json(p), "p.headway");
   EXPECT_STREQ(track_name(q.mpf.filter), "lineage");
+  EXPECT_FALSE(q.mpf.alternative_source);
+  EXPECT_DOUBLE_EQ(q.mpf.filter.alternative_share, 0.25);
+  Project defaults;
+  defaults.recording_path = "walk.txt";
+  EXPECT_EQ(project_from_json(project_to_json(defaults), "p.headway").mpf.alternative_source, Method::ohd);
   EXPECT_FALSE(q.mpf.enabled);
   EXPECT_EQ(q.mpf.heading_source, Method::ghd);
   EXPECT_EQ(q.mpf.filter.particle_count, 250u);
@@ -153,6 +160,8 @@ TEST(MpfAnalysis, TheProjectFileKeepsItsOptionsAndRefusesBadOnes) {
            {R"({"enabled": "yes"})", "mpf.enabled"},
            {R"({"heading_offset_sd_deg": -1})", "heading offset"},
            {R"({"track": "median"})", "mpf.track"},
+           {R"({"alternative_source": "mpf"})", "mpf.alternative_source"},
+           {R"({"alternative_share": 2})", "alternative heading share"},
            {R"([1, 2])", "mpf must be an object"}}) {
     try {
       project_from_json(head + bad + "}", "p.headway");

@@ -213,10 +213,11 @@ TEST(OddInput, AZeroLengthCorridorIsAClearError) {
   EXPECT_NE(e.find("corridors[1] has zero length"), std::string::npos) << e;
 }
 
-TEST(OddInput, APlanOfAHundredThousandCorridors) {
+namespace {
+Plan plan_of_corridors(int count) {
   Plan p;
   p.name = "big";
-  for (int k = 0; k < 100000; ++k) {
+  for (int k = 0; k < count; ++k) {
     Corridor c;
     c.name = "c" + std::to_string(k);
     c.x0_m = k;
@@ -224,22 +225,42 @@ TEST(OddInput, APlanOfAHundredThousandCorridors) {
     c.y1_m = (k % 13) - 6.0;
     p.corridors.push_back(c);
   }
+  return p;
+}
+template <class F>
+double seconds_of(F&& f) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string text = plan_to_json(p);
-  const Plan back = plan_from_json(text, "big.json");
-  const auto directions = plan_directions_deg(back);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+TEST(OddInput, APlanOfAHundredThousandCorridors) {
+  // Linear, not quadratic: ten times the corridors may cost ten times the time, not a hundred. The
+  // ratio, not a bound in seconds, so that a sanitizer build on a loaded machine passes as a release
+  // build does (speed itself is measured in bench/).
+  const Plan small = plan_of_corridors(10000), p = plan_of_corridors(100000);
+  Plan back;
+  std::vector<double> directions;
+  const double small_s = seconds_of([&] { plan_directions_deg(plan_from_json(plan_to_json(small), "small.json")); });
+  const double big_s = seconds_of([&] {
+    back = plan_from_json(plan_to_json(p), "big.json");
+    directions = plan_directions_deg(back);
+  });
   EXPECT_EQ(back.corridors.size(), 100000u);
   EXPECT_LE(directions.size(), 2u * 7u * 13u);  // only as many distinct directions as shapes
-  EXPECT_LT(seconds, 60.0);
-  // The heading methods run with them.
+  EXPECT_LT(big_s, 30.0 * std::max(small_s, 1e-3)) << small_s << " s for 10,000, " << big_s << " s for 100,000";
+  // The heading methods run with them, in a time that does not grow with the corridors' count
+  // beyond their directions' (the same ratio).
   const Recording rec = read_recording(kSample + "/walk.txt");
   AnalysisOptions o;
+  o.plan = plan_from_json(plan_to_json(small), "small.json");
+  const double small_a = seconds_of([&] { analyse(rec, o); });
   o.plan = back;
-  const auto t0 = std::chrono::steady_clock::now();
-  const Analysis a = analyse(rec, o);
+  Analysis a;
+  const double big_a = seconds_of([&] { a = analyse(rec, o); });
   EXPECT_TRUE(static_cast<bool>(a.methods));
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60.0);
+  EXPECT_LT(big_a, 30.0 * std::max(small_a, 1e-3)) << small_a << " s for 10,000, " << big_a << " s for 100,000";
 }
 
 TEST(OddInput, A200MegabyteLineIsHandledQuickly) {

@@ -110,13 +110,19 @@ class MpfGuiTest : public QObject {
     w.parameters()->mpf_scale_mean()->setValue(1.1);
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->mpf_options.filter.length_scale_mean, 1.1);
-    for (int k = 0; k < 4; ++k) {
+    QCOMPARE(w.parameters()->mpf_alternative()->currentData().toString(), QStringLiteral("ohd"));
+    w.parameters()->mpf_alternative()->setCurrentIndex(w.parameters()->mpf_alternative()->findData(QStringLiteral("none")));
+    QVERIFY(wait_for_analysis(w));
+    QVERIFY(!w.session().analysis()->mpf_options.alternative_source);
+    QVERIFY(w.session().analysis()->mpf_inputs().alternative_heading_deg.empty());
+    for (int k = 0; k < 5; ++k) {
       w.undo_action()->trigger();
       QVERIFY(wait_for_analysis(w));
     }
     a = w.session().analysis();
     QCOMPARE(w.parameters()->mpf_track()->currentData().toString(), QStringLiteral("mean"));
     QCOMPARE(a->mpf_options.filter.length_scale_mean, 1.0);
+    QCOMPARE(a->mpf_options.alternative_source, std::optional<Method>(Method::ohd));
     QCOMPARE(a->mpf_options.filter.particle_count, std::size_t(1000));
     QCOMPARE(a->mpf_options.heading_source, Method::rkhd);
     QCOMPARE(w.parameters()->mpf_particles()->value(), 1000);

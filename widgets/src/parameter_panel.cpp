@@ -156,6 +156,15 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                                                     "gets wrong for one walker. Default 0.05."));
   mpf_scale_mean_ = spin(0.3, 2, 3, 0.01, QString(), tr("MPF: centre of the step-length scale's prior, a factor on the "
                                                         "steps' length. Default 1."));
+  mpf_alternative_ = new QComboBox;
+  mpf_alternative_->setToolTip(tr("MPF: the heading a share of the particles walk instead, for where the MPF heading's "
+                                  "correction is wrong; the walls choose. Default OHD, the raw compass."));
+  mpf_alternative_->addItem(tr("none"), QStringLiteral("none"));
+  for (Method m : kMethods) {
+    if (m != Method::mpf) mpf_alternative_->addItem(method_label(m), QString::fromLatin1(to_string(m)));
+  }
+  mpf_alternative_share_ = spin(0, 1, 2, 0.05, QString(), tr("MPF: the share of the particles that walk the alternative heading. "
+                                                             "Default 0.1."));
   mpf_track_ = new QComboBox;
   mpf_track_->setToolTip(tr("MPF: the track it reports. Mean (default): each step's posterior mean given the whole walk; "
                             "lineage: one surviving particle's path; filtered: the real-time estimate."));
@@ -170,6 +179,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("MPF drift sd"), mpf_drift_sd_);
   form->addRow(tr("MPF scale sd"), mpf_scale_sd_);
   form->addRow(tr("MPF scale centre"), mpf_scale_mean_);
+  form->addRow(tr("MPF alternative heading"), mpf_alternative_);
+  form->addRow(tr("MPF alternative share"), mpf_alternative_share_);
   form->addRow(tr("MPF track"), mpf_track_);
   auto* profile = new QPushButton(tr("Load a walker profile…"));
   profile->setToolTip(tr("A profile from `headway-cli calibrate`: the walker's K and heading offset."));
@@ -191,12 +202,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   set_options({}, {}, {}, {}, std::nullopt);
 
   for (QDoubleSpinBox* s : {step_k_, min_stride_, stride_ramp_, min_stride_period_, declination_, fusion_weight_, turn_threshold_, gate_, p0_, q_, r_, rkhd_gate_,
-                            rkhd_corridor_sd_, rkhd_gyro_bias_sd_, rkhd_pause_after_, rkhd_pause_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_, mpf_scale_mean_}) {
+                            rkhd_corridor_sd_, rkhd_gyro_bias_sd_, rkhd_pause_after_, rkhd_pause_sd_, mpf_offset_sd_, mpf_drift_sd_, mpf_scale_sd_, mpf_scale_mean_, mpf_alternative_share_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   }
   for (QSpinBox* s : {train_steps_, mpf_particles_, mpf_seed_}) connect(s, &QSpinBox::valueChanged, this, &ParameterPanel::emit_edited);
   for (QCheckBox* c : {rkhd_gyro_, rkhd_smoother_, mpf_enabled_}) connect(c, &QCheckBox::toggled, this, &ParameterPanel::emit_edited);
-  for (QComboBox* c : {heading_source_, step_length_model_, rkhd_model_, mpf_heading_, mpf_track_}) {
+  for (QComboBox* c : {heading_source_, step_length_model_, rkhd_model_, mpf_heading_, mpf_track_, mpf_alternative_}) {
     connect(c, &QComboBox::currentIndexChanged, this, &ParameterPanel::emit_edited);
   }
   connect(directions_, &QLineEdit::editingFinished, this, &ParameterPanel::emit_edited);
@@ -262,8 +273,12 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   mpf_scale_sd_->setValue(mpf.filter.length_scale_sd);
   mpf_scale_mean_->setValue(mpf.filter.length_scale_mean);
   mpf_track_->setCurrentIndex(std::max(0, mpf_track_->findData(QString::fromLatin1(track_name(mpf.filter)))));
+  mpf_alternative_->setCurrentIndex(std::max(0, mpf_alternative_->findData(
+      QString::fromLatin1(mpf.alternative_source ? to_string(*mpf.alternative_source) : "none"))));
+  mpf_alternative_share_->setValue(mpf.filter.alternative_share);
   for (QWidget* w : std::initializer_list<QWidget*>{mpf_particles_, mpf_heading_, mpf_seed_, mpf_offset_sd_, mpf_drift_sd_,
-                                                     mpf_scale_sd_, mpf_scale_mean_, mpf_track_}) {
+                                                     mpf_scale_sd_, mpf_scale_mean_, mpf_track_, mpf_alternative_,
+                                                     mpf_alternative_share_}) {
     w->setEnabled(mpf.enabled);
   }
   filling_ = false;
@@ -280,6 +295,8 @@ MpfOptions ParameterPanel::mpf_options() const {
   o.filter.length_scale_sd = mpf_scale_sd_->value();
   o.filter.length_scale_mean = mpf_scale_mean_->value();
   set_track(o.filter, mpf_track_->currentData().toString().toStdString());
+  o.alternative_source = parse_mpf_heading_source(mpf_alternative_->currentData().toString().toStdString());
+  o.filter.alternative_share = mpf_alternative_share_->value();
   return o;
 }
 

@@ -11,6 +11,7 @@ void ParticleReplay::clear() {
   walls_.reset();
   length_m_.clear();
   heading_deg_.clear();
+  alternative_deg_.clear();
   integrated_.clear();
   info_ = {};
   advanced_ = 0;
@@ -23,6 +24,7 @@ void ParticleReplay::reset(const Analysis& a) {
   if (in.length_m.empty()) return;
   length_m_ = std::move(in.length_m);
   heading_deg_ = std::move(in.heading_deg);
+  alternative_deg_ = std::move(in.alternative_heading_deg);
   integrated_ = std::move(in.integrated);
   start_x_m_ = a.pdr().start_x_m;
   start_y_m_ = a.pdr().start_y_m;
@@ -39,7 +41,7 @@ const MapMatchingFilter* ParticleReplay::seek(std::size_t step) {
     // Back (or the first call): from the last checkpoint with fewer steps done.
     if (checkpoints_.empty()) {
       checkpoints_.push_back(std::make_unique<MapMatchingFilter>(*walls_, length_m_, heading_deg_, integrated_,
-                                                                 start_x_m_, start_y_m_, options_));
+                                                                 start_x_m_, start_y_m_, options_, alternative_deg_));
     }
     const std::size_t k = std::min((target - 1) / kCheckpointEvery, checkpoints_.size() - 1);
     filter_ = std::make_unique<MapMatchingFilter>(*checkpoints_[k]);

@@ -35,12 +35,20 @@ bool set_track(MapMatchingOptions& o, std::string_view name) {
 
 MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const double> length_m,
                                      std::span<const double> heading_deg, std::vector<bool> integrated,
-                                     double start_x_m, double start_y_m, const MapMatchingOptions& options)
-    : walls_(walls), length_m_(length_m), heading_deg_(heading_deg), integrated_(std::move(integrated)),
-      start_x_(start_x_m), start_y_(start_y_m), o_(options), rng_(options.seed) {
+                                     double start_x_m, double start_y_m, const MapMatchingOptions& options,
+                                     std::span<const double> alternative_heading_deg)
+    : walls_(walls), length_m_(length_m), heading_deg_(heading_deg), alternative_deg_(alternative_heading_deg),
+      integrated_(std::move(integrated)), start_x_(start_x_m), start_y_(start_y_m), o_(options), rng_(options.seed) {
   if (length_m_.size() != heading_deg_.size() || integrated_.size() != length_m_.size()) {
     throw std::invalid_argument("map matching: step lengths, headings and flags differ in number");
   }
+  if (!alternative_deg_.empty() && alternative_deg_.size() != heading_deg_.size()) {
+    throw std::invalid_argument("map matching: the alternative heading and the steps differ in number");
+  }
+  if (!(o_.alternative_share >= 0.0 && o_.alternative_share <= 1.0)) {
+    throw std::invalid_argument("map matching: the alternative heading's share must be between 0 and 1");
+  }
+  if (!(o_.alternative_share > 0.0)) alternative_deg_ = {};
   if (o_.particle_count == 0) throw std::invalid_argument("map matching: the particle count must be at least 1");
   if (!(o_.cluster_cell_m > 0.0)) throw std::invalid_argument("map matching: the cluster cell must be positive");
   // The scale's prior is a normal truncated at ±scale_limit_sd sd (within [0.3, 2]): a walker whose
@@ -66,6 +74,8 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
     p.offset_deg = o_.heading_offset_sd_deg * rng_.normal();
     p.scale = std::clamp(o_.length_scale_mean + o_.length_scale_sd * rng_.normal(), min_scale_, max_scale_);
     p.weight = w;
+    // Without an alternative no number is drawn: the run is the same as before the option.
+    if (!alternative_deg_.empty()) p.source = rng_.uniform() < o_.alternative_share ? 1 : 0;
   }
   est_x_ = start_x_;
   est_y_ = start_y_;
@@ -76,7 +86,8 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
 }
 
 std::uint32_t MapMatchingFilter::move_all(double widen, bool ignore_walls, bool from_anchor) {
-  const double length = length_m_[next_], heading = heading_deg_[next_];
+  const double length = length_m_[next_];
+  const double headings[2] = {heading_deg_[next_], alternative_deg_.empty() ? heading_deg_[next_] : alternative_deg_[next_]};
   const double jitter = widen * o_.heading_jitter_sd_deg, drift = widen * o_.heading_drift_sd_deg;
   const double length_jitter = widen * o_.length_jitter, scale_drift = widen * o_.length_scale_drift;
   killed_.clear();
@@ -89,7 +100,7 @@ std::uint32_t MapMatchingFilter::move_all(double widen, bool ignore_walls, bool 
     if (!(from.weight > 0.0)) continue;
     p.offset_deg += drift * rng_.normal();
     p.scale = std::clamp(p.scale + scale_drift * rng_.normal(), min_scale_, max_scale_);
-    const double h = heading + p.offset_deg + jitter * rng_.normal();
+    const double h = headings[p.source] + p.offset_deg + jitter * rng_.normal();
     const double l = std::max(0.0, length * p.scale * (1.0 + length_jitter * rng_.normal()));
     const double hr = deg_to_rad(h);
     const double x = from.x_m + l * std::sin(hr), y = from.y_m + l * std::cos(hr);
@@ -377,6 +388,7 @@ void MapMatchingFilter::estimate(MapMatchingStepInfo& info) {
   for (Particle& p : particles_) {
     p.weight /= total;
     sq += p.weight * p.weight;
+    if (p.source == 1) info.alternative_weight += p.weight;
   }
   info.ess = 1.0 / sq;
   // Clusters: occupied cells of a grid over the live particles, connected through their 8 neighbours.
@@ -504,13 +516,14 @@ void MapMatchingFilter::resample() {
 
 MapMatchingResult run_map_matching(const WallIndex& walls, std::span<const double> length_m,
                                    std::span<const double> heading_deg, const std::vector<bool>& integrated,
-                                   double start_x_m, double start_y_m, const MapMatchingOptions& options) {
+                                   double start_x_m, double start_y_m, const MapMatchingOptions& options,
+                                   std::span<const double> alternative_heading_deg) {
   MapMatchingResult r;
   if (walls.empty()) {
     r.warnings.push_back({Severity::warning, {}, 0, "MPF: the plan has no outlines (walls), so there is no map matching"});
     return r;
   }
-  MapMatchingFilter f(walls, length_m, heading_deg, integrated, start_x_m, start_y_m, options);
+  MapMatchingFilter f(walls, length_m, heading_deg, integrated, start_x_m, start_y_m, options, alternative_heading_deg);
   const std::size_t n = length_m.size();
   r.x_m.reserve(n);
   r.y_m.reserve(n);

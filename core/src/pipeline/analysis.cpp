@@ -39,6 +39,7 @@ std::optional<Method> parse_mpf_heading_source(std::string_view name) {
 
 void validate(const MpfOptions& o) {
   if (o.heading_source == Method::mpf) throw std::invalid_argument("MPF's heading source must be another method (ohd, ghd, lhd, khd, rkhd)");
+  if (o.alternative_source == Method::mpf) throw std::invalid_argument("MPF's alternative heading must be another method (ohd, ghd, lhd, khd, rkhd) or none");
   const MapMatchingOptions& f = o.filter;
   if (f.particle_count < 1 || f.particle_count > 1000000) throw std::invalid_argument("MPF's particle count must be between 1 and 1000000");
   const std::pair<const char*, double> non_negative[] = {
@@ -56,6 +57,7 @@ void validate(const MpfOptions& o) {
   }
   if (!(f.length_scale_mean >= 0.3 && f.length_scale_mean <= 2.0)) throw std::invalid_argument("MPF's step-length scale centre must be between 0.3 and 2");
   if (!(f.resample_below >= 0.0 && f.resample_below <= 1.0)) throw std::invalid_argument("MPF's resampling threshold must be between 0 and 1");
+  if (!(f.alternative_share >= 0.0 && f.alternative_share <= 1.0)) throw std::invalid_argument("MPF's alternative heading share must be between 0 and 1");
 }
 
 const MethodResult& Analysis::result(Method m) const {
@@ -76,6 +78,10 @@ Analysis::MpfInputs Analysis::mpf_inputs() const {
   const auto& steps = pdr().steps;
   if (heading.size() != steps.size()) return in;  // the source did not run (validate keeps MPF from walking its own)
   in.heading_deg = heading;
+  if (const auto alt = mpf_options.alternative_source; alt && *alt != mpf_options.heading_source && *alt != Method::mpf) {
+    const std::vector<double>& h = result(*alt).heading_deg;
+    if (h.size() == steps.size()) in.alternative_heading_deg = h;
+  }
   in.length_m.reserve(steps.size());
   in.integrated.reserve(steps.size());
   for (const Step& s : steps) {
@@ -140,7 +146,7 @@ void run_mpf(Analysis& a, const AnalysisOptions& o, std::shared_ptr<const WallIn
   const Analysis::MpfInputs in = a.mpf_inputs();
   if (in.heading_deg.empty()) return;
   MapMatchingResult r = run_map_matching(*walls, in.length_m, in.heading_deg, in.integrated, a.pdr().start_x_m,
-                                         a.pdr().start_y_m, a.mpf_filter_options());
+                                         a.pdr().start_y_m, a.mpf_filter_options(), in.alternative_heading_deg);
   a.warnings.insert(a.warnings.end(), r.warnings.begin(), r.warnings.end());
   if (r.x_m.size() != in.length_m.size()) return;  // the filter gave nothing (its warning says why)
   const Track track{r.x_m, r.y_m};

@@ -60,7 +60,9 @@ std::string project_to_json(const Project& p) {
               {"length_scale_mean", f.length_scale_mean},
               {"length_scale_drift", f.length_scale_drift},
               {"length_jitter", f.length_jitter},
-              {"track", track_name(f)}};
+              {"track", track_name(f)},
+              {"alternative_source", p.mpf.alternative_source ? to_string(*p.mpf.alternative_source) : "none"},
+              {"alternative_share", f.alternative_share}};
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
   return j.dump(2) + "\n";
@@ -145,6 +147,17 @@ MpfOptions mpf_from_json(const json& m, const std::string& path) {
   f.length_scale_mean = number(m, "length_scale_mean", f.length_scale_mean, path);
   f.length_scale_drift = number(m, "length_scale_drift", f.length_scale_drift, path);
   f.length_jitter = number(m, "length_jitter", f.length_jitter, path);
+  f.alternative_share = number(m, "alternative_share", f.alternative_share, path);
+  if (m.contains("alternative_source")) {
+    const std::string name = m["alternative_source"].is_string() ? m["alternative_source"].get<std::string>() : m["alternative_source"].dump();
+    if (name == "none") {
+      o.alternative_source.reset();
+    } else {
+      const std::optional<Method> alt = parse_mpf_heading_source(name);
+      if (!alt) throw InputError(path, 0, "mpf.alternative_source must be ohd, ghd, lhd, khd, rkhd or none, not '" + name + "'");
+      o.alternative_source = *alt;
+    }
+  }
   if (m.contains("track")) {
     const std::string name = m["track"].is_string() ? m["track"].get<std::string>() : m["track"].dump();
     if (!set_track(f, name)) throw InputError(path, 0, "mpf.track must be mean, lineage or filtered, not '" + name + "'");

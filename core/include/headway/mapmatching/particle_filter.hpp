@@ -2,7 +2,9 @@
 // MPF, Headway's map-matched particle filter (a sixth method, after the paper's four and RKHD).
 // Each particle is a walker hypothesis: a position, a heading offset (what the heading source gets
 // wrong slowly: the map's north against the compass's, a residual bias) and a step-length scale
-// (what Weinberg's K gets wrong for this walker). Per step every live particle moves by the step's
+// (what Weinberg's K gets wrong for this walker); with an alternative heading given, a share of the
+// particles walk it instead of the source's (where the source's correction is wrong, the walls keep
+// those). Per step every live particle moves by the step's
 // length × its scale × (1 + length noise), along the step's heading + its offset + the gait jitter;
 // its offset and scale drift by a small random walk. A particle whose step touches or crosses a wall
 // dies (weight 0). When the effective sample size (1 / Σw², weights normalised) falls below half of
@@ -59,6 +61,12 @@ struct MapMatchingOptions {
   double cluster_cell_m = 2.0;         ///< grid cell for the clusters: under the depth of the shops
                                        ///< that separate parallel corridors
   double resample_below = 0.5;         ///< resample when ESS < this × particle count
+  /// With an alternative heading given (MpfOptions::alternative_source, the raw compass by default):
+  /// the share of the particles that walk it instead of the heading source's, each for the whole
+  /// walk. The source's correction can be wrong where the compass's error differs from where it was
+  /// learned (RKHD fails so on 3 of the 30 benchmark walks); the walls then choose which survives.
+  /// 0: every particle walks the source.
+  double alternative_share = 0.1;
   /// Offline smoothing: the result's track is the ancestry of the final particles (each step's
   /// positions and parents kept, float; the settled past is pruned to one path as lineages coalesce),
   /// a path whose every step passed the wall test. Off: the forward (filtered) estimate, as in real time.
@@ -87,6 +95,7 @@ struct Particle {
   double offset_deg = 0.0;  ///< added to the step's heading
   double scale = 1.0;       ///< multiplies the step's length
   double weight = 0.0;      ///< 0 for a dead particle
+  std::uint8_t source = 0;  ///< 0: walks the heading source's heading; 1: the alternative's
 };
 
 /// What happened at one step, for the teaching mode and the warnings.
@@ -100,6 +109,7 @@ struct MapMatchingStepInfo {
                                    ///< 4: every attempt died, the survivors moved ignoring the walls
   std::uint32_t clusters = 1;      ///< separate clusters of the live particles
   double spread_m = 0.0;           ///< weighted sd of the live particles' distance to the estimate
+  double alternative_weight = 0.0; ///< the live particles' weight share that walks the alternative heading
 };
 
 struct MapMatchingResult {
@@ -117,9 +127,11 @@ struct MapMatchingResult {
 class MapMatchingFilter {
  public:
   /// `length_m`, `heading_deg` (plan frame) and `integrated` per step; the walls must outlive the filter.
+  /// `alternative_heading_deg`, empty or one per step: the heading options.alternative_share of the
+  /// particles walk instead.
   MapMatchingFilter(const WallIndex& walls, std::span<const double> length_m, std::span<const double> heading_deg,
                     std::vector<bool> integrated, double start_x_m, double start_y_m,
-                    const MapMatchingOptions& options);
+                    const MapMatchingOptions& options, std::span<const double> alternative_heading_deg = {});
   std::size_t step_index() const { return next_; }  ///< the step advance() will do next
   bool done() const { return next_ >= length_m_.size(); }
   /// One step: move, kill, recover, estimate, resample. Returns what happened.
@@ -151,7 +163,7 @@ class MapMatchingFilter {
   };
 
   const WallIndex& walls_;
-  std::span<const double> length_m_, heading_deg_;
+  std::span<const double> length_m_, heading_deg_, alternative_deg_;
   std::vector<bool> integrated_;
   double start_x_ = 0.0, start_y_ = 0.0;
   MapMatchingOptions o_;
@@ -178,6 +190,7 @@ class MapMatchingFilter {
 /// throws std::invalid_argument when the per-step inputs differ in length or the options are not usable.
 MapMatchingResult run_map_matching(const WallIndex& walls, std::span<const double> length_m,
                                    std::span<const double> heading_deg, const std::vector<bool>& integrated,
-                                   double start_x_m, double start_y_m, const MapMatchingOptions& options = {});
+                                   double start_x_m, double start_y_m, const MapMatchingOptions& options = {},
+                                   std::span<const double> alternative_heading_deg = {});
 
 }  // namespace headway

@@ -35,6 +35,9 @@ std::optional<Method> parse_mpf_heading_source(std::string_view name);
 struct MpfOptions {
   bool enabled = true;                  ///< run MPF where the plan has walls (outlines)
   Method heading_source = Method::rkhd; ///< any method but MPF itself
+  /// The heading filter.alternative_share of the particles walk instead: the raw compass (OHD) by
+  /// default; none, or the heading source itself, gives every particle the source's heading.
+  std::optional<Method> alternative_source = Method::ohd;
   /// The per-step heading noise from RKHD's estimate of the walk's gait jitter (else the filter's
   /// own heading_jitter_sd_deg).
   bool jitter_from_data = true;
@@ -112,6 +115,7 @@ struct Analysis {
   /// the step is integrated. Empty when the heading source has no result.
   struct MpfInputs {
     std::vector<double> length_m, heading_deg;
+    std::vector<double> alternative_heading_deg;  ///< empty where there is none (or it is the source's)
     std::vector<bool> integrated;
   };
   MpfInputs mpf_inputs() const;

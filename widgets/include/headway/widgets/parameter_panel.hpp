@@ -61,6 +61,8 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox* mpf_scale_sd() const { return mpf_scale_sd_; }
   QDoubleSpinBox* mpf_scale_mean() const { return mpf_scale_mean_; }
   QComboBox* mpf_track() const { return mpf_track_; }
+  QComboBox* mpf_alternative() const { return mpf_alternative_; }
+  QDoubleSpinBox* mpf_alternative_share() const { return mpf_alternative_share_; }
   /// A walker profile (from `headway-cli calibrate`): its K, and its heading offset added to the
   /// declination; emits optionsEdited. Throws InputError for a bad file.
   void apply_walker_profile(const std::string& path);
@@ -78,8 +80,8 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_, *rkhd_gyro_bias_sd_, *rkhd_pause_after_, *rkhd_pause_sd_;
   QCheckBox* mpf_enabled_;
   QSpinBox *mpf_particles_, *mpf_seed_;
-  QComboBox *mpf_heading_, *mpf_track_;
-  QDoubleSpinBox *mpf_offset_sd_, *mpf_drift_sd_, *mpf_scale_sd_, *mpf_scale_mean_;
+  QComboBox *mpf_heading_, *mpf_track_, *mpf_alternative_;
+  QDoubleSpinBox *mpf_offset_sd_, *mpf_drift_sd_, *mpf_scale_sd_, *mpf_scale_mean_, *mpf_alternative_share_;
   QComboBox *heading_source_, *step_length_model_, *rkhd_model_;
   QLineEdit* directions_;
   QPushButton* use_walk_axes_;

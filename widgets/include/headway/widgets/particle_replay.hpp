@@ -35,7 +35,7 @@ class ParticleReplay {
 
  private:
   std::shared_ptr<const WallIndex> walls_;
-  std::vector<double> length_m_, heading_deg_;  // the filter holds spans of these
+  std::vector<double> length_m_, heading_deg_, alternative_deg_;  // the filter holds spans of these
   std::vector<bool> integrated_;
   double start_x_m_ = 0.0, start_y_m_ = 0.0;
   MapMatchingOptions options_;
