@@ -117,7 +117,7 @@ target_compile_definitions(headway_gui_mpf_tests PRIVATE HEADWAY_SOURCE_DIR="${P
 target_include_directories(headway_gui_mpf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(headway_gui_mpf_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 foreach(fn the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
-           the_replay_reproduces_the_analysis_step_by_step teaching_mode_draws_the_particle_cloud_of_the_step
+           the_replay_reproduces_the_analysis_step_by_step the_view_zooms_to_the_walk_and_back_to_the_whole_plan teaching_mode_draws_the_particle_cloud_of_the_step
            playback_near_the_end_stays_smooth)
   add_test(NAME gui.mpf.${fn} COMMAND headway_gui_mpf_tests ${fn})
   set_tests_properties(gui.mpf.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180)

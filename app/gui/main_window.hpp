@@ -59,6 +59,8 @@ class MainWindow : public QMainWindow {
   QAction* teaching_action() const { return teaching_; }
   /// Teach › Show MPF particles: the particle cloud at the cursor's step in teaching mode (default on).
   QAction* particles_action() const { return particles_; }
+  QAction* zoom_walk_action() const { return zoom_walk_; }  ///< View › Zoom to the walk
+  QAction* zoom_all_action() const { return zoom_all_; }    ///< View › Zoom to the whole plan
   bool method_shown(Method m) const;
 
   /// Teaching mode: the step-by-step explanation and the lesson beside the map, trails on the map.
@@ -141,6 +143,7 @@ class MainWindow : public QMainWindow {
   QDockWidget *pipeline_dock_ = nullptr, *lesson_dock_ = nullptr;
   QAction* teaching_ = nullptr;
   QAction* particles_ = nullptr;
+  QAction *zoom_walk_ = nullptr, *zoom_all_ = nullptr;
   bool lesson_just_opened_ = false;
   widgets::WalkSetPanel* walk_set_ = nullptr;
   QDockWidget* walk_set_dock_ = nullptr;

@@ -81,6 +81,16 @@ void MainWindow::build_menus() {
     method_visible_[static_cast<std::size_t>(m)] = a;
   }
   view->addSeparator();
+  // The map's extent, as a GIS's "zoom to layer" and "full extent": a walk is often a small part of
+  // a mall's floor.
+  zoom_walk_ = view->addAction(tr("Zoom to the &walk"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_W), this, [this] {
+    map_->frame_walk();
+  });
+  zoom_all_ = view->addAction(tr("Zoom to the whole &plan"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F), this, [this] {
+    map_->prepare_for_size(map_->width(), map_->height());
+    map_->replot(QCustomPlot::rpQueuedReplot);
+  });
+  view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
   QMenu* teach = menuBar()->addMenu(tr("&Teach"));

@@ -82,6 +82,25 @@ class MpfGuiTest : public QObject {
     QVERIFY(!w.metrics_table()->item(1, column)->text().isEmpty());
   }
 
+  void the_view_zooms_to_the_walk_and_back_to_the_whole_plan() {
+    REQUIRE_SHARED_DATA();
+    MainWindow w(false);
+    w.resize(1400, 900);
+    w.show();
+    open_trace(w);
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const auto a = w.session().analysis();
+    const double whole = w.map()->xAxis->range().size();
+    w.zoom_walk_action()->trigger();
+    const QCPRange xr = w.map()->xAxis->range(), yr = w.map()->yAxis->range();
+    QVERIFY2(xr.size() < 0.7 * whole, qPrintable(QStringLiteral("%1 of %2 m").arg(xr.size()).arg(whole)));
+    for (std::size_t i = 0; i < a->rkhd.track.x_m.size(); ++i) {  // every walker's path in view
+      QVERIFY(xr.contains(a->rkhd.track.x_m[i]) && yr.contains(a->rkhd.track.y_m[i]));
+    }
+    w.zoom_all_action()->trigger();
+    QCOMPARE(w.map()->xAxis->range().size(), whole);
+  }
+
   void the_mpf_particle_count_recomputes_and_undoes() {
     REQUIRE_SHARED_DATA();
     MainWindow w(false);
