@@ -92,6 +92,10 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
   set_teaching(false);  // the layout is restored, teaching mode is not: it starts off (a lesson turns it on)
   pipeline_dock_->hide();
   lesson_dock_->hide();
+  // The Walks panel is shown when a set is opened; a layout saved with it raised would open on an
+  // empty panel over the plots.
+  walk_set_dock_->hide();
+  if (auto* plots = findChild<QDockWidget*>(QStringLiteral("plots"))) plots->raise();
   refresh_title();
   log(tr("Headway ready. Open a recording or a project (File › Open), or drop one on the window."), false);
 }

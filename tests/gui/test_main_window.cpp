@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QPlainTextEdit>
 #include <QScopeGuard>
+#include <QDockWidget>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTemporaryDir>
@@ -757,6 +758,17 @@ class MainWindowTest : public QObject {
     w.walk_set()->export_report(dir.path());
     QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("report.html"))));
     QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("walks.csv"))));
+    // The layout is saved with the Walks panel raised; the next window opens without it (it has no
+    // set yet), the plots in its place.
+    auto* walks = w.findChild<QDockWidget*>(QStringLiteral("walks"));
+    QVERIFY(walks && walks->isVisible());
+    QVERIFY(w.close());
+    MainWindow next(false);
+    next.resize(1400, 900);
+    next.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&next));
+    QVERIFY(!next.findChild<QDockWidget*>(QStringLiteral("walks"))->isVisible());
+    QVERIFY(next.findChild<QDockWidget*>(QStringLiteral("plots"))->isVisible());
   }
 
   void the_walk_sets_mpf_is_scored_over_the_seeds_asked_for() {
