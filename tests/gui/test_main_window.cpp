@@ -237,6 +237,10 @@ class MainWindowTest : public QObject {
     MainWindow w(false);
     open_sample(w);
     auto* headings = w.plots().front();  // the visible tab
+    // The views drawn from the finished analysis (a slow build, e.g. with sanitizers, is still
+    // computing or drawing when the analysis first arrives).
+    QTRY_VERIFY_WITH_TIMEOUT(!w.session().busy() && headings->xAxis->range().upper > 100.0, 30000);
+    QTest::qWait(200);
     headings->replot(QCustomPlot::rpImmediateRefresh);
     const QPoint at(static_cast<int>(std::lround(headings->xAxis->coordToPixel(100.0))),
                     static_cast<int>(std::lround(headings->yAxis->coordToPixel(90.0))));
@@ -769,6 +773,7 @@ class MainWindowTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&next));
     QVERIFY(!next.findChild<QDockWidget*>(QStringLiteral("walks"))->isVisible());
     QVERIFY(next.findChild<QDockWidget*>(QStringLiteral("plots"))->isVisible());
+    QSettings().remove(QStringLiteral("window"));  // the next tests open the default layout
   }
 
   void the_walk_sets_mpf_is_scored_over_the_seeds_asked_for() {
