@@ -128,7 +128,7 @@ nlohmann::json describe_mpf(const Analysis& a) {
                   {"heading_jitter_sd_deg", f.heading_jitter_sd_deg}, {"heading_offset_sd_deg", f.heading_offset_sd_deg},
                   {"heading_drift_sd_deg", f.heading_drift_sd_deg}, {"length_scale_sd", f.length_scale_sd}, {"length_scale_mean", f.length_scale_mean},
                   {"length_scale_drift", f.length_scale_drift}, {"length_jitter", f.length_jitter}, {"track", track_name(f)},
-                  {"alternative_source", o.alternative_source ? to_string(*o.alternative_source) : "none"},
+                  {"alternative_source", alternative_name(o)},
                   {"alternative_share", f.alternative_share},
                   {"resample_below", f.resample_below}, {"cluster_cell_m", f.cluster_cell_m}};
   if (!a.map_matching) return j;
@@ -149,7 +149,7 @@ nlohmann::json describe_mpf(const Analysis& a) {
   j["walls_ignored_steps"] = r.walls_ignored_steps;
   // The weight of the particles walking the alternative heading at the end: near 1 where the walls
   // chose it over the heading source's.
-  if (!r.steps.empty() && !a.mpf_inputs().alternative_heading_deg.empty()) j["alternative_weight_final"] = r.steps.back().alternative_weight;
+  if (!r.steps.empty() && mpf_alternative(o)) j["alternative_weight_final"] = r.steps.back().alternative_weight;
   return j;
 }
 

@@ -104,13 +104,7 @@ void mpf_options(const Arguments& a, MpfOptions& m) {
   non_negative("mpf-length-scale-sd", m.filter.length_scale_sd);
   non_negative("mpf-length-scale-drift", m.filter.length_scale_drift);
   if (auto h = a.get("mpf-alternative")) {
-    if (*h == "none") {
-      m.alternative_source.reset();
-    } else {
-      const std::optional<Method> alt = parse_mpf_heading_source(*h);
-      if (!alt) throw UsageError("--mpf-alternative must be ohd, ghd, lhd, khd, rkhd or none, not '" + *h + "'");
-      m.alternative_source = *alt;
-    }
+    if (!set_alternative(m, *h)) throw UsageError("--mpf-alternative must be ohd, ghd, lhd, khd, rkhd or none, not '" + *h + "'");
   }
   if (auto v = a.number("mpf-alternative-share")) {
     if (!(*v >= 0 && *v <= 1)) throw UsageError("--mpf-alternative-share must be between 0 and 1");

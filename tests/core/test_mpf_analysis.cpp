@@ -120,6 +120,17 @@ TEST(MpfAnalysis, ItWalksTheHeadingOfTheMethodNamed) {
   o.mpf.heading_source = Method::ohd;
   const Analysis a = analyse(w.recording, o);
   EXPECT_EQ(a.mpf_inputs().heading_deg, a.ohd.heading_deg);
+  // The alternative is the raw compass: walking OHD already, there is none.
+  EXPECT_FALSE(mpf_alternative(o.mpf));
+  EXPECT_TRUE(a.mpf_inputs().alternative_heading_deg.empty());
+  o.mpf.heading_source = Method::rkhd;
+  EXPECT_EQ(mpf_alternative(o.mpf), Method::ohd);
+  EXPECT_FALSE(set_alternative(o.mpf, "mpf"));
+  EXPECT_STREQ(alternative_name(o.mpf), "ohd");
+  ASSERT_TRUE(set_alternative(o.mpf, "none"));
+  EXPECT_STREQ(alternative_name(o.mpf), "none");
+  EXPECT_FALSE(mpf_alternative(o.mpf));
+  o.mpf.alternative_source = Method::ohd;
   o.mpf.heading_source = Method::mpf;
   EXPECT_THROW(reanalyse(a, o), std::invalid_argument);
   o.mpf.heading_source = Method::rkhd;

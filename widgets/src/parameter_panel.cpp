@@ -144,11 +144,14 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                               "plan's walls (outlines). Default on."));
   mpf_particles_ = int_spin(10, 100000, tr("MPF: how many walker hypotheses. Default 1000; the cost grows with it."));
   mpf_particles_->setSingleStep(100);
+  const auto add_mpf_heading_sources = [](QComboBox* c) {  // every method but MPF itself
+    for (Method m : kMethods) {
+      if (m != Method::mpf) c->addItem(method_label(m), QString::fromLatin1(to_string(m)));
+    }
+  };
   mpf_heading_ = new QComboBox;
   mpf_heading_->setToolTip(tr("MPF: the method whose heading the particles walk. Default RKHD."));
-  for (Method m : kMethods) {
-    if (m != Method::mpf) mpf_heading_->addItem(method_label(m), QString::fromLatin1(to_string(m)));
-  }
+  add_mpf_heading_sources(mpf_heading_);
   mpf_seed_ = int_spin(0, 2147483647, tr("MPF: the random seed; the same seed, the same run. Default 1."));
   mpf_offset_sd_ = spin(0, 45, 1, 0.5, tr(" °"), tr("MPF: prior sd of a particle's heading offset. Default 5°."));
   mpf_drift_sd_ = spin(0, 10, 2, 0.05, tr(" °"), tr("MPF: random walk of the heading offset per step. Default 0.5°."));
@@ -160,9 +163,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   mpf_alternative_->setToolTip(tr("MPF: the heading a share of the particles walk instead, for where the MPF heading's "
                                   "correction is wrong; the walls choose. Default OHD, the raw compass."));
   mpf_alternative_->addItem(tr("none"), QStringLiteral("none"));
-  for (Method m : kMethods) {
-    if (m != Method::mpf) mpf_alternative_->addItem(method_label(m), QString::fromLatin1(to_string(m)));
-  }
+  add_mpf_heading_sources(mpf_alternative_);
   mpf_alternative_share_ = spin(0, 1, 2, 0.05, QString(), tr("MPF: the share of the particles that walk the alternative heading. "
                                                              "Default 0.1."));
   mpf_track_ = new QComboBox;
@@ -273,8 +274,7 @@ void ParameterPanel::set_options(const PdrOptions& pdr, const HeadingMethodOptio
   mpf_scale_sd_->setValue(mpf.filter.length_scale_sd);
   mpf_scale_mean_->setValue(mpf.filter.length_scale_mean);
   mpf_track_->setCurrentIndex(std::max(0, mpf_track_->findData(QString::fromLatin1(track_name(mpf.filter)))));
-  mpf_alternative_->setCurrentIndex(std::max(0, mpf_alternative_->findData(
-      QString::fromLatin1(mpf.alternative_source ? to_string(*mpf.alternative_source) : "none"))));
+  mpf_alternative_->setCurrentIndex(std::max(0, mpf_alternative_->findData(QString::fromLatin1(alternative_name(mpf)))));
   mpf_alternative_share_->setValue(mpf.filter.alternative_share);
   for (QWidget* w : std::initializer_list<QWidget*>{mpf_particles_, mpf_heading_, mpf_seed_, mpf_offset_sd_, mpf_drift_sd_,
                                                      mpf_scale_sd_, mpf_scale_mean_, mpf_track_, mpf_alternative_,
@@ -295,7 +295,7 @@ MpfOptions ParameterPanel::mpf_options() const {
   o.filter.length_scale_sd = mpf_scale_sd_->value();
   o.filter.length_scale_mean = mpf_scale_mean_->value();
   set_track(o.filter, mpf_track_->currentData().toString().toStdString());
-  o.alternative_source = parse_mpf_heading_source(mpf_alternative_->currentData().toString().toStdString());
+  set_alternative(o, mpf_alternative_->currentData().toString().toStdString());
   o.filter.alternative_share = mpf_alternative_share_->value();
   return o;
 }

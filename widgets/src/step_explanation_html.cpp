@@ -216,11 +216,11 @@ QString mpf_html(const MpfAtStep& m, const MpfOptions& o) {
                           .arg(QString::fromLatin1(to_string(o.heading_source)).toUpper()));
   body += para(tr("Entered the step: <b>%1</b>; died at a wall: <b>%2</b>; alive after it: <b>%3</b> of %4.")
                    .arg(s.alive_before).arg(s.died).arg(s.alive_after).arg(m.particles));
-  if (o.alternative_source && *o.alternative_source != o.heading_source && o.filter.alternative_share > 0.0) {
+  if (const auto alt = mpf_alternative(o); alt && o.filter.alternative_share > 0.0) {
     body += para(tr("%1 % of the particles walk %2's heading instead, for where %3's correction is wrong; they now hold "
                     "<b>%4 %</b> of the weight.")
                      .arg(num(100.0 * o.filter.alternative_share, 0))
-                     .arg(QString::fromLatin1(to_string(*o.alternative_source)).toUpper())
+                     .arg(QString::fromLatin1(to_string(*alt)).toUpper())
                      .arg(QString::fromLatin1(to_string(o.heading_source)).toUpper())
                      .arg(num(100.0 * s.alternative_weight, 0)));
   }

@@ -37,6 +37,24 @@ std::optional<Method> parse_mpf_heading_source(std::string_view name) {
   return m == Method::mpf ? std::nullopt : m;
 }
 
+std::optional<Method> mpf_alternative(const MpfOptions& o) {
+  if (!o.alternative_source || *o.alternative_source == o.heading_source || *o.alternative_source == Method::mpf) return std::nullopt;
+  return o.alternative_source;
+}
+
+const char* alternative_name(const MpfOptions& o) { return o.alternative_source ? to_string(*o.alternative_source) : "none"; }
+
+bool set_alternative(MpfOptions& o, std::string_view name) {
+  if (name == "none") {
+    o.alternative_source.reset();
+    return true;
+  }
+  const std::optional<Method> m = parse_mpf_heading_source(name);
+  if (!m) return false;
+  o.alternative_source = *m;
+  return true;
+}
+
 void validate(const MpfOptions& o) {
   if (o.heading_source == Method::mpf) throw std::invalid_argument("MPF's heading source must be another method (ohd, ghd, lhd, khd, rkhd)");
   if (o.alternative_source == Method::mpf) throw std::invalid_argument("MPF's alternative heading must be another method (ohd, ghd, lhd, khd, rkhd) or none");
@@ -78,7 +96,7 @@ Analysis::MpfInputs Analysis::mpf_inputs() const {
   const auto& steps = pdr().steps;
   if (heading.size() != steps.size()) return in;  // the source did not run (validate keeps MPF from walking its own)
   in.heading_deg = heading;
-  if (const auto alt = mpf_options.alternative_source; alt && *alt != mpf_options.heading_source && *alt != Method::mpf) {
+  if (const auto alt = mpf_alternative(mpf_options)) {
     const std::vector<double>& h = result(*alt).heading_deg;
     if (h.size() == steps.size()) in.alternative_heading_deg = h;
   }

@@ -61,7 +61,7 @@ std::string project_to_json(const Project& p) {
               {"length_scale_drift", f.length_scale_drift},
               {"length_jitter", f.length_jitter},
               {"track", track_name(f)},
-              {"alternative_source", p.mpf.alternative_source ? to_string(*p.mpf.alternative_source) : "none"},
+              {"alternative_source", alternative_name(p.mpf)},
               {"alternative_share", f.alternative_share}};
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
@@ -150,12 +150,8 @@ MpfOptions mpf_from_json(const json& m, const std::string& path) {
   f.alternative_share = number(m, "alternative_share", f.alternative_share, path);
   if (m.contains("alternative_source")) {
     const std::string name = m["alternative_source"].is_string() ? m["alternative_source"].get<std::string>() : m["alternative_source"].dump();
-    if (name == "none") {
-      o.alternative_source.reset();
-    } else {
-      const std::optional<Method> alt = parse_mpf_heading_source(name);
-      if (!alt) throw InputError(path, 0, "mpf.alternative_source must be ohd, ghd, lhd, khd, rkhd or none, not '" + name + "'");
-      o.alternative_source = *alt;
+    if (!set_alternative(o, name)) {
+      throw InputError(path, 0, "mpf.alternative_source must be ohd, ghd, lhd, khd, rkhd or none, not '" + name + "'");
     }
   }
   if (m.contains("track")) {

@@ -45,6 +45,13 @@ struct MpfOptions {
 };
 /// Throws std::invalid_argument naming the option that is not usable.
 void validate(const MpfOptions& o);
+/// The method a share of MPF's particles walk instead of the heading source: none where it is unset
+/// or the source itself.
+std::optional<Method> mpf_alternative(const MpfOptions& o);
+/// The alternative by name, as the CLI, the project file and the panel spell it: a method, or "none".
+const char* alternative_name(const MpfOptions& o);
+/// Sets the alternative from such a name; false, the options untouched, for any other name (MPF included).
+bool set_alternative(MpfOptions& o, std::string_view name);
 
 struct AnalysisOptions {
   PdrOptions pdr;
