@@ -49,28 +49,41 @@ target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_
 target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui headway_version)
 add_dependencies(headway_cli_tests headway-cli)
 
-# GUI tests: QTest on the offscreen platform, one ctest entry per test function.
+# GUI tests: QTest on the offscreen platform, one ctest entry per test function. Each entry runs with a
+# home folder of its own (settings, window layout, recent files, the untitled autosave): ctest -j runs them
+# side by side, and one test's saved layout or autosave must not reach another. The fixture empties them
+# first, so a run starts from no settings at all.
+set(gui_homes_dir "${CMAKE_CURRENT_BINARY_DIR}/gui-homes")
+add_test(NAME gui.fresh_homes COMMAND ${CMAKE_COMMAND} -E rm -rf ${gui_homes_dir})
+set_tests_properties(gui.fresh_homes PROPERTIES FIXTURES_SETUP gui_homes)
+function(headway_gui_test_entries exe prefix timeout)
+  foreach(fn ${ARGN})
+    set(home "${gui_homes_dir}/${prefix}${fn}")
+    add_test(NAME gui.${prefix}${fn} COMMAND ${exe} ${fn})
+    set_tests_properties(gui.${prefix}${fn} PROPERTIES TIMEOUT ${timeout} FIXTURES_REQUIRED gui_homes
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;HOME=${home};XDG_CONFIG_HOME=${home}/.config;XDG_DATA_HOME=${home}/.local/share;XDG_CACHE_HOME=${home}/.cache")
+  endforeach()
+endfunction()
+
 add_executable(headway_gui_tests gui/test_main_window.cpp)
 set_target_properties(headway_gui_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_tests PRIVATE headway_gui Qt6::Test headway_warnings)
-foreach(fn opens_the_sample_project an_opened_file_is_remembered_in_the_recent_files draws_a_corridor_and_undoes_it one_drag_is_one_undo_step
-           deletes_the_selected_corridor a_parameter_change_recomputes_and_undoes saves_and_reopens_the_project
-           rejects_a_malformed_recording_with_a_message autosaves_unsaved_changes
-           plan_tools_suggest_scale_move_and_turn imports_the_msilc_geojson_floor applies_a_walker_profile
-           a_moved_recording_can_be_relocated the_mouse_moves_one_cursor_through_every_plot
-           playback_steps_seeks_and_plays_every_view_together playback_keys_work_from_the_window
-           the_panel_explains_the_kalman_update_of_a_training_step a_parameter_change_during_playback_changes_what_is_shown
-           every_lesson_opens_with_its_text_and_methods rkhd_options_change_rkhd_alone_and_are_saved
-           a_walk_without_a_plan_takes_its_own_axes the_stride_threshold_and_the_gyro_bias_are_parameters_saved_with_the_project
-           rkhds_model_and_smoother_are_parameters_saved_with_the_project rkhds_pause_options_are_parameters_saved_with_the_project
-           the_stride_ramp_is_a_parameter_and_the_panel_explains_a_part_stride
-           the_least_stride_period_is_a_parameter_and_the_panel_explains_a_hurried_step
-           a_walk_set_evaluates_sorts_and_opens_a_walk the_walk_sets_mpf_is_scored_over_the_seeds_asked_for)
-  add_test(NAME gui.${fn} COMMAND headway_gui_tests ${fn})
-  set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
-endforeach()
+headway_gui_test_entries(headway_gui_tests "" 120
+  opens_the_sample_project an_opened_file_is_remembered_in_the_recent_files draws_a_corridor_and_undoes_it one_drag_is_one_undo_step
+  deletes_the_selected_corridor a_parameter_change_recomputes_and_undoes saves_and_reopens_the_project
+  rejects_a_malformed_recording_with_a_message autosaves_unsaved_changes
+  plan_tools_suggest_scale_move_and_turn imports_the_msilc_geojson_floor applies_a_walker_profile
+  a_moved_recording_can_be_relocated the_mouse_moves_one_cursor_through_every_plot
+  playback_steps_seeks_and_plays_every_view_together playback_keys_work_from_the_window
+  the_panel_explains_the_kalman_update_of_a_training_step a_parameter_change_during_playback_changes_what_is_shown
+  every_lesson_opens_with_its_text_and_methods rkhd_options_change_rkhd_alone_and_are_saved
+  a_walk_without_a_plan_takes_its_own_axes the_stride_threshold_and_the_gyro_bias_are_parameters_saved_with_the_project
+  rkhds_model_and_smoother_are_parameters_saved_with_the_project rkhds_pause_options_are_parameters_saved_with_the_project
+  the_stride_ramp_is_a_parameter_and_the_panel_explains_a_part_stride
+  the_least_stride_period_is_a_parameter_and_the_panel_explains_a_hurried_step
+  a_walk_set_evaluates_sorts_and_opens_a_walk the_walk_sets_mpf_is_scored_over_the_seeds_asked_for)
 
 # The main window at 1440×900: axis titles, the metrics table, the map's legend (issue 15's polish).
 add_executable(headway_gui_polish_tests gui/test_window_polish.cpp)
@@ -78,11 +91,9 @@ set_target_properties(headway_gui_polish_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_polish_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_polish_tests PRIVATE headway_gui Qt6::Test headway_warnings)
-foreach(fn the_heading_axis_title_fits_inside_the_plot the_metrics_table_shows_every_row_without_scrolling
-           the_map_legend_leaves_the_ipin_trajectories_free the_kalman_tabs_show_rkhds_filter_when_chosen)
-  add_test(NAME gui.${fn} COMMAND headway_gui_polish_tests ${fn})
-  set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
-endforeach()
+headway_gui_test_entries(headway_gui_polish_tests "" 120
+  the_heading_axis_title_fits_inside_the_plot the_metrics_table_shows_every_row_without_scrolling
+  the_map_legend_leaves_the_ipin_trajectories_free the_kalman_tabs_show_rkhds_filter_when_chosen)
 
 # Plans found beside recordings, on open (the shared recordings' floor files and .cal).
 add_executable(headway_gui_plan_tests gui/test_plan_on_open.cpp)
@@ -90,12 +101,10 @@ set_target_properties(headway_gui_plan_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_plan_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_gui_plan_tests PRIVATE headway_gui Qt6::Test headway_warnings)
-foreach(fn a_bench_ms_trace_opens_with_its_floor_plan the_datasets_own_layout_finds_the_floor_above_the_trace
-           an_ipin_cal_sets_the_plans_north nothing_beside_a_recording_proposes_the_walks_axes_applied_by_one_click
-           opening_a_floor_folder_opens_its_traces_as_a_walk_set_with_the_floor)
-  add_test(NAME gui.${fn} COMMAND headway_gui_plan_tests ${fn})
-  set_tests_properties(gui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
-endforeach()
+headway_gui_test_entries(headway_gui_plan_tests "" 120
+  a_bench_ms_trace_opens_with_its_floor_plan the_datasets_own_layout_finds_the_floor_above_the_trace
+  an_ipin_cal_sets_the_plans_north nothing_beside_a_recording_proposes_the_walks_axes_applied_by_one_click
+  opening_a_floor_folder_opens_its_traces_as_a_walk_set_with_the_floor)
 
 # The desktop application on a one-hour log (issue 18): responsive while loading, progress, Cancel.
 add_executable(headway_gui_long_log_tests gui/test_long_log_gui.cpp)
@@ -103,11 +112,9 @@ set_target_properties(headway_gui_long_log_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_long_log_tests PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_include_directories(headway_gui_long_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/bench ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(headway_gui_long_log_tests PRIVATE headway_gui Qt6::Test headway_warnings)
-foreach(fn an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit_on_the_hour_recomputes_within_its_budget
-           cancel_stops_the_load_and_leaves_the_window_usable teaching_on_the_hour_draws_the_trails_decimated)
-  add_test(NAME gui.long_log.${fn} COMMAND headway_gui_long_log_tests ${fn})
-  set_tests_properties(gui.long_log.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
-endforeach()
+headway_gui_test_entries(headway_gui_long_log_tests "long_log." 300
+  an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit_on_the_hour_recomputes_within_its_budget
+  cancel_stops_the_load_and_leaves_the_window_usable teaching_on_the_hour_draws_the_trails_decimated)
 
 # MPF in the desktop application: its options, the particle cloud and its explanation (issue 17).
 add_executable(headway_gui_mpf_tests gui/test_mpf_gui.cpp)
@@ -116,12 +123,10 @@ target_compile_definitions(headway_gui_mpf_tests PRIVATE HEADWAY_SOURCE_DIR="${P
                            HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_include_directories(headway_gui_mpf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(headway_gui_mpf_tests PRIVATE headway_gui Qt6::Test headway_warnings)
-foreach(fn the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
-           the_replay_reproduces_the_analysis_step_by_step the_view_zooms_to_the_walk_and_back_to_the_whole_plan teaching_mode_draws_the_particle_cloud_of_the_step
-           playback_near_the_end_stays_smooth)
-  add_test(NAME gui.mpf.${fn} COMMAND headway_gui_mpf_tests ${fn})
-  set_tests_properties(gui.mpf.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180)
-endforeach()
+headway_gui_test_entries(headway_gui_mpf_tests "mpf." 180
+  the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
+  the_replay_reproduces_the_analysis_step_by_step the_view_zooms_to_the_walk_and_back_to_the_whole_plan teaching_mode_draws_the_particle_cloud_of_the_step
+  playback_near_the_end_stays_smooth)
 
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering
@@ -181,9 +186,7 @@ target_compile_definitions(headway_gui_reliability_tests PRIVATE HEADWAY_SOURCE_
 target_include_directories(headway_gui_reliability_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(headway_gui_reliability_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 add_dependencies(headway_gui_reliability_tests headway_gui_crash_helper)
-foreach(fn the_autosave_after_a_crash_is_offered_and_restores_the_edit declining_the_autosave_opens_the_saved_project
-           a_save_to_a_read_only_folder_says_so_and_keeps_the_edit a_save_to_a_full_disk_says_so_and_keeps_the_edit
-           an_autosave_on_a_full_disk_says_so_and_keeps_the_edit a_malformed_project_plan_or_geojson_leaves_the_window_as_it_was)
-  add_test(NAME gui.reliability.${fn} COMMAND headway_gui_reliability_tests ${fn})
-  set_tests_properties(gui.reliability.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
-endforeach()
+headway_gui_test_entries(headway_gui_reliability_tests "reliability." 300
+  the_autosave_after_a_crash_is_offered_and_restores_the_edit declining_the_autosave_opens_the_saved_project
+  a_save_to_a_read_only_folder_says_so_and_keeps_the_edit a_save_to_a_full_disk_says_so_and_keeps_the_edit
+  an_autosave_on_a_full_disk_says_so_and_keeps_the_edit a_malformed_project_plan_or_geojson_leaves_the_window_as_it_was)
