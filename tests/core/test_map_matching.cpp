@@ -93,6 +93,34 @@ TEST(MapMatching, AStraightCorridorWalkWithAHeadingBiasStaysInTheCorridor) {
   EXPECT_LT(std::abs(angle_diff(r.heading_deg.back(), 0.0)), 4.0);
 }
 
+TEST(MapMatching, AWalkToACorridorsEndTurnsAtTheEndNotShortOfIt) {
+  // 112 steps of 0.7 m north, 78.4 m, up to 1.6 m from the end cap of an 80 m corridor, then 20 back.
+  // The cap cuts the cloud from the front only; with a step scale free to vary (session 11's prior,
+  // sd 0.05 and 0.005 a step: ±5 m along the corridor by then) the cut leaves the survivors' mean
+  // metres short of where the walker turned, and the smoother carries that back over the walk. The
+  // default holds the scale at the step-length model's and turns within a metre of the truth.
+  const WallIndex walls(corridor(2.0, 80.0));
+  Walk w = straight(132, 0.7, 0.0);
+  std::fill(w.heading_deg.begin() + 112, w.heading_deg.end(), 180.0);
+  const std::size_t turn = 111;
+  const double truth_y = 112 * 0.7;
+  double default_short = 0.0, free_short = 0.0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    MapMatchingOptions o;
+    o.seed = seed;
+    const MapMatchingResult r = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, o);
+    EXPECT_NEAR(r.y_m[turn], truth_y, 1.0) << "seed " << seed;
+    default_short += (truth_y - r.y_m[turn]) / 4.0;
+    MapMatchingOptions free_scale = o;
+    free_scale.length_scale_sd = 0.05;
+    free_scale.length_scale_drift = 0.005;
+    const MapMatchingResult f = run_map_matching(walls, w.length_m, w.heading_deg, w.integrated, 0.0, 0.0, free_scale);
+    free_short += (truth_y - f.y_m[turn]) / 4.0;
+  }
+  EXPECT_LT(std::abs(default_short), 0.5);
+  EXPECT_GT(free_short, 1.5) << "the free scale's one-sided cut (what the default avoids) did not show";
+}
+
 TEST(MapMatching, AParticleWhoseStepCrossesAWallDies) {
   // A wall ahead of the east half of the start: without noise, the particles east of x = 0 walk into it.
   const WallIndex walls(std::vector<std::array<double, 4>>{{0.0, 1.0, 10.0, 1.0}});

@@ -156,7 +156,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   mpf_offset_sd_ = spin(0, 45, 1, 0.5, tr(" °"), tr("MPF: prior sd of a particle's heading offset. Default 5°."));
   mpf_drift_sd_ = spin(0, 10, 2, 0.05, tr(" °"), tr("MPF: random walk of the heading offset per step. Default 0.5°."));
   mpf_scale_sd_ = spin(0, 1, 3, 0.01, QString(), tr("MPF: prior sd of the step-length scale, what the step-length model "
-                                                    "gets wrong for one walker. Default 0.05."));
+                                                    "gets wrong for one walker, which the walls may adjust. Default 0.01."));
   mpf_scale_mean_ = spin(0.3, 2, 3, 0.01, QString(), tr("MPF: centre of the step-length scale's prior, a factor on the "
                                                         "steps' length. Default 1."));
   mpf_alternative_ = new QComboBox;

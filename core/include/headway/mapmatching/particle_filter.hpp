@@ -47,15 +47,21 @@ struct MapMatchingOptions {
                                        ///< source's error after its own compass correction (RKHD's; 10° is an
                                        ///< uncorrected compass's, and lets wrong turns survive)
   double heading_drift_sd_deg = 0.5;   ///< random walk of the offset per step (RKHD's gyro noise per step)
-  double length_scale_sd = 0.05;       ///< prior sd of the step-length scale: what the step-length model gets
-                                       ///< wrong for one walker (sd 0.056 over the 19 MS walkers' straight legs;
-                                       ///< wider lets the walls pick the particles that step short)
+  /// Prior sd of a particle's step-length scale. Small (±3 % at the 3 sd bound): the walls bound the
+  /// along-track position only at a corridor's end or mouth, and there from one side (an end cap cuts
+  /// the cloud's front, a mouth its back), so a scale free to vary is selected by one-sided cuts and
+  /// the track comes out short or long where the walker went to the end (sd 0.05: 5dd3791a 2.46 m,
+  /// with 0.01 1.0). The step-length model's K, cross-validated across walkers, knows this walker's
+  /// stride better than the walls of a one-to-three-minute walk do. Leave-one-group-out over
+  /// {0, 0.01, 0.025, 0.05, 0.075} × drift {0, 0.005}: every fold 0.01 and 0 (docs/map_matching.md,
+  /// "Session 12"); the walkers' own spread, sd 0.056 measured on the straight legs, is the error
+  /// of the step model the walls cannot estimate without that bias.
+  double length_scale_sd = 0.01;
   /// Centre of the scale's prior: 1, the step-length model as it is (its K is cross-validated
   /// across walkers). With the old wide prior (sd 0.1) the walls selected short strides and a centre
-  /// of 1.1 offset that; with the prior at the walkers' spread there is no drift to offset
-  /// (docs/map_matching.md, "Session 11").
+  /// of 1.1 offset that (docs/map_matching.md, "Session 11").
   double length_scale_mean = 1.0;
-  double length_scale_drift = 0.005;   ///< random walk of the scale per step
+  double length_scale_drift = 0.0;     ///< random walk of the scale per step (0: a walker's scale is one number)
   double scale_limit_sd = 3.0;         ///< the scale stays within length_scale_mean ± this × length_scale_sd (0: only [0.3, 2])
   double length_jitter = 0.05;         ///< per-step length noise, a fraction of the step (stride variability)
   double cluster_cell_m = 2.0;         ///< grid cell for the clusters: under the depth of the shops
