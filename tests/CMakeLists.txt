@@ -51,14 +51,19 @@ add_dependencies(headway_cli_tests headway-cli)
 
 # GUI tests: QTest on the offscreen platform, one ctest entry per test function. Each entry runs with a
 # home folder of its own (settings, window layout, recent files, the untitled autosave): ctest -j runs them
-# side by side, and one test's saved layout or autosave must not reach another. The fixture empties them
-# first, so a run starts from no settings at all.
-set(gui_homes_dir "${CMAKE_CURRENT_BINARY_DIR}/gui-homes")
-add_test(NAME gui.fresh_homes COMMAND ${CMAKE_COMMAND} -E rm -rf ${gui_homes_dir})
-set_tests_properties(gui.fresh_homes PROPERTIES FIXTURES_SETUP gui_homes)
+# side by side, and one test's saved layout or autosave must not reach another. A fixture (gui.fresh_homes,
+# at the end) empties and makes them first, so a run starts from no settings at all.
+# The homes' paths are short, numbered under /tmp (one folder per build tree): fontconfig leaks what it
+# allocates for a long HOME path (LeakSanitizer fails the sanitizer run on it).
+string(MD5 build_tree_hash "${CMAKE_CURRENT_BINARY_DIR}")
+string(SUBSTRING "${build_tree_hash}" 0 8 build_tree_hash)
+set(gui_homes_dir "/tmp/headway-gui-${build_tree_hash}")
 function(headway_gui_test_entries exe prefix timeout)
   foreach(fn ${ARGN})
-    set(home "${gui_homes_dir}/${prefix}${fn}")
+    get_property(homes GLOBAL PROPERTY headway_gui_homes)
+    list(LENGTH homes index)
+    set(home "${gui_homes_dir}/${index}")
+    set_property(GLOBAL APPEND PROPERTY headway_gui_homes "${home}")
     add_test(NAME gui.${prefix}${fn} COMMAND ${exe} ${fn})
     set_tests_properties(gui.${prefix}${fn} PROPERTIES TIMEOUT ${timeout} FIXTURES_REQUIRED gui_homes
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;HOME=${home};XDG_CONFIG_HOME=${home}/.config;XDG_DATA_HOME=${home}/.local/share;XDG_CACHE_HOME=${home}/.cache")
@@ -190,3 +195,9 @@ headway_gui_test_entries(headway_gui_reliability_tests "reliability." 300
   the_autosave_after_a_crash_is_offered_and_restores_the_edit declining_the_autosave_opens_the_saved_project
   a_save_to_a_read_only_folder_says_so_and_keeps_the_edit a_save_to_a_full_disk_says_so_and_keeps_the_edit
   an_autosave_on_a_full_disk_says_so_and_keeps_the_edit a_malformed_project_plan_or_geojson_leaves_the_window_as_it_was)
+
+# The GUI tests' homes (headway_gui_test_entries above), emptied and made again first.
+get_property(gui_homes GLOBAL PROPERTY headway_gui_homes)
+add_test(NAME gui.fresh_homes COMMAND ${CMAKE_COMMAND} -DROOT=${gui_homes_dir} "-DHOMES=${gui_homes}"
+         -P ${PROJECT_SOURCE_DIR}/cmake/FreshTestHomes.cmake)
+set_tests_properties(gui.fresh_homes PROPERTIES FIXTURES_SETUP gui_homes)
