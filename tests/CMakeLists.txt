@@ -98,7 +98,8 @@ target_compile_definitions(headway_gui_polish_tests PRIVATE HEADWAY_SOURCE_DIR="
 target_link_libraries(headway_gui_polish_tests PRIVATE headway_gui Qt6::Test headway_warnings)
 headway_gui_test_entries(headway_gui_polish_tests "" 120
   the_heading_axis_title_fits_inside_the_plot the_metrics_table_shows_every_row_without_scrolling
-  the_map_legend_leaves_the_ipin_trajectories_free the_kalman_tabs_show_rkhds_filter_when_chosen)
+  the_map_legend_leaves_the_ipin_trajectories_free the_kalman_tabs_show_rkhds_filter_when_chosen
+  the_parameter_form_has_room_for_several_rows)
 
 # Plans found beside recordings, on open (the shared recordings' floor files and .cal).
 add_executable(headway_gui_plan_tests gui/test_plan_on_open.cpp)

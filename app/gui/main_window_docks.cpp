@@ -74,7 +74,7 @@ void MainWindow::build_docks() {
   cl->addWidget(draw_button);
   auto* delete_button = new QPushButton(tr("Delete the selected corridor"));
   cl->addWidget(delete_button);
-  dock(tr("Corridors"), QStringLiteral("corridors"), corridor_box, Qt::RightDockWidgetArea);
+  auto* corridors_dock = dock(tr("Corridors"), QStringLiteral("corridors"), corridor_box, Qt::RightDockWidgetArea);
 
   parameters_ = new widgets::ParameterPanel;
   auto* parameter_scroll = new QScrollArea;  // the panel is long: it scrolls rather than squeezing the map
@@ -84,7 +84,13 @@ void MainWindow::build_docks() {
   parameter_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   parameter_scroll->setMinimumWidth(parameters_->sizeHint().width() +
                                     parameter_scroll->verticalScrollBar()->sizeHint().width());
-  dock(tr("Parameters"), QStringLiteral("parameters"), parameter_scroll, Qt::RightDockWidgetArea);
+  auto* parameters_dock = dock(tr("Parameters"), QStringLiteral("parameters"), parameter_scroll, Qt::RightDockWidgetArea);
+  // Corridors and parameters share one place as tabs: stacked with the metrics, the long parameter
+  // form had two rows' height at the default window size. The corridors are drawn and picked on the
+  // map, their table is for exact values; the parameters are what a user changes to watch the
+  // metrics and plots follow, so theirs is the tab raised.
+  tabifyDockWidget(corridors_dock, parameters_dock);
+  parameters_dock->raise();
   metrics_ = new widgets::MetricsTable;
   dock(tr("Metrics (position error at the reference points)"), QStringLiteral("metrics"), metrics_, Qt::RightDockWidgetArea);
   log_ = new QPlainTextEdit;

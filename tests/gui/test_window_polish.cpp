@@ -1,6 +1,7 @@
 // The main window at the size a new user meets it (1440×900, offscreen): axis titles that fit,
 // the metrics table without scrolling, the map's legend off the trajectories (issue 15's polish).
 #include <QComboBox>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -10,6 +11,7 @@
 #include "headway/widgets/figure_export.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/metrics_table.hpp"
+#include "headway/widgets/parameter_panel.hpp"
 #include "main_window.hpp"
 
 using headway::gui::MainWindow;
@@ -90,6 +92,22 @@ class WindowPolishTest : public QObject {
                                                                    .arg(r).arg(row.top()).arg(row.bottom()).arg(t->viewport()->height())));
     }
     QCOMPARE(t->verticalScrollBar()->maximum(), 0);
+  }
+
+  void the_parameter_form_has_room_for_several_rows() {
+    // Stacked under the corridors and over the metrics, the form's viewport was two rows high at
+    // this size; as a tab beside the corridors it has the height the metrics leave.
+    MainWindow w(false);
+    open_at_1440x900(w, kProject);
+    auto* panel = w.findChild<headway::widgets::ParameterPanel*>();
+    QVERIFY(panel);
+    QVERIFY2(panel->isVisible(), "the Parameters tab is the one raised");
+    auto* scroll = qobject_cast<QScrollArea*>(panel->parentWidget()->parentWidget());
+    QVERIFY(scroll);
+    const int row = panel->findChild<QComboBox*>()->sizeHint().height();
+    QVERIFY2(scroll->viewport()->height() >= 5 * row,
+             qPrintable(QStringLiteral("%1 px for rows of %2 px").arg(scroll->viewport()->height()).arg(row)));
+    QVERIFY(w.metrics_table()->isVisible());
   }
 
   void the_map_legend_leaves_the_ipin_trajectories_free() {
