@@ -7,8 +7,9 @@
 // those). Per step every live particle moves by the step's
 // length × its scale × (1 + length noise), along the step's heading + its offset + the gait jitter;
 // its offset drifts by a small random walk (its scale too, with length_scale_drift; 0 by default).
-// A particle whose step touches or crosses a wall dies (weight 0). When the effective sample size (1 / Σw², weights normalised) falls below half of
-// the particles, the live ones are resampled systematically. The step's estimate is the weighted
+// A particle whose step touches or crosses a wall dies (weight 0). When the effective sample size
+// (1 / Σw², weights normalised) falls below half of the particles, the live ones are resampled
+// systematically. The step's estimate is the weighted
 // mean of the live particles, or, when they form separate clusters (occupied cells of a grid,
 // connected through their 8 neighbours), the weighted mean of the heaviest cluster.
 // When every particle dies, the cloud is drawn again around the previous step's survivors (a spread
