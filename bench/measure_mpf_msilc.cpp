@@ -125,17 +125,14 @@ int main(int argc, char** argv) {
     for (auto& out : o.plan->outlines)
       for (auto& [x, y] : out.points_m) x -= origin[0], y -= origin[1];
     const Analysis a = analyse(std::move(rec), o);
-    std::vector<double> length, heading;
-    std::vector<bool> integrated;
-    for (std::size_t i = 0; i < a.pdr().steps.size(); ++i) {
-      length.push_back(a.pdr().steps[i].length_m);
-      heading.push_back(a.rkhd.heading_deg[i]);
-      integrated.push_back(a.pdr().steps[i].integrated);
-    }
+    // The inputs the pipeline gives MPF (RKHD's heading, the raw compass for the alternative share),
+    // with this program's own filter options.
+    const Analysis::MpfInputs in = a.mpf_inputs();
     MapMatchingOptions m = mpf;
     m.heading_jitter_sd_deg = a.robust->jitter_sd_deg;
     const WallIndex walls(o.plan->outlines);
-    const MapMatchingResult r = run_map_matching(walls, length, heading, integrated, a.pdr().start_x_m, a.pdr().start_y_m, m);
+    const MapMatchingResult r = run_map_matching(walls, in.length_m, in.heading_deg, in.integrated, a.pdr().start_x_m,
+                                                 a.pdr().start_y_m, m, in.alternative_heading_deg);
     Track t{r.x_m, r.y_m};
     const double mpf_mean = error_stats(position_errors_m(timed_track(a.pdr(), t), a.recording().truth)).mean;
     std::vector<double> e;
