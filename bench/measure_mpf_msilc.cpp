@@ -117,7 +117,8 @@ int main(int argc, char** argv) {
     AnalysisOptions o = base;
     o.plan = msilc_floor_plan(trace.parent_path());
     o.directions_deg = numbers(f[3]);
-    o.mpf.enabled = false;  // measured here with this program's own options
+    o.mpf.enabled = false;  // run here, with this program's own filter options
+    o.mpf.filter = mpf;
     Recording rec = read_recording(trace.string());
     // The reader moves the truth's origin to its first point: the plan moves with it.
     const auto origin = numbers(std::string(rec.metadata.at("truth_origin_in_map_m")).replace(
@@ -125,11 +126,10 @@ int main(int argc, char** argv) {
     for (auto& out : o.plan->outlines)
       for (auto& [x, y] : out.points_m) x -= origin[0], y -= origin[1];
     const Analysis a = analyse(std::move(rec), o);
-    // The inputs the pipeline gives MPF (RKHD's heading, the raw compass for the alternative share),
-    // with this program's own filter options.
+    // The inputs and options the pipeline gives MPF (RKHD's heading, the raw compass for the
+    // alternative share, RKHD's jitter estimate), the filter's options this program's.
     const Analysis::MpfInputs in = a.mpf_inputs();
-    MapMatchingOptions m = mpf;
-    m.heading_jitter_sd_deg = a.robust->jitter_sd_deg;
+    const MapMatchingOptions m = a.mpf_filter_options();
     const WallIndex walls(o.plan->outlines);
     const MapMatchingResult r = run_map_matching(walls, in.length_m, in.heading_deg, in.integrated, a.pdr().start_x_m,
                                                  a.pdr().start_y_m, m, in.alternative_heading_deg);
