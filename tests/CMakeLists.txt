@@ -155,6 +155,10 @@ foreach(page headway headway-cli)
   set_tests_properties(install.man_page.${page} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
 
+# scripts/setup installs every program the tests call (a fresh machine has only what it installs).
+add_test(NAME install.setup_provides_programs
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_setup_programs.sh ${PROJECT_SOURCE_DIR})
+
 # The Debian package: made by CPack from this build tree (no second build), unpacked with dpkg -x
 # once by the fixture install.package_setup, then every package test runs the programs from there.
 # The package is a release artefact: not made from a sanitizer build.
