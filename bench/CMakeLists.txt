@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Google Benchmark programs (not run by ctest): scripts/bench runs them and prints the figures.
 add_executable(headway_bench_readers bench_readers.cpp)
 target_link_libraries(headway_bench_readers PRIVATE headway_core benchmark::benchmark)

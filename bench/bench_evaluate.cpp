@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The walk-set evaluation on the benchmark set (../shared/data/bench/walks.csv, 30 real walks,
 // 59 MB): every walk read and stepped once, every method run; and a five-value sweep of K (the
 // PDR rerun per value) and of the gate (only the methods rerun).

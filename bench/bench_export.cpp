@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Rendering each figure of a one-hour recording (the simulator's one-hour loop) to PNG, offscreen.
 #include <benchmark/benchmark.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The desktop application's speed on a one-hour recording (the simulator's one-hour loop):
 // recomputation after a corridor edit, redrawing the plots, and opening the sample project.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MPF's speed: 1,000 particles over a one-hour walk (6,500 steps) on a mall-like floor: a 20 × 20
 // grid of 8 m shops with 4 m corridors between them (about 1,700 wall edges in the R-tree), the walk
 // round and round the corridors with a 3° heading bias and 0.7 m steps. Goal: at most 1 s on one core.

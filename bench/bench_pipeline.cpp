@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The PDR chain and the four heading methods on a one-hour synthetic recording; the whole
 // analysis and the recomputation after a corridor edit on IPIN 2023 trial 22 repeated to one and
 // to ten hours (how they grow with the log's length).

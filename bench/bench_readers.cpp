@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reader throughput in MB/s on one-hour logs (goal: at least 400 MB/s for IPIN on one core): the
 // synthetic ones, and IPIN 2023 trial 22 repeated to one hour, from memory and from a file.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writes a long IPIN log for the whole-command measurements (scripts/bench-long-run): the shared
 // IPIN 2023 trial 22 repeated to the given length (bench/synthetic_logs.hpp, repeated_ipin_log).
 // Usage: headway_make_long_log HOURS OUT

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Measures MPF against the other methods on the benchmark's MS ILC traces (bench/walks.csv rows of
 // dataset msilc2020), building each floor's plan from the GeoJSON and floor_info.json beside the
 // trace. Not a Google Benchmark: a measuring program, run by scripts/measure-mpf.

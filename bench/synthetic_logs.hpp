@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Long synthetic logs for the benchmarks, in the IPIN and MS formats, with realistic record mix
 // and number widths (values are a plausible walk, not a simulation).

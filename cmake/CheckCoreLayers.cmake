@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fails when a file of one core stage includes a header of a later stage.
 # Usage: cmake -DCORE_DIR=<core> -DSTAGES="base;io;..." -P CheckCoreLayers.cmake
 if(NOT CORE_DIR OR NOT STAGES)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install rules: `cmake --install build/release --prefix P` lays Headway out as a desktop application.
 #   P/bin/headway, P/bin/headway-cli
 #   P/share/headway/          the sample projects and the lessons (the layout of sample_data/, so the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Debian package, made by CPack from the install rules (scripts/package -> out/headway_VERSION_amd64.deb).
 # Its dependencies are the Debian packages of the libraries the programs link, found by dpkg-shlibdeps.
 set(CPACK_GENERATOR "DEB")

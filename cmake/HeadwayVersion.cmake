@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The build's identity: CMake's project version and, at configure time, the git commit it is built
 # from ("unknown" outside git). Writes <build>/generated/include/headway/version.hpp, used through the
 # interface library headway_version. A new commit or checkout re-runs the configure step (the git

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Writes (or checks) a program's man page from its own --help, so the page says what the program says.
 #   cmake -DPROGRAM=<path> -DNAME=headway-cli -DVERSION=0.1.0 -DOUT=<page.1> [-DCHECK=ON] -P ManPage.cmake
 # For headway-cli, every command listed by `headway-cli --help` gets a section from `COMMAND --help`.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # headway_core: the library. C++20 + Eigen, no Qt. One folder per stage of the pipeline, in the
 # order of HEADWAY_CORE_STAGES (core/README.md): a stage includes only itself and the stages before it.
 set(HEADWAY_CORE_STAGES base io pdr heading plan mapmatching simulation metrics pipeline evaluation teaching

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets, one per parser (scripts/fuzz builds them in build/fuzz and runs them).
 set(HEADWAY_FUZZ_TARGETS ipin_log msilc_trace headway_csv heading_steps_csv phyphox_folder sensor_logger_folder
     project plan geojson_floor walk_manifest format_detector)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: Arbitrary bytes as a file: the format detector, then the reader it picks.
 #include "fuzz_readers.hpp"
 

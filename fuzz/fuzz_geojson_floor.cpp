@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: The GeoJSON floor import and the directions its shapes suggest.
 #include "fuzz_json.hpp"
 

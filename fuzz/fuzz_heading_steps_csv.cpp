@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: The steps table of `headway-cli headings`, from memory.
 #include "fuzz_readers.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: Headway's plain CSV recording (t_s, acc_x, ...), from memory.
 #include "fuzz_readers.hpp"
 

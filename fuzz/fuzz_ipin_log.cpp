@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: IPIN / GetSensorData logfile reader, from memory.
 #include "fuzz_readers.hpp"
 

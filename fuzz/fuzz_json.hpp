@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the JSON parsers' fuzz targets (project, plan, GeoJSON floor) do with one input.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: The plan file (JSON), written back and read again.
 #include "fuzz_json.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the recording readers' fuzz targets do with one input (light: no Eigen, no JSON), shared
 // by the libFuzzer executables and the regression test (tests/core/test_fuzz_regressions.cpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: A Sensor Logger export folder (the input cut at form feeds into its files).
 #include "fuzz_readers.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Every fuzz target's body (fuzz/fuzz_*.cpp call one each; the regression test replays findings
 // through them).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: the walk-set manifest of `headway-cli evaluate` (CSV), from memory.
 #include "fuzz_readers.hpp"
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Seed corpora for the fuzz targets: sample_data/, fuzz/seeds/ and slices (a few KB, cut at line
 ends) of the shared recordings in ../shared/data. Usage: make_corpus.py SOURCE_DIR SHARED_DATA OUT_DIR"""
 import glob

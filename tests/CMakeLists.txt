@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One small test executable per area. Real-data tests read ../shared/data (HEADWAY_SHARED_DATA_DIR).
 add_library(headway_test_support INTERFACE)
 target_include_directories(headway_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -158,6 +159,10 @@ endforeach()
 # scripts/setup installs every program the tests call (a fresh machine has only what it installs).
 add_test(NAME install.setup_provides_programs
   COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_setup_programs.sh ${PROJECT_SOURCE_DIR})
+
+# The licence (GPL-3.0-or-later, as QCustomPlot's GPL-3.0 requires): LICENSE and an SPDX line in every source file.
+add_test(NAME install.source_files_name_their_licence
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_spdx.sh ${PROJECT_SOURCE_DIR})
 
 # The Debian package: made by CPack from this build tree (no second build), unpacked with dpkg -x
 # once by the fixture install.package_setup, then every package test runs the programs from there.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # headway_widgets: Qt drawing of what core computes: the plan image, the analysis plots
 # (QCustomPlot), their export and the HTML report. The GUI and `headway-cli export` share them.
 add_library(headway_widgets STATIC

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_executable(headway-cli
   main.cpp
   arguments.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A small command-line parser: positional arguments and --name value / --name=value options.
 #include <map>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]: many recordings with one
 // set of options. Each recording's outputs go to DIR/NAME/; DIR/batch.csv and DIR/batch.md hold
 // every method's metrics per recording and their mean. A failing recording is reported and

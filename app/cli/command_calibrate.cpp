@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli calibrate LOG --out PROFILE.json [--name NAME] [run's PDR options]: fits the
 // walker's Weinberg K and the constant heading offset on a recording with truth.
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N]
 //   [--sweep OPTION=V1,V2,...]... [--folds COLUMN] [--baseline METHOD] [--no-report]
 // Every method on a set of walks (a manifest or a folder): per-walk metrics, per-dataset figures

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli export (--project FILE | LOG [run options]) --out DIR [--formats png,pdf,svg]
 //   [--size WxH] [--dpi N]: the figures (the GUI's own plot widgets, rendered offscreen), an HTML
 //   report, and everything `run` writes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli headings STEPS.csv --directions LIST --out OUT.csv: the four heading methods on
 // per-step data (raw heading and accumulated z-gyro), without a recording.
 #include <filesystem>

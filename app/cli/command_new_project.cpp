@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--lesson LESSON.json] --out FILE.headway:
 // a project the GUI opens, with the plan embedded and paths relative to the project file; with
 // --lesson, a guided lesson (title, text, the methods it shows) the GUI shows beside it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli plan-image PLAN.json --out IMAGE.png [--px-per-m N]: draws the plan's corridors and
 // places the image in the plan (the plan file gains its "image" entry).
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli reproduce --out FILE.md: the paper's Tables 1–5 on the simulated scenarios.
 #include <filesystem>
 #include <iostream>

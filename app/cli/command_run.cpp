@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli run LOG --out DIR: the PDR chain and the heading methods on one recording.
 #include <iostream>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli simulate --scenario NAME --out DIR [--seed N]: a simulated walk with known truth.
 #include <cmath>
 #include <filesystem>

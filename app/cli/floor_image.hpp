@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The plan's floor image for the figures, found relative to the plan (or project) file.
 #include <QImage>

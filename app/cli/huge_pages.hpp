@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // headway-cli asks glibc to back its large arrays with transparent huge pages.
 

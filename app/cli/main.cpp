@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli: Headway's command line. Thin: it parses, calls core, writes files.
 #include <QApplication>
 #include <iostream>

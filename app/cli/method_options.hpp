@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The heading-method options shared by `run` and `headings`, and the columns both write.
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The files `headway-cli run` writes: steps.csv and summary.json.
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Everything `run` writes for one analysis: steps.csv, kf_trace.csv, summary.json,
 // trajectories.geojson and, on request, TUM trajectories.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The options of `run`, shared by `export` and `batch`: how to read the recording and analyse it.
 #include <optional>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # headway: the desktop application.
 add_library(headway_gui STATIC
   session.cpp session.hpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Where Headway's data (the sample projects and the lessons) is found.
 // An installed Headway looks beside itself: <program's folder>/../share/headway, so any install

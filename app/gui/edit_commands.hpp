@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Every edit of a project is a QUndoCommand; moving a corridor's end merges the moves of one drag.
 #include <QUndoCommand>

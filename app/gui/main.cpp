@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway: the desktop application. Thin: it parses the command line and opens the main window.
 //   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--explain SECTION] [--walk-set SET] [--screenshot OUT.png]
 #include <QApplication>

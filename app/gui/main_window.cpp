@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window: the constructor wires the session to the panels; the views are redrawn from
 // each new analysis. Docks, menus, files, the plan tools and teaching mode are in main_window_*.cpp.
 #include "main_window.hpp"

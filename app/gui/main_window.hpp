@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The main window: it only wires the session to the panels (the map, the plots, the corridors,
 // the parameters, the metrics, the log) and the actions.

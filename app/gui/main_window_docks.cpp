@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's docks: the plots in tabs, the corridors with their draw and delete actions,
 // the parameters, the metrics and the log.
 #include <QAction>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's files: opening a recording or a project (restoring an autosave, finding a moved
 // recording), saving, asking before unsaved changes are lost, and files dropped on the window.
 #include <QCloseEvent>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's menus and toolbar (File, Edit, View, Teach, Help; the Plan menu is in
 // main_window_plan.cpp), the recent files and the figure export.
 #include <QAction>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's plan tools (the Plan menu): open a plan, import GeoJSON, load, scale and place
 // a floor image, set the plan's north, suggest corridor directions.
 #include <QDialog>

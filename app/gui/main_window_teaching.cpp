@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's teaching mode: playback of the walk under the map, the pipeline explained at
 // the cursor's step, the guided lessons (projects with a text beside them).
 #include <QAction>

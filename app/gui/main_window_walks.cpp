@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's walk set: File › Open walk set, the Walks dock, re-evaluation when the
 // parameters change, and opening a walk of the set with its row's options.
 #include <QDockWidget>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The open document: the project, its undo stack, the loaded recording and the latest analysis.
 // Loading and recomputation run off the GUI thread; every edit schedules a recomputation

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The application's settings written off the GUI thread (settings_writer.hpp).
 #include "settings_writer.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The application's settings (recent files, the last folder, the window's layout) written on a
 // thread of their own. QSettings saves its file safely, with an fdatasync, at every sync; on the GUI

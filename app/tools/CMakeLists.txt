@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Build tools: not installed, they make files that are.
 add_executable(headway-render-icon render_icon.cpp)
 target_link_libraries(headway-render-icon PRIVATE Qt6::Gui Qt6::Svg headway_warnings)

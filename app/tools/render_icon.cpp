@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-render-icon: renders the SVG icon to square PNGs for the desktop's hicolor theme.
 //   headway-render-icon ICON.svg OUT_DIR SIZE...   writes OUT_DIR/SIZExSIZE/headway.png
 // A build tool, not installed: the PNG sizes are made from the one SVG at build time.

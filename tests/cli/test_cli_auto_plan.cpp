@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli takes the plan a dataset ships beside a recording when neither --plan nor
 // --directions is given, says so on a warning line, and --no-auto-plan turns it off.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli evaluate end to end: a manifest of sample walks, a sweep with cross-validation, bad
 // rows and usage errors, and the real benchmark set.
 #include <gtest/gtest.h>

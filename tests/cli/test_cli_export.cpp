@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli export, batch and the interchange formats, end to end with no display.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli and MPF end to end: its columns and summary on an MS floor, the same output for the
 // same seed, its options checked, and its absence said where the plan has no walls.
 #include <gtest/gtest.h>

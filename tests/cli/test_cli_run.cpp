@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // headway-cli end to end: run the real binary, check its files and exit status.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sample_data/ is what the generator produces, byte for byte (scripts/make-sample-data).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every kind of bad input gets an InputError naming the file, the line and what is wrong;
 // harmless oddities become warnings.
 #include <gtest/gtest.h>

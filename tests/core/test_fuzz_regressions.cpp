@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every input the fuzzers found a defect with (tests/data/fuzz/<target>/), replayed through the
 // same code as its fuzz target (fuzz/fuzz_targets.hpp): it must now be read or rejected with an
 // InputError, nothing else. docs/reliability.md lists what each input found.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The heading methods against the specification (issue 3) on hand-made and synthetic cases.
 #include <gtest/gtest.h>
 

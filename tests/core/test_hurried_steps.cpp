@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The period rule of the PDR chain (mark_hurried_steps, kDefaultMinStridePeriodRatio): feet hurried
 // while turning on the spot are no strides; a walker who changes pace keeps every stride.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MPF, the map-matched particle filter: the walls' index, the seeded random source, the filter.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MPF as a method of the analysis: where it runs (a plan with walls), what it gives, and that it
 // changes nothing else. The filter itself is tested in test_map_matching.cpp.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Odd but legal input (issue 14): line ends, byte-order marks, encodings, repeated times, a long
 // stillness, extreme plans and a 200 MB line. Each is read, or rejected with a clear message.
 #include <gtest/gtest.h>

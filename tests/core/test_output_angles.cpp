@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Angles as they are written: rounded first, wrapped after (issue 14: `headings` wrote 360.0000).
 #include <gtest/gtest.h>
 

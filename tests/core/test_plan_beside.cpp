@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plans found beside recordings: the MS ILC floor files (beside a trace and in the dataset's own
 // layout), an IPIN .cal georeference, nothing.
 #include <cmath>

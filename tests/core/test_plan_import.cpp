@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Importing vector floor plans and suggesting corridor directions from geometry.
 #include <gtest/gtest.h>
 

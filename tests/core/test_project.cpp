@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The project file (.headway): what is saved comes back, and a malformed file is refused with
 // the file and what is wrong.
 #include <gtest/gtest.h>

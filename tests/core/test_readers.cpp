@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Readers on small hand-made files of every format.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shared third-party recordings (../shared/data): they load, and the PDR chain agrees with
 // their ground truth. Skipped with a message in a clone without them; failing under CI=true.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RKHD's single filter (issue 13, --rkhd-model filter): the walks its rules failed on, simulated.
 // Three of these failed until the compass model's row was evaluated at the state's expected compass
 // heading instead of at the noisy reading (the filter fitted the reading's jitter as a slope of δ:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RKHD's rule-based model (issue 8, --rkhd-model rules): the behaviours it was designed for. The
 // single filter that replaced it as the default (issue 13) is tested in test_rkhd_filter.cpp.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulator's invariants (issue 4).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // explain_step reads the analysis back, step by step, as the teaching panel shows it: each figure
 // it reports must be the one the chain computed, and the Kalman update it shows must be the
 // paper's update (P shrinks, the gain is P hᵀ / S, the coefficients chain from update to update).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The walk-set evaluation's numerics: the manifest, the group bootstrap, leave-one-group-out
 // cross-validation, the CDF and the pooled p75, on small cases whose answer is known.
 #include <gtest/gtest.h>

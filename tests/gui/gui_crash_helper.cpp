@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test helper for tests/gui/test_reliability_gui.cpp: opens a project in the GUI (offscreen),
 // deletes its first corridor, lets the autosave run as its timer would, and dies by SIGKILL, as
 // a crash or a killed session would end it. Usage: headway_gui_crash_helper PROJECT.headway

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The desktop application on a long log (issue 18): an hour of IPIN trial 22 repeated opens with
 // the window responsive throughout (the event loop never stalls), the status bar's bar shows the
 // reader's progress, Cancel stops the load and leaves the window usable, and a corridor edit on the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The desktop application, driven as a user drives it (QTest, offscreen platform).
 #include <QAction>
 #include <QFile>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Opening a recording as a dataset ships it: the plan found beside it is applied as one undoable
 // step and named in the status line; with nothing beside it, the walk's own axes are proposed.
 #include <QDir>

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Test: every program the tests and the package step call is installed by scripts/setup, or comes
 # with every Debian system (an Essential package, or one of priority required, which debootstrap
 # installs). A program present only on a developer's machine (as

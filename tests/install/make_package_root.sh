@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Test fixture: the Debian package made by CPack from the already built tree (no second build), then
 # unpacked with dpkg -x into DEST/root, where the package tests run the installed programs.
 # Usage: make_package_root.sh CPACK BUILD_DIR DEST

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bash completion of headway-cli: commands, each command's options (read from its --help) and values.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the programs find their data: beside themselves when installed (any prefix), the source
 // tree's sample_data/ only from inside the build tree.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Debian package (issue 19), unpacked with dpkg -x into a temporary root by the ctest fixture
 // install.package_setup: what it holds, what it depends on, and the installed programs at work.
 #include <gtest/gtest.h>
@@ -72,6 +73,9 @@ TEST(Package, InstallsWhereTheDesktopLooks) {
   EXPECT_NE(read_file(kUsr + "/share/applications/headway.desktop").find("MimeType=application/x-headway-project;"),
             std::string::npos);
   EXPECT_EQ(fs::status(kUsr + "/bin/headway-cli").permissions() & fs::perms::others_exec, fs::perms::others_exec);
+  // QCustomPlot is GPL-3.0, so the package is GPL-3.0-or-later, in Debian's machine-readable form.
+  EXPECT_NE(read_file(kUsr + "/share/doc/headway/copyright").find("License: GPL-3.0-or-later\n This program is free software"),
+            std::string::npos);
 }
 
 TEST(Package, InstalledCliPrintsItsVersion) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The build's identity (issue 19): --version on both programs, the version and commit in summary.json.
 #include <gtest/gtest.h>
 

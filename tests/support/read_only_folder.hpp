@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A folder nobody can write to, holding files written before it was locked: mode 0555, or, for
 // root (whom the mode does not stop), a small tmpfs remounted read-only. Unlocked and unmounted at

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Whether this test binary runs under the sanitizers (scripts/test --sanitize builds with ASan +
 // UBSan): there the code runs five to ten times slower and varies with the machine's load, so

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test helper for the crash test (tests/core/test_crash_safety.cpp): saves a project to PATH over
 // and over, alternating two versions (the new one first), until it is killed.
 // Usage: headway_save_loop PATH

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The two versions of a project the crash test saves (large enough that a save takes a while).
 #include <string>

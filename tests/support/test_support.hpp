@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Helpers shared by Headway's tests: the shared real recordings, temporary files, running the CLI.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A series reduced to what a line through it draws in each column of pixels (ColumnEnvelope): each
 // column keeps its first, lowest, highest and last point, in order, and nothing else; a column of
 // four points or fewer keeps them all; a gap cuts the line and is kept once.

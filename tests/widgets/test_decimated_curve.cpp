@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The map's curves drawn decimated to half a pixel (DecimatedCurve): they keep their whole data,
 // draw few points where the screen cannot tell more apart, every point when zoomed in close, look
 // the same as the whole curve, and grow, shrink and move their tip as a curve made afresh would.

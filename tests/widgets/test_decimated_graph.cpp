@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The heading plot's graphs drawn with a few points a column of device pixels (DecimatedGraph):
 // they keep their whole data, draw a ten-hour walk's headings as the whole series draws at screen
 // resolution, draw every point zoomed in, give SVG every point, and draw their markers once a place.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Markers at the same place drawn once (DistinctMarks): repeats collapse, markers apart stay, what
 // is dropped lies within the tolerance of what is kept, and a cut-back set is as if never longer.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The map's polylines decimated to a pixel tolerance (PolylineDecimator): what is dropped stays
 // within the tolerance of what is drawn, straight runs collapse, corners above it stay, and the
 // incremental and rewound decimations are the whole one's.

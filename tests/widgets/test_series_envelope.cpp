@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A recording's series reduced for the signals plot straight from its samples (decimate_series):
 // the same points as the series copied, cut where an angle wraps (insert_wrap_gaps) and decimated
 // bucket by bucket as before (reference_decimate), for short and long series, with gaps and wraps;

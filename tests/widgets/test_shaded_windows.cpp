@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The heading plot's training windows drawn as one strip of device pixel columns (ShadedWindows):
 // the same pixels as a rectangle a window, whether the windows are wide or a thousand share the
 // plot, at a high-resolution screen's scale too; PDF and SVG get a rectangle a window.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The signals plot shows the PDR's signals only: after a corridor edit (the PDR reused) it keeps
 // what it drew instead of rebuilding millions of samples on a long log; a new PDR or a new title
 // draws it anew. The peaks of steps that walk no distance are drawn apart.

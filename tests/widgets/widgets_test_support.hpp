@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the widgets tests share: their one QApplication (one binary, several files: an inline
 // function's static is one object across them), and counting pixels of rendered images.

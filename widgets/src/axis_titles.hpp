@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Axis titles that fit. A left axis's title is drawn centred along its axis rect, and a title
 // longer than the rect is tall (a plot in a low dock) is cut at the widget's edges: such a title

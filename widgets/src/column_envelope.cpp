@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A series reduced to what a line through it draws in each column of pixels (column_envelope.hpp).
 #include "headway/widgets/column_envelope.hpp"
 

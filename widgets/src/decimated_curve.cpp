@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A curve drawn decimated to half a pixel at the scale it is drawn at (decimated_curve.hpp).
 #include "decimated_curve.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A curve that draws its polyline decimated to half a pixel at the scale it is drawn at
 // (PolylineDecimator), and its markers, if it has any, once where several fall within half a pixel

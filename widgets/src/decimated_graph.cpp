@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A graph drawn with a few points a column of device pixels (decimated_graph.hpp).
 #include "decimated_graph.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A graph (a series over a sorted key: the headings over the steps) that draws, at the scale it is
 // drawn at, a few points a column of device pixels (ColumnEnvelope: the first, lowest, highest and

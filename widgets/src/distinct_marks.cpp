@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Markers at the same place drawn once (distinct_marks.hpp).
 #include "headway/widgets/distinct_marks.hpp"
 

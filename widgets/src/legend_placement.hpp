@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Where a map's legend goes: off the trajectories. Private to headway_widgets.
 #include <qcustomplot.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "particle_cloud_layer.hpp"
 
 #include <algorithm>

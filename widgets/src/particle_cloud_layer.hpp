@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The map's drawing of MPF's particle cloud at the cursor's step: the live particles as small
 // purple dots (the heavier, the more opaque), the moves that died at a wall at that step as faint

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Drawing helpers shared by the analysis plots (plot_drawing.hpp).
 #include "plot_drawing.hpp"
 

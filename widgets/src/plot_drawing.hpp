@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Drawing helpers shared by the analysis plots: long series decimated, angle series cut where they
 // wrap, curves, pens. Private to headway_widgets.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A polyline reduced to the vertices a screen can tell apart (polyline_decimator.hpp).
 #include "headway/widgets/polyline_decimator.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/widgets/position_error_plot.hpp"
 
 #include "headway/widgets/method_style.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Windows shaded as one strip of device pixel columns (shaded_windows.hpp).
 #include "shaded_windows.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Ranges of the key shaded across a band of values, behind the lines (the heading plot's training
 // windows), drawn as one strip of device pixel columns: each column's colour is what the windows

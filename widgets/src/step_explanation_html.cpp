@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/widgets/step_explanation_html.hpp"
 
 #include <QCoreApplication>

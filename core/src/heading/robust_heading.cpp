@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/heading/robust_heading.hpp"
 
 #include <algorithm>

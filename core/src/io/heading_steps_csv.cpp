@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/io/heading_steps_csv.hpp"
 
 #include "headway/io/csv_table.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Readers for folder exports of phone apps: phyphox (Accelerometer.csv, Gyroscope.csv,
 // Magnetometer.csv with "Time (s)","X (...)",...) and Sensor Logger (TotalAcceleration.csv or
 // Accelerometer.csv, Gyroscope.csv, Magnetometer.csv, Orientation.csv with

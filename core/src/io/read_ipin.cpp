@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reader for IPIN competition / GetSensorData logfiles: one ';'-separated record per line,
 // '%' lines are comments. Used records: ACCE, GYRO, MAGN, AHRS, POSI; all others are skipped.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reader for Microsoft Indoor Location Competition 2.0 traces: tab-separated
 // `unix_ms TYPE values...`, '#' lines hold metadata. Used: TYPE_ACCELEROMETER, TYPE_GYROSCOPE,
 // TYPE_MAGNETIC_FIELD, TYPE_ROTATION_VECTOR (x y z [accuracy]; w recovered from the unit norm)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reader for Headway's plain CSV: one header line, then rows. Columns (by name):
 //   t_s                         required, seconds
 //   acc_x, acc_y, acc_z         required, m/s², gravity included, device frame

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/pipeline/trajectory_io.hpp"
 
 #include <GeographicLib/LocalCartesian.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Angle helpers used everywhere in Headway. Convention: degrees; an azimuth (heading) is measured
 // clockwise from north and lies in [0, 360); a difference between two angles lies in (-180, 180].

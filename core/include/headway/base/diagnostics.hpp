@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Diagnostics from reading and processing, reported the way a compiler reports them:
 // where (file and line) and what. Errors stop the operation (InputError); warnings are collected

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Reproducing the paper's experiments (section 4) on simulated walks: Table 1 (heading error
 // per corridor), Table 2 (position error on the SESSI walk), Tables 3–5 (STDE and RMSE per walker

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Statistics over a set of walks: the figures that compare methods on a dataset, the paired
 // bootstrap that gives a comparison its uncertainty, and leave-one-group-out cross-validation

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The figures of one variant of a walk-set evaluation, per dataset and method: what
 // `headway-cli evaluate` writes to summary.json and summary.md, and the GUI's Set tab shows.

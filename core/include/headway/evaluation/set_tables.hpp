@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The tables `headway-cli evaluate` writes: walks.csv (one row per walk and method),
 // summary.json and summary.md (per dataset and method, the paired comparison with the baseline),

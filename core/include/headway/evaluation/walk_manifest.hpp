@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A set of walks to evaluate together: a manifest (CSV with a header) or a folder of recordings.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Evaluating every method on a set of walks, under one or several option variants (a sweep).
 // Each recording is read once; variants that give the same PDR result reuse it (a gate or Kalman

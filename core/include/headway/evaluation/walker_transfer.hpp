@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Step length calibrated on another walk (issue 13, lever 1): a walker's K fitted on the walks of
 // the same walker and phone that are NOT in the walk's own group (another route or floor), then

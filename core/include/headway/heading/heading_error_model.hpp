@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The five-term compass heading-error model of the paper (eq. 4):
 //   δ(ξ) = A + B sin ξ + C cos ξ + D sin 2ξ + E cos 2ξ

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The Kalman filter of KHD (paper section 3.3): the state is the five coefficients of the
 // heading-error model (eq. 12), a random walk X_{k+1} = X_k + W_k (eq. 13); each straight

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The four heading methods of the paper, per step:
 //   OHD  the raw heading ξ (the phone's "original direction sensor");

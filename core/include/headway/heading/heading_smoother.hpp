@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // RKHD's single model (issue 13, lever 3): one Kalman filter whose state holds the heading h and
 // the five coefficients c = [A…E] of the paper's compass error model (eq. 4),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // RKHD, Headway's own robust heading method (not in the paper). It keeps the paper's five-term
 // compass error model and its Kalman filter, and changes what breaks on real walks:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Header-driven reading of delimited text tables (phyphox, Sensor Logger, plain CSV, steps.csv):
 // the separator (',', ';' or tab) is detected from the header, columns are found by name

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Writing result files: atomically (a temporary file renamed over the target, so a crash never
 // leaves a half-written file) and with numbers formatted for tables.

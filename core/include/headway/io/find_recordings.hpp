@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Finding recordings in a folder, as `batch` and `evaluate` do.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The per-step table `headway-cli headings` reads: a raw heading and the accumulated z-gyro of
 // each step, and optionally its length (columns found by name, as in every Headway CSV).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A file's bytes, mapped read-only instead of copied: the readers parse the mapping in place, and
 // hand back the pages they have passed so that a long log never sits in memory whole.

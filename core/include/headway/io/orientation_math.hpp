@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Orientation conversions shared by the readers and the pipeline.
 #include "headway/io/recording.hpp"

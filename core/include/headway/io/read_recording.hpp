@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Reading recordings: every format Headway knows, detected from content or forced.
 #include <optional>

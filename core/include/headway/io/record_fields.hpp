@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Parsing the numeric fields of one record, with a message saying what is wrong.
 #include <span>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Collects the samples of one sensor stream while a reader parses a file, and checks their clock:
 // a small step back in time is a warning (the stream is sorted at the end), a larger one is an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Allocation-free scanning of text logs: lines, separated fields and numbers (std::from_chars).
 #include <cstddef>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // MPF, Headway's map-matched particle filter (a sixth method, after the paper's four and RKHD).
 // Each particle is a walker hypothesis: a position, a heading offset (what the heading source gets

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A small seeded random source whose sequence is the same on every platform and standard library
 // (std::normal_distribution is not): xoshiro256** seeded by splitmix64, uniform doubles from its

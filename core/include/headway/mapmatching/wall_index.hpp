@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The walls of a floor plan for map matching: every edge of the plan's outlines in an R-tree
 // (Boost.Geometry), so that "does this step cross a wall?" looks at the few edges near the step,

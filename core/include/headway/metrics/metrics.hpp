@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Accuracy metrics (defined in words and formulas in the README, "Metrics").
 #include <span>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Fitting a walker to a recording with truth: the step length model's K that makes the walked distance
 // match the truth, and the constant heading offset that best turns the raw track onto the truth.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Heading sources: where the raw heading ξ of each sample comes from.
 #include <optional>

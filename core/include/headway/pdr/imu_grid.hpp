@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The recording's inertial streams on one uniform time grid, and the attitude quantities the PDR
 // chain needs: the gravity direction, the dynamic acceleration magnitude and the yaw rate.

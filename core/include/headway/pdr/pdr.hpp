@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The PDR chain of the paper (sections 2 and 3): attitude, step detection, Weinberg step length,
 // heading per step, accumulated z-gyro per step, and positions by eq. 5.

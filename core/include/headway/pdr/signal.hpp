@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Signal processing on uniformly sampled series: resampling, FIR low-pass, moving average.
 #include <span>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Step detection as in the paper (section 3): the dynamic acceleration magnitude is low-passed
 // with an FIR filter, then each step is one peak between two valleys (a step's end valley is the

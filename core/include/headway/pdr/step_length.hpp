@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Step length models: how long a stride is, from the step's vertical acceleration and its period.
 #include <optional>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // One analysis of a recording: the PDR chain, the paper's four heading methods, RKHD, the
 // map-matched particle filter (MPF, when the plan has walls), their trajectories and their

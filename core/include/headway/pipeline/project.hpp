@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A Headway project (.headway, JSON): the recording, the plan with its corridors, the options and
 // the GUI's view state. Paths are stored relative to the project file's folder when they can be.

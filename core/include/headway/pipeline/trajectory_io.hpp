@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Trajectories for other tools: TUM (`timestamp tx ty tz qx qy qz qw`, read by evo and the like)
 // and GeoJSON LineStrings (lon/lat where the recording is georeferenced, else plan metres).

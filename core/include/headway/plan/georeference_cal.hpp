@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // IPIN's georeference of a building's floor images (.cal, from the competition's "GUI_mapas"):
 // per floor, the image file, floor and building numbers, the image centre's latitude/longitude,

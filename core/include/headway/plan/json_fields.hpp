@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Reading fields of the JSON files Headway reads (plans, projects, GeoJSON floors) so that a field
 // of the wrong type is an InputError naming the file and the field, never a nlohmann exception.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Headway's floor plan: corridors with their directions, an optional floor image placed in metres,
 // and how the plan's "up" relates to north. Stored as JSON (format described in the README,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The floor plan that a dataset ships beside a recording, found and placed in the recording's
 // frame: a Headway plan.json; the MS ILC 2.0 floor files (geojson_map.json, floor_image.png,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Moving results into a plan's frame: headings measured from the plan's up instead of north, and
 // geodetic truth (east/north) rotated to the plan's axes. Planar truth is already in the plan frame.

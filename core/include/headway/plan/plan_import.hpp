@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Floor plans from elsewhere, and the corridor directions their geometry suggests.
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A walk simulator with known truth: a walker follows straight legs joined by turns spread over a
 // few steps; a hand-held phone logs accelerometer, gyroscope, magnetometer and its own fused

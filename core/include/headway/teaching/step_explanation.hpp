@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the PDR chain and the heading methods did at one step, gathered for teaching: the step's
 // detection and length, the turning test of eq. 7, the straight segment and its corridor

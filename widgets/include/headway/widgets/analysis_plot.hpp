@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The base of the analysis plots, each a QCustomPlot: the GUI embeds them, `headway-cli export`
 // renders the very same widgets offscreen. They draw what core computed; they compute nothing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Every analysis plot, each its own class over AnalysisPlot (analysis_plot.hpp), and one of each
 // in the order they are exported.

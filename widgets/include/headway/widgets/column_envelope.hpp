@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A series over a sorted key (a heading over the steps) reduced to what a line through all of its
 // points draws in each column of pixels: in a column, such a line covers every value between the

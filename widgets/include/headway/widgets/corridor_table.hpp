@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The corridors listed beside the map: name, ends, direction. Typing a direction asks to turn the
 // corridor about its first end to exactly that direction.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Markers at the same place on the screen drawn once: of points given in order, the first in each
 // square cell of side tolerance/√2 is kept, so every point dropped lies within the tolerance (half

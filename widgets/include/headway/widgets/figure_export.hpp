@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Rendering the analysis plots to files: PNG (raster), PDF and SVG (vector), with the very same
 // widgets the GUI shows, on whatever Qt platform is running (offscreen needs no display).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The headings over the steps.
 #include "headway/widgets/analysis_plot.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // One self-contained HTML report: the figures embedded, the metrics tables (like the paper's
 // Tables 1 and 2), the parameters used and the warnings of reading.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The Kalman filters' covariance and state: KHD's over its updates (the paper's Figures 6 and 7),
 // or RKHD's single filter over every step of the walk (Headway's own method).

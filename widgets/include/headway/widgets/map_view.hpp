@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The map: the trajectory plot made an editor of corridors. Drag a corridor's end to move it,
 // click a corridor to select it (Delete removes it), and in draw mode press-drag-release to draw

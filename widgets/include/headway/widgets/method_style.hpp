@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // One colour per method, the same in every plot, the map, the tables and the exports
 // (the paper's Figure 9 colours: OHD red, GHD blue, LHD green, KHD pink).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The accuracy of the methods, like the paper's Table 2: min, mean, max, std, RMSE and p75 of the
 // position error at the reference points.

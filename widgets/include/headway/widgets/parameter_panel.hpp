@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Every option of `headway-cli run`, with its unit and the paper's default, and a reset.
 #include <QWidget>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // MPF's particle cloud at a step, for the teaching mode: the analysis's own filter run again, with
 // its own inputs, walls, start and options, up to the step asked for. Going forward advances the

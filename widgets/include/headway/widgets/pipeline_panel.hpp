@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The teaching panel: the pipeline explained at the cursor's step. A small plot of the step's
 // acceleration window (valleys and peak marked, a_max and a_min drawn) above the step's story:

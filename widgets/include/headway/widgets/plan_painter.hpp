@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Drawing a floor plan from its geometry: corridors as floor with walls, on a metric grid.
 #include <QImage>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Playback of a walk for teaching: a time slider with play/pause, step back and forward, back to
 // the start, and a speed of ×0.5 … ×8. It keeps the playback time (seconds on the recording's

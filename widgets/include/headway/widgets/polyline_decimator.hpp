@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A polyline reduced to the vertices a screen can tell apart: every point dropped lies within a
 // tolerance (half a pixel on the map) of the segment drawn in its place, so the drawing looks the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The position error against the truth over time.
 #include "headway/widgets/analysis_plot.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The teaching panel's text: what the chain did at one step, section by section, each with the
 // paper's equation and the step's own numbers in it.

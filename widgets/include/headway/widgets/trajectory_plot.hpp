@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The trajectories over the floor plan (the map is one, with editing on top: map_view.hpp).
 #include "headway/widgets/analysis_plot.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The Walks panel: a set of walks (a manifest or a folder) evaluated with the current parameters
 // in the background, one row per walk with every method's mean error (coloured from best to

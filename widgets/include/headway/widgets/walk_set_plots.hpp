@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The plots of a walk-set evaluation (QCustomPlot): the cumulative distribution of the
 // reference-point errors per method (the figure indoor-positioning papers show), each walk's mean

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The self-contained HTML report of a walk-set evaluation: the error CDF per dataset, each walk's
 // mean error per method, the tables, a sweep's sensitivity, and each walk's trajectories (small,
