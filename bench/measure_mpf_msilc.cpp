@@ -2,7 +2,7 @@
 // Measures MPF against the other methods on the benchmark's MS ILC traces (bench/walks.csv rows of
 // dataset msilc2020), building each floor's plan from the GeoJSON and floor_info.json beside the
 // trace. Not a Google Benchmark: a measuring program, run by scripts/measure-mpf.
-//   headway_measure_mpf_msilc WALKS_CSV [--step-k K] [--particles N] [--seed S] [--OPTION VALUE]…
+//   headway_measure_mpf_msilc WALKS_CSV [--pdr-step-k K] [--particles N] [--seed S] [--OPTION VALUE]…
 // with OPTION one of MapMatchingOptions' (smoother, smoother-mean, start-sd, offset-sd, drift-sd,
 // scale-sd, scale-limit, scale-drift, length-jitter, recovery-spread, recovery-patience,
 // recovery-offset-sd); the cross-validation of docs/mpf.md runs it over small grids of these.
@@ -74,7 +74,7 @@ Plan msilc_floor_plan(const fs::path& folder) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: headway_measure_mpf_msilc WALKS_CSV [--step-k K] [--particles N] [--seed S]\n";
+    std::cerr << "usage: headway_measure_mpf_msilc WALKS_CSV [--pdr-step-k K] [--particles N] [--seed S]\n";
     return 2;
   }
   const fs::path walks = argv[1];
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   MapMatchingOptions mpf;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--step-k") base.pdr.step_k = std::stod(argv[i + 1]);
+    if (a == "--pdr-step-k") base.pdr.step_k = std::stod(argv[i + 1]);
     else if (a == "--particles") mpf.particle_count = std::stoul(argv[i + 1]);
     else if (a == "--seed") mpf.seed = std::stoull(argv[i + 1]);
     else if (a == "--smoother") mpf.smoother = std::stoi(argv[i + 1]) != 0;

@@ -42,6 +42,10 @@ add_library(headway_core STATIC
   src/metrics/metrics.cpp
   src/metrics/walker_calibration.cpp
   src/pipeline/analysis.cpp
+  src/pipeline/parameter_table.cpp
+  src/pipeline/parameter_rows_pdr.cpp
+  src/pipeline/parameter_rows_rkhd.cpp
+  src/pipeline/parameter_rows_mpf.cpp
   src/pipeline/project.cpp
   src/pipeline/trajectory_io.cpp
   src/evaluation/paper_reproduction.cpp

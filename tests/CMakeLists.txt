@@ -29,6 +29,7 @@ headway_test(headway_numerics_tests
   core/test_rkhd_filter.cpp
   core/test_step_explanation.cpp
   core/test_project.cpp
+  core/test_parameter_table.cpp
   core/test_walk_set.cpp
   core/test_walker_transfer.cpp
   core/test_map_matching.cpp
@@ -45,7 +46,7 @@ target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/w
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp
-             cli/test_cli_auto_plan.cpp cli/test_cli_mpf.cpp)
+             cli/test_cli_auto_plan.cpp cli/test_cli_mpf.cpp cli/test_cli_parameters.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
 target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui headway_version)
 add_dependencies(headway_cli_tests headway-cli)
@@ -101,6 +102,16 @@ headway_gui_test_entries(headway_gui_polish_tests "" 120
   the_heading_axis_title_fits_inside_the_plot the_metrics_table_shows_every_row_without_scrolling
   the_map_legend_leaves_the_ipin_trajectories_free the_kalman_tabs_show_rkhds_filter_when_chosen
   the_parameter_form_has_room_for_several_rows)
+
+# The parameter panel made from the parameter table: every parameter a row, read back exactly, saved.
+add_executable(headway_gui_parameter_tests gui/test_parameter_panel.cpp)
+set_target_properties(headway_gui_parameter_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_parameter_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(headway_gui_parameter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(headway_gui_parameter_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+headway_gui_test_entries(headway_gui_parameter_tests "parameters." 120
+  every_parameter_has_a_row_that_shows_and_reads_back_its_value the_advanced_rows_are_folded_until_asked_for
+  an_edit_of_an_advanced_parameter_is_one_undo_step_and_is_saved)
 
 # Plans found beside recordings, on open (the shared recordings' floor files and .cal).
 add_executable(headway_gui_plan_tests gui/test_plan_on_open.cpp)

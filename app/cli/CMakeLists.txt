@@ -16,6 +16,7 @@ add_executable(headway-cli
   huge_pages.cpp
   method_options.cpp
   output_files.cpp
+  parameter_flags.cpp
   run_request.cpp
   run_outputs.cpp
 )

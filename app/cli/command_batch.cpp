@@ -55,11 +55,10 @@ int command_batch(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "jobs"});
   const Arguments a(args, value_options, run_flags());
-  const std::string usage = std::string("usage: headway-cli batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]\n"
-                                        "  without --plan or --directions, the plan beside each recording is used (see --no-auto-plan)\n") +
-                            kRunOptionsHelp;
-  if (a.has("help")) {
-    std::cout << usage << kMethodOptionsHelp;
+  const std::string usage = "usage: headway-cli batch (LOG... | FOLDER) --out DIR [run options] [--jobs N]\n"
+                            "  without --plan or --directions, the plan beside each recording is used (see --no-auto-plan)\n";
+  if (a.has("help") || a.has("help-all")) {
+    std::cout << usage << run_options_help(a);
     return 0;
   }
   const auto out = a.get("out");

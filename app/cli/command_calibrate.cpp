@@ -15,11 +15,10 @@ namespace headway::cli {
 int command_calibrate(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "name"});
-  const Arguments a(args, value_options, {"help"});
-  const std::string usage = std::string("usage: headway-cli calibrate LOG --out PROFILE.json [--name NAME] [options]\n") +
-                            kRunOptionsHelp;
-  if (a.has("help")) {
-    std::cout << usage;
+  const Arguments a(args, value_options, run_flags());
+  const std::string usage = "usage: headway-cli calibrate LOG --out PROFILE.json [--name NAME] [run options]\n";
+  if (a.has("help") || a.has("help-all")) {
+    std::cout << usage << run_options_help(a);
     return 0;
   }
   const auto out = a.get("out");

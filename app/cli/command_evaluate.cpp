@@ -24,6 +24,7 @@
 #include "headway/widgets/walk_set_plots.hpp"
 #include "headway/widgets/walk_set_report.hpp"
 #include "method_options.hpp"
+#include "parameter_flags.hpp"
 #include "run_outputs.hpp"
 #include "run_request.hpp"
 
@@ -33,7 +34,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N] [--mpf-seeds N]\n"
-    "         [--sweep OPTION=V1,V2,...]... [--folds COLUMN] [--calibrate-by COLUMN] [--baseline METHOD] [--no-report]\n"
+    "         [--sweep KEY=V1,V2,...]... [--folds COLUMN] [--calibrate-by COLUMN] [--baseline METHOD] [--no-report]\n"
     "  SET                   a walk manifest (CSV: recording, dataset, group, directions_deg, declination_deg,\n"
     "                        plan, profile, notes) or a folder searched for recordings\n"
     "  --methods LIST        methods to compare, e.g. ohd,ghd,rkhd (default: all)\n"
@@ -41,7 +42,8 @@ constexpr const char* kUsage =
     "  --jobs N              walks evaluated in parallel (default: the cores)\n"
     "  --mpf-seeds N         MPF runs N times per walk (seeds S, S+1, ...) and is scored by its mean error at each\n"
     "                        truth point over the runs (default 1; the walk's own outputs are seed S's)\n"
-    "  --sweep OPTION=V,...  evaluate every value of a numeric run option (repeat for a grid)\n"
+    "  --sweep KEY=V,...     evaluate every value of a numeric parameter, by its key (pdr.step_k) or flag name\n"
+    "                        (pdr-step-k); repeat for a grid\n"
     "  --folds COLUMN        with --sweep: leave-one-COLUMN-out cross-validation (group, dataset, ...)\n"
     "  --calibrate-by COLUMN also score every walk with K calibrated on another walk: the median K fitted on the\n"
     "                        straight truth legs of the walks with the same COLUMN (one walker and phone: dataset,\n"
@@ -50,45 +52,37 @@ constexpr const char* kUsage =
     "  --no-auto-plan        a row without plan or directions does not take the plan found beside its recording\n";
 
 struct Sweep {
-  std::string option;
+  const ParameterRow* row = nullptr;
   std::vector<double> values;
 };
 
-Sweep parse_sweep(const std::string& spec, const std::set<std::string>& numeric_options) {
+// "KEY=V1,V2,...": a numeric parameter (by key, flag or old name) and its values, each checked
+// against the parameter's range.
+Sweep parse_sweep(const std::string& spec) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
-    throw UsageError("--sweep takes OPTION=V1,V2,..., not '" + spec + "'");
+    throw UsageError("--sweep takes KEY=V1,V2,..., not '" + spec + "'");
   }
+  const std::string name = spec.substr(0, eq);
   Sweep s;
-  s.option = spec.substr(0, eq);
-  if (!numeric_options.count(s.option)) throw UsageError("--sweep: '" + s.option + "' is not a numeric run option");
+  s.row = find_parameter_named(name, std::cerr);
+  if (!s.row || (s.row->kind != ParameterKind::number && s.row->kind != ParameterKind::integer)) {
+    throw UsageError("--sweep: '" + name + "' is not a numeric parameter (`headway-cli parameters` lists them)");
+  }
   std::string rest = spec.substr(eq + 1);
   std::size_t start = 0;
   while (start <= rest.size()) {
     const auto comma = rest.find(',', start);
     const std::string v = rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    s.values.push_back(parse_finite(v, "--sweep " + s.option + " value"));
+    try {
+      s.values.push_back(std::get<double>(parse_parameter(*s.row, v)));
+    } catch (const ParameterError& e) {
+      throw UsageError("--sweep " + std::string(s.row->key) + ": " + e.what());
+    }
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   return s;
-}
-
-// The run arguments with `option value` set (an existing occurrence replaced).
-std::vector<std::string> with_option(std::vector<std::string> args, const std::string& option, double value) {
-  const std::string flag = "--" + option;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == flag && i + 1 < args.size()) {
-      args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
-      --i;
-    } else if (args[i].starts_with(flag + "=")) {
-      args.erase(args.begin() + static_cast<long>(i));
-      --i;
-    }
-  }
-  args.push_back(flag);
-  args.push_back(format_fixed(value, 9));
-  return args;
 }
 
 std::vector<Method> parse_methods(const std::string& list) {
@@ -202,9 +196,9 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   }
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "jobs", "mpf-seeds", "methods", "folds", "baseline", "calibrate-by"});
-  const Arguments a(args, value_options, {"help", "no-report", "no-auto-plan"});
-  if (a.has("help")) {
-    std::cout << kUsage << kRunOptionsHelp << kMethodOptionsHelp;
+  const Arguments a(args, value_options, {"help", "help-all", "no-report", "no-auto-plan"});
+  if (a.has("help") || a.has("help-all")) {
+    std::cout << kUsage << "Run options:\n" << run_options_help(a);
     return 0;
   }
   const auto out = a.get("out");
@@ -221,19 +215,17 @@ int command_evaluate(const std::vector<std::string>& all_args) {
     if (*n < 1 || *n > 1000 || *n != std::floor(*n)) throw UsageError("--mpf-seeds must be a whole number from 1 to 1000");
     mpf_seeds = static_cast<int>(*n);
   }
-  // Every run option that takes a number can be swept.
-  std::set<std::string> numeric = run_value_options();
-  for (const char* text : {"format", "heading-source", "start", "plan", "trajectory-format", "profile", "rkhd-gyro", "directions"}) {
-    numeric.erase(text);
-  }
   std::vector<Sweep> sweeps;
-  for (const std::string& s : sweep_specs) {
-    sweeps.push_back(parse_sweep(s, numeric));
+  for (const std::string& spec : sweep_specs) sweeps.push_back(parse_sweep(spec));
+  if (a.has("profile")) {
+    for (const Sweep& s : sweeps) {
+      if (s.row->key == "pdr.step_k") throw UsageError("--profile and --sweep pdr.step_k both set K: give one");
+    }
   }
   const std::optional<std::string> folds = a.get("folds");
 
-  // Option variants: the command line's, then every grid point of the sweep (the command line with
-  // the swept options set; run_request reads only run's options from it).
+  // Option variants: the command line's, then every grid point of the sweep (the command line's
+  // request with the swept parameters set).
   const RunRequest base = run_request(a);
   std::vector<AnalysisOptions> variants{base.options};
   std::vector<SweepPoint> grid;
@@ -241,13 +233,10 @@ int command_evaluate(const std::vector<std::string>& all_args) {
     std::vector<std::size_t> index(sweeps.size(), 0);
     while (true) {
       SweepPoint p;
-      std::vector<std::string> ra = args;
-      for (std::size_t k = 0; k < sweeps.size(); ++k) {
-        const double v = sweeps[k].values[index[k]];
-        p.values.emplace_back(sweeps[k].option, v);
-        ra = with_option(ra, sweeps[k].option, v);
-      }
-      variants.push_back(run_request(Arguments(ra, value_options, {"help", "no-report", "no-auto-plan"})).options);
+      for (std::size_t k = 0; k < sweeps.size(); ++k) p.values.emplace_back(std::string(sweeps[k].row->key), sweeps[k].values[index[k]]);
+      variants.push_back(run_request(a, [&](Parameters& params) {
+                           for (std::size_t k = 0; k < sweeps.size(); ++k) sweeps[k].row->set(params, sweeps[k].values[index[k]]);
+                         }).options);
       grid.push_back(std::move(p));
       std::size_t k = 0;
       while (k < sweeps.size() && ++index[k] == sweeps[k].values.size()) index[k++] = 0;
@@ -386,7 +375,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
         widgets::SweepPlot plot;
         const QString name = QString::fromStdString(sweep_figures.front()[di].dataset);
         plot.show_sweep(QObject::tr("Sensitivity, %1").arg(name),
-                        sweeps.size() == 1 ? QString::fromStdString(sweeps.front().option) : QObject::tr("grid point"), x, labels,
+                        sweeps.size() == 1 ? QString::fromStdString(std::string(sweeps.front().row->key)) : QObject::tr("grid point"), x, labels,
                         methods, y);
         sweep_pngs.push_back(widgets::plot_png(plot, 720, 440));
         write_file_atomically(*out + "/sweep_" + name.toStdString() + ".png", sweep_pngs.back().toStdString());

@@ -58,12 +58,11 @@ int command_export(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "project", "formats", "size", "dpi"});
   const Arguments a(args, value_options, run_flags());
-  const std::string usage = std::string(
-                                "usage: headway-cli export (--project FILE | LOG [run options]) --out DIR\n"
-                                "         [--formats png,pdf,svg] [--size WxH] [--dpi N]\n") +
-                            kRunOptionsHelp;
-  if (a.has("help")) {
-    std::cout << usage << kMethodOptionsHelp;
+  const std::string usage =
+      "usage: headway-cli export (--project FILE | LOG [run options]) --out DIR\n"
+      "         [--formats png,pdf,svg] [--size WxH] [--dpi N]\n";
+  if (a.has("help") || a.has("help-all")) {
+    std::cout << usage << run_options_help(a);
     return 0;
   }
   const auto out = a.get("out");

@@ -23,11 +23,11 @@ constexpr const char* kHeadingsUsage =
 }  // namespace
 
 int command_headings(const std::vector<std::string>& args) {
-  std::set<std::string> value_options = {"out"};
-  value_options.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
+  std::set<std::string> value_options = method_option_names();
+  value_options.insert("out");
   const Arguments a(args, value_options, {"help"});
   if (a.has("help")) {
-    std::cout << kHeadingsUsage << kMethodOptionsHelp;
+    std::cout << kHeadingsUsage << method_options_help();
     return 0;
   }
   if (a.positional().size() != 1) throw UsageError(std::string("headings needs one STEPS.csv\n") + kHeadingsUsage);

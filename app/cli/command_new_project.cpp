@@ -12,19 +12,20 @@
 #include "headway/io/text_scan.hpp"
 #include "headway/pipeline/project.hpp"
 #include "method_options.hpp"
+#include "parameter_flags.hpp"
 
 namespace headway::cli {
 namespace fs = std::filesystem;
 
 int command_new_project(const std::vector<std::string>& args) {
-  std::set<std::string> value_options = {"out", "plan", "declination", "lesson", "step-k"};
-  value_options.insert(kMethodOptionNames.begin(), kMethodOptionNames.end());
-  const Arguments a(args, value_options, {"help"});
+  std::set<std::string> value_options = parameter_flags();
+  value_options.insert({"out", "plan", "lesson", "directions"});
+  const Arguments a(args, value_options, {"help", "help-all"});
   constexpr const char* usage =
-      "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST] [--declination DEG] [--step-k K]\n"
-      "                            [--lesson LESSON.json] [method options] --out FILE.headway\n";
-  if (a.has("help")) {
-    std::cout << usage;
+      "usage: headway-cli new-project LOG [--plan PLAN.json] [--directions LIST|walk] [--lesson LESSON.json]\n"
+      "                            [parameters] --out FILE.headway\n";
+  if (a.has("help") || a.has("help-all")) {
+    std::cout << usage << "Parameters (kept in the project under their keys):\n" << parameter_help(a.has("help-all"));
     return 0;
   }
   const auto out = a.get("out");
@@ -32,14 +33,14 @@ int command_new_project(const std::vector<std::string>& args) {
   const fs::path project_dir = fs::absolute(*out).parent_path();
   Project p;
   p.recording_path = fs::relative(fs::absolute(a.positional()[0]), project_dir).string();
-  p.methods = method_options(a);
+  apply_parameter_flags(a, p, std::cerr);
+  try {
+    validate(p.methods);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   p.directions_deg = directions_option(a);
   p.directions_from_walk = a.get("directions") == std::optional<std::string>("walk");
-  if (auto d = a.number("declination")) p.pdr.declination_deg = *d;
-  if (auto k = a.number("step-k")) {
-    if (*k <= 0) throw UsageError("--step-k must be positive");
-    p.pdr.step_k = *k;
-  }
   if (auto plan_path = a.get("plan")) {
     p.plan = read_plan(*plan_path);
     if (p.plan->image && !p.plan->image->path.empty()) {

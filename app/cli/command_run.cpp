@@ -15,9 +15,9 @@ int command_run(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert("out");
   const Arguments a(args, value_options, run_flags());
-  const std::string usage = std::string("usage: headway-cli run LOG --out DIR [options]\n") + kRunOptionsHelp;
-  if (a.has("help")) {
-    std::cout << usage << kMethodOptionsHelp;
+  const std::string usage = "usage: headway-cli run LOG --out DIR [options]   (--help lists the options)\n";
+  if (a.has("help") || a.has("help-all")) {
+    std::cout << "usage: headway-cli run LOG --out DIR [options]\n" << run_options_help(a);
     return 0;
   }
   if (a.positional().size() != 1) throw UsageError("run needs one LOG\n" + usage);

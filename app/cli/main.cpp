@@ -10,6 +10,7 @@
 #include "headway/base/diagnostics.hpp"
 #include "headway/version.hpp"
 #include "huge_pages.hpp"
+#include "parameter_flags.hpp"
 
 namespace {
 constexpr const char* kUsage =
@@ -33,6 +34,8 @@ constexpr const char* kUsage =
     "                          every method on a set of walks: tables, a paired bootstrap, cross-validated sweeps\n"
     "  calibrate LOG --out PROFILE.json\n"
     "                          fits the walker's Weinberg K and heading offset on a recording with truth\n"
+    "  parameters [--format markdown|json]\n"
+    "                          every parameter: its flag, its key in projects and summary.json, range, default\n"
     "  --version               the version and the git commit of this build\n";
 }
 
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
     if (command == "batch") return headway::cli::command_batch(args);
     if (command == "new-project") return headway::cli::command_new_project(args);
     if (command == "calibrate") return headway::cli::command_calibrate(args);
+    if (command == "parameters") return headway::cli::command_parameters(args);
     if (command == "plan-image" || command == "export" || command == "evaluate") {
       // Qt draws offscreen when there is no display: no X server or Xvfb is needed.
       if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM") && !qEnvironmentVariableIsSet("DISPLAY") &&

@@ -2,40 +2,36 @@
 #include "method_options.hpp"
 
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <stdexcept>
 
 #include "headway/base/angles.hpp"
 #include "headway/io/file_output.hpp"
+#include "parameter_flags.hpp"
 
 namespace headway::cli {
 
-const char* const kMethodOptionsHelp =
-    "  --directions LIST     corridor directions, degrees in [0, 360), e.g. 125,90,0,270\n"
-    "  --turn-threshold T    eq. 7 turn threshold, degrees of z-gyro per step (default 10)\n"
-    "  --train-steps N       training steps per straight segment (default 10)\n"
-    "  --gate G              largest |corridor - mean heading| for a fit, degrees (default 15)\n"
-    "  --kf-p0 P0            initial Kalman covariance diagonal, deg^2 (default 1000)\n"
-    "  --kf-q Q              Kalman process noise, deg^2 (default 1e-4)\n"
-    "  --kf-r R              Kalman measurement noise, deg^2 (default 1e-4)\n";
+std::set<std::string> method_option_names() {
+  std::set<std::string> s = parameter_flags({"methods"});
+  s.insert("directions");
+  return s;
+}
+
+std::string method_options_help() {
+  return "  --directions LIST     corridor directions, degrees in [0, 360), e.g. 125,90,0,270\n" +
+         parameter_help(true, {"methods"});
+}
 
 HeadingMethodOptions method_options(const Arguments& a) {
-  HeadingMethodOptions o;
-  if (auto v = a.number("turn-threshold")) o.turn_threshold_deg = *v;
-  if (auto v = a.number("train-steps")) {
-    if (*v < 1 || *v != std::floor(*v)) throw UsageError("--train-steps must be a whole number of at least 1");
-    o.train_steps = static_cast<std::size_t>(*v);
-  }
-  if (auto v = a.number("gate")) o.gate_deg = *v;
-  if (auto v = a.number("kf-p0")) o.kf_p0 = *v;
-  if (auto v = a.number("kf-q")) o.kf_q = *v;
-  if (auto v = a.number("kf-r")) o.kf_r = *v;
+  Parameters p;
+  apply_parameter_flags(a, p, std::cerr, {"methods"});
   try {
-    validate(o);
+    validate(p.methods);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  return o;
+  return p.methods;
 }
 
 std::optional<std::vector<double>> directions_option(const Arguments& a) {
@@ -80,7 +76,7 @@ std::string rkhd_cells(const RobustHeadingResult& r, const Track* positions, std
   return out;
 }
 
-nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOptions& o) {
+nlohmann::json describe_rkhd(const RobustHeadingResult& r) {
   std::size_t corrected = 0, turning = 0;
   for (const auto& d : r.delta_deg) corrected += d.has_value();
   for (bool t : r.turning) turning += t;
@@ -91,20 +87,7 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOp
           {"inflations", r.inflations},
           {"corrected_steps", corrected},
           {"turning_steps", turning},
-          {"coefficients_deg", {r.final_state.a(), r.final_state.b(), r.final_state.c(), r.final_state.d(), r.final_state.e()}},
-          {"options",
-           {{"turn_window_steps", o.turn_window_steps}, {"turn_on_deg", o.turn_on_deg}, {"turn_off_deg", o.turn_off_deg},
-            {"gate_deg", o.gate_deg}, {"nis_gate", o.nis_gate}, {"jitter_sd_deg", o.jitter_sd_deg},
-            {"process_sd_deg", o.process_sd_deg}, {"prior_sd_offset_deg", o.prior_sd_offset_deg},
-            {"prior_sd_trig_deg", o.prior_sd_trig_deg}, {"support_sd_deg", o.support_sd_deg},
-            {"disturbance_run", o.disturbance_run}, {"inflation", o.inflation},
-            {"corridor_sd_deg", o.corridor_sd_deg}, {"gyro_propagation", o.gyro_propagation},
-            {"gyro_sd_per_step_deg", o.gyro_sd_per_step_deg}, {"gyro_scale_sd", o.gyro_scale_sd},
-            {"compass_sd_unsupported_deg", o.compass_sd_unsupported_deg}, {"estimate_jitter", o.estimate_jitter},
-            {"model", to_string(o.model)}, {"smoother", o.smoother},
-            {"pause_after_s", o.pause_after_s}, {"pause_sd_deg", o.pause_sd_deg},
-            {"gyro_bias_prior_sd_dps", o.gyro_bias_prior_sd_dps}, {"gyro_bias_drift_sd_dps", o.gyro_bias_drift_sd_dps},
-            {"association_passes", o.association_passes}}}};
+          {"coefficients_deg", {r.final_state.a(), r.final_state.b(), r.final_state.c(), r.final_state.d(), r.final_state.e()}}};
 }
 
 std::string mpf_header() { return "mpf_deg,x_mpf_m,y_mpf_m,mpf_alive,mpf_ess,mpf_resampled,mpf_recovery"; }
@@ -118,20 +101,11 @@ std::string mpf_cells(const Analysis& a, std::size_t i) {
 
 nlohmann::json describe_mpf(const Analysis& a) {
   const MpfOptions& o = a.mpf_options;
-  const MapMatchingOptions& f = o.filter;
   nlohmann::json j;
   j["ran"] = a.has(Method::mpf);
   if (!a.has(Method::mpf)) {
-    j["why_not"] = !o.enabled ? "turned off (--mpf off)" : "no plan with walls (outlines, e.g. a GeoJSON floor): MPF needs them";
+    j["why_not"] = !o.enabled ? "turned off (--mpf-enabled off)" : "no plan with walls (outlines, e.g. a GeoJSON floor): MPF needs them";
   }
-  j["options"] = {{"heading_source", to_string(o.heading_source)}, {"particles", f.particle_count}, {"seed", f.seed},
-                  {"jitter_from_data", o.jitter_from_data}, {"start_sd_m", f.start_sd_m},
-                  {"heading_jitter_sd_deg", f.heading_jitter_sd_deg}, {"heading_offset_sd_deg", f.heading_offset_sd_deg},
-                  {"heading_drift_sd_deg", f.heading_drift_sd_deg}, {"length_scale_sd", f.length_scale_sd}, {"length_scale_mean", f.length_scale_mean},
-                  {"length_scale_drift", f.length_scale_drift}, {"length_jitter", f.length_jitter}, {"track", track_name(f)},
-                  {"alternative_source", alternative_name(o)},
-                  {"alternative_share", f.alternative_share},
-                  {"resample_below", f.resample_below}, {"cluster_cell_m", f.cluster_cell_m}};
   if (!a.map_matching) return j;
   const MapMatchingResult& r = *a.map_matching;
   std::size_t died = 0, entering = 0, resampled = 0, split = 0;
@@ -249,14 +223,8 @@ nlohmann::json describe_segments(const HeadingMethodsResult& r) {
   return segs;
 }
 
-nlohmann::json describe_options(const HeadingMethodOptions& o, std::span<const double> directions) {
-  return {{"directions_deg", std::vector<double>(directions.begin(), directions.end())},
-          {"turn_threshold_deg", o.turn_threshold_deg},
-          {"train_steps", o.train_steps},
-          {"gate_deg", o.gate_deg},
-          {"kf_p0", o.kf_p0},
-          {"kf_q", o.kf_q},
-          {"kf_r", o.kf_r}};
+nlohmann::json describe_options(std::span<const double> directions) {
+  return {{"directions_deg", std::vector<double>(directions.begin(), directions.end())}};
 }
 
 }  // namespace headway::cli

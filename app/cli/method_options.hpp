@@ -14,10 +14,10 @@
 
 namespace headway::cli {
 
-inline const std::set<std::string> kMethodOptionNames = {"directions", "turn-threshold", "train-steps", "gate",
-                                                         "kf-p0", "kf-q", "kf-r"};
-
-extern const char* const kMethodOptionsHelp;
+/// The options of the paper's methods (the parameter table's section methods) and --directions.
+std::set<std::string> method_option_names();
+/// Their help: --directions and every parameter of the section methods.
+std::string method_options_help();
 
 HeadingMethodOptions method_options(const Arguments& a);
 
@@ -38,7 +38,7 @@ std::string method_position_cells(const MethodTracks& t, std::size_t i);
 /// ",x_rkhd_m,y_rkhd_m".
 std::string rkhd_header(bool with_positions);
 std::string rkhd_cells(const RobustHeadingResult& r, const Track* positions, std::size_t i);
-nlohmann::json describe_rkhd(const RobustHeadingResult& r, const RobustHeadingOptions& o);
+nlohmann::json describe_rkhd(const RobustHeadingResult& r);
 
 /// MPF's columns, after RKHD's: "mpf_deg,x_mpf_m,y_mpf_m,mpf_alive,mpf_ess,mpf_resampled,mpf_recovery"
 /// (written only where MPF ran).
@@ -60,6 +60,8 @@ inline constexpr const char* kNothingToAverage = "no truth point after the start
 /// per direction) and "segments".
 nlohmann::json describe_methods(const Analysis& a);
 nlohmann::json describe_segments(const HeadingMethodsResult& r);
-nlohmann::json describe_options(const HeadingMethodOptions& o, std::span<const double> directions);
+/// summary.json's "options": the corridor directions the methods used (the parameters are under
+/// "parameters", every one under its key).
+nlohmann::json describe_options(std::span<const double> directions);
 
 }  // namespace headway::cli

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "headway/io/file_output.hpp"
+#include "headway/pipeline/parameter_table.hpp"
 #include "headway/pipeline/trajectory_io.hpp"
 #include "headway/version.hpp"
 #include "method_options.hpp"
@@ -48,13 +49,14 @@ nlohmann::json write_run_outputs(const Analysis& a, const AnalysisOptions& optio
                        {"up_azimuth_deg", options.plan->up_azimuth_deg}};
     if (!out.plan_source.empty()) summary["plan"]["found_beside_the_recording"] = out.plan_source;
   }
+  summary["parameters"] = parameters_to_json(options);  // every parameter under its key
   nlohmann::json warnings = describe_warnings(a.recording(), a.pdr());
   for (const Diagnostic& d : a.warnings) warnings.push_back(d.to_string());
   if (a.methods) {
-    summary["options"] = describe_options(options.methods, a.directions_deg);
+    summary["options"] = describe_options(a.directions_deg);
     summary["methods"] = describe_methods(a);
     summary["segments"] = describe_segments(*a.methods);
-    summary["rkhd"] = describe_rkhd(*a.robust, options.robust);
+    summary["rkhd"] = describe_rkhd(*a.robust);
     summary["mpf"] = describe_mpf(a);
   } else {
     warnings.push_back("no corridor directions (--directions or --plan): the heading methods did not run");

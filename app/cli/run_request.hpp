@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The options of `run`, shared by `export` and `batch`: how to read the recording and analyse it.
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -22,11 +23,15 @@ struct RunRequest {
 
 /// The option names of `run` (with values), for Arguments.
 std::set<std::string> run_value_options();
-/// Its flags (no value): help, no-auto-plan.
+/// Its flags (no value): help, help-all, no-auto-plan.
 std::set<std::string> run_flags();
 extern const char* const kRunOptionsHelp;
+/// The options' help: kRunOptionsHelp and the parameters' (every one with --help-all).
+std::string run_options_help(const Arguments& a);
 
-RunRequest run_request(const Arguments& a);
+/// The request the arguments make; `adjust` (evaluate's sweep) changes the parameters after the
+/// flags and before a walker profile applies.
+RunRequest run_request(const Arguments& a, const std::function<void(Parameters&)>& adjust = {});
 
 /// Without --plan, --directions (a list or walk) and --no-auto-plan: the plan found beside the
 /// recording (find_plan_beside: plan.json, MS ILC floor files, an IPIN .cal) goes into `options`

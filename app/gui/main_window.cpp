@@ -49,7 +49,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
     refresh_title();
     corridors_->show_plan(session_.project().plan);
     const Project& p = session_.project();
-    parameters_->set_options(p.pdr, p.methods, p.robust, p.mpf, p.directions_deg, p.directions_from_walk);
+    parameters_->set_parameters(p, p.directions_deg, p.directions_from_walk);
   });
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
     progress_->setVisible(busy);
@@ -75,8 +75,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
           [this](int i) { map_->set_selected_corridor(i < 0 ? std::nullopt : std::optional<int>(i)); });
   connect(corridors_, &widgets::CorridorTable::directionEdited, &session_, &Session::set_corridor_direction);
   connect(parameters_, &widgets::ParameterPanel::optionsEdited, this, [this] {
-    session_.set_options(parameters_->pdr_options(), parameters_->method_options(), parameters_->robust_options(),
-                         parameters_->mpf_options(), parameters_->typed_directions(), parameters_->directions_from_walk());
+    session_.set_parameters(parameters_->parameters(), parameters_->typed_directions(), parameters_->directions_from_walk());
   });
   connect(map_, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);
   for (widgets::AnalysisPlot* p : plots_) connect(p, &widgets::AnalysisPlot::stepHovered, this, &MainWindow::share_cursor);

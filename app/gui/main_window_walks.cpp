@@ -7,6 +7,7 @@
 #include <QMessageBox>
 #include <QTimer>
 
+#include "headway/pipeline/parameter_table.hpp"
 #include "headway/plan/plan.hpp"
 #include "headway/widgets/walk_set_panel.hpp"
 #include "main_window.hpp"
@@ -25,12 +26,7 @@ AnalysisOptions set_options(const Project& p) {
 }
 
 std::string options_key(const Project& p) {
-  Project key;
-  key.pdr = p.pdr;
-  key.methods = p.methods;
-  key.robust = p.robust;
-  key.mpf = p.mpf;
-  return project_to_json(key);
+  return parameters_to_json(p).dump();
 }
 
 }  // namespace
@@ -92,12 +88,11 @@ void MainWindow::open_walk(const WalkEntry& walk) {
   if (!maybe_save()) return;
   session_.open_recording(QString::fromStdString(walk.recording));
   // The row's options, as `evaluate` applies them: its directions and declination, then its plan.
-  PdrOptions pdr = session_.project().pdr;
-  if (walk.declination_deg) pdr.declination_deg = *walk.declination_deg;
+  Parameters parameters = session_.project();
+  if (walk.declination_deg) parameters.pdr.declination_deg = *walk.declination_deg;
   if (walk.directions_deg || walk.declination_deg) {
-    session_.set_options(pdr, session_.project().methods, session_.project().robust, session_.project().mpf,
-                         walk.directions_deg ? walk.directions_deg : session_.project().directions_deg,
-                         session_.project().directions_from_walk);
+    session_.set_parameters(parameters, walk.directions_deg ? walk.directions_deg : session_.project().directions_deg,
+                            session_.project().directions_from_walk);
   }
   if (walk.plan) {
     try {

@@ -364,36 +364,10 @@ void Session::set_corridor_direction(int index, double direction_deg) {
   undo_.push(new ProjectEditCommand(this, project_, after, tr("Set corridor direction")));
 }
 
-void Session::set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
-                          const MpfOptions& mpf, const std::optional<std::vector<double>>& typed_directions,
-                          bool directions_from_walk) {
+void Session::set_parameters(const Parameters& parameters, const std::optional<std::vector<double>>& typed_directions,
+                             bool directions_from_walk) {
   Project after = project_;
-  const auto keep_start = project_.pdr;
-  after.pdr = pdr;
-  after.pdr.start_x_m = keep_start.start_x_m;
-  after.pdr.start_y_m = keep_start.start_y_m;
-  after.pdr.start_time_s = keep_start.start_time_s;
-  after.methods = methods;
-  after.robust.model = robust.model;  // the options the panel edits
-  after.robust.smoother = robust.smoother;
-  after.robust.gyro_propagation = robust.gyro_propagation;
-  after.robust.gate_deg = robust.gate_deg;
-  after.robust.corridor_sd_deg = robust.corridor_sd_deg;
-  after.robust.gyro_bias_prior_sd_dps = robust.gyro_bias_prior_sd_dps;
-  after.robust.pause_after_s = robust.pause_after_s;
-  after.robust.pause_sd_deg = robust.pause_sd_deg;
-  after.mpf.enabled = mpf.enabled;  // likewise MPF's
-  after.mpf.heading_source = mpf.heading_source;
-  after.mpf.filter.particle_count = mpf.filter.particle_count;
-  after.mpf.filter.seed = mpf.filter.seed;
-  after.mpf.filter.heading_offset_sd_deg = mpf.filter.heading_offset_sd_deg;
-  after.mpf.filter.heading_drift_sd_deg = mpf.filter.heading_drift_sd_deg;
-  after.mpf.filter.length_scale_sd = mpf.filter.length_scale_sd;
-  after.mpf.filter.length_scale_mean = mpf.filter.length_scale_mean;
-  after.mpf.filter.smoother = mpf.filter.smoother;
-  after.mpf.filter.smoother_mean = mpf.filter.smoother_mean;
-  after.mpf.alternative_source = mpf.alternative_source;
-  after.mpf.filter.alternative_share = mpf.filter.alternative_share;
+  static_cast<Parameters&>(after) = parameters;
   after.directions_deg = typed_directions;
   after.directions_from_walk = directions_from_walk;
   if (project_to_json(after) == project_to_json(project_)) return;

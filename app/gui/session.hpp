@@ -66,10 +66,9 @@ class Session : public QObject {
   void delete_corridor(int index);
   void move_corridor_end(int index, int end, double x_m, double y_m, int drag_id);
   void set_corridor_direction(int index, double direction_deg);
-  /// The options the parameter panel edits (of RKHD's and MPF's, only the panel's; the rest are kept).
-  void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
-                   const MpfOptions& mpf, const std::optional<std::vector<double>>& typed_directions,
-                   bool directions_from_walk = false);
+  /// The parameters and directions the parameter panel edits, as one undoable edit.
+  void set_parameters(const Parameters& parameters, const std::optional<std::vector<double>>& typed_directions,
+                      bool directions_from_walk = false);
 
   // Used by the undo commands.
   Project& project_for_edit() { return project_; }

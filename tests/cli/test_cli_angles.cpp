@@ -105,7 +105,7 @@ TEST(CliAngles, NoTruthAfterTheStartSaysSoInsteadOfZero) {
   // Starting after the walk's last truth point leaves no truth point to score.
   TempDir out;
   const std::string walk = std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt";
-  const auto r = run_cli("run " + walk + " --directions 0,90,180,270 --start-time 100000 --out " + out.str());
+  const auto r = run_cli("run " + walk + " --directions 0,90,180,270 --pdr-start-time-s 100000 --out " + out.str());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("no truth point after the start"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("mean position error"), std::string::npos) << r.output;

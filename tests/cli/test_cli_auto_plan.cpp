@@ -71,8 +71,8 @@ TEST(CliAutoPlan, RunTakesTheMsFloorBesideABenchTrace) {
   EXPECT_TRUE(s4["methods"]["mpf"].is_null());
   EXPECT_FALSE(s4["mpf"]["ran"].get<bool>());
 
-  TempDir no_mpf;  // --mpf off: nothing is looked for, nothing said
-  const auto r5 = run_cli("run " + trace + " --directions 0,90,180,270 --mpf off --out " + no_mpf.str());
+  TempDir no_mpf;  // --mpf-enabled off: nothing is looked for, nothing said
+  const auto r5 = run_cli("run " + trace + " --directions 0,90,180,270 --mpf-enabled off --out " + no_mpf.str());
   ASSERT_EQ(r5.status, 0) << r5.output;
   EXPECT_EQ(r5.output.find("MS ILC floor files"), std::string::npos) << r5.output;
 }

@@ -86,11 +86,11 @@ TEST(CliEvaluate, ASweepWithFoldsIsCrossValidated) {
   TempDir dir;
   const std::string out = dir.file("out");
   const auto r = run_cli("evaluate " + sample_manifest(dir) + " --out " + out +
-                         " --jobs 2 --methods ohd,ghd,khd --sweep gate=5,15,40 --folds group --no-report");
+                         " --jobs 2 --methods ohd,ghd,khd --sweep methods.gate_deg=5,15,40 --folds group --no-report");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto sweep = lines_of(read_file(out + "/sweep.csv"));
   ASSERT_EQ(sweep.size(), 1u + 3u * 3u);  // 3 values x 1 dataset x 3 methods
-  EXPECT_EQ(sweep[0].rfind("gate,dataset,method,walks,mean_m", 0), 0u) << sweep[0];
+  EXPECT_EQ(sweep[0].rfind("methods.gate_deg,dataset,method,walks,mean_m", 0), 0u) << sweep[0];
   const auto summary = nlohmann::json::parse(read_file(out + "/summary.json"));
   const auto& cv = summary["sweep"]["cross_validation"];
   EXPECT_EQ(cv["folds"], "group");
@@ -124,9 +124,9 @@ TEST(CliEvaluate, UsageErrorsExitWith2) {
   EXPECT_EQ(run_cli("evaluate " + no_column + " --out " + dir.file("o")).status, 2);
   const std::string manifest = sample_manifest(dir);
   EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --methods ohd,xyz").status, 2);
-  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep gate").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep methods.gate_deg").status, 2);
   EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep nosuch=1,2").status, 2);
-  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep gate=5,x").status, 2);
+  EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep methods.gate_deg=5,x").status, 2);
   EXPECT_EQ(run_cli("evaluate " + manifest + " --out " + dir.file("o") + " --sweep format=1").status, 2);
   EXPECT_EQ(run_cli("evaluate " + dir.file("nonexistent.csv") + " --out " + dir.file("o")).status, 2);
   EXPECT_EQ(run_cli("evaluate " + manifest).status, 2);
@@ -234,8 +234,8 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   const std::string set = data + "/bench/walks.csv";
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("default") + " --no-report --jobs 2 --mpf-seeds 4 --calibrate-by dataset").status, 0);
   ASSERT_EQ(run_cli("evaluate " + set + " --out " + dir.file("step-k") +
-                    " --no-report --jobs 2 --mpf-seeds 4 --sweep min-stride-period=0,0.6,0.65,0.7,0.75 --sweep min-stride-amplitude=0,0.5,0.6,0.7"
-                    " --sweep step-k=0.33,0.34,0.35,0.36,0.37,0.38,0.39,0.40,0.41,0.42,0.43 --folds group")
+                    " --no-report --jobs 2 --mpf-seeds 4 --sweep pdr.min_stride_period_ratio=0,0.6,0.65,0.7,0.75 --sweep pdr.min_stride_amplitude_ratio=0,0.5,0.6,0.7"
+                    " --sweep pdr.step_k=0.33,0.34,0.35,0.36,0.37,0.38,0.39,0.40,0.41,0.42,0.43 --folds group")
                 .status,
             0);
   // The block scripts/make-results writes.
@@ -245,9 +245,9 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   ASSERT_NE(cv_begin, std::string::npos);
   ASSERT_NE(cv_end, std::string::npos);
   const std::string block = read_file(dir.file("default/summary.md")) +
-                            "Step length, cross-validated (`--sweep min-stride-period=0,0.6,0.65,0.7,0.75 --sweep "
-                            "min-stride-amplitude=0,0.5,0.6,0.7 --sweep "
-                            "step-k=0.33,0.34,...,0.43 --folds group`):\n\n" +
+                            "Step length, cross-validated (`--sweep pdr.min_stride_period_ratio=0,0.6,0.65,0.7,0.75 --sweep "
+                            "pdr.min_stride_amplitude_ratio=0,0.5,0.6,0.7 --sweep "
+                            "pdr.step_k=0.33,0.34,...,0.43 --folds group`):\n\n" +
                             sweep.substr(cv_begin, cv_end - cv_begin);
   const std::string results = read_file(std::string(HEADWAY_SOURCE_DIR) + "/docs/results.md");
   EXPECT_NE(results.find("<!-- bench:begin -->\n" + block + "<!-- bench:end -->"), std::string::npos)

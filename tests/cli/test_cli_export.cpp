@@ -120,7 +120,7 @@ TEST(CliInterchange, TumAndGeoJson) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir out;
   const Result r = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " +
-                           out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4 --trajectory-format tum");
+                           out.str() + " --directions 339.264,69.264,159.264,249.264 --pdr-declination-deg 4 --trajectory-format tum");
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* m : {"ohd", "ghd", "lhd", "khd"}) {
     std::istringstream in(read_file(out.file(std::string("trajectory_") + m + ".tum")));

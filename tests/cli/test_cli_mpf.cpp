@@ -28,7 +28,7 @@ TEST(CliMpf, RunWritesItsColumnsAndSummaryAndTheSameSeedTheSameFiles) {
   EXPECT_NE(header_of(steps).find(",mpf_deg,x_mpf_m,y_mpf_m,mpf_alive,mpf_ess,mpf_resampled,mpf_recovery"), std::string::npos);
   const auto s = nlohmann::json::parse(read_file(a.file("summary.json")));
   EXPECT_TRUE(s["mpf"]["ran"].get<bool>());
-  EXPECT_EQ(s["mpf"]["options"]["particles"].get<int>(), 400);
+  EXPECT_EQ(s["parameters"]["mpf"]["particles"].get<int>(), 400);
   EXPECT_GT(s["mpf"]["walls"].get<int>(), 100);
   EXPECT_TRUE(s["methods"]["mpf"]["position_error_m"]["mean"].is_number());
   // Every row's alive count is at most the particle count.
@@ -49,39 +49,39 @@ TEST(CliMpf, RunWritesItsColumnsAndSummaryAndTheSameSeedTheSameFiles) {
   EXPECT_EQ(read_file(b.file("steps.csv")), steps);
   ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-seed 7 --out " + c.str()).status, 0);
   EXPECT_NE(read_file(c.file("steps.csv")), steps);
-  EXPECT_EQ(s["mpf"]["options"]["track"].get<std::string>(), "mean");
-  EXPECT_EQ(s["mpf"]["options"]["alternative_source"].get<std::string>(), "ohd");
-  EXPECT_DOUBLE_EQ(s["mpf"]["options"]["alternative_share"].get<double>(), 0.1);
+  EXPECT_EQ(s["parameters"]["mpf"]["track"].get<std::string>(), "mean");
+  EXPECT_EQ(s["parameters"]["mpf"]["alternative_source"].get<std::string>(), "ohd");
+  EXPECT_DOUBLE_EQ(s["parameters"]["mpf"]["alternative_share"].get<double>(), 0.1);
   const double final_weight = s["mpf"]["alternative_weight_final"].get<double>();
   EXPECT_GE(final_weight, 0.0);
   EXPECT_LE(final_weight, 1.0);
-  // --mpf-alternative none: every particle walks RKHD's heading, another run.
+  // --mpf-alternative-source none: every particle walks RKHD's heading, another run.
   TempDir e;
-  ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-alternative none --out " + e.str()).status, 0);
+  ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-alternative-source none --out " + e.str()).status, 0);
   EXPECT_NE(read_file(e.file("steps.csv")), steps);
   const auto se = nlohmann::json::parse(read_file(e.file("summary.json")));
-  EXPECT_EQ(se["mpf"]["options"]["alternative_source"].get<std::string>(), "none");
+  EXPECT_EQ(se["parameters"]["mpf"]["alternative_source"].get<std::string>(), "none");
   EXPECT_FALSE(se["mpf"].contains("alternative_weight_final"));
   // --mpf-track lineage: another track from the same particles; the summary names it.
   TempDir d;
   ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --mpf-track lineage --out " + d.str()).status, 0);
   EXPECT_NE(read_file(d.file("steps.csv")), steps);
-  EXPECT_EQ(nlohmann::json::parse(read_file(d.file("summary.json")))["mpf"]["options"]["track"].get<std::string>(), "lineage");
+  EXPECT_EQ(nlohmann::json::parse(read_file(d.file("summary.json")))["parameters"]["mpf"]["track"].get<std::string>(), "lineage");
 }
 
 TEST(CliMpf, BadOptionsAreRefusedByName) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
-           {"--mpf-heading mpf", "--mpf-heading"},
-           {"--mpf-heading west", "--mpf-heading"},
+           {"--mpf-heading-source mpf", "--mpf-heading-source"},
+           {"--mpf-heading-source west", "--mpf-heading-source"},
            {"--mpf-particles 0", "--mpf-particles"},
            {"--mpf-particles 1.5", "--mpf-particles"},
-           {"--mpf maybe", "--mpf must be on or off"},
-           {"--mpf-heading-offset-sd -2", "--mpf-heading-offset-sd"},
+           {"--mpf-enabled maybe", "--mpf-enabled: must be on|off"},
+           {"--mpf-heading-offset-sd-deg -2", "--mpf-heading-offset-sd-deg"},
            {"--mpf-length-scale-drift -0.1", "--mpf-length-scale-drift"},
-           {"--mpf-track median", "--mpf-track must be mean, lineage or filtered"},
-           {"--mpf-alternative mpf", "--mpf-alternative must be"},
-           {"--mpf-alternative-share 1.5", "--mpf-alternative-share must be between 0 and 1"}}) {
+           {"--mpf-track median", "--mpf-track: must be mean|lineage|filtered"},
+           {"--mpf-alternative-source mpf", "--mpf-alternative-source: must be none|ohd"},
+           {"--mpf-alternative-share 1.5", "--mpf-alternative-share: must be 0 to 1"}}) {
     TempDir out;
     const auto r = run_cli("run " + data + kTrace + " " + args + " --out " + out.str());
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;

@@ -68,8 +68,8 @@ TEST(CliRun, OptionsChangeTheResult) {
   TempDir out;
   const std::string log = data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt";
   ASSERT_EQ(run_cli("run " + log + " --out " + out.file("a")).status, 0);
-  ASSERT_EQ(run_cli("run " + log + " --out " + out.file("b") + " --step-k 0.9 --heading-source compass "
-                    "--declination 4 --start 1,2 --start-time 100")
+  ASSERT_EQ(run_cli("run " + log + " --out " + out.file("b") + " --pdr-step-k 0.9 --pdr-heading-source compass "
+                    "--pdr-declination-deg 4 --pdr-start-x-m 1 --pdr-start-y-m 2 --pdr-start-time-s 100")
                 .status,
             0);
   const auto a = nlohmann::json::parse(read_file(out.file("a/summary.json")));
@@ -92,9 +92,14 @@ TEST(CliRun, UsageErrorsExitWith2) {
   EXPECT_EQ(run_cli("run").status, 2);
   EXPECT_EQ(run_cli("run x.txt").status, 2);  // no --out
   EXPECT_EQ(run_cli("frobnicate").status, 2);
-  const Result r = run_cli("run x.txt --out /tmp/x --step-k abc");
+  const Result r = run_cli("run x.txt --out /tmp/x --pdr-step-k abc");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("--step-k: not a number"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--pdr-step-k: must be (0, 2], not 'abc'"), std::string::npos) << r.output;
+  // The option's old name still works, with a warning naming the new one.
+  const Result old = run_cli("run x.txt --out /tmp/x --step-k abc");
+  EXPECT_EQ(old.status, 2);
+  EXPECT_NE(old.output.find("warning: --step-k is now --pdr-step-k"), std::string::npos) << old.output;
+  EXPECT_NE(old.output.find("--step-k: must be (0, 2], not 'abc'"), std::string::npos) << old.output;
   EXPECT_EQ(run_cli("run x.txt --out /tmp/x --bogus 1").status, 2);
 }
 
@@ -152,8 +157,8 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   // Issue 8's result was measured with Weinberg's K = 0.45, the rule-based RKHD and every step a
   // stride, the defaults then.
   const Result r = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " +
-                           out.str() + " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules"
-                           " --min-stride-amplitude 0 --step-length-model weinberg");
+                           out.str() + " --directions 339.264,69.264,159.264,249.264 --pdr-declination-deg 4 --pdr-step-k 0.45 --rkhd-model rules"
+                           " --pdr-min-stride-amplitude-ratio 0 --pdr-step-length-model weinberg");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto lines = lines_of(read_file(out.file("steps.csv")));
   EXPECT_EQ(lines[0],
@@ -172,7 +177,7 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
     EXPECT_LE(e["p75"].get<double>(), e["max"].get<double>());
     EXPECT_TRUE(s["methods"][m]["heading_error_per_segment"].is_array());
   }
-  EXPECT_EQ(s["options"]["train_steps"], 10);
+  EXPECT_EQ(s["parameters"]["methods"]["train_steps"], 10);
   EXPECT_GT(s["rkhd"]["updates"].get<int>(), 20);
   EXPECT_GT(s["rkhd"]["nis_mean"].get<double>(), 0.0);
   // The measured result of issue 8 on this walk (docs/results.md, "Beyond the paper: RKHD measured"): RKHD below GHD and
@@ -180,37 +185,37 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   const auto mean = [](const nlohmann::json& j, const char* m) { return j["methods"][m]["position_error_m"]["mean"].get<double>(); };
   EXPECT_LT(mean(s, "rkhd"), mean(s, "ghd"));
   EXPECT_LE(mean(s, "rkhd"), 0.5 * mean(s, "ohd"));
-  EXPECT_TRUE(s["rkhd"]["options"]["gyro_propagation"].get<bool>());
+  EXPECT_TRUE(s["parameters"]["rkhd"]["gyro_propagation"].get<bool>());
   TempDir off;
   ASSERT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                    " --directions 339.264,69.264,159.264,249.264 --declination 4 --step-k 0.45 --rkhd-model rules --rkhd-gyro off"
-                    " --min-stride-amplitude 0 --step-length-model weinberg")
+                    " --directions 339.264,69.264,159.264,249.264 --pdr-declination-deg 4 --pdr-step-k 0.45 --rkhd-model rules --rkhd-gyro-propagation off"
+                    " --pdr-min-stride-amplitude-ratio 0 --pdr-step-length-model weinberg")
                 .status,
             0);
   const auto s_off = nlohmann::json::parse(read_file(off.file("summary.json")));
-  EXPECT_FALSE(s_off["rkhd"]["options"]["gyro_propagation"].get<bool>());
+  EXPECT_FALSE(s_off["parameters"]["rkhd"]["gyro_propagation"].get<bool>());
   EXPECT_GT(mean(s_off, "rkhd"), mean(s, "ghd"));
   EXPECT_EQ(mean(s_off, "ghd"), mean(s, "ghd"));  // the paper's methods do not change
   EXPECT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                    " --directions 0 --rkhd-gyro maybe")
+                    " --directions 0 --rkhd-gyro-propagation maybe")
                 .status,
             2);
   const Result model = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                               " --step-length-model kim");
+                               " --pdr-step-length-model kim");
   EXPECT_EQ(model.status, 2);
-  EXPECT_NE(model.output.find("--step-length-model must be excursion or weinberg, not 'kim'"), std::string::npos) << model.output;
+  EXPECT_NE(model.output.find("--pdr-step-length-model: must be excursion|weinberg, not 'kim'"), std::string::npos) << model.output;
   const Result pause = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                               " --rkhd-pause-after -2");
+                               " --rkhd-pause-after-s -2");
   EXPECT_EQ(pause.status, 2);
-  EXPECT_NE(pause.output.find("--rkhd-pause-after must be zero or positive"), std::string::npos) << pause.output;
+  EXPECT_NE(pause.output.find("--rkhd-pause-after-s: must be 0 to 600, not '-2'"), std::string::npos) << pause.output;
   const Result ramp = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                              " --stride-ramp 1");
+                              " --pdr-stride-ramp 1");
   EXPECT_EQ(ramp.status, 2);
-  EXPECT_NE(ramp.output.find("--stride-ramp must be in [0, 1)"), std::string::npos) << ramp.output;
+  EXPECT_NE(ramp.output.find("--pdr-stride-ramp: must be [0, 1), not '1'"), std::string::npos) << ramp.output;
   const Result period = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                                " --min-stride-period 1.2");
+                                " --pdr-min-stride-period-ratio 1.2");
   EXPECT_EQ(period.status, 2);
-  EXPECT_NE(period.output.find("--min-stride-period must be in [0, 1)"), std::string::npos) << period.output;
+  EXPECT_NE(period.output.find("--pdr-min-stride-period-ratio: must be [0, 1), not '1.2'"), std::string::npos) << period.output;
 }
 
 TEST(CliHeadings, WritesTheSpecifiedColumns) {
@@ -270,7 +275,7 @@ TEST(CliCalibrate, FitsAProfileThatRunUses) {
   EXPECT_NEAR(profile["step_k"].get<double>(), 0.45, 0.03);  // the simulated walker's own K (SimScenario::step_k)
   r = run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --out " + dir.file("out"));
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --step-k 0.5 --out " + dir.file("o2")).status, 2);
+  EXPECT_EQ(run_cli("run " + walk + " --profile " + dir.file("walker.json") + " --pdr-step-k 0.5 --out " + dir.file("o2")).status, 2);
   write_file(dir.file("notruth.csv"), "t_s,acc_x,acc_y,acc_z,gyro_x,gyro_y,gyro_z\n0,0,0,9.8,0,0,0\n0.01,0,0,9.8,0,0,0\n");
   r = run_cli("calibrate " + dir.file("notruth.csv") + " --out " + dir.file("p.json"));
   EXPECT_EQ(r.status, 2);

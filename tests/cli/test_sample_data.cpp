@@ -35,7 +35,7 @@ TEST(SampleData, EveryScenarioIsWhatTheGeneratorProduces) {
     TempDir dir;
     ASSERT_EQ(run("simulate --scenario " + name + " --out " + dir.str()), 0) << name;
     ASSERT_EQ(run("plan-image " + dir.file("plan.json") + " --out " + dir.file("floor.png")), 0) << name;
-    ASSERT_EQ(run("new-project " + dir.file("walk.txt") + " --plan " + dir.file("plan.json") + " --step-k 0.45 --out " +
+    ASSERT_EQ(run("new-project " + dir.file("walk.txt") + " --plan " + dir.file("plan.json") + " --pdr-step-k 0.45 --out " +
                   dir.file("project.headway")),
               0)
         << name;
@@ -97,12 +97,12 @@ TEST(SampleData, LessonsAreWhatTheGeneratorProduces) {
   const std::vector<std::vector<std::string>> lessons = {
       {"1-drift-without-correction", kSamples + "/rectangle-3rd-floor", ""},
       {"2-ghd-through-the-wall", clasp, ""},
-      {"3-khd-converges-in-five-steps", kSamples + "/sessi-4th-floor", "--train-steps 5"},
-      {"4-a-badly-chosen-gate", kSamples + "/b-to-c-5th-floor", "--gate 2"}};
+      {"3-khd-converges-in-five-steps", kSamples + "/sessi-4th-floor", "--methods-train-steps 5"},
+      {"4-a-badly-chosen-gate", kSamples + "/b-to-c-5th-floor", "--methods-gate-deg 2"}};
   for (const auto& l : lessons) {
     const std::string out = dir.file(l[0] + ".headway");
     ASSERT_EQ(run("new-project " + l[1] + "/walk.txt --plan " + l[1] + "/plan.json --lesson " + std::string(HEADWAY_SOURCE_DIR) +
-                  "/resources/lessons/" + l[0] + ".json --step-k 0.45 " + l[2] + " --out " + out),
+                  "/resources/lessons/" + l[0] + ".json --pdr-step-k 0.45 " + l[2] + " --out " + out),
               0)
         << l[0];
     const std::string committed = kSamples + "/lessons/" + l[0] + "/lesson.headway";

@@ -170,10 +170,10 @@ TEST(MpfAnalysis, TheProjectFileKeepsItsOptionsAndRefusesBadOnes) {
            {R"({"heading_source": "mpf"})", "mpf.heading_source"},
            {R"({"heading_source": "north"})", "mpf.heading_source"},
            {R"({"enabled": "yes"})", "mpf.enabled"},
-           {R"({"heading_offset_sd_deg": -1})", "heading offset"},
+           {R"({"heading_offset_sd_deg": -1})", "mpf.heading_offset_sd_deg: must be 0 to 90"},
            {R"({"track": "median"})", "mpf.track"},
            {R"({"alternative_source": "mpf"})", "mpf.alternative_source"},
-           {R"({"alternative_share": 2})", "alternative heading share"},
+           {R"({"alternative_share": 2})", "mpf.alternative_share: must be 0 to 1"},
            {R"([1, 2])", "mpf must be an object"}}) {
     try {
       project_from_json(head + bad + "}", "p.headway");

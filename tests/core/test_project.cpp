@@ -99,7 +99,7 @@ TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
   EXPECT_NE(message_of(R"({"format": "headway-project"})").find("recording.path"), std::string::npos);
   const std::string head = R"({"format": "headway-project", "recording": {"path": "w.txt"}, )";
   EXPECT_NE(message_of(head + R"("rkhd": {"gyro_propagation": "yes"}})").find("rkhd.gyro_propagation"), std::string::npos);
-  EXPECT_NE(message_of(head + R"("rkhd": {"gate_deg": -1}})").find("must be positive"), std::string::npos);
+  EXPECT_NE(message_of(head + R"("rkhd": {"gate_deg": -1}})").find("rkhd.gate_deg: must be (0, 90]"), std::string::npos);
   EXPECT_NE(message_of(head + R"("rkhd": {"pause_after_s": -1}})").find("rkhd.pause_after_s"), std::string::npos);
   EXPECT_NE(message_of(head + R"("directions_from_walk": 1})").find("directions_from_walk"), std::string::npos);
   EXPECT_NE(message_of(head + R"("lesson": {"title": "t"}})").find("lesson.text"), std::string::npos);
@@ -111,4 +111,28 @@ TEST(Project, MalformedFilesAreRefusedWithWhatIsWrong) {
   EXPECT_NE(message_of(head + R"("pdr": {"stride_ramp": 1.5}})").find("pdr.stride_ramp"), std::string::npos);
   EXPECT_NE(message_of(head + R"("pdr": {"min_stride_period_ratio": -0.1}})").find("pdr.min_stride_period_ratio"),
             std::string::npos);
+  // A name no parameter has is refused, not ignored: a misspelt key would silently keep the default.
+  EXPECT_NE(message_of(head + R"("version": 2, "mpf": {"partcles": 10}})").find("mpf.partcles: no such parameter"),
+            std::string::npos);
+  EXPECT_NE(message_of(head + R"("version": 3})").find("format version 3"), std::string::npos);
+}
+
+TEST(Project, AVersionOneFileOpensWithItsOldNamesAndWhatItComputedThen) {
+  // Version 1 kept RKHD's gyro bias prior as rkhd.gyro_bias_sd_dps.
+  const Project v1 = project_from_json(
+      R"({"format": "headway-project", "version": 1, "recording": {"path": "w.txt"}, "rkhd": {"gyro_bias_sd_dps": 0.25}})",
+      "v1.headway");
+  EXPECT_EQ(v1.robust.gyro_bias_prior_sd_dps, 0.25);
+  EXPECT_EQ(v1.robust.pause_after_s, 1.5);
+  // Written again, it is version 2 with every parameter under its key.
+  const nlohmann::json j = nlohmann::json::parse(project_to_json(v1));
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(j["rkhd"]["gyro_bias_prior_sd_dps"], 0.25);
+  EXPECT_FALSE(j["rkhd"].contains("gyro_bias_sd_dps"));
+  EXPECT_EQ(j["rkhd"]["pause_after_s"], 1.5);
+  // Version 2 has no legacy rules: a pdr section without a model is today's default model.
+  const Project v2 = project_from_json(
+      R"({"format": "headway-project", "version": 2, "recording": {"path": "w.txt"}, "pdr": {"step_k": 0.41}})", "v2.headway");
+  EXPECT_EQ(v2.pdr.step_length_model, StepLengthModel::excursion);
+  EXPECT_EQ(v2.pdr.min_stride_period_ratio, kDefaultMinStridePeriodRatio);
 }

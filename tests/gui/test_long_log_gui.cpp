@@ -116,7 +116,7 @@ class LongLogGuiTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr && !w.session().busy(), 120000);
     auto set_directions = [&w](const std::vector<double>& d) {  // as the parameter panel types them
       const headway::Project& p = w.session().project();
-      w.session().set_options(p.pdr, p.methods, p.robust, p.mpf, d);
+      w.session().set_parameters(p, d);
     };
     set_directions({339.264, 69.264, 159.264, 249.264});
     QTRY_VERIFY_WITH_TIMEOUT(!w.session().busy(), 60000);
@@ -147,7 +147,7 @@ class LongLogGuiTest : public QObject {
     w.open_path(hour_);
     QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr && !w.session().busy(), 120000);
     const headway::Project& p = w.session().project();
-    w.session().set_options(p.pdr, p.methods, p.robust, p.mpf, std::vector<double>{339.264, 69.264, 159.264, 249.264});
+    w.session().set_parameters(p, std::vector<double>{339.264, 69.264, 159.264, 249.264});
     QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis()->methods.has_value() && !w.session().busy(), 60000);
     w.set_teaching(true);
     const int half = static_cast<int>(w.session().analysis()->pdr().steps.size()) / 2;

@@ -207,14 +207,14 @@ class MainWindowTest : public QObject {
     MainWindow w(false);
     open_sample(w);
     const std::size_t segments = w.session().analysis()->methods->segments.size();
-    w.parameters()->turn_threshold()->setValue(60.0);  // turns of the walk stay under 60° a step
+    w.parameters()->editor<QDoubleSpinBox>("methods.turn_threshold_deg")->setValue(60.0);  // turns of the walk stay under 60° a step
     QVERIFY(wait_for_analysis(w));
     QVERIFY(w.session().analysis()->methods->segments.size() < segments);
     QCOMPARE(w.session().project().methods.turn_threshold_deg, 60.0);
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->methods->segments.size(), segments);
-    QCOMPARE(w.parameters()->turn_threshold()->value(), 10.0);
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("methods.turn_threshold_deg")->value(), 10.0);
   }
 
   void a_moved_recording_can_be_relocated() {
@@ -463,7 +463,7 @@ class MainWindowTest : public QObject {
     const int step = w.playback()->step();
     QVERIFY(w.pipeline()->text().contains(QStringLiteral("0.450 ·")));
     const auto before = w.map()->walker_marks();
-    w.parameters()->step_k()->setValue(0.30);  // shorter steps: every walker falls behind
+    w.parameters()->editor<QDoubleSpinBox>("pdr.step_k")->setValue(0.30);  // shorter steps: every walker falls behind
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.playback()->time_s(), t);  // the playback stays where it was
     expect_one_step_everywhere(w, step);
@@ -474,7 +474,7 @@ class MainWindowTest : public QObject {
       QVERIFY(std::hypot(after[k].x_m - before[k].x_m, after[k].y_m - before[k].y_m) > 1.0);
     }
     // A narrower gate: the segment is no longer matched, the explanation says so.
-    w.parameters()->gate()->setValue(0.5);
+    w.parameters()->editor<QDoubleSpinBox>("methods.gate_deg")->setValue(0.5);
     QVERIFY(wait_for_analysis(w));
     expect_one_step_everywhere(w, step);
     QVERIFY(w.pipeline()->text().contains(QStringLiteral("no corridor is close enough")));
@@ -487,8 +487,8 @@ class MainWindowTest : public QObject {
     open_sample(w);
     const double rkhd = w.session().analysis()->rkhd.position_error_m->mean;
     const double khd = khd_mean(w);
-    QVERIFY(w.parameters()->rkhd_gyro()->isChecked());
-    w.parameters()->rkhd_gyro()->setChecked(false);  // RKHD on the compass alone
+    QVERIFY(w.parameters()->editor<QCheckBox>("rkhd.gyro_propagation")->isChecked());
+    w.parameters()->editor<QCheckBox>("rkhd.gyro_propagation")->setChecked(false);  // RKHD on the compass alone
     QVERIFY(wait_for_analysis(w));
     QVERIFY(!w.session().project().robust.gyro_propagation);
     QVERIFY(w.session().analysis()->rkhd.position_error_m->mean != rkhd);
@@ -498,7 +498,7 @@ class MainWindowTest : public QObject {
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->rkhd.position_error_m->mean, rkhd);
-    QVERIFY(w.parameters()->rkhd_gyro()->isChecked());
+    QVERIFY(w.parameters()->editor<QCheckBox>("rkhd.gyro_propagation")->isChecked());
   }
 
   void the_stride_threshold_and_the_gyro_bias_are_parameters_saved_with_the_project() {
@@ -511,22 +511,22 @@ class MainWindowTest : public QObject {
       for (const auto& s : w.session().analysis()->pdr().steps) n += s.stride() ? 0 : 1;
       return n;
     };
-    QCOMPARE(w.parameters()->min_stride()->value(), headway::kDefaultMinStrideAmplitudeRatio);
-    w.parameters()->min_stride()->setValue(0.95);  // nearly every step below the median is no stride
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_amplitude_ratio")->value(), headway::kDefaultMinStrideAmplitudeRatio);
+    w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_amplitude_ratio")->setValue(0.95);  // nearly every step below the median is no stride
     QVERIFY(wait_for_analysis(w));
     QVERIFY(not_strides() > 0);
-    w.parameters()->min_stride()->setValue(0.0);  // every step a stride
+    w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_amplitude_ratio")->setValue(0.0);  // every step a stride
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(not_strides(), 0);
     QCOMPARE(w.session().project().pdr.min_stride_amplitude_ratio, 0.0);
-    QVERIFY(w.parameters()->rkhd_gyro_bias_sd()->value() > 0.0);
-    w.parameters()->rkhd_gyro_bias_sd()->setValue(0.0);  // no bias state
+    QVERIFY(w.parameters()->editor<QDoubleSpinBox>("rkhd.gyro_bias_prior_sd_dps")->value() > 0.0);
+    w.parameters()->editor<QDoubleSpinBox>("rkhd.gyro_bias_prior_sd_dps")->setValue(0.0);  // no bias state
     QVERIFY(wait_for_analysis(w));
     for (double b : w.session().analysis()->robust->gyro_bias_dps) QCOMPARE(b, 0.0);
     // The step length model: Weinberg's walks the same steps by another length.
-    QCOMPARE(w.parameters()->step_length_model()->currentData().toString(), QStringLiteral("excursion"));
+    QCOMPARE(w.parameters()->editor<QComboBox>("pdr.step_length_model")->currentData().toString(), QStringLiteral("excursion"));
     const double excursion_m = w.session().analysis()->pdr().steps[5].length_m;
-    w.parameters()->step_length_model()->setCurrentIndex(w.parameters()->step_length_model()->findData(QStringLiteral("weinberg")));
+    w.parameters()->editor<QComboBox>("pdr.step_length_model")->setCurrentIndex(w.parameters()->editor<QComboBox>("pdr.step_length_model")->findData(QStringLiteral("weinberg")));
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().project().pdr.step_length_model, headway::StepLengthModel::weinberg);
     QVERIFY(w.session().analysis()->pdr().steps[5].length_m != excursion_m);
@@ -537,11 +537,11 @@ class MainWindowTest : public QObject {
     QCOMPARE(saved.pdr.step_length_model, headway::StepLengthModel::weinberg);
     w.undo_action()->trigger();  // the model
     QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.parameters()->step_length_model()->currentData().toString(), QStringLiteral("excursion"));
+    QCOMPARE(w.parameters()->editor<QComboBox>("pdr.step_length_model")->currentData().toString(), QStringLiteral("excursion"));
     QCOMPARE(w.session().analysis()->pdr().steps[5].length_m, excursion_m);
     w.undo_action()->trigger();  // the gyro bias
     QVERIFY(wait_for_analysis(w));
-    QVERIFY(w.parameters()->rkhd_gyro_bias_sd()->value() > 0.0);
+    QVERIFY(w.parameters()->editor<QDoubleSpinBox>("rkhd.gyro_bias_prior_sd_dps")->value() > 0.0);
   }
 
   void rkhds_model_and_smoother_are_parameters_saved_with_the_project() {
@@ -549,14 +549,14 @@ class MainWindowTest : public QObject {
     const QString path = dir.filePath(QStringLiteral("rkhd.headway"));
     MainWindow w(false);
     open_sample(w);
-    QCOMPARE(w.parameters()->rkhd_model()->currentData().toString(), QStringLiteral("filter"));
-    QVERIFY(w.parameters()->rkhd_smoother()->isChecked());
+    QCOMPARE(w.parameters()->editor<QComboBox>("rkhd.model")->currentData().toString(), QStringLiteral("filter"));
+    QVERIFY(w.parameters()->editor<QCheckBox>("rkhd.smoother")->isChecked());
     const std::vector<double> smoothed = w.session().analysis()->robust->heading_deg;
-    w.parameters()->rkhd_smoother()->setChecked(false);  // real time: each step from the steps before it
+    w.parameters()->editor<QCheckBox>("rkhd.smoother")->setChecked(false);  // real time: each step from the steps before it
     QVERIFY(wait_for_analysis(w));
     QVERIFY(!w.session().project().robust.smoother);
     QVERIFY(w.session().analysis()->robust->heading_deg != smoothed);
-    w.parameters()->rkhd_model()->setCurrentIndex(w.parameters()->rkhd_model()->findData(QStringLiteral("rules")));
+    w.parameters()->editor<QComboBox>("rkhd.model")->setCurrentIndex(w.parameters()->editor<QComboBox>("rkhd.model")->findData(QStringLiteral("rules")));
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().project().robust.model, headway::RkhdModel::rules);
     QVERIFY(w.save_to(path));
@@ -566,8 +566,8 @@ class MainWindowTest : public QObject {
     w.undo_action()->trigger();
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.parameters()->rkhd_model()->currentData().toString(), QStringLiteral("filter"));
-    QVERIFY(w.parameters()->rkhd_smoother()->isChecked());
+    QCOMPARE(w.parameters()->editor<QComboBox>("rkhd.model")->currentData().toString(), QStringLiteral("filter"));
+    QVERIFY(w.parameters()->editor<QCheckBox>("rkhd.smoother")->isChecked());
     QCOMPARE(w.session().analysis()->robust->heading_deg, smoothed);
   }
 
@@ -577,10 +577,10 @@ class MainWindowTest : public QObject {
     const QString path = dir.filePath(QStringLiteral("ramp.headway"));
     MainWindow w(false);
     open_sample(w);
-    QCOMPARE(w.parameters()->stride_ramp()->value(), headway::kDefaultStrideRamp);
-    w.parameters()->min_stride()->setValue(0.9);  // the threshold among the walk's strides: many on the ramp
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("pdr.stride_ramp")->value(), headway::kDefaultStrideRamp);
+    w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_amplitude_ratio")->setValue(0.9);  // the threshold among the walk's strides: many on the ramp
     QVERIFY(wait_for_analysis(w));
-    w.parameters()->stride_ramp()->setValue(0.2);
+    w.parameters()->editor<QDoubleSpinBox>("pdr.stride_ramp")->setValue(0.2);
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().project().pdr.stride_ramp, 0.2);
     const auto& steps = w.session().analysis()->pdr().steps;
@@ -597,14 +597,14 @@ class MainWindowTest : public QObject {
     QVERIFY(w.pipeline()->text().contains(QStringLiteral("%1 %").arg(std::lround(100.0 * steps[static_cast<std::size_t>(part)].stride_weight))));
     w.playback_to_step(none);
     QVERIFY(w.pipeline()->text().contains(QStringLiteral("No stride")));
-    w.parameters()->stride_ramp()->setValue(0.0);  // the hard threshold: every weight 0 or 1
+    w.parameters()->editor<QDoubleSpinBox>("pdr.stride_ramp")->setValue(0.0);  // the hard threshold: every weight 0 or 1
     QVERIFY(wait_for_analysis(w));
     for (const auto& st : w.session().analysis()->pdr().steps) QVERIFY(st.stride_weight == 0.0 || st.stride_weight == 1.0);
     QVERIFY(w.save_to(path));
     QCOMPARE(headway::read_project(path.toStdString()).pdr.stride_ramp, 0.0);
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.parameters()->stride_ramp()->value(), 0.2);
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("pdr.stride_ramp")->value(), 0.2);
   }
 
   // Issue 13: the period rule in the panel, saved, and explained at a hurried step.
@@ -613,8 +613,8 @@ class MainWindowTest : public QObject {
     const QString path = dir.filePath(QStringLiteral("period.headway"));
     MainWindow w(false);
     open_sample(w);
-    QCOMPARE(w.parameters()->min_stride_period()->value(), headway::kDefaultMinStridePeriodRatio);
-    w.parameters()->min_stride_period()->setValue(0.95);  // among the walk's own strides: some are hurried
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_period_ratio")->value(), headway::kDefaultMinStridePeriodRatio);
+    w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_period_ratio")->setValue(0.95);  // among the walk's own strides: some are hurried
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().project().pdr.min_stride_period_ratio, 0.95);
     const auto& steps = w.session().analysis()->pdr().steps;
@@ -627,14 +627,14 @@ class MainWindowTest : public QObject {
     w.set_teaching(true);
     w.playback_to_step(hurried);
     QVERIFY2(w.pipeline()->text().contains(QStringLiteral("feet hurried")), qPrintable(w.pipeline()->text().left(600)));
-    w.parameters()->min_stride_period()->setValue(0.0);  // off: no step is hurried
+    w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_period_ratio")->setValue(0.0);  // off: no step is hurried
     QVERIFY(wait_for_analysis(w));
     for (const auto& st : w.session().analysis()->pdr().steps) QVERIFY(!st.hurried);
     QVERIFY(w.save_to(path));
     QCOMPARE(headway::read_project(path.toStdString()).pdr.min_stride_period_ratio, 0.0);
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.parameters()->min_stride_period()->value(), 0.95);
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_period_ratio")->value(), 0.95);
   }
 
   // Issue 13: the pause rule's two options in the panel, saved with the project, undone.
@@ -643,13 +643,13 @@ class MainWindowTest : public QObject {
     const QString path = dir.filePath(QStringLiteral("pause.headway"));
     MainWindow w(false);
     open_sample(w);
-    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), headway::RobustHeadingOptions{}.pause_after_s);
-    QCOMPARE(w.parameters()->rkhd_pause_sd()->value(), headway::RobustHeadingOptions{}.pause_sd_deg);
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("rkhd.pause_after_s")->value(), headway::RobustHeadingOptions{}.pause_after_s);
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("rkhd.pause_sd_deg")->value(), headway::RobustHeadingOptions{}.pause_sd_deg);
     const std::vector<double> before = w.session().analysis()->robust->heading_deg;
-    w.parameters()->rkhd_pause_after()->setValue(0.2);  // every step interval is a pause now
+    w.parameters()->editor<QDoubleSpinBox>("rkhd.pause_after_s")->setValue(0.2);  // every step interval is a pause now
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().project().robust.pause_after_s, 0.2);
-    w.parameters()->rkhd_pause_sd()->setValue(8.0);
+    w.parameters()->editor<QDoubleSpinBox>("rkhd.pause_sd_deg")->setValue(8.0);
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().project().robust.pause_sd_deg, 8.0);
     QVERIFY(w.session().analysis()->robust->heading_deg != before);
@@ -660,7 +660,7 @@ class MainWindowTest : public QObject {
     w.undo_action()->trigger();
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.parameters()->rkhd_pause_after()->value(), headway::RobustHeadingOptions{}.pause_after_s);
+    QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("rkhd.pause_after_s")->value(), headway::RobustHeadingOptions{}.pause_after_s);
     QCOMPARE(w.session().analysis()->robust->heading_deg, before);
   }
 

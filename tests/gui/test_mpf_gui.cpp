@@ -106,9 +106,9 @@ class MpfGuiTest : public QObject {
     REQUIRE_SHARED_DATA();
     MainWindow w(false);
     open_trace(w);
-    QCOMPARE(w.parameters()->mpf_particles()->value(), 1000);
+    QCOMPARE(w.parameters()->editor<QSpinBox>("mpf.particles")->value(), 1000);
     const int undo_steps = w.session().undo_stack()->count();
-    w.parameters()->mpf_particles()->setValue(300);
+    w.parameters()->editor<QSpinBox>("mpf.particles")->setValue(300);
     QVERIFY(wait_for_analysis(w));
     auto a = w.session().analysis();
     QCOMPARE(a->mpf_options.filter.particle_count, std::size_t(300));
@@ -116,22 +116,22 @@ class MpfGuiTest : public QObject {
     QCOMPARE(w.session().project().mpf.filter.particle_count, std::size_t(300));
     QCOMPARE(w.session().undo_stack()->count(), undo_steps + 1);
     // The other MPF options go through the panel as well.
-    w.parameters()->mpf_heading()->setCurrentIndex(w.parameters()->mpf_heading()->findData(QStringLiteral("ghd")));
+    w.parameters()->editor<QComboBox>("mpf.heading_source")->setCurrentIndex(w.parameters()->editor<QComboBox>("mpf.heading_source")->findData(QStringLiteral("ghd")));
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->mpf_options.heading_source, Method::ghd);
     // The track reported: the mean by default; the filtered one is the forward estimate itself.
-    QCOMPARE(w.parameters()->mpf_track()->currentData().toString(), QStringLiteral("mean"));
-    w.parameters()->mpf_track()->setCurrentIndex(w.parameters()->mpf_track()->findData(QStringLiteral("filtered")));
+    QCOMPARE(w.parameters()->editor<QComboBox>("mpf.track")->currentData().toString(), QStringLiteral("mean"));
+    w.parameters()->editor<QComboBox>("mpf.track")->setCurrentIndex(w.parameters()->editor<QComboBox>("mpf.track")->findData(QStringLiteral("filtered")));
     QVERIFY(wait_for_analysis(w));
     a = w.session().analysis();
     QVERIFY(!a->mpf_options.filter.smoother);
     QCOMPARE(a->mpf.track.x_m, a->map_matching->filtered_x_m);
     QCOMPARE(w.session().project().mpf.filter.smoother, false);
-    w.parameters()->mpf_scale_mean()->setValue(1.1);
+    w.parameters()->editor<QDoubleSpinBox>("mpf.length_scale_mean")->setValue(1.1);
     QVERIFY(wait_for_analysis(w));
     QCOMPARE(w.session().analysis()->mpf_options.filter.length_scale_mean, 1.1);
-    QCOMPARE(w.parameters()->mpf_alternative()->currentData().toString(), QStringLiteral("ohd"));
-    w.parameters()->mpf_alternative()->setCurrentIndex(w.parameters()->mpf_alternative()->findData(QStringLiteral("none")));
+    QCOMPARE(w.parameters()->editor<QComboBox>("mpf.alternative_source")->currentData().toString(), QStringLiteral("ohd"));
+    w.parameters()->editor<QComboBox>("mpf.alternative_source")->setCurrentIndex(w.parameters()->editor<QComboBox>("mpf.alternative_source")->findData(QStringLiteral("none")));
     QVERIFY(wait_for_analysis(w));
     QVERIFY(!w.session().analysis()->mpf_options.alternative_source);
     QVERIFY(w.session().analysis()->mpf_inputs().alternative_heading_deg.empty());
@@ -140,14 +140,14 @@ class MpfGuiTest : public QObject {
       QVERIFY(wait_for_analysis(w));
     }
     a = w.session().analysis();
-    QCOMPARE(w.parameters()->mpf_track()->currentData().toString(), QStringLiteral("mean"));
+    QCOMPARE(w.parameters()->editor<QComboBox>("mpf.track")->currentData().toString(), QStringLiteral("mean"));
     QCOMPARE(a->mpf_options.filter.length_scale_mean, 1.0);
     QCOMPARE(a->mpf_options.alternative_source, std::optional<Method>(Method::ohd));
     QCOMPARE(a->mpf_options.filter.particle_count, std::size_t(1000));
     QCOMPARE(a->mpf_options.heading_source, Method::rkhd);
-    QCOMPARE(w.parameters()->mpf_particles()->value(), 1000);
+    QCOMPARE(w.parameters()->editor<QSpinBox>("mpf.particles")->value(), 1000);
     // Off: MPF does not run, its column goes.
-    w.parameters()->mpf_enabled()->setChecked(false);
+    w.parameters()->editor<QCheckBox>("mpf.enabled")->setChecked(false);
     QVERIFY(wait_for_analysis(w));
     QVERIFY(!w.session().analysis()->has(Method::mpf));
     QVERIFY(w.metrics_table()->isColumnHidden(static_cast<int>(Method::mpf)));

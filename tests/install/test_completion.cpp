@@ -42,7 +42,12 @@ TEST(Completion, OffersACommandsOptionsFromItsHelp) {
 }
 
 TEST(Completion, OffersTheValuesOfAnOption) {
-  EXPECT_EQ(complete(kCli + " run walk.txt --heading-source c"), "compass\n");
+  EXPECT_EQ(complete(kCli + " run walk.txt --pdr-heading-source c"), "compass\n");
+  // Every parameter with named values, from its help line: the parameter table's choices.
+  EXPECT_EQ(complete(kCli + " run walk.txt --mpf-track l"), "lineage\n");
+  EXPECT_EQ(complete(kCli + " evaluate set.csv --rkhd-smoother o"), "on\noff\n");
+  // The advanced parameters too (listed by --help-all only).
+  EXPECT_NE(complete(kCli + " run walk.txt --mpf-rec").find("--mpf-recovery-patience\n"), std::string::npos);
   EXPECT_EQ(complete(kCli + " run walk.txt --format ip"), "ipin\n");
   const std::string scenarios = complete(kCli + " simulate --scenario ''");
   EXPECT_NE(scenarios.find("rectangle"), std::string::npos) << scenarios;

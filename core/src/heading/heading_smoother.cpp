@@ -63,7 +63,7 @@ double update(StateVec& x, StateMat& p, const StateRow& h, double nu, double r, 
 // Evaluated at the noisy reading (as KHD's eq. 8 does), the row carries the reading's jitter, and
 // the filter fits the jitter as a slope of δ: on a straight leg ξ − h is the jitter alone, and a
 // δ with slope −1 explains it all. Measured on a simulated walk, B…E grew to their prior's 3σ
-// within one leg and the heading ended 5° off where the raw compass was 1.2° (docs/rkhd.md).
+// within one leg and the heading ended 5° off where the raw compass was 1.2° (docs/decisions.md).
 struct CompassPrediction {
   StateRow h;
   double xi_deg = 0.0;  ///< the compass reading the state predicts
@@ -216,8 +216,8 @@ void forward(std::span<const double> xi, std::span<const double> directions, con
 
 // X = A⁻¹ B for a symmetric positive definite 7 × 7 A, by A = L D Lᵀ without pivoting in loops of
 // the fixed size: the smoother solves one a step and pass, and Eigen's pivoting LDLT, written for
-// any size, was a fifth of an edit's recomputation. False where a pivot is not positive (A not
-// definite to rounding): the caller takes the pivoting solver then.
+// any size, costs a fifth of an edit's recomputation (docs/decisions.md). False where a pivot is not
+// positive (A not definite to rounding): the caller takes the pivoting solver then.
 bool solve_definite(const StateMat& a, const StateMat& b, StateMat& x) {
   StateMat l = StateMat::Zero();
   StateVec d;
@@ -297,9 +297,10 @@ std::vector<std::optional<double>> assign(const Pass& s, const StepInputs& in, c
     nu /= static_cast<double>(h.size());
     // The cavity: the leg's own corridor evidence divided out at its middle. Each matched step's
     // 1/c² reaches the middle through the gyro's process noise between them, 1/(c² + Σ q); divided
-    // out as m/c², as it was, it over-subtracted on long legs, the cavity fell below the vague level
-    // and the test fell back to the gate alone (benchmark, session 6: IPIN RKHD 2.34 → 2.11 m,
-    // MS 2.99 → 2.96 m, IPIN trial 25 rep. 2's diagonal legs 3.93 → 2.20 m).
+    // out whole, as m/c², it would over-subtract on long legs: the cavity would fall below the vague
+    // level and the test fall back to the gate alone (on the benchmark set the count through the noise
+    // is worth IPIN RKHD 2.34 → 2.11 m, MS 2.99 → 2.96 m, IPIN trial 25 rep. 2's diagonal legs
+    // 3.93 → 2.20 m; docs/decisions.md).
     const double p_mid = s.p_smooth[(a + b) / 2](0, 0);
     // Each matched step's corridor reaches the middle through the gyro's process noise between them.
     const std::size_t mid = (a + b) / 2;

@@ -107,7 +107,7 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   if (r.heading_source == HeadingSource::device) {
     if (rec.orientation.empty()) {
       throw InputError(rec.source_path, 0, "heading source 'device' needs the phone's orientation, which this log lacks "
-                                           "(use --heading-source compass or fused)");
+                                           "(use --pdr-heading-source compass or fused)");
     }
     heading = interpolate_yaw_deg(rec.orientation, grid.t_s);
   } else {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/pipeline/analysis.hpp"
 
+#include "headway/pipeline/parameter_table.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -57,26 +59,9 @@ bool set_alternative(MpfOptions& o, std::string_view name) {
 }
 
 void validate(const MpfOptions& o) {
-  if (o.heading_source == Method::mpf) throw std::invalid_argument("MPF's heading source must be another method (ohd, ghd, lhd, khd, rkhd)");
-  if (o.alternative_source == Method::mpf) throw std::invalid_argument("MPF's alternative heading must be another method (ohd, ghd, lhd, khd, rkhd) or none");
-  const MapMatchingOptions& f = o.filter;
-  if (f.particle_count < 1 || f.particle_count > 1000000) throw std::invalid_argument("MPF's particle count must be between 1 and 1000000");
-  const std::pair<const char*, double> non_negative[] = {
-      {"start spread", f.start_sd_m},          {"heading jitter", f.heading_jitter_sd_deg},
-      {"heading offset sd", f.heading_offset_sd_deg}, {"heading drift", f.heading_drift_sd_deg},
-      {"step-length scale sd", f.length_scale_sd}, {"step-length scale drift", f.length_scale_drift},
-      {"step-length jitter", f.length_jitter}};
-  for (const auto& [what, v] : non_negative) {
-    if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("MPF's ") + what + " must be a finite number of at least 0");
-  }
-  if (!(f.cluster_cell_m > 0.0) || !std::isfinite(f.cluster_cell_m)) throw std::invalid_argument("MPF's cluster cell must be a positive number of metres");
-  if (!(f.recovery_spread_m >= 0.0) || !(f.recovery_offset_sd_deg >= 0.0) || !(f.scale_limit_sd >= 0.0) ||
-      f.recovery_patience < 0) {
-    throw std::invalid_argument("MPF's recovery spread, offset spread, scale limit and patience must not be negative");
-  }
-  if (!(f.length_scale_mean >= 0.3 && f.length_scale_mean <= 2.0)) throw std::invalid_argument("MPF's step-length scale centre must be between 0.3 and 2");
-  if (!(f.resample_below >= 0.0 && f.resample_below <= 1.0)) throw std::invalid_argument("MPF's resampling threshold must be between 0 and 1");
-  if (!(f.alternative_share >= 0.0 && f.alternative_share <= 1.0)) throw std::invalid_argument("MPF's alternative heading share must be between 0 and 1");
+  Parameters p;  // each option against its row of the parameter table
+  p.mpf = o;
+  check_section(p, "mpf");
 }
 
 const MethodResult& Analysis::result(Method m) const {
@@ -276,17 +261,7 @@ Analysis analyse(Recording recording, const AnalysisOptions& o) {
 }
 
 bool same_pdr_inputs(const AnalysisOptions& p, const AnalysisOptions& o) {
-  const PdrOptions &x = p.pdr, &y = o.pdr;
-  const auto& dx = x.detection;
-  const auto& dy = y.detection;
-  return x.step_k == y.step_k && x.step_length_model == y.step_length_model && x.min_stride_amplitude_ratio == y.min_stride_amplitude_ratio &&
-         x.stride_ramp == y.stride_ramp && x.min_stride_period_ratio == y.min_stride_period_ratio &&
-         x.heading_source == y.heading_source && x.declination_deg == y.declination_deg &&
-         x.fusion_weight == y.fusion_weight && x.gravity_window_s == y.gravity_window_s &&
-         x.start_x_m == y.start_x_m && x.start_y_m == y.start_y_m && x.start_time_s == y.start_time_s &&
-         dx.lowpass_cutoff_hz == dy.lowpass_cutoff_hz && dx.lowpass_length_s == dy.lowpass_length_s &&
-         dx.min_amplitude_mps2 == dy.min_amplitude_mps2 && dx.min_period_s == dy.min_period_s &&
-         dx.max_period_s == dy.max_period_s && up_azimuth(p) == up_azimuth(o);
+  return p.pdr == o.pdr && up_azimuth(p) == up_azimuth(o);
 }
 
 Analysis reanalyse(const Analysis& previous, const AnalysisOptions& o) {

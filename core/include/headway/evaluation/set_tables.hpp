@@ -15,7 +15,7 @@ namespace headway {
 /// One swept grid point: the options' names and values, in the order given.
 struct SweepPoint {
   std::vector<std::pair<std::string, double>> values;
-  std::string label() const;  ///< "step-k=0.4 gate=15"
+  std::string label() const;  ///< "pdr.step_k=0.4 methods.gate_deg=15": parameter keys
 };
 
 /// The cross-validation of one method over a sweep.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Step length calibrated on another walk (issue 13, lever 1): a walker's K fitted on the walks of
+// Step length calibrated on another walk: a walker's K fitted on the walks of
 // the same walker and phone that are NOT in the walk's own group (another route or floor), then
 // applied to it, so the figure is never in-sample.
 //

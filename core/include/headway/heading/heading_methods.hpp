@@ -31,6 +31,7 @@ struct HeadingMethodOptions {
   double kf_p0 = 1000.0;             ///< initial P diagonal, deg²
   double kf_q = 1e-4;                ///< process noise per update, deg²
   double kf_r = 1e-4;                ///< measurement noise, deg²
+  bool operator==(const HeadingMethodOptions&) const = default;
 };
 
 /// Throws std::invalid_argument naming the bad value.

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// RKHD's single model (issue 13, lever 3): one Kalman filter whose state holds the heading h and
-// the five coefficients c = [A…E] of the paper's compass error model (eq. 4),
-//   x = [h, A, B, C, D, E]ᵀ, degrees; h is kept unwrapped, so a smoother never crosses 0°/360°.
-// - Propagation, step to step: h ← h + (the gyro's integrated yaw between the steps), with variance
+// RKHD's single model (RkhdModel::filter, the default form): one Kalman filter whose state holds the
+// heading h, the five coefficients c = [A…E] of the paper's compass error model (eq. 4) and the
+// z-gyro's bias b (°/s), x = [h, A, B, C, D, E, b]ᵀ, degrees; h is kept unwrapped, so a smoother never
+// crosses 0°/360°. Why each part: docs/rkhd.md; the figures that chose them: docs/decisions.md.
+// - Propagation, step to step: h ← h + (the gyro's integrated yaw between the steps) − b·Δt, with variance
 //   gyro_sd² + (gyro_scale_sd · rotation)², plus pause_sd² · (seconds beyond pause_after_s) when the
 //   walker stood still (a z-gyro does not measure the heading while the phone is handled); c is a
 //   slow random walk (process_sd² a step).

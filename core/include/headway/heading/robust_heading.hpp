@@ -37,10 +37,10 @@
 
 namespace headway {
 
-/// RKHD's two forms: `rules`, the rule-based filter described above (issue 8), and `filter`, the
-/// single model of heading_smoother.hpp (issue 13), the default: chosen by leave-one-group-out
-/// cross-validation on the 30 benchmark walks (all 15 folds chose it; IPIN 3.49 → 3.27 m, MS
-/// 4.41 → 3.70 m, mean of the walks' mean errors; docs/rkhd.md).
+/// RKHD's two forms: `rules`, the rule-based filter described above, and `filter`, the single
+/// model of heading_smoother.hpp, the default: chosen by leave-one-group-out cross-validation on
+/// the 30 benchmark walks (all 15 folds chose it over `rules`: IPIN 3.27 m against 3.49, MS 3.70 m
+/// against 4.41, mean of the walks' mean errors; docs/rkhd.md, docs/decisions.md).
 enum class RkhdModel { rules, filter };
 
 const char* to_string(RkhdModel m);                                   ///< "rules" or "filter"
@@ -50,9 +50,9 @@ struct RobustHeadingOptions {
   RkhdModel model = RkhdModel::filter;
   bool smoother = true;              ///< filter: forward-backward (RTS) with leg-wise corridors; off: real time
   /// filter: a step interval beyond this is a pause … (3 s and 3°/√s chosen by leave-one-group-out
-  /// cross-validation with K and the stride threshold, every fold; they were 1.5 s and 2°/√s, set
-  /// before measuring: a walker stands at a mark for tens of seconds and handles the phone there,
-  /// while the intervals of a turn on the spot, 1–2 s, are steps; docs/rkhd.md, session 8)
+  /// cross-validation with K and the stride threshold, every fold: a walker stands at a mark for tens
+  /// of seconds and handles the phone there, while the intervals of a turn on the spot, 1–2 s, are
+  /// steps; docs/rkhd.md, docs/decisions.md)
   double pause_after_s = 3.0;
   double pause_sd_deg = 3.0;         ///< … adding pause_sd² per second of it to the heading's variance, deg²/s
   int association_passes = 5;        ///< filter: at most this many re-assignments of the corridors
@@ -85,6 +85,7 @@ struct RobustHeadingOptions {
                                      ///< gyro's over the last straight steps (robust: 1.4826 · median |·| / √2)
   int jitter_window_steps = 50;      ///< the straight steps the estimate looks back on (jitter_sd_deg until 10)
   double jitter_floor_deg = 0.5;     ///< the estimate is kept in [floor, 10°]
+  bool operator==(const RobustHeadingOptions&) const = default;
 };
 
 struct RobustHeadingResult {

@@ -3,9 +3,9 @@
 // MPF, Headway's map-matched particle filter (a sixth method, after the paper's four and RKHD).
 // Each particle is a walker hypothesis: a position, a heading offset (what the heading source gets
 // wrong slowly: the map's north against the compass's, a residual bias) and a step-length scale
-// (what Weinberg's K gets wrong for this walker); with an alternative heading given, a share of the
-// particles walk it instead of the source's (where the source's correction is wrong, the walls keep
-// those). Per step every live particle moves by the step's
+// (what the step-length model's K gets wrong for this walker); with an alternative heading given,
+// a share of the particles walk it instead of the source's (where the source's correction is wrong,
+// the walls keep those). Per step every live particle moves by the step's
 // length × its scale × (1 + length noise), along the step's heading + its offset + the gait jitter;
 // its offset drifts by a small random walk (its scale too, with length_scale_drift; 0 by default).
 // A particle whose step touches or crosses a wall dies (weight 0). When the effective sample size
@@ -23,7 +23,7 @@
 // cluster's ancestors (the posterior mean given the whole walk; options.smoother_mean), or the one
 // lineage of the final particle nearest the estimate, a hypothesis whose every step passed the wall
 // test. The forward estimate is kept beside it.
-// Figures and what was tried: docs/mpf.md.
+// How it works and its figures: docs/map_matching.md; why each default: docs/decisions.md.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -55,13 +55,13 @@ struct MapMatchingOptions {
   /// the track comes out short or long where the walker went to the end (sd 0.05: 5dd3791a 2.46 m,
   /// with 0.01 1.0). The step-length model's K, cross-validated across walkers, knows this walker's
   /// stride better than the walls of a one-to-three-minute walk do. Leave-one-group-out over
-  /// {0, 0.01, 0.025, 0.05, 0.075} × drift {0, 0.005}: every fold 0.01 and 0 (docs/map_matching.md,
-  /// "Session 12"); the walkers' own spread, sd 0.056 measured on the straight legs, is the error
+  /// {0, 0.01, 0.025, 0.05, 0.075} × drift {0, 0.005}: every fold 0.01 and 0 (docs/decisions.md);
+  /// the walkers' own spread, sd 0.056 measured on the straight legs, is the error
   /// of the step model the walls cannot estimate without that bias.
   double length_scale_sd = 0.01;
   /// Centre of the scale's prior: 1, the step-length model as it is (its K is cross-validated
-  /// across walkers). With the old wide prior (sd 0.1) the walls selected short strides and a centre
-  /// of 1.1 offset that (docs/map_matching.md, "Session 11").
+  /// across walkers). A wide prior (sd 0.1) lets the walls select short strides, which a centre of 1.1
+  /// would offset; with the scale held nearly fixed there is nothing to offset (docs/decisions.md).
   double length_scale_mean = 1.0;
   double length_scale_drift = 0.0;     ///< random walk of the scale per step (0: a walker's scale is one number)
   double scale_limit_sd = 3.0;         ///< the scale stays within length_scale_mean ± this × length_scale_sd (0: only [0.3, 2])
@@ -87,9 +87,10 @@ struct MapMatchingOptions {
   /// position spread of this × 2^(k−1) at attempt k (never across a wall) and the offsets spread by
   /// recovery_offset_sd_deg × 2^(k−1), before the step is tried with the noise widened ×2^k. 0: only widen.
   double recovery_spread_m = 1.0;
-  double recovery_offset_sd_deg = 0.0;  ///< 0: the offsets are kept (spreading them let a cloud slide along a wall)
+  double recovery_offset_sd_deg = 0.0;  ///< 0: the offsets are kept (spreading them lets a cloud slide along a wall)
   int recovery_patience = 3;           ///< recoveries in a run (< 10 steps apart) re-seeded before a wall is taken
                                        ///< for a missing door (then only widening, then ignoring the walls)
+  bool operator==(const MapMatchingOptions&) const = default;
 };
 
 /// The track a run reports, by name: "mean" (smoother and smoother_mean, the default), "lineage"

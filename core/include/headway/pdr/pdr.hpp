@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The PDR chain of the paper (sections 2 and 3): attitude, step detection, Weinberg step length,
+// The PDR chain of the paper (sections 2 and 3): attitude, step detection, step length (Headway's
+// excursion model by default, or the paper's Weinberg), the steps that are no strides,
 // heading per step, accumulated z-gyro per step, and positions by eq. 5.
 #include <cstddef>
 #include <optional>
@@ -16,21 +17,20 @@ namespace headway {
 /// K of the default step length model (excursion, step_length.hpp), m per (m/s²)^(1/4) at the
 /// reference step period, chosen together with kDefaultMinStrideAmplitudeRatio by
 /// leave-one-group-out cross-validation on the 30 real walks of the benchmark set (`evaluate
-/// --sweep step-k=0.33,0.34,...,0.43 --sweep min-stride-amplitude=0,0.5,0.6,0.7 --folds group`:
-/// RKHD's folds chose 0.38 and 0.6 in 14 of 15; with the period rule swept as well, session 9, in
-/// all 15; docs/results.md). With Weinberg's model the same
-/// grid chose 0.39 (issue 13, session 6); before the non-strides 0.37; before the benchmark, 0.45
-/// on one phyphox walk.
+/// --sweep pdr.step_k=0.33,0.34,...,0.43 --sweep pdr.min_stride_amplitude_ratio=0,0.5,0.6,0.7 --folds group`:
+/// RKHD's folds chose 0.38 and 0.6 in 14 of 15; with the period rule swept as well, in all 15;
+/// docs/results.md). With Weinberg's model and the amplitude rule alone the grid chose 0.39
+/// (docs/decisions.md).
 inline constexpr double kDefaultStepK = 0.38;
 
 /// A detected step whose amplitude (amax − amin) is below this fraction of the walk's median step
 /// amplitude is not a stride (a shuffle while turning on the spot, a sway while standing, the phone
-/// handled): it keeps its time and heading but walks no distance (length 0). Issue 13: on the
+/// handled): it keeps its time and heading but walks no distance (length 0). On the
 /// benchmark's IPIN walks the walker stands 20–50 s at some marks, and the detector finds 2 to 22
 /// such "steps" there at a median 0.4 of the walking steps' amplitude (81 % of them below 0.6, 4 %
 /// of the IPIN walking steps). The median is the walk's own, so the rule needs no calibration per
-/// walker or phone (the MS phone's strides are 2.5 times the IPIN one's in amplitude). 0.6 was
-/// chosen with K by cross-validation (see kDefaultStepK).
+/// walker or phone (the MS phone's strides are 2.5 times the IPIN one's in amplitude). 0.6 is the
+/// value cross-validation chooses with K (see kDefaultStepK).
 inline constexpr double kDefaultMinStrideAmplitudeRatio = 0.6;
 
 /// The threshold as a ramp instead of a sharp line (an option, off by default): the walk's stride
@@ -40,7 +40,7 @@ inline constexpr double kDefaultMinStrideAmplitudeRatio = 0.6;
 /// within this half-width of the threshold walks that fraction of its length, rising linearly from
 /// 0 at (threshold − w) to all of it at (threshold + w): the expected length where stride and
 /// shuffle overlap, and no jump in the result as the threshold moves (IPIN trial 26 rep. 3: 0.65,
-/// 1.01, 2.69 m at 0.5, 0.6, 0.7 with the hard cut). Measured in session 8 (docs/methods.md): with the
+/// 1.01, 2.69 m at 0.5, 0.6, 0.7 with the hard cut). On the benchmark set (docs/decisions.md): with the
 /// ramp fixed at 0.1 every cross-validation fold chose the same threshold and K (RKHD IPIN 2.07 →
 /// 1.90 m cross-validated), but with the ramp itself among the swept options (0, 0.1, 0.2) the
 /// folds chose 0 and the cross-validated figure is the hard cut's again (in-sample the hard cut is
@@ -57,10 +57,11 @@ inline constexpr double kDefaultStrideRamp = 0.0;
 /// the kHurriedStepWindowStrides strides on either side of the step (the whole walk where it is
 /// shorter): a walker who changes pace keeps every stride, since the cadence follows the pace over
 /// tens of seconds, while a mark's shuffle (2 to 22 steps on the benchmark's IPIN walks) stays a
-/// minority of 61 strides. 0: the rule is off. 0.7 was chosen by cross-validation with K and the
-/// amplitude ratio (session 9: `--sweep min-stride-period=0,0.6,0.65,0.7,0.75` with the grid of
-/// kDefaultStepK; RKHD's folds chose 0.7 in 13 of 15 and 0.65 in 2, K and the amplitude ratio
-/// unchanged; RKHD IPIN 1.83 -> 1.64 m in-sample, 2.01 -> 1.68 cross-validated). Of the IPIN
+/// minority of 61 strides. 0: the rule is off. 0.7 is chosen by cross-validation with K and the
+/// amplitude ratio (`--sweep pdr.min_stride_period_ratio=0,0.6,0.65,0.7,0.75` with the grid of kDefaultStepK;
+/// RKHD's folds chose 0.7 in 13 of 15 and 0.65 in 2, K and the amplitude ratio unchanged; RKHD IPIN
+/// 1.64 m in-sample and 1.68 cross-validated, against 1.83 and 2.01 without the rule;
+/// docs/decisions.md). Of the IPIN
 /// strides' step intervals 2.6 % lie below 0.7 of their walk's median, of MS 0.1 %.
 inline constexpr double kDefaultMinStridePeriodRatio = 0.7;
 inline constexpr std::size_t kHurriedStepWindowStrides = 30;
@@ -78,6 +79,7 @@ struct PdrOptions {
   StepDetectionOptions detection;
   std::optional<double> start_x_m, start_y_m;   ///< default: the first truth point (0, 0)
   std::optional<double> start_time_s;           ///< default: the first truth point's time
+  bool operator==(const PdrOptions&) const = default;
 };
 
 struct Step {

@@ -15,6 +15,7 @@ struct StepDetectionOptions {
   double min_amplitude_mps2 = 1.0;      ///< least peak − valley of a step, m/s²
   double min_period_s = 0.35;           ///< least time from a step's first valley to its last, s
   double max_period_s = 2.0;            ///< most time from a step's first valley to its last, s
+  bool operator==(const StepDetectionOptions&) const = default;
 };
 
 struct DetectedStep {

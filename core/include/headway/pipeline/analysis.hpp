@@ -43,6 +43,7 @@ struct MpfOptions {
   /// own heading_jitter_sd_deg).
   bool jitter_from_data = true;
   MapMatchingOptions filter;
+  bool operator==(const MpfOptions&) const = default;
 };
 /// Throws std::invalid_argument naming the option that is not usable.
 void validate(const MpfOptions& o);
@@ -54,11 +55,20 @@ const char* alternative_name(const MpfOptions& o);
 /// Sets the alternative from such a name; false, the options untouched, for any other name (MPF included).
 bool set_alternative(MpfOptions& o, std::string_view name);
 
-struct AnalysisOptions {
+/// Every tunable option of an analysis, by stage. Each leaf is declared once more, with its key,
+/// flag, unit, range and help, in the parameter table (parameter_table.hpp), from which the command
+/// line, the project file, summary.json, the parameter panel and the docs are made.
+struct Parameters {
   PdrOptions pdr;
   HeadingMethodOptions methods;
   RobustHeadingOptions robust;                        ///< RKHD's (Headway's own method)
   MpfOptions mpf;                                     ///< MPF's (needs a plan with outlines)
+  bool operator==(const Parameters&) const = default;
+};
+
+/// What an analysis needs besides the recording: the parameters, and the corridors (a plan,
+/// directions, or the walk's own axes).
+struct AnalysisOptions : Parameters {
   std::optional<std::vector<double>> directions_deg;  ///< overrides the plan's
   std::optional<Plan> plan;
   /// Without directions or a plan: take the dominant axes of the raw walk itself (for recordings

@@ -18,16 +18,14 @@ struct Lesson {
   std::vector<Method> methods_shown; ///< the methods drawn when it opens; empty: all
 };
 
-struct Project {
+/// The project's parameters (its base) are every option of the parameter table; the file keeps
+/// them all, each under its key (format version 2; version 1 files, which kept some, still open).
+struct Project : Parameters {
   std::string recording_path;                  ///< as stored: relative to the project folder, or absolute
   std::optional<RecordingFormat> format;       ///< forced format, else detected
   std::optional<Plan> plan;                    ///< embedded; its image path relative to the project folder
   std::optional<std::vector<double>> directions_deg;  ///< typed directions, used instead of the plan's
   bool directions_from_walk = false;           ///< no plan or typed directions: the walk's own axes
-  PdrOptions pdr;
-  HeadingMethodOptions methods;
-  RobustHeadingOptions robust;                 ///< RKHD's; the file keeps gyro_propagation, gate_deg, corridor_sd_deg
-  MpfOptions mpf;                              ///< MPF's; the file keeps all of them
   std::optional<Lesson> lesson;                ///< when the project is a guided lesson
   nlohmann::json view = nlohmann::json::object();  ///< the GUI's state, kept as it is
 };

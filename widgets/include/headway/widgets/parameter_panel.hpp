@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Every option of `headway-cli run`, with its unit and the paper's default, and a reset.
+// Every parameter of an analysis, a row each, made from the parameter table (core's
+// parameter_table.hpp): grouped as the table groups them, the advanced ones folded, each with its
+// unit, range and default in its tooltip; the corridor directions; a walker profile; a reset.
 #include <QWidget>
+#include <map>
+#include <string>
+#include <string_view>
 
-#include "headway/pipeline/analysis.hpp"
+#include "headway/pipeline/parameter_table.hpp"
 
 class QCheckBox;
-class QDoubleSpinBox;
-class QSpinBox;
-class QComboBox;
 class QLineEdit;
 class QPushButton;
 
@@ -18,16 +20,12 @@ class ParameterPanel : public QWidget {
   Q_OBJECT
  public:
   explicit ParameterPanel(QWidget* parent = nullptr);
-  void set_options(const PdrOptions& pdr, const HeadingMethodOptions& methods, const RobustHeadingOptions& robust,
-                   const MpfOptions& mpf, const std::optional<std::vector<double>>& typed_directions,
-                   bool directions_from_walk = false);
-  PdrOptions pdr_options() const;
-  HeadingMethodOptions method_options() const;
-  /// RKHD's options: the panel's (gyro, gate, corridor deviation), the rest at their defaults.
-  RobustHeadingOptions robust_options() const;
-  /// MPF's options: the panel's (on/off, particles, heading source, seed, heading offset and drift
-  /// sd, step-length scale sd), the rest at their defaults.
-  MpfOptions mpf_options() const;
+  /// Shows `p` and the directions (not emitting optionsEdited).
+  void set_parameters(const Parameters& p, const std::optional<std::vector<double>>& typed_directions,
+                      bool directions_from_walk = false);
+  /// The parameters as the rows show them (a row whose text is not a valid value keeps the value
+  /// last set).
+  Parameters parameters() const;
   /// The directions typed without a plan; nullopt when the field is empty. Throws nothing:
   /// invalid text is shown in red and ignored.
   std::optional<std::vector<double>> typed_directions() const;
@@ -38,54 +36,44 @@ class ParameterPanel : public QWidget {
   /// placeholder) and a button beside it that applies them ("walk") in one click. Empty: hidden.
   void propose_walk_axes(const std::vector<double>& directions_deg);
   QPushButton* use_walk_axes() const { return use_walk_axes_; }
-
-  // The editors, for tests and teaching.
-  QDoubleSpinBox* turn_threshold() const { return turn_threshold_; }
-  QDoubleSpinBox* step_k() const { return step_k_; }
-  QComboBox* step_length_model() const { return step_length_model_; }
-  QDoubleSpinBox* min_stride() const { return min_stride_; }
-  QDoubleSpinBox* stride_ramp() const { return stride_ramp_; }
-  QDoubleSpinBox* min_stride_period() const { return min_stride_period_; }
-  QDoubleSpinBox* gate() const { return gate_; }
-  QCheckBox* rkhd_gyro() const { return rkhd_gyro_; }
-  QComboBox* rkhd_model() const { return rkhd_model_; }
-  QCheckBox* rkhd_smoother() const { return rkhd_smoother_; }
-  QDoubleSpinBox* rkhd_gyro_bias_sd() const { return rkhd_gyro_bias_sd_; }
-  QDoubleSpinBox* rkhd_pause_after() const { return rkhd_pause_after_; }
-  QDoubleSpinBox* rkhd_pause_sd() const { return rkhd_pause_sd_; }
-  QCheckBox* mpf_enabled() const { return mpf_enabled_; }
-  QSpinBox* mpf_particles() const { return mpf_particles_; }
-  QComboBox* mpf_heading() const { return mpf_heading_; }
-  QSpinBox* mpf_seed() const { return mpf_seed_; }
-  QDoubleSpinBox* mpf_offset_sd() const { return mpf_offset_sd_; }
-  QDoubleSpinBox* mpf_drift_sd() const { return mpf_drift_sd_; }
-  QDoubleSpinBox* mpf_scale_sd() const { return mpf_scale_sd_; }
-  QDoubleSpinBox* mpf_scale_mean() const { return mpf_scale_mean_; }
-  QComboBox* mpf_track() const { return mpf_track_; }
-  QComboBox* mpf_alternative() const { return mpf_alternative_; }
-  QDoubleSpinBox* mpf_alternative_share() const { return mpf_alternative_share_; }
+  /// The editor of a parameter by its key ("mpf.particles"): a QDoubleSpinBox (number), QSpinBox
+  /// (integer), QComboBox (choice; item data the choice's name, "" for auto), QCheckBox (toggle) or
+  /// QLineEdit (an optional number: empty for auto). nullptr for an unknown key.
+  QWidget* editor(std::string_view key) const;
+  template <class W>
+  W* editor(std::string_view key) const {
+    return qobject_cast<W*>(editor(key));
+  }
+  /// Shows the advanced rows (folded by default).
+  QCheckBox* show_advanced() const { return show_advanced_; }
   /// A walker profile (from `headway-cli calibrate`): its K, and its heading offset added to the
   /// declination; emits optionsEdited. Throws InputError for a bad file.
   void apply_walker_profile(const std::string& path);
 
  Q_SIGNALS:
-  void optionsEdited();  ///< the user changed a value (not emitted by set_options)
+  void optionsEdited();  ///< the user changed a value (not emitted by set_parameters)
 
  private:
+  struct Row {
+    const ParameterRow* row = nullptr;
+    QWidget* editor = nullptr;
+    QWidget* label = nullptr;
+  };
+  QWidget* make_editor(const ParameterRow& row);
+  void show_value(const Row& r, const ParameterValue& v);
+  ParameterValue value_of(const Row& r) const;
+  void update_visibility();
   void emit_edited();
+  QWidget* directions_row();
+  QWidget* buttons();
+
+  std::vector<Row> rows_;
+  Parameters shown_;                 ///< the values last set (a row with invalid text keeps its own)
   double profile_offset_deg_ = 0.0;  ///< the offset of the profile last applied
   bool filling_ = false;
-  QDoubleSpinBox *step_k_, *min_stride_, *stride_ramp_, *min_stride_period_, *declination_, *fusion_weight_, *turn_threshold_, *gate_, *p0_, *q_, *r_;
-  QSpinBox* train_steps_;
-  QCheckBox *rkhd_gyro_, *rkhd_smoother_;
-  QDoubleSpinBox *rkhd_gate_, *rkhd_corridor_sd_, *rkhd_gyro_bias_sd_, *rkhd_pause_after_, *rkhd_pause_sd_;
-  QCheckBox* mpf_enabled_;
-  QSpinBox *mpf_particles_, *mpf_seed_;
-  QComboBox *mpf_heading_, *mpf_track_, *mpf_alternative_;
-  QDoubleSpinBox *mpf_offset_sd_, *mpf_drift_sd_, *mpf_scale_sd_, *mpf_scale_mean_, *mpf_alternative_share_;
-  QComboBox *heading_source_, *step_length_model_, *rkhd_model_;
-  QLineEdit* directions_;
-  QPushButton* use_walk_axes_;
+  QLineEdit* directions_ = nullptr;
+  QPushButton* use_walk_axes_ = nullptr;
+  QCheckBox* show_advanced_ = nullptr;
 };
 
 }  // namespace headway::widgets
