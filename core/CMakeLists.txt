@@ -39,6 +39,7 @@ add_library(headway_core STATIC
   src/mapmatching/seeded_random.cpp
   src/mapmatching/particle_filter.cpp
   src/simulation/simulator.cpp
+  src/simulation/scenarios.cpp
   src/metrics/metrics.cpp
   src/metrics/walker_calibration.cpp
   src/pipeline/analysis.cpp
