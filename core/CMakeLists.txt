@@ -38,6 +38,11 @@ add_library(headway_core STATIC
   src/mapmatching/wall_index.cpp
   src/mapmatching/seeded_random.cpp
   src/mapmatching/particle_filter.cpp
+  src/mapmatching/particle_filter_move.cpp
+  src/mapmatching/particle_filter_recovery.cpp
+  src/mapmatching/particle_filter_estimate.cpp
+  src/mapmatching/particle_filter_resample.cpp
+  src/mapmatching/particle_filter_track.cpp
   src/simulation/simulator.cpp
   src/simulation/scenarios.cpp
   src/metrics/metrics.cpp
