@@ -105,6 +105,88 @@ void read_metadata_comment(std::string_view line, Recording& rec) {
   }
 }
 
+// The sensor streams of a log, reserved for the records expected.
+struct IpinStreams {
+  IpinStreams(const std::string& path, DiagnosticSink& sink, const RecordCounts& expected)
+      : acc("ACCE", path, sink), gyr("GYRO", path, sink), mag("MAGN", path, sink), ahrs("AHRS", path, sink) {
+    acc.reserve(expected.acce);
+    gyr.reserve(expected.gyro);
+    mag.reserve(expected.magn);
+    ahrs.reserve(expected.ahrs);
+  }
+  ClockedStream<Vec3Sample> acc, gyr, mag;
+  ClockedStream<OrientationSample> ahrs;
+};
+
+// Where a record is read from, and where its problems go.
+struct RecordPlace {
+  const std::string& path;
+  std::size_t line_number;
+  DiagnosticSink& sink;
+};
+
+// POSI: AppTs, counter, lat, lon and an optional floor, into the ground truth.
+bool read_posi(FieldCursor& fields, std::string_view type, const RecordPlace& at, Recording& rec,
+               std::string& problem, bool& missing) {
+  std::array<double, 4> v{};  // AppTs, counter, lat, lon
+  if (!read_number_fields(fields, v, type, problem, missing)) return false;
+  if (v[2] < -90.0 || v[2] > 90.0 || v[3] < -180.0 || v[3] > 180.0) {
+    throw InputError(at.path, at.line_number, "POSI latitude/longitude out of range");
+  }
+  TruthPoint p;
+  p.t_s = v[0];
+  p.lat_deg = v[2];
+  p.lon_deg = v[3];
+  std::string_view floor_field;
+  double floor = 0.0;
+  if (fields.next(floor_field) && parse_number(floor_field, floor) == NumberStatus::ok) {
+    // A floor is a small whole number; anything else (found by fuzzing: 1.75e16 overflowed
+    // the conversion to int) is not one.
+    if (std::abs(floor) <= 1000.0 && floor == std::floor(floor)) {
+      p.floor = static_cast<int>(floor);
+    } else {
+      at.sink.warn(at.path, at.line_number, "POSI floor '" + std::string(trim(floor_field).substr(0, 40)) +
+                                                "' is not a floor number; ignored", "posi-floor");
+    }
+  }
+  rec.truth.push_back(p);
+  return true;
+}
+
+// One record ("TYPE;..."), into its stream or the truth. `used` is false for the record types PDR
+// does not use (WIFI, BLE4, PRES, ...); false when a field is missing or not a number.
+bool read_record(std::string_view line, const RecordPlace& at, IpinStreams& streams, Recording& rec,
+                 std::string& problem, bool& missing, bool& used) {
+  const std::string_view type = line.substr(0, 4);
+  const std::uint32_t t = tag_of(line);
+  FieldCursor fields(line.substr(5), ';');
+  used = true;
+  if (t == tag("ACCE") || t == tag("GYRO") || t == tag("MAGN")) {
+    std::array<double, 5> v{};
+    const bool ok = read_number_fields(fields, v, type, problem, missing);
+    if (ok) {
+      ClockedStream<Vec3Sample>& stream = t == tag("ACCE") ? streams.acc : t == tag("GYRO") ? streams.gyr : streams.mag;
+      stream.add({v[1], v[2], v[3], v[4]}, v[0], at.line_number);
+    }
+    return ok;
+  }
+  if (t == tag("AHRS")) {
+    std::array<double, 5> v{};  // AppTs, SensorTs, pitch, roll, yaw
+    const bool ok = read_number_fields(fields, v, type, problem, missing);
+    if (ok) {
+      // GetSensorData's YawZ grows counter-clockwise (a rotation about the device's z axis,
+      // right-handed): measured on IPIN 2023 trial 22, it turns opposite to the z-gyro and to the
+      // tilt-compensated compass, and its negation matches the surveyed corridor bearings.
+      // The azimuth (clockwise from magnetic north) is therefore -YawZ.
+      streams.ahrs.add({v[1], wrap360(-v[4]), v[2], v[3]}, v[0], at.line_number);
+    }
+    return ok;
+  }
+  if (t == tag("POSI")) return read_posi(fields, type, at, rec, problem, missing);
+  used = false;
+  return true;
+}
+
 }  // namespace
 
 Recording read_ipin_log(std::string_view text, const std::string& path, const ReadProgress& progress) {
@@ -113,13 +195,7 @@ Recording read_ipin_log(std::string_view text, const std::string& path, const Re
   rec.format = RecordingFormat::ipin;
   rec.source_path = path;
   DiagnosticSink sink;
-  ClockedStream<Vec3Sample> acc("ACCE", path, sink), gyr("GYRO", path, sink), mag("MAGN", path, sink);
-  ClockedStream<OrientationSample> ahrs("AHRS", path, sink);
-  const RecordCounts expected = estimate_counts(text);
-  acc.reserve(expected.acce);
-  gyr.reserve(expected.gyro);
-  mag.reserve(expected.magn);
-  ahrs.reserve(expected.ahrs);
+  IpinStreams streams(path, sink, estimate_counts(text));
 
   LineCursor lines(text, progress);
   std::string_view line;
@@ -139,54 +215,9 @@ Recording read_ipin_log(std::string_view text, const std::string& path, const Re
       throw InputError(path, lines.line_number(), "not an IPIN record (expected 'TYPE;...'): '" +
                                                       std::string(line.substr(0, 40)) + "'");
     }
-    const std::string_view type = line.substr(0, 4);
-    const std::uint32_t t = tag_of(line);
-    FieldCursor fields(line.substr(5), ';');
-    bool missing = false;
-    bool ok = true;
-    ++records;
-    if (t == tag("ACCE") || t == tag("GYRO") || t == tag("MAGN")) {
-      std::array<double, 5> v{};
-      ok = read_number_fields(fields, v, type, problem, missing);
-      if (ok) (t == tag("ACCE") ? acc : t == tag("GYRO") ? gyr : mag).add({v[1], v[2], v[3], v[4]}, v[0], lines.line_number());
-    } else if (t == tag("AHRS")) {
-      std::array<double, 5> v{};  // AppTs, SensorTs, pitch, roll, yaw
-      ok = read_number_fields(fields, v, type, problem, missing);
-      if (ok) {
-        // GetSensorData's YawZ grows counter-clockwise (a rotation about the device's z axis,
-        // right-handed): measured on IPIN 2023 trial 22, it turns opposite to the z-gyro and to the
-        // tilt-compensated compass, and its negation matches the surveyed corridor bearings.
-        // The azimuth (clockwise from magnetic north) is therefore -YawZ.
-        ahrs.add({v[1], wrap360(-v[4]), v[2], v[3]}, v[0], lines.line_number());
-      }
-    } else if (t == tag("POSI")) {
-      std::array<double, 4> v{};  // AppTs, counter, lat, lon
-      ok = read_number_fields(fields, v, type, problem, missing);
-      if (ok) {
-        if (v[2] < -90.0 || v[2] > 90.0 || v[3] < -180.0 || v[3] > 180.0) {
-          throw InputError(path, lines.line_number(), "POSI latitude/longitude out of range");
-        }
-        TruthPoint p;
-        p.t_s = v[0];
-        p.lat_deg = v[2];
-        p.lon_deg = v[3];
-        std::string_view floor_field;
-        double floor = 0.0;
-        if (fields.next(floor_field) && parse_number(floor_field, floor) == NumberStatus::ok) {
-          // A floor is a small whole number; anything else (found by fuzzing: 1.75e16 overflowed
-          // the conversion to int) is not one.
-          if (std::abs(floor) <= 1000.0 && floor == std::floor(floor)) {
-            p.floor = static_cast<int>(floor);
-          } else {
-            sink.warn(path, lines.line_number(), "POSI floor '" + std::string(trim(floor_field).substr(0, 40)) +
-                                                     "' is not a floor number; ignored", "posi-floor");
-          }
-        }
-        rec.truth.push_back(p);
-      }
-    } else {
-      --records;  // other record types (WIFI, BLE4, PRES, ...) are not used by PDR
-    }
+    bool missing = false, used = true;
+    const bool ok = read_record(line, {path, lines.line_number(), sink}, streams, rec, problem, missing, used);
+    if (used) ++records;
     if (!ok) {
       if (missing && lines.last_line_unterminated()) {
         sink.warn(path, lines.line_number(), "truncated last line ignored");
@@ -199,10 +230,10 @@ Recording read_ipin_log(std::string_view text, const std::string& path, const Re
     throw InputError(path, 0, text.empty() ? "file is empty" : "no ACCE/GYRO/MAGN/AHRS/POSI records found");
   }
 
-  rec.accel = acc.finish();
-  rec.gyro = gyr.finish();
-  rec.mag = mag.finish();
-  rec.orientation = ahrs.finish();
+  rec.accel = streams.acc.finish();
+  rec.gyro = streams.gyr.finish();
+  rec.mag = streams.mag.finish();
+  rec.orientation = streams.ahrs.finish();
   if (!rec.truth.empty()) rec.truth_frame = TruthFrame::geodetic;
   rec.warnings = sink.take();
   finish_recording(rec);
