@@ -29,6 +29,58 @@ void read_header_metadata(std::string_view line, Recording& rec) {
   }
 }
 
+// The sensor streams of a trace.
+struct MsilcStreams {
+  MsilcStreams(const std::string& path, DiagnosticSink& sink)
+      : acc("TYPE_ACCELEROMETER", path, sink), gyr("TYPE_GYROSCOPE", path, sink),
+        mag("TYPE_MAGNETIC_FIELD", path, sink), rot("TYPE_ROTATION_VECTOR", path, sink) {}
+  SampleStream<Vec3Sample> acc, gyr, mag;
+  SampleStream<OrientationSample> rot;
+};
+
+// The record types read: a waypoint has two values, the sensors three.
+enum class MsilcRecord { vec3, rotation, waypoint, unused };
+
+MsilcRecord record_kind(std::string_view type) {
+  if (type == "TYPE_ACCELEROMETER" || type == "TYPE_GYROSCOPE" || type == "TYPE_MAGNETIC_FIELD") return MsilcRecord::vec3;
+  if (type == "TYPE_ROTATION_VECTOR") return MsilcRecord::rotation;
+  if (type == "TYPE_WAYPOINT") return MsilcRecord::waypoint;
+  return MsilcRecord::unused;
+}
+
+double record_time_s(std::string_view ts_field, const std::string& path, std::size_t line_number) {
+  double t_ms = 0.0;
+  const NumberStatus ts_status = parse_number(ts_field, t_ms);
+  if (ts_status != NumberStatus::ok) {
+    throw InputError(path, line_number, "timestamp: " + describe_number_problem(ts_status, ts_field));
+  }
+  return t_ms / 1000.0;
+}
+
+// One record's values into its stream, or a waypoint into the truth.
+void add_record(MsilcRecord kind, std::string_view type, double t_s, const std::array<double, 3>& v,
+                MsilcStreams& streams, Recording& rec, const std::string& path, std::size_t line_number) {
+  if (kind == MsilcRecord::vec3) {
+    const Vec3Sample s{t_s, v[0], v[1], v[2]};
+    (type == "TYPE_ACCELEROMETER" ? streams.acc : type == "TYPE_GYROSCOPE" ? streams.gyr : streams.mag)
+        .add(s, line_number);
+  } else if (kind == MsilcRecord::rotation) {
+    const double n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (n2 > 1.0 + 1e-3) {
+      throw InputError(path, line_number, "TYPE_ROTATION_VECTOR is not a unit quaternion part (norm " +
+                                              std::to_string(std::sqrt(n2)) + " > 1)");
+    }
+    const double w = std::sqrt(std::max(0.0, 1.0 - n2));
+    streams.rot.add(orientation_from_quaternion(t_s, w, v[0], v[1], v[2]), line_number);
+  } else {
+    TruthPoint p;
+    p.t_s = t_s;
+    p.x_m = v[0];
+    p.y_m = v[1];
+    rec.truth.push_back(p);
+  }
+}
+
 }  // namespace
 
 Recording read_msilc_trace(std::string_view text, const std::string& path, const ReadProgress& progress) {
@@ -37,9 +89,7 @@ Recording read_msilc_trace(std::string_view text, const std::string& path, const
   rec.format = RecordingFormat::msilc;
   rec.source_path = path;
   DiagnosticSink sink;
-  SampleStream<Vec3Sample> acc("TYPE_ACCELEROMETER", path, sink), gyr("TYPE_GYROSCOPE", path, sink),
-      mag("TYPE_MAGNETIC_FIELD", path, sink);
-  SampleStream<OrientationSample> rot("TYPE_ROTATION_VECTOR", path, sink);
+  MsilcStreams streams(path, sink);
 
   LineCursor lines(text, progress);
   std::string_view line;
@@ -53,7 +103,6 @@ Recording read_msilc_trace(std::string_view text, const std::string& path, const
     }
     FieldCursor fields(line, '\t');
     std::string_view ts_field, type;
-    double t_ms = 0.0;
     if (!fields.next(ts_field) || !fields.next(type)) {
       if (lines.last_line_unterminated()) {
         sink.warn(path, lines.line_number(), "truncated last line ignored");
@@ -64,19 +113,14 @@ Recording read_msilc_trace(std::string_view text, const std::string& path, const
     if (!type.starts_with("TYPE_")) {
       throw InputError(path, lines.line_number(), "not a trace record: '" + std::string(line.substr(0, 40)) + "'");
     }
-    const bool vec3 = type == "TYPE_ACCELEROMETER" || type == "TYPE_GYROSCOPE" || type == "TYPE_MAGNETIC_FIELD";
-    const bool rotation = type == "TYPE_ROTATION_VECTOR";
-    const bool waypoint = type == "TYPE_WAYPOINT";
-    if (!vec3 && !rotation && !waypoint) continue;
+    const MsilcRecord kind = record_kind(type);
+    if (kind == MsilcRecord::unused) continue;
     ++records;
-    const NumberStatus ts_status = parse_number(ts_field, t_ms);
-    if (ts_status != NumberStatus::ok) {
-      throw InputError(path, lines.line_number(), "timestamp: " + describe_number_problem(ts_status, ts_field));
-    }
-    const double t_s = t_ms / 1000.0;
+    const double t_s = record_time_s(ts_field, path, lines.line_number());
     std::array<double, 3> v{};
     bool missing = false;
-    const std::span<double> wanted = waypoint ? std::span<double>(v.data(), 2) : std::span<double>(v);
+    const std::span<double> wanted =
+        kind == MsilcRecord::waypoint ? std::span<double>(v.data(), 2) : std::span<double>(v);
     if (!read_number_fields(fields, wanted, type, problem, missing)) {
       if (missing && lines.last_line_unterminated()) {
         sink.warn(path, lines.line_number(), "truncated last line ignored");
@@ -84,32 +128,15 @@ Recording read_msilc_trace(std::string_view text, const std::string& path, const
       }
       throw InputError(path, lines.line_number(), problem);
     }
-    if (vec3) {
-      const Vec3Sample s{t_s, v[0], v[1], v[2]};
-      (type == "TYPE_ACCELEROMETER" ? acc : type == "TYPE_GYROSCOPE" ? gyr : mag).add(s, lines.line_number());
-    } else if (rotation) {
-      const double n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      if (n2 > 1.0 + 1e-3) {
-        throw InputError(path, lines.line_number(), "TYPE_ROTATION_VECTOR is not a unit quaternion part (norm " +
-                                                        std::to_string(std::sqrt(n2)) + " > 1)");
-      }
-      const double w = std::sqrt(std::max(0.0, 1.0 - n2));
-      rot.add(orientation_from_quaternion(t_s, w, v[0], v[1], v[2]), lines.line_number());
-    } else {
-      TruthPoint p;
-      p.t_s = t_s;
-      p.x_m = v[0];
-      p.y_m = v[1];
-      rec.truth.push_back(p);
-    }
+    add_record(kind, type, t_s, v, streams, rec, path, lines.line_number());
   }
   if (records == 0) {
     throw InputError(path, 0, text.empty() ? "file is empty" : "no sensor or waypoint records found");
   }
-  rec.accel = acc.finish();
-  rec.gyro = gyr.finish();
-  rec.mag = mag.finish();
-  rec.orientation = rot.finish();
+  rec.accel = streams.acc.finish();
+  rec.gyro = streams.gyr.finish();
+  rec.mag = streams.mag.finish();
+  rec.orientation = streams.rot.finish();
   if (!rec.truth.empty()) rec.truth_frame = TruthFrame::planar_map;
   rec.warnings = sink.take();
   finish_recording(rec);
