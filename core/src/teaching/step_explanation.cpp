@@ -48,6 +48,68 @@ StepDetectionExplained explain_detection(const Analysis& a, std::size_t step) {
   return d;
 }
 
+// Eq. 7's turn test at the step: the gyro sum against the threshold, and its sign against the last step's.
+TurnTestExplained explain_turn(const Analysis& a, const HeadingMethodsResult& r, std::size_t step) {
+  const std::vector<Step>& steps = a.pdr().steps;
+  const Step& s = steps[step];
+  TurnTestExplained turn;
+  turn.gyro_sum_deg = s.gyro_z_sum_deg;
+  turn.threshold_deg = a.method_options.turn_threshold_deg;
+  turn.above_threshold = std::abs(s.gyro_z_sum_deg) > turn.threshold_deg;
+  if (step > 0) {
+    turn.previous_gyro_sum_deg = steps[step - 1].gyro_z_sum_deg;
+    turn.same_sign = s.gyro_z_sum_deg * *turn.previous_gyro_sum_deg > 0.0;
+  }
+  turn.turning = r.turning[step];
+  return turn;
+}
+
+// The straight segment the step is in: its training steps, its corridor and its fits.
+SegmentExplained explain_segment(const Analysis& a, const StraightSegment& seg, std::size_t index, std::size_t step) {
+  SegmentExplained se;
+  se.index = index;
+  se.first_step = seg.first_step;
+  se.last_step = seg.last_step;
+  se.training_steps = seg.training_steps;
+  se.train_steps_wanted = a.method_options.train_steps;
+  const auto it = std::find(seg.training_steps.begin(), seg.training_steps.end(), step);
+  if (it != seg.training_steps.end()) se.training_position = static_cast<std::size_t>(it - seg.training_steps.begin()) + 1;
+  se.trained = seg.mean_heading_deg.has_value();
+  se.mean_heading_deg = seg.mean_heading_deg;
+  se.direction_deg = seg.direction_deg;
+  if (seg.mean_heading_deg && seg.direction_deg) se.mismatch_deg = std::abs(angle_diff(*seg.direction_deg, *seg.mean_heading_deg));
+  se.gate_deg = a.method_options.gate_deg;
+  se.fitted = seg.fitted;
+  se.lhd = seg.lhd;
+  se.khd = seg.khd;
+  return se;
+}
+
+// Each method's heading and position at the step, and the correction the corrected ones applied.
+void explain_methods(const Analysis& a, const HeadingMethodsResult& r, std::size_t step, StepExplanation& e) {
+  for (Method m : kMethods) {
+    const MethodResult& mr = a.result(m);
+    if (mr.heading_deg.size() != a.pdr().steps.size()) continue;
+    MethodAtStep at;
+    at.heading_deg = mr.heading_deg[step];
+    at.x_m = mr.track.x_m[step];
+    at.y_m = mr.track.y_m[step];
+    if (m == Method::lhd) at.delta_deg = r.lhd_delta_deg[step];
+    if (m == Method::khd) at.delta_deg = r.khd_delta_deg[step];
+    if (m == Method::rkhd && a.robust) at.delta_deg = a.robust->delta_deg[step];
+    e.methods[static_cast<std::size_t>(m)] = at;
+  }
+}
+
+RobustAtStep explain_robust(const Analysis& a, std::size_t step) {
+  RobustAtStep rb;
+  rb.turning = a.robust->turning[step];
+  rb.measured = a.robust->measured[step];
+  rb.predicted_sd_deg = a.robust->predicted_sd_deg[step];
+  rb.support_sd_deg = a.robust_options.support_sd_deg;
+  return rb;
+}
+
 }  // namespace
 
 StepExplanation explain_step(const Analysis& a, std::size_t step) {
@@ -72,62 +134,17 @@ StepExplanation explain_step(const Analysis& a, std::size_t step) {
     return e;
   }
   const HeadingMethodsResult& r = *a.methods;
-  TurnTestExplained turn;
-  turn.gyro_sum_deg = s.gyro_z_sum_deg;
-  turn.threshold_deg = a.method_options.turn_threshold_deg;
-  turn.above_threshold = std::abs(s.gyro_z_sum_deg) > turn.threshold_deg;
-  if (step > 0) {
-    turn.previous_gyro_sum_deg = steps[step - 1].gyro_z_sum_deg;
-    turn.same_sign = s.gyro_z_sum_deg * *turn.previous_gyro_sum_deg > 0.0;
-  }
-  turn.turning = r.turning[step];
-  e.turn = turn;
-
+  e.turn = explain_turn(a, r, step);
   if (r.segment[step] >= 0) {
     const auto index = static_cast<std::size_t>(r.segment[step]);
-    const StraightSegment& seg = r.segments[index];
-    SegmentExplained se;
-    se.index = index;
-    se.first_step = seg.first_step;
-    se.last_step = seg.last_step;
-    se.training_steps = seg.training_steps;
-    se.train_steps_wanted = a.method_options.train_steps;
-    const auto it = std::find(seg.training_steps.begin(), seg.training_steps.end(), step);
-    if (it != seg.training_steps.end()) se.training_position = static_cast<std::size_t>(it - seg.training_steps.begin()) + 1;
-    se.trained = seg.mean_heading_deg.has_value();
-    se.mean_heading_deg = seg.mean_heading_deg;
-    se.direction_deg = seg.direction_deg;
-    if (seg.mean_heading_deg && seg.direction_deg) se.mismatch_deg = std::abs(angle_diff(*seg.direction_deg, *seg.mean_heading_deg));
-    se.gate_deg = a.method_options.gate_deg;
-    se.fitted = seg.fitted;
-    se.lhd = seg.lhd;
-    se.khd = seg.khd;
-    e.segment = se;
+    e.segment = explain_segment(a, r.segments[index], index, step);
     e.ghd_direction_deg = r.ghd_deg[step];
     for (const KalmanTraceRow& row : r.kf_trace) {
       if (row.step == step) e.kalman_update = row;
     }
   }
-  for (Method m : kMethods) {
-    const MethodResult& mr = a.result(m);
-    if (mr.heading_deg.size() != steps.size()) continue;
-    MethodAtStep at;
-    at.heading_deg = mr.heading_deg[step];
-    at.x_m = mr.track.x_m[step];
-    at.y_m = mr.track.y_m[step];
-    if (m == Method::lhd) at.delta_deg = r.lhd_delta_deg[step];
-    if (m == Method::khd) at.delta_deg = r.khd_delta_deg[step];
-    if (m == Method::rkhd && a.robust) at.delta_deg = a.robust->delta_deg[step];
-    e.methods[static_cast<std::size_t>(m)] = at;
-  }
-  if (a.robust) {
-    RobustAtStep rb;
-    rb.turning = a.robust->turning[step];
-    rb.measured = a.robust->measured[step];
-    rb.predicted_sd_deg = a.robust->predicted_sd_deg[step];
-    rb.support_sd_deg = a.robust_options.support_sd_deg;
-    e.robust = rb;
-  }
+  explain_methods(a, r, step, e);
+  if (a.robust) e.robust = explain_robust(a, step);
   if (a.map_matching && step < a.map_matching->steps.size()) {
     e.mpf = MpfAtStep{a.map_matching->steps[step], a.mpf_options.filter.particle_count};
   }
