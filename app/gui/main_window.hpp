@@ -99,7 +99,13 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* e) override;
 
  private:
-  void build_menus();
+  void build_menus();  // File, Edit, Plan, View, Teach, Help and the toolbar, in that order
+  void build_file_menu();
+  void build_edit_menu();
+  void build_view_menu();
+  void build_teach_menu();
+  void build_toolbar();
+  void show_about();
   void build_walk_set(QMenu* file);  // main_window_walks.cpp
   void build_docks();
   void refresh_views(bool new_analysis);

@@ -23,6 +23,17 @@
 namespace headway::gui {
 
 void MainWindow::build_menus() {
+  build_file_menu();
+  build_edit_menu();
+  build_plan_menu();
+  build_view_menu();
+  build_teach_menu();
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Headway"), this, &MainWindow::show_about);
+  build_toolbar();
+}
+
+void MainWindow::build_file_menu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open recording or project…"), QKeySequence::Open, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open a recording or a project"),
@@ -59,7 +70,9 @@ void MainWindow::build_menus() {
   file->addAction(tr("Export &all figures…"), this, &MainWindow::export_all);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
 
+void MainWindow::build_edit_menu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   undo_ = session_.undo_stack()->createUndoAction(this, tr("&Undo"));
   undo_->setShortcut(QKeySequence::Undo);
@@ -70,9 +83,10 @@ void MainWindow::build_menus() {
   edit->addSeparator();
   edit->addAction(draw_);
   edit->addAction(delete_);
+}
 
-  build_plan_menu();
-
+// The methods shown, the map's extent and the docks.
+void MainWindow::build_view_menu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (Method m : kMethods) {
     QAction* a = view->addAction(widgets::method_label(m));
@@ -93,7 +107,10 @@ void MainWindow::build_menus() {
   });
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+}
 
+// The teaching mode, the playback and the lessons.
+void MainWindow::build_teach_menu() {
   QMenu* teach = menuBar()->addMenu(tr("&Teach"));
   teach->addAction(teaching_);
   teach->addAction(particles_);
@@ -104,19 +121,21 @@ void MainWindow::build_menus() {
   }
   teach->addSeparator();
   build_lessons_menu(teach->addMenu(tr("&Lessons")));
+}
 
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Headway"), this, [this] {
-    QMessageBox::about(this, tr("About Headway"),
-                       tr("<h3>Headway %1</h3><p>A studio for pedestrian dead reckoning with a phone's inertial sensors.</p>"
-                          "<p>It implements the heading estimation of <i>A heading estimation method with real-time "
-                          "compensation based on Kalman filter</i> (KHD; ISPRS Int. J. Geo-Inf. 2016, 5, 98): a Kalman "
-                          "filter learns the five coefficients of the compass error model from the corridor directions "
-                          "of a building, beside the raw (OHD), map-snapped (GHD) and least-squares (LHD) headings.</p>"
-                          "<p><small>Built from git commit %2.</small></p>")
-                           .arg(QApplication::applicationVersion(), QString::fromLatin1(kGitCommit)));
-  });
+void MainWindow::show_about() {
+  QMessageBox::about(this, tr("About Headway"),
+                     tr("<h3>Headway %1</h3><p>A studio for pedestrian dead reckoning with a phone's inertial sensors.</p>"
+                        "<p>It implements the heading estimation of <i>A heading estimation method with real-time "
+                        "compensation based on Kalman filter</i> (KHD; ISPRS Int. J. Geo-Inf. 2016, 5, 98): a Kalman "
+                        "filter learns the five coefficients of the compass error model from the corridor directions "
+                        "of a building, beside the raw (OHD), map-snapped (GHD) and least-squares (LHD) headings.</p>"
+                        "<p><small>Built from git commit %2.</small></p>")
+                         .arg(QApplication::applicationVersion(), QString::fromLatin1(kGitCommit)));
+}
 
+// Undo, redo, the corridor tools and the teaching mode.
+void MainWindow::build_toolbar() {
   QToolBar* tb = addToolBar(tr("Main"));
   tb->setObjectName(QStringLiteral("main toolbar"));
   tb->addAction(undo_);
