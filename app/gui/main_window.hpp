@@ -19,6 +19,7 @@ class QLabel;
 class QTextBrowser;
 class QPlainTextEdit;
 class QProgressBar;
+class QPushButton;
 class QTabWidget;
 class QToolButton;
 
@@ -107,7 +108,12 @@ class MainWindow : public QMainWindow {
   void build_toolbar();
   void show_about();
   void build_walk_set(QMenu* file);  // main_window_walks.cpp
-  void build_docks();
+  void build_docks();  // the plots, corridors, parameters, metrics and log docks, and the corridor actions
+  QDockWidget* add_dock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area);
+  QWidget* build_plot_tabs();
+  void build_kalman_source();
+  QWidget* build_parameter_scroll();
+  void build_corridor_actions(QPushButton* draw_button, QPushButton* delete_button);
   void refresh_views(bool new_analysis);
   void refresh_title();
   void log(const QString& text, bool error);
