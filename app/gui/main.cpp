@@ -12,16 +12,14 @@
 #include "headway/widgets/walk_set_panel.hpp"
 #include "main_window.hpp"
 
-int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setApplicationName(QStringLiteral("Headway"));
-  QApplication::setOrganizationName(QStringLiteral("Headway"));
-  QApplication::setApplicationVersion(QString::fromLatin1(headway::kVersionLine));
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QStringLiteral("Headway: pedestrian dead reckoning studio"));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("a recording or a .headway project"));
+namespace {
+
+// The command line's options, in the order --help lists them.
+struct CommandLine {
+  QCommandLineOption walk_set, project, teaching, explain, step, tab, screenshot;
+};
+
+CommandLine command_line_options() {
   const QCommandLineOption project({QStringLiteral("p"), QStringLiteral("project")}, QStringLiteral("Open a project."),
                                    QStringLiteral("FILE"));
   const QCommandLineOption screenshot(QStringLiteral("screenshot"),
@@ -39,43 +37,34 @@ int main(int argc, char** argv) {
   const QCommandLineOption walk_set(QStringLiteral("walk-set"),
                                     QStringLiteral("Open a walk set (a manifest or a folder) in the Walks panel."),
                                     QStringLiteral("SET"));
-  parser.addOption(walk_set);
-  parser.addOption(project);
-  parser.addOption(teaching);
-  parser.addOption(explain);
-  parser.addOption(step);
-  parser.addOption(tab);
-  parser.addOption(screenshot);
-  parser.process(app);
+  return {walk_set, project, teaching, explain, step, tab, screenshot};
+}
 
-  const bool shooting = parser.isSet(screenshot);
-  headway::gui::MainWindow window(/*interactive=*/!shooting);
-  if (shooting) {  // no one sees the log panel: its errors go to stderr
-    QObject::connect(&window.session(), &headway::gui::Session::message, [](const QString& text, bool error) {
-      if (error) std::cerr << "headway: error: " << text.toStdString() << '\n';
-    });
-  }
-  QString file = parser.value(project);
+// Opens what the command line names and puts the window where it asks; returns the file opened.
+QString apply_command_line(headway::gui::MainWindow& window, const QCommandLineParser& parser, const CommandLine& c) {
+  QString file = parser.value(c.project);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
   if (!file.isEmpty()) window.open_path(file);
-  if (parser.isSet(walk_set)) window.open_walk_set(parser.value(walk_set));
-  if (parser.isSet(teaching)) window.set_teaching(true);
-  if (parser.isSet(tab)) window.show_plot_tab(parser.value(tab));
-  if (parser.isSet(explain)) window.pipeline()->follow_section(parser.value(explain));
-  if (parser.isSet(step)) {  // once, when the walk is first there (later analyses keep the playback's time)
-    const int n = parser.value(step).toInt();
+  if (parser.isSet(c.walk_set)) window.open_walk_set(parser.value(c.walk_set));
+  if (parser.isSet(c.teaching)) window.set_teaching(true);
+  if (parser.isSet(c.tab)) window.show_plot_tab(parser.value(c.tab));
+  if (parser.isSet(c.explain)) window.pipeline()->follow_section(parser.value(c.explain));
+  if (parser.isSet(c.step)) {  // once, when the walk is first there (later analyses keep the playback's time)
+    const int n = parser.value(c.step).toInt();
     auto once = std::make_shared<QMetaObject::Connection>();
     *once = QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window, [&window, n, once] {
       window.playback_to_step(n - 1);
       QObject::disconnect(*once);
     });
   }
-  window.show();
-  if (!shooting) return QApplication::exec();
+  return file;
+}
 
-  // Screenshot: wait for the analysis (or an error), let the plots paint, grab, leave.
+// Screenshot: wait for the analysis (or an error), let the plots paint, grab, leave.
+int take_screenshot(headway::gui::MainWindow& window, const QCommandLineParser& parser, const CommandLine& c,
+                    const QString& file) {
   int status = 1;
-  auto shoot = [&window, &status, out = parser.value(screenshot)] {
+  auto shoot = [&window, &status, out = parser.value(c.screenshot)] {
     QApplication::processEvents();
     const bool ok = window.grab().save(out);
     std::cerr << (ok ? "screenshot: " : "screenshot failed: ") << out.toStdString() << '\n';
@@ -84,7 +73,7 @@ int main(int argc, char** argv) {
   };
   QObject::connect(&window.session(), &headway::gui::Session::analysisReady, &window,
                    [&] { QTimer::singleShot(300, &window, shoot); });
-  if (parser.isSet(walk_set)) {  // the set's evaluation is what there is to see
+  if (parser.isSet(c.walk_set)) {  // the set's evaluation is what there is to see
     QObject::connect(window.walk_set(), &headway::widgets::WalkSetPanel::evaluated, &window,
                      [&] { QTimer::singleShot(300, &window, shoot); });
   } else if (file.isEmpty()) {
@@ -93,4 +82,36 @@ int main(int argc, char** argv) {
   QTimer::singleShot(30000, &window, shoot);  // a safety net: never hang
   QApplication::exec();
   return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("Headway"));
+  QApplication::setOrganizationName(QStringLiteral("Headway"));
+  QApplication::setApplicationVersion(QString::fromLatin1(headway::kVersionLine));
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("Headway: pedestrian dead reckoning studio"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("a recording or a .headway project"));
+  const CommandLine options = command_line_options();
+  for (const QCommandLineOption* o : {&options.walk_set, &options.project, &options.teaching, &options.explain,
+                                      &options.step, &options.tab, &options.screenshot}) {
+    parser.addOption(*o);
+  }
+  parser.process(app);
+
+  const bool shooting = parser.isSet(options.screenshot);
+  headway::gui::MainWindow window(/*interactive=*/!shooting);
+  if (shooting) {  // no one sees the log panel: its errors go to stderr
+    QObject::connect(&window.session(), &headway::gui::Session::message, [](const QString& text, bool error) {
+      if (error) std::cerr << "headway: error: " << text.toStdString() << '\n';
+    });
+  }
+  const QString file = apply_command_line(window, parser, options);
+  window.show();
+  if (!shooting) return QApplication::exec();
+  return take_screenshot(window, parser, options, file);
 }
