@@ -17,6 +17,11 @@ class SignalsPlot : public AnalysisPlot {
   QString figure_name() const override { return QStringLiteral("signals"); }
 
  private:
+  void add_axis_rects();
+  void draw_acceleration(const Analysis& a, double t0);
+  void draw_yaw_rate(const PdrSignals& s, double t0);
+  void draw_heading(const Analysis& a, double t0);
+
   QCPAxisRect* gyro_rect_ = nullptr;
   QCPAxisRect* heading_rect_ = nullptr;
   std::weak_ptr<const PdrResult> shown_pdr_;  // what is drawn (not kept alive by the plot)
