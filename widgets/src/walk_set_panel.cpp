@@ -58,6 +58,14 @@ enum Column { kDataset, kGroup, kWalk, kSteps, kFirstMethod };
 WalkSetPanel::WalkSetPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
+  layout->addLayout(build_status_bar());
+  layout->addWidget(build_tabs(), 1);
+  connect_evaluation();
+  connect_controls();
+}
+
+// The status line, MPF's seeds, the progress, cancel and export.
+QHBoxLayout* WalkSetPanel::build_status_bar() {
   auto* bar = new QHBoxLayout;
   status_ = new QLabel(tr("No walk set: File › Open walk set"), this);
   status_->setWordWrap(true);
@@ -79,7 +87,11 @@ WalkSetPanel::WalkSetPanel(QWidget* parent) : QWidget(parent) {
   bar->addWidget(progress_);
   bar->addWidget(cancel_button_);
   bar->addWidget(export_button_);
-  layout->addLayout(bar);
+  return bar;
+}
+
+// The tabs: the walks' table (sortable, one column per method) and the set's error CDF and summary.
+QTabWidget* WalkSetPanel::build_tabs() {
   tabs_ = new QTabWidget(this);
   table_ = new QTableWidget(this);
   table_->setColumnCount(kFirstMethod + static_cast<int>(kMethodCount));
@@ -100,8 +112,11 @@ WalkSetPanel::WalkSetPanel(QWidget* parent) : QWidget(parent) {
   set_layout->addWidget(cdf_, 3);
   set_layout->addWidget(summary_, 2);
   tabs_->addTab(set_tab, tr("Set"));
-  layout->addWidget(tabs_, 1);
+  return tabs_;
+}
 
+// The evaluation's end (its result shown, or its cancellation) and cancel.
+void WalkSetPanel::connect_evaluation() {
   watcher_ = new QFutureWatcher<WalkSetResult>(this);
   connect(watcher_, &QFutureWatcher<WalkSetResult>::finished, this, [this] {
     progress_->setVisible(false);
@@ -116,6 +131,10 @@ WalkSetPanel::WalkSetPanel(QWidget* parent) : QWidget(parent) {
     Q_EMIT evaluated();
   });
   connect(cancel_button_, &QPushButton::clicked, this, &WalkSetPanel::cancel);
+}
+
+// MPF's seeds re-evaluate, export writes the report, a double click opens a walk, a timer shows progress.
+void WalkSetPanel::connect_controls() {
   connect(mpf_seeds_, &QSpinBox::valueChanged, this, [this] {
     if (last_options_ && !walks_.empty()) evaluate(*last_options_);
   });

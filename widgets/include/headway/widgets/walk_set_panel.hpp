@@ -11,6 +11,7 @@
 
 #include "headway/evaluation/set_summary.hpp"
 
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -55,6 +56,10 @@ class WalkSetPanel : public QWidget {
   void evaluated();
 
  private:
+  QHBoxLayout* build_status_bar();
+  QTabWidget* build_tabs();
+  void connect_evaluation();
+  void connect_controls();
   void show_result();
   void fill_table();
   std::vector<WalkEntry> walks_;
