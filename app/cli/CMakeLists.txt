@@ -12,6 +12,8 @@ add_executable(headway-cli
   command_new_project.cpp
   command_calibrate.cpp
   command_evaluate.cpp
+  evaluate_request.cpp
+  evaluate_sweep.cpp
   floor_image.cpp
   huge_pages.cpp
   method_options.cpp
