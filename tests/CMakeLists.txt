@@ -30,13 +30,14 @@ headway_test(headway_numerics_tests
   core/test_step_explanation.cpp
   core/test_project.cpp
   core/test_parameter_table.cpp
+  core/test_method_registry.cpp
   core/test_walk_set.cpp
   core/test_walker_transfer.cpp
   core/test_map_matching.cpp
   core/test_mpf_analysis.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
-# The map's drawing decimated to the screen (issue 18): the decimation itself, and the curve drawn with it.
+# The map's drawing decimated to the screen: the decimation itself, and the curve drawn with it.
 headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp
              widgets/test_decimated_curve.cpp widgets/test_column_envelope.cpp widgets/test_decimated_graph.cpp
              widgets/test_shaded_windows.cpp widgets/test_signals_plot_reuse.cpp
@@ -92,7 +93,7 @@ headway_gui_test_entries(headway_gui_tests "" 120
   the_least_stride_period_is_a_parameter_and_the_panel_explains_a_hurried_step
   a_walk_set_evaluates_sorts_and_opens_a_walk the_walk_sets_mpf_is_scored_over_the_seeds_asked_for)
 
-# The main window at 1440×900: axis titles, the metrics table, the map's legend (issue 15's polish).
+# The main window at 1440×900: axis titles, the metrics table, the map's legend.
 add_executable(headway_gui_polish_tests gui/test_window_polish.cpp)
 set_target_properties(headway_gui_polish_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_polish_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -124,7 +125,7 @@ headway_gui_test_entries(headway_gui_plan_tests "" 120
   an_ipin_cal_sets_the_plans_north nothing_beside_a_recording_proposes_the_walks_axes_applied_by_one_click
   opening_a_floor_folder_opens_its_traces_as_a_walk_set_with_the_floor)
 
-# The desktop application on a one-hour log (issue 18): responsive while loading, progress, Cancel.
+# The desktop application on a one-hour log: responsive while loading, progress, Cancel.
 add_executable(headway_gui_long_log_tests gui/test_long_log_gui.cpp)
 set_target_properties(headway_gui_long_log_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_long_log_tests PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
@@ -134,7 +135,7 @@ headway_gui_test_entries(headway_gui_long_log_tests "long_log." 300
   an_hour_opens_with_progress_and_the_window_responsive a_corridor_edit_on_the_hour_recomputes_within_its_budget
   cancel_stops_the_load_and_leaves_the_window_usable teaching_on_the_hour_draws_the_trails_decimated)
 
-# MPF in the desktop application: its options, the particle cloud and its explanation (issue 17).
+# MPF in the desktop application: its options, the particle cloud and its explanation.
 add_executable(headway_gui_mpf_tests gui/test_mpf_gui.cpp)
 set_target_properties(headway_gui_mpf_tests PROPERTIES AUTOMOC ON)
 target_compile_definitions(headway_gui_mpf_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -151,7 +152,7 @@ add_test(NAME core.layering
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"
           -P ${PROJECT_SOURCE_DIR}/cmake/CheckCoreLayers.cmake)
 
-# Install and package (issue 19): the version, the data folders, the man pages, the bash completion.
+# Install and package: the version, the data folders, the man pages, the bash completion.
 headway_test(headway_install_tests install/test_version.cpp install/test_data_paths.cpp install/test_completion.cpp)
 target_compile_definitions(headway_install_tests PRIVATE
   HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>" HEADWAY_GUI_PATH="$<TARGET_FILE:headway>"
@@ -193,7 +194,7 @@ if(NOT HEADWAY_SANITIZE)
   gtest_discover_tests(headway_package_tests TEST_PREFIX install. DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED debian_package ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endif()
-# Reliability (issue 14): crash safety, odd but legal input, the fuzzers' findings.
+# Reliability: crash safety, odd but legal input, the fuzzers' findings.
 add_executable(headway_save_loop support/save_loop.cpp)
 target_include_directories(headway_save_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(headway_save_loop PRIVATE headway_core headway_warnings)

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <thread>
 
+#include "headway/pipeline/method_registry.hpp"
 #include "parameter_flags.hpp"
 
 namespace headway::cli {
@@ -115,7 +116,7 @@ std::vector<Method> parse_methods(const std::string& list) {
     const auto comma = list.find(',', start);
     const std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const std::optional<Method> m = parse_method(name);
-    if (!m) throw UsageError("unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd, mpf)");
+    if (!m) throw UsageError("unknown method '" + name + "' (" + method_names() + ")");
     if (std::find(out.begin(), out.end(), *m) == out.end()) out.push_back(*m);
     if (comma == std::string::npos) break;
     start = comma + 1;

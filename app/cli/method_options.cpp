@@ -8,6 +8,7 @@
 
 #include "headway/base/angles.hpp"
 #include "headway/io/file_output.hpp"
+#include "headway/pipeline/method_registry.hpp"
 #include "parameter_flags.hpp"
 
 namespace headway::cli {
@@ -46,7 +47,11 @@ std::optional<std::vector<double>> directions_option(const Arguments& a) {
   return d;
 }
 
-std::string method_heading_header() { return "turning,ohd_deg,ghd_deg,lhd_deg,khd_deg,lhd_delta_deg,khd_delta_deg"; }
+std::string method_heading_header() {
+  std::string out = "turning";
+  for (Method m : paper_methods()) out += "," + std::string(method_info(m).name) + "_deg";
+  return out + ",lhd_delta_deg,khd_delta_deg";
+}
 
 std::string method_heading_cells(const HeadingMethodsResult& r, std::size_t i) {
   auto opt = [](const std::optional<double>& v) { return v ? format_fixed(*v, 4) : std::string(); };
@@ -55,7 +60,14 @@ std::string method_heading_cells(const HeadingMethodsResult& r, std::size_t i) {
          ',' + opt(r.lhd_delta_deg[i]) + ',' + opt(r.khd_delta_deg[i]);
 }
 
-std::string method_position_header() { return "x_ohd_m,y_ohd_m,x_ghd_m,y_ghd_m,x_lhd_m,y_lhd_m,x_khd_m,y_khd_m"; }
+std::string method_position_header() {
+  std::string out;
+  for (Method m : paper_methods()) {
+    const std::string name(method_info(m).name);
+    out += (out.empty() ? "x_" : ",x_") + name + "_m,y_" + name + "_m";
+  }
+  return out;
+}
 
 std::string method_position_cells(const MethodTracks& t, std::size_t i) {
   std::string out;

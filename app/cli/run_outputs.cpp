@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "headway/io/file_output.hpp"
+#include "headway/pipeline/method_registry.hpp"
 #include "headway/pipeline/parameter_table.hpp"
 #include "headway/pipeline/trajectory_io.hpp"
 #include "headway/version.hpp"
@@ -15,7 +16,8 @@ namespace {
 
 std::string steps_csv(const Analysis& a) {
   const PdrResult& pdr = a.pdr();
-  const MethodTracks tracks{&a.ohd.track, &a.ghd.track, &a.lhd.track, &a.khd.track};
+  MethodTracks tracks{};
+  for (std::size_t k = 0; k < tracks.size(); ++k) tracks[k] = &a.result(paper_methods()[k]).track;
   std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m";
   if (a.methods) out += ',' + method_heading_header() + ',' + method_position_header() + ',' + rkhd_header(true);
   if (a.has(Method::mpf)) out += ',' + mpf_header();

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Every azimuth headway-cli writes is in [0, 360) as written (rounded, then wrapped), and a metric
-// with nothing to average says so instead of 0.00 (issue 14).
+// with nothing to average says so instead of 0.00.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

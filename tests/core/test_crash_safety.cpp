@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// No lost work (issue 14): a save killed at any moment leaves the old file or the new one,
+// No lost work: a save killed at any moment leaves the old file or the new one,
 // complete; a save that cannot be written (read-only folder, full disk) fails with a message and
 // leaves the file as it was.
 #include <gtest/gtest.h>

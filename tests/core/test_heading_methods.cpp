@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The heading methods against the specification (issue 3) on hand-made and synthetic cases.
+// The heading methods against the specification (README, "Departures from the paper") on hand-made and synthetic cases.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

@@ -96,7 +96,7 @@ TEST(MapMatching, AStraightCorridorWalkWithAHeadingBiasStaysInTheCorridor) {
 
 TEST(MapMatching, AWalkToACorridorsEndTurnsAtTheEndNotShortOfIt) {
   // 112 steps of 0.7 m north, 78.4 m, up to 1.6 m from the end cap of an 80 m corridor, then 20 back.
-  // The cap cuts the cloud from the front only; with a step scale free to vary (session 11's prior,
+  // The cap cuts the cloud from the front only; with a step scale free to vary (a wide prior,
   // sd 0.05 and 0.005 a step: ±5 m along the corridor by then) the cut leaves the survivors' mean
   // metres short of where the walker turned, and the smoother carries that back over the walk. The
   // default holds the scale at the step-length model's and turns within a metre of the truth.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Odd but legal input (issue 14): line ends, byte-order marks, encodings, repeated times, a long
+// Odd but legal input: line ends, byte-order marks, encodings, repeated times, a long
 // stillness, extreme plans and a 200 MB line. Each is read, or rejected with a clear message.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Angles as they are written: rounded first, wrapped after (issue 14: `headings` wrote 360.0000).
+// Angles as they are written: rounded first, wrapped after (wrapped first, 359.99996 would be written 360.0000).
 #include <gtest/gtest.h>
 
 #include <cmath>

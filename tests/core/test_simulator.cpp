@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The simulator's invariants (issue 4).
+// The simulator's invariants.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Step length calibrated on another walk (issue 13, lever 1): the straight-leg fit and the
+// Step length calibrated on another walk: the straight-leg fit and the
 // transfer from the other groups' walks of the same walker.
 #include <gtest/gtest.h>
 

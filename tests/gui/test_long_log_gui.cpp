@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The desktop application on a long log (issue 18): an hour of IPIN trial 22 repeated opens with
+// The desktop application on a long log: an hour of IPIN trial 22 repeated opens with
 // the window responsive throughout (the event loop never stalls), the status bar's bar shows the
 // reader's progress, Cancel stops the load and leaves the window usable, and a corridor edit on the
 // hour recomputes within its budget; in teaching mode the map draws its trails decimated.
@@ -131,7 +131,7 @@ class LongLogGuiTest : public QObject {
     QVERIFY(w.session().analysis() != before);
     QVERIFY(w.session().analysis()->methods.has_value());
     QCOMPARE(w.session().analysis()->pdr_data, before->pdr_data);  // the PDR reused, not rerun
-    // Issue 18's budget: 50 ms per ~6 minutes of walk scaled to the length, at most 0.5 s for ten
+    // The budget: 50 ms per ~6 minutes of walk scaled to the length, at most 0.5 s for ten
     // hours; an hour's recomputation plus the edit's debounce stays well inside it.
     if (!kSanitized) QVERIFY2(ms < 500, qPrintable(QString::number(ms)));
   }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// MPF in the desktop application (issue 17): the MS ILC trace opened with its floor shows MPF, the
+// MPF in the desktop application: the MS ILC trace opened with its floor shows MPF, the
 // parameter panel's MPF options recompute (undoably), and the teaching mode draws the particle
 // cloud of the cursor's step and explains what the filter did there.
 #include <QAction>

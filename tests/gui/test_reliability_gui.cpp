@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// No lost work in the desktop application (issue 14), QTest on the offscreen platform: the
+// No lost work in the desktop application QTest on the offscreen platform: the
 // autosave after a crash is offered and restores the edit; a save that cannot be written says so
 // and keeps the unsaved state; a malformed project, plan or GeoJSON leaves the window as it was.
 #include <QAbstractButton>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The main window at the size a new user meets it (1440×900, offscreen): axis titles that fit,
-// the metrics table without scrolling, the map's legend off the trajectories (issue 15's polish).
+// the metrics table without scrolling, the map's legend off the trajectories.
 #include <QComboBox>
 #include <QScrollArea>
 #include <QScrollBar>

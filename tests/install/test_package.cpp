@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Debian package (issue 19), unpacked with dpkg -x into a temporary root by the ctest fixture
+// The Debian package, unpacked with dpkg -x into a temporary root by the ctest fixture
 // install.package_setup: what it holds, what it depends on, and the installed programs at work.
 #include <gtest/gtest.h>
 

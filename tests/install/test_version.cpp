@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The build's identity (issue 19): --version on both programs, the version and commit in summary.json.
+// The build's identity: --version on both programs, the version and commit in summary.json.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

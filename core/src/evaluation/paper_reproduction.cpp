@@ -7,6 +7,7 @@
 #include <map>
 
 #include "headway/pipeline/analysis.hpp"
+#include "headway/pipeline/method_registry.hpp"
 #include "headway/io/read_recording.hpp"
 #include "headway/simulation/simulator.hpp"
 
@@ -70,7 +71,7 @@ const char* kAreaTitle(const std::string& area) {
 }
 
 // The paper's four PDR methods in its tables' order: OHPDR, GEPDR, LSMPDR, KFPDR.
-constexpr std::array<Method, 4> kPaperMethods{Method::ohd, Method::ghd, Method::lhd, Method::khd};
+const std::vector<Method> kPaperMethods = paper_methods();
 
 // Table 1: mean, max and min heading error per corridor of OHD, LHD and KHD.
 void append_table1(std::string& md, const Analysis& sessi) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/pipeline/analysis.hpp"
 
+#include "headway/pipeline/method_registry.hpp"
 #include "headway/pipeline/parameter_table.hpp"
 
 #include <algorithm>
@@ -16,28 +17,18 @@
 
 namespace headway {
 
-const char* to_string(Method m) {
-  switch (m) {
-    case Method::ohd: return "ohd";
-    case Method::ghd: return "ghd";
-    case Method::lhd: return "lhd";
-    case Method::khd: return "khd";
-    case Method::rkhd: return "rkhd";
-    case Method::mpf: return "mpf";
-  }
-  return "unknown";
-}
+const char* to_string(Method m) { return method_info(m).name.data(); }
 
 std::optional<Method> parse_method(std::string_view name) {
-  for (Method m : kMethods) {
-    if (name == to_string(m)) return m;
+  for (const MethodInfo& i : method_registry()) {
+    if (name == i.name) return i.id;
   }
   return std::nullopt;
 }
 
 std::optional<Method> parse_mpf_heading_source(std::string_view name) {
   const std::optional<Method> m = parse_method(name);
-  return m == Method::mpf ? std::nullopt : m;
+  return m && method_info(*m).heading_source ? m : std::nullopt;
 }
 
 std::optional<Method> mpf_alternative(const MpfOptions& o) {
@@ -64,17 +55,7 @@ void validate(const MpfOptions& o) {
   check_section(p, "mpf");
 }
 
-const MethodResult& Analysis::result(Method m) const {
-  switch (m) {
-    case Method::ohd: return ohd;
-    case Method::ghd: return ghd;
-    case Method::lhd: return lhd;
-    case Method::khd: return khd;
-    case Method::rkhd: return rkhd;
-    case Method::mpf: return mpf;
-  }
-  return ohd;
-}
+const MethodResult& Analysis::result(Method m) const { return this->*method_info(m).result; }
 
 Analysis::MpfInputs Analysis::mpf_inputs() const {
   MpfInputs in;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The parameter table's rows of MPF, the map-matched particle filter (section mpf).
+#include "headway/pipeline/method_registry.hpp"
 #include "parameter_rows.hpp"
 
 namespace headway::parameter_rows {
@@ -15,6 +16,16 @@ ParameterValue get_alternative(const P& p) { return std::string(alternative_name
 void put_alternative(P& p, const ParameterValue& v) { set_alternative(p.mpf, std::get<std::string>(v)); }
 ParameterValue get_track(const P& p) { return std::string(track_name(p.mpf.filter)); }
 void put_track(P& p, const ParameterValue& v) { set_track(p.mpf.filter, std::get<std::string>(v)); }
+
+// The methods whose heading MPF's particles can walk, by name (and "none" first, for the alternative).
+std::vector<std::string_view> heading_source_names(bool with_none) {
+  std::vector<std::string_view> names;
+  if (with_none) names.push_back("none");
+  for (const MethodInfo& m : method_registry()) {
+    if (m.heading_source) names.push_back(m.name);
+  }
+  return names;
+}
 
 template <auto Field>
 ParameterRow mpf(ParameterRow row) {
@@ -36,7 +47,7 @@ void add_mpf_rows(std::vector<ParameterRow>& rows) {
                                                   .min = 1.0, .max = 1e6}));
   rows.push_back(choice({.key = "mpf.heading_source", .label = "MPF heading",
                          .help = "the method whose heading the particles walk",
-                         .group = kGroupMpf, .choices = {"ohd", "ghd", "lhd", "khd", "rkhd"}},
+                         .group = kGroupMpf, .choices = heading_source_names(false)},
                         get_heading_source, set_heading_source));
   rows.push_back(mpf_integer<&F::seed>({.key = "mpf.seed", .label = "MPF seed",
                                         .help = "seed of its random numbers: the same seed gives the same output",
@@ -60,7 +71,7 @@ void add_mpf_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(choice({.key = "mpf.alternative_source", .label = "MPF alternative heading",
                          .help = "the heading a share of the particles walk instead, for where the source's correction "
                                  "is wrong (the walls choose); none: every particle walks the source",
-                         .group = kGroupMpf, .choices = {"none", "ohd", "ghd", "lhd", "khd", "rkhd"}},
+                         .group = kGroupMpf, .choices = heading_source_names(true)},
                         get_alternative, put_alternative));
   rows.push_back(mpf<&F::alternative_share>({.key = "mpf.alternative_share", .label = "MPF alternative share",
                                              .help = "the share of the particles that walk the alternative heading",

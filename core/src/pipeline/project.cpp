@@ -11,6 +11,7 @@
 #include "headway/io/read_recording.hpp"
 #include "headway/io/text_scan.hpp"
 #include "headway/plan/json_fields.hpp"
+#include "headway/pipeline/method_registry.hpp"
 #include "headway/pipeline/parameter_table.hpp"
 
 namespace headway {
@@ -60,7 +61,7 @@ Lesson lesson_from_json(const json& j, const std::string& path) {
     for (const json& v : j["methods_shown"]) {
       const std::string name = v.is_string() ? v.get<std::string>() : v.dump();
       const std::optional<Method> m = parse_method(name);
-      if (!m) throw InputError(path, 0, "lesson.methods_shown: unknown method '" + name + "' (ohd, ghd, lhd, khd, rkhd, mpf)");
+      if (!m) throw InputError(path, 0, "lesson.methods_shown: unknown method '" + name + "' (" + method_names() + ")");
       l.methods_shown.push_back(*m);
     }
   }
