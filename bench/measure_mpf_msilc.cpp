@@ -2,10 +2,10 @@
 // Measures MPF against the other methods on the benchmark's MS ILC traces (bench/walks.csv rows of
 // dataset msilc2020), building each floor's plan from the GeoJSON and floor_info.json beside the
 // trace. Not a Google Benchmark: a measuring program, run by scripts/measure-mpf.
-//   headway_measure_mpf_msilc WALKS_CSV [--pdr-step-k K] [--particles N] [--seed S] [--OPTION VALUE]…
-// with OPTION one of MapMatchingOptions' (smoother, smoother-mean, start-sd, offset-sd, drift-sd,
-// scale-sd, scale-limit, scale-drift, length-jitter, recovery-spread, recovery-patience,
-// recovery-offset-sd); the cross-validation of docs/mpf.md runs it over small grids of these.
+//   headway_measure_mpf_msilc WALKS_CSV [--FLAG VALUE]…
+// with FLAG any parameter's flag, as headway-cli takes it (`--mpf-length-scale-sd 0.01`,
+// `--pdr-step-k 0.4`; `headway-cli parameters` lists them); the cross-validations of
+// docs/map_matching.md run it over small grids of MPF's.
 // Prints one line per trace (mean position error per method, m) and the summary.
 #include <algorithm>
 #include <cmath>
@@ -18,6 +18,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "headway/pipeline/parameter_table.hpp"
 
 #include "headway/io/read_recording.hpp"
 #include "headway/io/text_scan.hpp"
@@ -74,34 +76,26 @@ Plan msilc_floor_plan(const fs::path& folder) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: headway_measure_mpf_msilc WALKS_CSV [--pdr-step-k K] [--particles N] [--seed S]\n";
+    std::cerr << "usage: headway_measure_mpf_msilc WALKS_CSV [--FLAG VALUE]... (any parameter's flag)\n";
     return 2;
   }
   const fs::path walks = argv[1];
   AnalysisOptions base;
-  MapMatchingOptions mpf;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--pdr-step-k") base.pdr.step_k = std::stod(argv[i + 1]);
-    else if (a == "--particles") mpf.particle_count = std::stoul(argv[i + 1]);
-    else if (a == "--seed") mpf.seed = std::stoull(argv[i + 1]);
-    else if (a == "--smoother") mpf.smoother = std::stoi(argv[i + 1]) != 0;
-    else if (a == "--smoother-mean") mpf.smoother_mean = std::stoi(argv[i + 1]) != 0;
-    else if (a == "--start-sd") mpf.start_sd_m = std::stod(argv[i + 1]);
-    else if (a == "--offset-sd") mpf.heading_offset_sd_deg = std::stod(argv[i + 1]);
-    else if (a == "--drift-sd") mpf.heading_drift_sd_deg = std::stod(argv[i + 1]);
-    else if (a == "--scale-sd") mpf.length_scale_sd = std::stod(argv[i + 1]);
-    else if (a == "--scale-limit") mpf.scale_limit_sd = std::stod(argv[i + 1]);
-    else if (a == "--scale-drift") mpf.length_scale_drift = std::stod(argv[i + 1]);
-    else if (a == "--length-jitter") mpf.length_jitter = std::stod(argv[i + 1]);
-    else if (a == "--recovery-spread") mpf.recovery_spread_m = std::stod(argv[i + 1]);
-    else if (a == "--recovery-patience") mpf.recovery_patience = std::stoi(argv[i + 1]);
-    else if (a == "--recovery-offset-sd") mpf.recovery_offset_sd_deg = std::stod(argv[i + 1]);
-    else {
-      std::cerr << "unknown option " << a << "\n";
+    const ParameterRow* row = a.starts_with("--") ? find_parameter_by_flag(a.substr(2)) : nullptr;
+    if (!row) {
+      std::cerr << a << ": not a parameter's flag (headway-cli parameters lists them)\n";
+      return 2;
+    }
+    try {
+      set_parameter(*row, base, parse_parameter(*row, argv[i + 1]));
+    } catch (const ParameterError& e) {
+      std::cerr << a << ": " << e.what() << "\n";
       return 2;
     }
   }
+  const MapMatchingOptions mpf = base.mpf.filter;
   std::istringstream lines(read_text_file(walks.string()));
   std::string line;
   std::getline(lines, line);  // header
