@@ -121,6 +121,44 @@ TEST(SetStatistics, BootstrapIntervalOfNoisyDifferencesCoversTheirMean) {
   EXPECT_EQ(m.resamples, 10000u);
 }
 
+TEST(SetStatistics, WithFewerThanFiveGroupsTheWalksAreResampledAndOneWalkHasNoInterval) {
+  // One group (a floor's every trace): a group bootstrap can only return the mean itself.
+  const std::vector<double> v{-0.2, 0.4, -0.6, 0.1, -0.3, 0.0};
+  const std::vector<std::string> one(v.size(), "site1/F1");
+  EXPECT_FALSE(bootstrap_group_mean(v, one, 2000, 5).informative());  // the zero-width interval it gives
+  const MeanInterval m = bootstrap_mean(v, one, 2000, 5);
+  EXPECT_TRUE(m.walks_resampled);
+  EXPECT_EQ(m.groups, 1u);
+  EXPECT_TRUE(m.informative());
+  EXPECT_LT(m.low, m.mean);
+  EXPECT_GT(m.high, m.mean);
+  // Five groups or more: groups are resampled, as before.
+  const std::vector<std::string> five{"a", "b", "c", "d", "e", "e"};
+  EXPECT_FALSE(bootstrap_mean(v, five, 2000, 5).walks_resampled);
+  EXPECT_EQ(bootstrap_mean(v, five, 2000, 5).groups, 5u);
+  // A single walk: no interval at all, and the tables say so instead of printing one of zero width.
+  EXPECT_FALSE(bootstrap_mean(std::vector<double>{0.7}, std::vector<std::string>{"g"}, 2000, 5).informative());
+}
+
+TEST(WalkManifest, AFolderInADatasetsOwnLayoutTakesItsDatasetAndGroupFromIt) {
+  const std::vector<std::string> recordings = {
+      "/data/ms/site1/B1/path_data_files/5d11.txt", "/data/ms/site1/F2/path_data_files/5d12.txt",
+      "/data/ms/site2/B1/path_data_files/5d21.txt", "/data/ipin/IPIN2023_T3_TrainingTrial22_repetition01.txt",
+      "/data/ipin/IPIN2023_T3_TestingTrial05.txt", "/data/other/walk_a/walk.txt"};
+  const std::vector<WalkEntry> w = walks_in_folder("/data", recordings);
+  ASSERT_EQ(w.size(), recordings.size());
+  EXPECT_EQ(w[0].dataset, "site1");
+  EXPECT_EQ(w[0].group, "site1/B1");
+  EXPECT_EQ(w[1].group, "site1/F2");
+  EXPECT_EQ(w[2].dataset, "site2");
+  EXPECT_EQ(w[2].group, "site2/B1");  // not the same group as site1's B1
+  EXPECT_EQ(w[3].dataset, "data");  // one level down: the folder's own name
+  EXPECT_EQ(w[3].group, "trial22");
+  EXPECT_EQ(w[4].group, "trial05");
+  EXPECT_EQ(w[5].dataset, "other");  // no known layout: the first level and the parent folder
+  EXPECT_EQ(w[5].group, "walk_a");
+}
+
 TEST(SetStatistics, CrossValidationChoosesOnTheOtherGroups) {
   // Three groups, two candidates. Candidate 0 is better on g1 and g2, candidate 1 on g3.
   // Holding out g3, candidate 0 is chosen (best on g1, g2) and scores g3 badly: the

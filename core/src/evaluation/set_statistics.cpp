@@ -48,6 +48,7 @@ MeanInterval bootstrap_group_mean(std::span<const double> values, std::span<cons
     count[g] += 1.0;
   }
   MeanInterval r;
+  r.groups = names.size();
   double total = 0.0;
   for (double v : values) total += v;
   r.mean = total / static_cast<double>(values.size());
@@ -77,6 +78,18 @@ MeanInterval bootstrap_group_mean(std::span<const double> values, std::span<cons
   };
   r.low = quantile(0.025);
   r.high = quantile(0.975);
+  return r;
+}
+
+MeanInterval bootstrap_mean(std::span<const double> values, std::span<const std::string> groups, std::size_t resamples,
+                            std::uint64_t seed) {
+  const MeanInterval by_group = bootstrap_group_mean(values, groups, resamples, seed);
+  if (by_group.groups >= kLeastBootstrapGroups) return by_group;
+  std::vector<std::string> each(values.size());
+  for (std::size_t i = 0; i < each.size(); ++i) each[i] = std::to_string(i);
+  MeanInterval r = bootstrap_group_mean(values, each, resamples, seed);
+  r.groups = by_group.groups;
+  r.walks_resampled = true;
   return r;
 }
 

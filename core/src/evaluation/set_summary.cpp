@@ -57,7 +57,7 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
           diff.push_back(scores[w].mean_m(m) - scores[w].mean_m(baseline));
           groups.push_back(walks[w].group);
         }
-        if (!diff.empty()) f.minus_baseline_m = bootstrap_group_mean(diff, groups, resamples);
+        if (!diff.empty()) f.minus_baseline_m = bootstrap_mean(diff, groups, resamples);
       }
     }
     d.methods.push_back(std::move(f));

@@ -30,6 +30,14 @@ std::string upper(std::string s) {
 
 std::string signed_num(double v, int decimals) { return (v > 0 ? "+" : "") + format_fixed(v, decimals); }
 
+// A paired difference and its interval: "+0.12 (-0.05 … +0.30)"; ‡ where walks, not groups, were
+// resampled; no interval where it says nothing (one walk), never one of zero width.
+std::string interval_md(const MeanInterval& i) {
+  if (!i.informative()) return signed_num(i.mean, 2) + " (no interval: one walk)";
+  return signed_num(i.mean, 2) + " (" + signed_num(i.low, 2) + " … " + signed_num(i.high, 2) + ")" +
+         (i.walks_resampled ? " ‡" : "");
+}
+
 nlohmann::json number_or_null(double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); }
 
 // The mean of the walks' scores within each dataset, NaN scores skipped.
@@ -135,7 +143,9 @@ nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method b
                                                                  {"ci95_low", f.minus_baseline_m->low},
                                                                  {"ci95_high", f.minus_baseline_m->high},
                                                                  {"resamples", f.minus_baseline_m->resamples},
-                                                                 {"resampled", "groups"}};
+                                                                 {"resampled", f.minus_baseline_m->walks_resampled ? "walks" : "groups"},
+                                                                 {"groups", f.minus_baseline_m->groups},
+                                                                 {"informative", f.minus_baseline_m->informative()}};
       }
       methods[to_string(f.method)] = m;
     }
@@ -172,7 +182,8 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
   md += "Mean position error at the truth points after the start (m): the mean and median over walks of each "
         "walk's mean, the p75 of every reference point pooled, the walks on which the method is best, the walks "
         "on which it is worse than the better of OHD and GHD by more than 30 % and 0.5 m, and the mean paired "
-        "difference to " + b + " with its 95 % bootstrap interval (groups resampled, 10,000 times).\n\n";
+        "difference to " + b + " with its 95 % bootstrap interval (groups resampled, 10,000 times; walks where a "
+        "dataset has fewer than " + std::to_string(kLeastBootstrapGroups) + " groups, marked ‡).\n\n";
   for (const DatasetFigures& d : figures) {
     md += "### " + d.dataset + " (" + std::to_string(d.walks) + " walks";
     if (d.failed) md += ", " + std::to_string(d.failed) + " failed";
@@ -191,15 +202,16 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
       md += "| " + label + " | " + format_fixed(f.mean_of_means_m, 2) + " | " +
             format_fixed(f.median_of_means_m, 2) + " | " + format_fixed(f.pooled_p75_m, 2) + " | " +
             std::to_string(f.best_on) + " | " + std::to_string(f.worse_than_ohd_ghd) + " | ";
-      if (f.minus_baseline_m) {
-        md += signed_num(f.minus_baseline_m->mean, 2) + " (" + signed_num(f.minus_baseline_m->low, 2) + " … " +
-              signed_num(f.minus_baseline_m->high, 2) + ")";
-      } else {
-        md += "baseline";
-      }
-      md += " |\n";
+      md += (f.minus_baseline_m ? interval_md(*f.minus_baseline_m) : std::string("baseline")) + " |\n";
     }
     md += "\n";
+    for (const MethodSetFigures& f : d.methods) {
+      if (!f.minus_baseline_m || !f.minus_baseline_m->walks_resampled) continue;
+      md += "‡ " + std::to_string(f.minus_baseline_m->groups) + " group" + (f.minus_baseline_m->groups == 1 ? "" : "s") +
+            ", fewer than " + std::to_string(kLeastBootstrapGroups) + ": the interval resamples walks, not groups, and is " +
+            "too narrow where walks of a group are alike.\n\n";
+      break;
+    }
     // Which walks fail the robustness criterion (once, under their dataset; not again under "all").
     if (d.dataset == "all" && figures.size() > 1) continue;
     std::string worse;
@@ -245,8 +257,7 @@ std::string headline_md(const std::vector<DatasetFigures>& figures, Method basel
       if (f.walks && f.walks < scored) v += " (" + std::to_string(f.walks) + ")";
       md += " " + v + " |";
       if (f.method == highlight && f.minus_baseline_m) {
-        ci = signed_num(f.minus_baseline_m->mean, 2) + " (" + signed_num(f.minus_baseline_m->low, 2) + " … " +
-             signed_num(f.minus_baseline_m->high, 2) + ")";
+        ci = interval_md(*f.minus_baseline_m);
       }
     }
     md += " " + ci + " |\n";

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
+#include <regex>
 #include <set>
 #include <stdexcept>
 
@@ -144,6 +146,35 @@ std::vector<WalkEntry> read_walk_manifest(const std::string& path) {
   return parse_walk_manifest(read_text_file(path), path);
 }
 
+namespace {
+// The group of an IPIN competition logfile, from its name: "IPIN2023_T3_TrainingTrial22_repetition01"
+// is trial22; nullopt for any other name.
+std::optional<std::string> ipin_trial(const std::string& file_name) {
+  static const std::regex trial(R"((?:Training|Testing|Validation)?Trial_?(\d+))", std::regex::icase);
+  std::smatch m;
+  if (!std::regex_search(file_name, m, trial) || file_name.find("IPIN") == std::string::npos) return std::nullopt;
+  return "trial" + m[1].str();
+}
+
+// Dataset and group from a dataset's own layout; false where the path follows none.
+bool layout_groups(const fs::path& recording, WalkEntry& w) {
+  const fs::path folder = recording.parent_path();
+  if (folder.filename() == "path_data_files" && folder.has_parent_path() && folder.parent_path().has_parent_path()) {
+    const fs::path floor = folder.parent_path();
+    const std::string site = floor.parent_path().filename().string();
+    if (site.empty() || floor.filename().empty()) return false;
+    w.dataset = site;
+    w.group = site + "/" + floor.filename().string();
+    return true;
+  }
+  if (const auto trial = ipin_trial(recording.filename().string())) {
+    w.group = *trial;
+    return true;  // the dataset stays the folder's
+  }
+  return false;
+}
+}  // namespace
+
 std::vector<WalkEntry> walks_in_folder(const std::string& folder, const std::vector<std::string>& recordings) {
   std::vector<WalkEntry> walks;
   const fs::path root = fs::path(folder).lexically_normal();
@@ -158,6 +189,7 @@ std::vector<WalkEntry> walks_in_folder(const std::string& folder, const std::vec
     const std::size_t depth = static_cast<std::size_t>(std::distance(rel.begin(), rel.end()));
     w.dataset = depth >= 3 ? it->string() : root_name;
     w.group = fs::path(r).parent_path().filename().string();
+    layout_groups(fs::path(r), w);
     const fs::path plan = fs::path(r).parent_path() / "plan.json";
     if (fs::exists(plan)) w.plan = plan.string();
     walks.push_back(std::move(w));

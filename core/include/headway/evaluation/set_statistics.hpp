@@ -25,7 +25,16 @@ Cdf empirical_cdf(std::vector<double> values);
 struct MeanInterval {
   double mean = 0.0, low = 0.0, high = 0.0;
   std::size_t resamples = 0;
+  std::size_t groups = 0;        ///< distinct groups among the values
+  bool walks_resampled = false;  ///< fewer than kLeastBootstrapGroups groups: walks were resampled instead
+  /// False where the interval says nothing (a single value, or every resample the same): it is
+  /// then not to be shown as an interval.
+  bool informative() const { return resamples > 0 && high > low; }
 };
+
+/// Below this many groups a group bootstrap has too few distinct resamples to give an interval
+/// (with 2 groups, 3 distinct means): the walks are resampled instead, and the tables say so.
+inline constexpr std::size_t kLeastBootstrapGroups = 5;
 
 /// The mean of per-walk `values` with a percentile bootstrap interval in which whole groups are
 /// resampled (walks of one group are not independent: same route, floor or walker). Each
@@ -34,6 +43,11 @@ struct MeanInterval {
 /// `values` and `groups` differ in length or are empty.
 MeanInterval bootstrap_group_mean(std::span<const double> values, std::span<const std::string> groups,
                                   std::size_t resamples = 10000, std::uint64_t seed = 20161);
+
+/// bootstrap_group_mean where the values come from at least kLeastBootstrapGroups groups, else
+/// the same bootstrap over the walks themselves (walks_resampled set).
+MeanInterval bootstrap_mean(std::span<const double> values, std::span<const std::string> groups,
+                            std::size_t resamples = 10000, std::uint64_t seed = 20161);
 
 /// Leave-one-group-out cross-validation of a parameter with `candidates` values.
 /// `score[c][w]` is walk w's error with candidate c (lower is better; NaN where the walk has no

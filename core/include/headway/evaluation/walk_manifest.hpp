@@ -42,9 +42,12 @@ std::vector<WalkEntry> parse_walk_manifest(std::string_view text, const std::str
 /// Reads and parses a manifest file.
 std::vector<WalkEntry> read_walk_manifest(const std::string& path);
 
-/// Walks of a folder searched for recordings (`is_recording` decides what is one); the dataset
-/// is the folder's own name (or its first level below, when walks lie deeper), the group the
-/// recording's parent folder; a plan.json beside a recording is its plan.
+/// Walks of a folder searched for recordings (`is_recording` decides what is one). A dataset's own
+/// layout gives the dataset and group: MS ILC's `SITE/FLOOR/path_data_files/ID.txt` is dataset
+/// SITE, group SITE/FLOOR (walks of one floor share its plan and corridors); an IPIN logfile
+/// named `..._TrainingTrialNN_...` (or Testing, Validation) is group trialNN. Otherwise the
+/// dataset is the folder's own name (or its first level below, when walks lie deeper) and the
+/// group the recording's parent folder. A plan.json beside a recording is its plan.
 std::vector<WalkEntry> walks_in_folder(const std::string& folder, const std::vector<std::string>& recordings);
 
 /// Gives every entry a unique name from its dataset and recording file ("dataset_file").
