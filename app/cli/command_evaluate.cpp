@@ -10,7 +10,9 @@
 #include <deque>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "arguments.hpp"
@@ -169,20 +171,52 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
 }
 
 // The plans found beside recordings and the walks that failed, on stderr; returns how many failed.
-std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResult& result) {
-  std::size_t failed = 0;
+// The walks' warnings of one kind (a plan taken from beside the recording, whole or for its walls).
+struct WarningKind {
+  std::string what;                ///< "no plan or directions in the row: using the MS ILC floor files"
+  std::vector<std::string> lines;  ///< each walk's whole line
+  std::set<std::string> sources;   ///< the distinct plans taken
+};
+
+// Every walk's warnings and failures to OUT/warnings.log; on stderr one line per kind of warning
+// (a walk's own line where it is the only one), and the first failures.
+std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResult& result, const std::string& out) {
+  constexpr std::size_t kFailuresShown = 10;
+  std::map<std::string, WarningKind> kinds;
+  std::vector<std::string> failures;
   for (std::size_t w = 0; w < walks.size(); ++w) {
     const WalkScore& s = result.scores[0][w];
     if (!s.plan_source.empty()) {
-      std::cerr << walks[w].recording << ": warning: "
-                << (s.plan_walls_only ? "the row gives directions but no plan: MPF takes " : "no plan or directions in the row: using ")
-                << s.plan_source << " (--no-auto-plan turns this off)\n";
+      const std::string head = s.plan_walls_only ? "the row gives directions but no plan: MPF takes " : "no plan or directions in the row: using ";
+      const std::string kind = head + s.plan_source.substr(0, s.plan_source.find(" in "));
+      WarningKind& k = kinds[kind];
+      k.what = kind;
+      k.lines.push_back(walks[w].recording + ": warning: " + head + s.plan_source + " (--no-auto-plan turns this off)");
+      k.sources.insert(s.plan_source);
     }
-    if (s.ok) continue;
-    ++failed;
-    std::cerr << failure_line(walks[w], s.error) << '\n';
+    if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
   }
-  return failed;
+  std::string log;
+  for (const auto& [name, k] : kinds) {
+    for (const std::string& l : k.lines) log += l + '\n';
+    if (k.lines.size() == 1) {
+      std::cerr << k.lines.front() << '\n';
+      continue;
+    }
+    std::cerr << "warning: " << k.lines.size() << " walks: " << k.what << " beside them (" << k.sources.size()
+              << (k.sources.size() == 1 ? " plan" : " plans") << "; e.g. " << k.lines.front()
+              << "; each walk in warnings.log)\n";
+  }
+  for (std::size_t f = 0; f < failures.size(); ++f) {
+    log += failures[f] + '\n';
+    if (f < kFailuresShown) std::cerr << failures[f] << '\n';
+  }
+  if (failures.size() > kFailuresShown) {
+    std::cerr << failures.size() - kFailuresShown << " more walks failed (each in warnings.log)\n";
+  }
+  fs::create_directories(out);
+  write_file_atomically(out + "/warnings.log", log);
+  return failures.size();
 }
 
 void write_report(const EvaluateRequest& req, const std::vector<WalkEntry>& walks, const Evaluated& e,
@@ -209,7 +243,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   const EvaluateRequest& req = *request;
   const std::vector<WalkEntry> walks = read_sets(req.sets);
   const Evaluated e = evaluate_walks(req, walks);
-  const std::size_t failed = report_walks(walks, e.result);
+  const std::size_t failed = report_walks(walks, e.result, req.out);
 
   fs::create_directories(req.out);
   const std::vector<DatasetFigures> figures = summarise_walk_set(walks, e.result.scores[0], req.methods, req.baseline);

@@ -3,6 +3,7 @@
 // --directions is given, says so on a warning line, and --no-auto-plan turns it off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -146,4 +147,23 @@ TEST(CliAutoPlan, EvaluateTakesTheFloorForARowWithoutPlanOrDirections) {
   const auto off = run_cli("evaluate " + dir.file("walks.csv") + " --no-auto-plan --no-report --out " + dir.file("off"));
   ASSERT_EQ(off.status, 0) << off.output;
   EXPECT_EQ(off.output.find("MS ILC floor files"), std::string::npos) << off.output;
+}
+
+TEST(CliAutoPlan, EvaluateSaysAWarningOfManyWalksOnceWithItsCount) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string floor = data + "/bench/msilc2020/site1-F1/";
+  // Three rows without plan or directions, on one floor: one line on stderr, every walk in the log.
+  std::string manifest = "recording,dataset,group\n";
+  for (const char* id : {"5dd9e7c29191710006b57061", "5dd9e7c4c5b77e0006b17335"}) manifest += floor + id + ".txt,ms,a\n";
+  manifest += floor + "5dd9e7c29191710006b57061.txt,ms,b\n";
+  headway::test::write_file(dir.file("walks.csv"), manifest);
+  const auto r = run_cli("evaluate " + dir.file("walks.csv") + " --no-report --methods ohd,rkhd --out " + dir.file("out"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: 3 walks: no plan or directions in the row: using the MS ILC floor files beside them (1 plan;"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("\n" + floor + "5dd9e7c4c5b77e0006b17335.txt: warning:"), std::string::npos) << "no line of its own";
+  const std::string log = read_file(dir.file("out/warnings.log"));
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 3) << log;
 }
