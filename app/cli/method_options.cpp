@@ -84,7 +84,7 @@ nlohmann::json describe_rkhd(const RobustHeadingResult& r) {
           {"jitter_sd_deg", r.jitter_sd_deg},
           {"updates", r.updates},
           {"rejected", r.rejected},
-          {"inflations", r.inflations},
+          {"pauses", r.pauses},
           {"corrected_steps", corrected},
           {"turning_steps", turning},
           {"coefficients_deg", {r.final_state.a(), r.final_state.b(), r.final_state.c(), r.final_state.d(), r.final_state.e()}}};

@@ -45,6 +45,30 @@ constexpr OldName kOldNames[] = {
 /// `--start X,Y`, once the start's two coordinates; now --pdr-start-x-m and --pdr-start-y-m.
 constexpr const char* kOldStart = "start";
 
+/// Options that no longer exist (RKHD's rule-based model and the options only it read): given, they
+/// are an error that says why and what to do, not an unknown option.
+struct RetiredOption {
+  const char* flag;
+  const char* key;
+  const char* message;
+};
+constexpr const char* kRulesOption =
+    "an option of RKHD's rule-based model, which was retired (the filter is RKHD); drop the option";
+constexpr RetiredOption kRetired[] = {
+    {"rkhd-model", "rkhd.model", "RKHD's rule-based model was retired (the filter is RKHD); drop the option"},
+    {"rkhd-settle-steps", "rkhd.settle_steps", kRulesOption},
+    {"rkhd-support-sd-deg", "rkhd.support_sd_deg", kRulesOption},
+    {"rkhd-disturbance-run", "rkhd.disturbance_run", kRulesOption},
+    {"rkhd-inflation", "rkhd.inflation", kRulesOption},
+    {"rkhd-compass-rejections-reset", "rkhd.compass_rejections_reset", kRulesOption},
+    {"rkhd-compass-sd-unsupported-deg", "rkhd.compass_sd_unsupported_deg", kRulesOption},
+};
+constexpr std::string_view kRetiredSection = "rkhd";
+
+bool retired_in_sections(Sections sections) {
+  return sections.size() == 0 || std::find(sections.begin(), sections.end(), kRetiredSection) != sections.end();
+}
+
 bool in_sections(const ParameterRow& row, Sections sections) {
   return sections.size() == 0 || std::find(sections.begin(), sections.end(), section_of(row)) != sections.end();
 }
@@ -106,10 +130,18 @@ std::set<std::string> parameter_flags(Sections sections) {
     if (in_sections(*find_parameter(o.key), sections)) out.insert(o.flag);
   }
   if (in_sections(*find_parameter("pdr.start_x_m"), sections)) out.insert(kOldStart);
+  if (retired_in_sections(sections)) {
+    for (const RetiredOption& r : kRetired) out.insert(r.flag);
+  }
   return out;
 }
 
 void apply_parameter_flags(const Arguments& a, Parameters& p, std::ostream& warnings, Sections sections) {
+  if (retired_in_sections(sections)) {
+    for (const RetiredOption& r : kRetired) {
+      if (a.has(r.flag)) throw UsageError("--" + std::string(r.flag) + ": " + r.message);
+    }
+  }
   for (const OldName& o : kOldNames) {
     const ParameterRow& row = *find_parameter(o.key);
     if (!in_sections(row, sections) || !a.has(o.flag)) continue;
@@ -133,6 +165,9 @@ void apply_parameter_flags(const Arguments& a, Parameters& p, std::ostream& warn
 const ParameterRow* find_parameter_named(std::string_view name, std::ostream& warnings) {
   if (const ParameterRow* row = find_parameter(name)) return row;
   if (const ParameterRow* row = find_parameter_by_flag(name)) return row;
+  for (const RetiredOption& r : kRetired) {
+    if (name == r.flag || name == r.key) throw UsageError(std::string(name) + ": " + r.message);
+  }
   for (const OldName& o : kOldNames) {
     if (name == o.flag) {
       const ParameterRow* row = find_parameter(o.key);

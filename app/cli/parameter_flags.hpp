@@ -17,7 +17,8 @@ namespace headway::cli {
 /// The sections a command takes parameters of ("methods" for `headings`); empty: every section.
 using Sections = std::initializer_list<std::string_view>;
 
-/// The flags (without dashes) of the parameters of `sections`, and their old names, for Arguments.
+/// The flags (without dashes) of the parameters of `sections`, their old names and the retired
+/// options (which apply_parameter_flags refuses with the reason), for Arguments.
 std::set<std::string> parameter_flags(Sections sections = {});
 
 /// Sets on `p` every parameter of `sections` given on the command line (by its flag or an old
@@ -26,6 +27,7 @@ void apply_parameter_flags(const Arguments& a, Parameters& p, std::ostream& warn
 
 /// The row a name given on the command line names: a key (`pdr.step_k`), a flag without its
 /// dashes (`pdr-step-k`) or an old name (`step-k`, reported on `warnings`); nullptr for none.
+/// Throws UsageError with the reason for a retired option (`rkhd.model`).
 const ParameterRow* find_parameter_named(std::string_view name, std::ostream& warnings);
 
 /// The help of the parameters of `sections`, grouped as the panel groups them: two lines each,

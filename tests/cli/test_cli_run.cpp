@@ -146,18 +146,30 @@ TEST(CliRun, RkhdTraceHasTheFiltersStateAtEveryStep) {
     EXPECT_NEAR(cell(trace[i], 1), cell(steps[i], rkhd), 1e-3) << i;
     for (std::size_t j = 7; j < 13; ++j) EXPECT_GT(cell(trace[i], j), 0.0) << i;
   }
-  TempDir rules;  // the rules model has no single filter: no trace
-  ASSERT_EQ(run_cli("run " + walk + " --directions 0,90,180,270 --rkhd-model rules --out " + rules.str()).status, 0);
-  EXPECT_FALSE(std::filesystem::exists(rules.file("rkhd_trace.csv")));
+}
+
+TEST(CliRun, TheRetiredRuleBasedRkhdsOptionsAreRefusedWithTheReason) {
+  TempDir out;
+  const std::string walk = std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt";
+  const Result model = run_cli("run " + walk + " --directions 0,90,180,270 --rkhd-model rules --out " + out.str());
+  EXPECT_EQ(model.status, 2);
+  EXPECT_NE(model.output.find("--rkhd-model: RKHD's rule-based model was retired (the filter is RKHD); drop the option"),
+            std::string::npos)
+      << model.output;
+  EXPECT_FALSE(std::filesystem::exists(out.file("summary.json")));
+  const Result option = run_cli("new-project " + walk + " --rkhd-support-sd-deg 4 --out " + out.file("p.headway"));
+  EXPECT_EQ(option.status, 2);
+  EXPECT_NE(option.output.find("--rkhd-support-sd-deg: an option of RKHD's rule-based model, which was retired"),
+            std::string::npos)
+      << option.output;
 }
 
 TEST(CliRun, HeadingMethodsOnARealRecording) {
   HEADWAY_REQUIRE_SHARED_DATA(data);
   TempDir out;
-  // Issue 8's result was measured with Weinberg's K = 0.45, the rule-based RKHD and every step a
-  // stride, the defaults then.
+  // docs/results.md's "Beyond the paper" measures with Weinberg's K = 0.45 and every step a stride.
   const Result r = run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " +
-                           out.str() + " --directions 339.264,69.264,159.264,249.264 --pdr-declination-deg 4 --pdr-step-k 0.45 --rkhd-model rules"
+                           out.str() + " --directions 339.264,69.264,159.264,249.264 --pdr-declination-deg 4 --pdr-step-k 0.45"
                            " --pdr-min-stride-amplitude-ratio 0 --pdr-step-length-model weinberg");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto lines = lines_of(read_file(out.file("steps.csv")));
@@ -180,21 +192,23 @@ TEST(CliRun, HeadingMethodsOnARealRecording) {
   EXPECT_EQ(s["parameters"]["methods"]["train_steps"], 10);
   EXPECT_GT(s["rkhd"]["updates"].get<int>(), 20);
   EXPECT_GT(s["rkhd"]["nis_mean"].get<double>(), 0.0);
-  // The measured result of issue 8 on this walk (docs/results.md, "Beyond the paper: RKHD measured"): RKHD below GHD and
-  // at most half the raw heading's error; without the gyro carrying its heading it is not.
+  // The measured result on this walk (docs/results.md, "Beyond the paper: RKHD measured"): RKHD level
+  // with GHD (whose corridors were surveyed from the walk's own marks) and well under the raw
+  // heading's error; without the gyro carrying its heading it is no better than the raw heading.
   const auto mean = [](const nlohmann::json& j, const char* m) { return j["methods"][m]["position_error_m"]["mean"].get<double>(); };
-  EXPECT_LT(mean(s, "rkhd"), mean(s, "ghd"));
-  EXPECT_LE(mean(s, "rkhd"), 0.5 * mean(s, "ohd"));
+  EXPECT_LT(mean(s, "rkhd"), 1.1 * mean(s, "ghd"));
+  EXPECT_LT(mean(s, "rkhd"), 0.6 * mean(s, "ohd"));
   EXPECT_TRUE(s["parameters"]["rkhd"]["gyro_propagation"].get<bool>());
   TempDir off;
   ASSERT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
-                    " --directions 339.264,69.264,159.264,249.264 --pdr-declination-deg 4 --pdr-step-k 0.45 --rkhd-model rules --rkhd-gyro-propagation off"
+                    " --directions 339.264,69.264,159.264,249.264 --pdr-declination-deg 4 --pdr-step-k 0.45 --rkhd-gyro-propagation off"
                     " --pdr-min-stride-amplitude-ratio 0 --pdr-step-length-model weinberg")
                 .status,
             0);
   const auto s_off = nlohmann::json::parse(read_file(off.file("summary.json")));
   EXPECT_FALSE(s_off["parameters"]["rkhd"]["gyro_propagation"].get<bool>());
-  EXPECT_GT(mean(s_off, "rkhd"), mean(s, "ghd"));
+  EXPECT_GT(mean(s_off, "rkhd"), 1.5 * mean(s, "rkhd"));
+  EXPECT_GT(mean(s_off, "rkhd"), 0.9 * mean(s, "ohd"));
   EXPECT_EQ(mean(s_off, "ghd"), mean(s, "ghd"));  // the paper's methods do not change
   EXPECT_EQ(run_cli("run " + data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial22_repetition01.txt --out " + off.str() +
                     " --directions 0 --rkhd-gyro-propagation maybe")

@@ -136,3 +136,40 @@ TEST(Project, AVersionOneFileOpensWithItsOldNamesAndWhatItComputedThen) {
   EXPECT_EQ(v2.pdr.step_length_model, StepLengthModel::excursion);
   EXPECT_EQ(v2.pdr.min_stride_period_ratio, kDefaultMinStridePeriodRatio);
 }
+
+TEST(Project, AVersionOneFileWithTheRuleBasedRkhdOpensWithTheFilter) {
+  // Saved when RKHD had a rule-based model: its name and the options only it read are dropped.
+  const Project v1 = project_from_json(
+      R"({"format": "headway-project", "version": 1, "recording": {"path": "w.txt"},
+          "rkhd": {"model": "rules", "settle_steps": 2, "support_sd_deg": 6, "disturbance_run": 3, "inflation": 8,
+                   "compass_rejections_reset": 4, "compass_sd_unsupported_deg": 12, "gate_deg": 20}})",
+      "v1.headway");
+  RobustHeadingOptions expected;
+  expected.gate_deg = 20.0;
+  expected.pause_after_s = 1.5;  // version 1 without the pause's onset
+  EXPECT_EQ(v1.robust, expected);
+  const nlohmann::json j = nlohmann::json::parse(project_to_json(v1));
+  for (const char* key : {"model", "settle_steps", "support_sd_deg", "disturbance_run", "inflation",
+                          "compass_rejections_reset", "compass_sd_unsupported_deg"}) {
+    EXPECT_FALSE(j["rkhd"].contains(key)) << key;
+  }
+}
+
+TEST(Project, AVersionTwoFileWithTheRetiredRkhdKeysOpens) {
+  // A version 2 file written while RKHD had its rule-based model holds that model's keys, "model"
+  // among them with any value: exactly those are dropped, any other unknown key is still refused.
+  Project today;
+  today.recording_path = "w.txt";
+  nlohmann::json j = nlohmann::json::parse(project_to_json(today));
+  j["rkhd"].update({{"model", "filter"}, {"settle_steps", 0}, {"support_sd_deg", 4.0}, {"disturbance_run", 4},
+                    {"inflation", 4.0}, {"compass_rejections_reset", 6}, {"compass_sd_unsupported_deg", 10.0}});
+  j["rkhd"]["smoother"] = false;
+  const Project p = project_from_json(j.dump(), "v2.headway");
+  RobustHeadingOptions expected;
+  expected.smoother = false;
+  EXPECT_EQ(p.robust, expected);
+  j["rkhd"]["model"] = "rules";
+  EXPECT_EQ(project_from_json(j.dump(), "v2.headway").robust, expected);
+  j["rkhd"]["modle"] = "filter";
+  EXPECT_NE(message_of(j.dump()).find("rkhd.modle: no such parameter"), std::string::npos);
+}

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// RKHD's single filter (issue 13, --rkhd-model filter): the walks its rules failed on, simulated.
+// RKHD's filter (issue 13): simulated walks of the kinds that make a heading method fail.
 // Three of these failed until the compass model's row was evaluated at the state's expected compass
 // heading instead of at the noisy reading (the filter fitted the reading's jitter as a slope of δ:
 // the corridor-less walk ended 5.0° off where the raw compass is 1.2°). NOT YET: the 20°-off leg
@@ -67,11 +67,7 @@ double mean_abs_error(const std::vector<double>& h, const std::vector<double>& t
   return e / static_cast<double>(b - a);
 }
 
-RobustHeadingOptions filter() {
-  RobustHeadingOptions o;
-  o.model = RkhdModel::filter;
-  return o;
-}
+RobustHeadingOptions filter() { return {}; }
 
 RobustHeadingResult run(const Walk& w, const std::vector<double>& d, const RobustHeadingOptions& o = filter()) {
   return run_robust_heading(w.xi, w.sgyr, d, o, w.yaw, w.t);
@@ -116,7 +112,7 @@ TEST(RkhdFilter, AfterAPauseWithThePhoneHandledTheHeadingRecovers) {
   const auto r = run(w, kAxes);
   for (std::size_t i = 45; i < w.xi.size(); ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 3.0) << i;
   for (std::size_t i = 0; i < 40; ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 3.0) << i;
-  EXPECT_EQ(r.inflations, 1u);  // one pause seen
+  EXPECT_EQ(r.pauses, 1u);
 }
 
 TEST(RkhdFilter, TheSmootherUsesTheCorridorSeenAfterATurn) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// RKHD's rule-based model (issue 8, --rkhd-model rules): the behaviours it was designed for. The
-// single filter that replaced it as the default (issue 13) is tested in test_rkhd_filter.cpp.
+// RKHD (issue 8): its turn test and the behaviours it was designed for, on simulated walks; the
+// walks that challenge its filter's corridor assignment are in test_rkhd_filter.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,11 +51,6 @@ void walk(const std::vector<std::pair<double, int>>& legs, double turn_per_step,
     }
   }
 }
-RobustHeadingOptions rules() {
-  RobustHeadingOptions o;
-  o.model = RkhdModel::rules;
-  return o;
-}
 }  // namespace
 
 TEST(Rkhd, GradualTurnsOfFiveDegreesAStepAreFound) {
@@ -76,7 +71,7 @@ TEST(Rkhd, LearnsAcrossCorridorsAndCorrectsTheCompass) {
   std::vector<double> xi, s, truth;
   walk({{0.0, 40}, {90.0, 40}, {180.0, 40}, {270.0, 40}, {0.0, 40}}, 10.0, 2.0, 2, xi, s, truth);
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d, rules());
+  const auto r = run_robust_heading(xi, s, d);
   // The bias (mean signed error) of the last leg, after learning: jitter stays, bias goes.
   double raw_bias = 0, rk_bias = 0;
   for (std::size_t i = xi.size() - 40; i < xi.size(); ++i) {
@@ -97,7 +92,7 @@ TEST(Rkhd, ADiagonalCrossingIsNotConstrained) {
   std::vector<double> xi, s, truth;
   walk({{0.0, 40}, {90.0, 40}, {45.0, 30}, {90.0, 20}}, 10.0, 1.0, 3, xi, s, truth);
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d, rules());
+  const auto r = run_robust_heading(xi, s, d);
   const auto paper = run_heading_methods(xi, s, d);
   // Steps 0-39 along 0°, a turn, 49-88 along 90°, a turn of 45°, then the diagonal from 94 on.
   int measured_on_diagonal = 0;
@@ -113,19 +108,20 @@ TEST(Rkhd, ADiagonalCrossingIsNotConstrained) {
   EXPECT_LT(rk / 20, 8.0);
 }
 
-TEST(Rkhd, NoCorrectionAtAHeadingTheModelNeverSaw) {
+TEST(Rkhd, AtAHeadingTheModelNeverSawItsCorrectionIsUncertainAndTheGyroCarriesTheHeading) {
   std::vector<double> xi, s, truth;
   walk({{0.0, 60}, {200.0, 6}}, 50.0, 2.0, 4, xi, s, truth);  // then a turn to 200°, never walked before
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d, rules());
-  EXPECT_TRUE(r.delta_deg[50].has_value());     // learned along 0°
-  EXPECT_FALSE(r.delta_deg.back().has_value());  // not at 200°: no model there, and 180° is not matched
-  EXPECT_GT(r.predicted_sd_deg.back(), 4.0);
-  // The heading there is the gyro's turn from the corrected heading, with the raw compass: near the truth.
-  EXPECT_LT(std::abs(angle_diff(r.heading_deg.back(), truth.back())), 5.0);
+  const auto r = run_robust_heading(xi, s, d);
+  EXPECT_LT(r.predicted_sd_deg[50], 1.0);  // learned along 0°
+  EXPECT_GT(r.predicted_sd_deg.back(), 4.0 * r.predicted_sd_deg[50]);  // at 200° the model is the prior's
+  // The heading there is the gyro's turn from the learned heading: near the truth, where the raw
+  // compass is 10° off.
+  EXPECT_GT(std::abs(angle_diff(xi.back(), truth.back())), 8.0);
+  EXPECT_LT(std::abs(angle_diff(r.heading_deg.back(), truth.back())), 4.0);
 }
 
-TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheCompassLags) {
+TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheLaggingCompassIsNoMeasurement) {
   // A right-angle turn in two steps; the phone's fused compass catches up over five steps after it
   // (as the real recordings' do), the gyro does not lag.
   std::vector<double> xi, s, truth;
@@ -135,61 +131,71 @@ TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheCompassLags) {
     xi[turn_end + 1 + k] = wrap360(xi[turn_end + 1 + k] - 30.0 * static_cast<double>(5 - k) / 5.0);
   }
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d, rules());
-  RobustHeadingOptions compass_only = rules();
+  const auto r = run_robust_heading(xi, s, d);
+  RobustHeadingOptions compass_only;
   compass_only.gyro_propagation = false;
   const auto c = run_robust_heading(xi, s, d, compass_only);
-  double gyro_err = 0, compass_err = 0;
-  for (std::size_t i = turn_end + 1; i <= turn_end + 5; ++i) {
-    gyro_err += std::abs(angle_diff(r.heading_deg[i], truth[i])) / 5.0;
-    compass_err += std::abs(angle_diff(c.heading_deg[i], truth[i])) / 5.0;
-  }
-  EXPECT_LT(gyro_err, 3.0);
-  EXPECT_GT(compass_err, 10.0);
-  for (std::size_t i = turn_end + 1; i <= turn_end + 4; ++i) EXPECT_FALSE(r.measured[i]) << i;  // the lag is not learned
+  RobustHeadingOptions unchecked;  // the compass a measurement even where it disagrees with the gyro
+  unchecked.consistency_deg = 1e9;
+  const auto u = run_robust_heading(xi, s, d, unchecked);
+  const auto error_after_turn = [&](const RobustHeadingResult& x) {
+    double e = 0.0;
+    for (std::size_t i = turn_end + 1; i <= turn_end + 5; ++i) e += std::abs(angle_diff(x.heading_deg[i], truth[i])) / 5.0;
+    return e;
+  };
+  EXPECT_LT(error_after_turn(r), 1.0);
+  EXPECT_GT(error_after_turn(c), 10.0);
+  EXPECT_GE(r.disturbed, 4u);  // the lagging steps fail the compass-against-gyro check
+  EXPECT_GT(error_after_turn(u), 2.0);  // taken as measurements, they pull the heading after them
 }
 
 TEST(Rkhd, AGyroThatWentAstrayDuringAPauseIsCaughtByTheCompass) {
   // The walker stops, the phone is handled, the gyro's yaw jumps 60° that the walk never turned
   // (as the carried heading and the compass disagreed by about 60° after a 28 s pause on IPIN
-  // trial 22); the compass knows better, within a few steps.
+  // trial 22). Without step times there is no pause rule: the compass's down-weighted updates pull
+  // the heading back, within sixteen steps.
   std::vector<double> xi, s, truth;
   walk({{90.0, 80}}, 10.0, 1.0, 8, xi, s, truth);
   std::vector<double> yaw(xi.size());
   double cum = 0.0;
   for (std::size_t i = 0; i < yaw.size(); ++i) yaw[i] = (cum += s[i]) + (i >= 40 ? 60.0 : 0.0);
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d, rules(), yaw);
-  EXPECT_LT(std::abs(angle_diff(r.heading_deg[38], 90.0)), 4.0);
-  for (std::size_t i = 52; i < xi.size(); ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 4.0) << i;
+  const auto r = run_robust_heading(xi, s, d, {}, yaw);
+  EXPECT_LT(std::abs(angle_diff(r.heading_deg[36], 90.0)), 4.0);
+  for (std::size_t i = 56; i < xi.size(); ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 4.0) << i;
 }
 
 TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
-  // Headings over many directions, measurement noise exactly the filter's R, a constant model.
+  // Legs along eight corridors drawn at random; the compass with the filter's jitter and a constant
+  // model; the gyro measures each turn with the filter's noise per step; the walk exactly on the corridors.
   std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 3.0);
+  std::normal_distribution<double> jitter(0.0, 3.0), gyro_noise(0.0, 0.5);
   std::uniform_int_distribution<int> corridor(0, 7);
   const auto c = compass_error();
-  std::vector<double> xi, s;
+  std::vector<double> xi, s, yaw;
   const std::vector<double> d{0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0};
+  double previous = 0.0, integrated = 0.0;
   for (int leg = 0; leg < 80; ++leg) {
     const double truth = d[static_cast<std::size_t>(corridor(rng))];
     for (int k = 0; k < 25; ++k) {
       double x = truth;
       for (int it = 0; it < 20; ++it) x = wrap360(truth - heading_correction_deg(c, x));
-      xi.push_back(wrap360(x - noise(rng)));  // z = d − ξ then has the filter's noise
-      s.push_back(0.0);
+      xi.push_back(wrap360(x - jitter(rng)));
+      const double turn = leg > 0 && k == 0 ? angle_diff(truth, previous) : 0.0;
+      s.push_back(turn);
+      yaw.push_back(integrated += turn + gyro_noise(rng));
+      previous = truth;
     }
-    s.back() = 90.0;  // a turn between legs
   }
-  RobustHeadingOptions o = rules();
-  o.process_sd_deg = 0.0;
-  o.gate_deg = 20.0;
-  o.nis_gate = 1e9;          // no truncation of the innovation distribution
-  o.consistency_deg = 1e9;   // and no disturbance detection: this tests the filter's calibration
-  o.gyro_propagation = false;  // the legs' headings are drawn at random, the gyro does not follow them
-  o.corridor_sd_deg = 0.0;     // the walk is exactly on the corridors: R is the compass's noise alone
-  const auto r = run_robust_heading(xi, s, d, o);
+  RobustHeadingOptions o;
+  o.process_sd_deg = 0.0;     // the model is constant
+  o.nis_gate = 1e9;           // no down-weighting: the innovations' whole distribution
+  o.consistency_deg = 1e9;    // and no disturbance detection: this tests the filter's calibration
+  o.estimate_jitter = false;  // the compass's jitter is the option's 3°
+  o.gyro_scale_sd = 0.0;      // the gyro's noise is gyro_sd_per_step_deg alone
+  o.gyro_bias_prior_sd_dps = 0.0;
+  o.corridor_sd_deg = 0.0;    // the walk is exactly on the corridors
+  const auto r = run_robust_heading(xi, s, d, o, yaw);
   EXPECT_GT(r.updates, 1500u);
   EXPECT_NEAR(r.nis_mean, 1.0, 0.1);
 }

@@ -544,29 +544,21 @@ class MainWindowTest : public QObject {
     QVERIFY(w.parameters()->editor<QDoubleSpinBox>("rkhd.gyro_bias_prior_sd_dps")->value() > 0.0);
   }
 
-  void rkhds_model_and_smoother_are_parameters_saved_with_the_project() {
+  void rkhds_smoother_is_a_parameter_saved_with_the_project() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("rkhd.headway"));
     MainWindow w(false);
     open_sample(w);
-    QCOMPARE(w.parameters()->editor<QComboBox>("rkhd.model")->currentData().toString(), QStringLiteral("filter"));
     QVERIFY(w.parameters()->editor<QCheckBox>("rkhd.smoother")->isChecked());
     const std::vector<double> smoothed = w.session().analysis()->robust->heading_deg;
     w.parameters()->editor<QCheckBox>("rkhd.smoother")->setChecked(false);  // real time: each step from the steps before it
     QVERIFY(wait_for_analysis(w));
     QVERIFY(!w.session().project().robust.smoother);
     QVERIFY(w.session().analysis()->robust->heading_deg != smoothed);
-    w.parameters()->editor<QComboBox>("rkhd.model")->setCurrentIndex(w.parameters()->editor<QComboBox>("rkhd.model")->findData(QStringLiteral("rules")));
-    QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.session().project().robust.model, headway::RkhdModel::rules);
     QVERIFY(w.save_to(path));
-    const headway::Project saved = headway::read_project(path.toStdString());
-    QCOMPARE(saved.robust.model, headway::RkhdModel::rules);
-    QVERIFY(!saved.robust.smoother);
-    w.undo_action()->trigger();
+    QVERIFY(!headway::read_project(path.toStdString()).robust.smoother);
     w.undo_action()->trigger();
     QVERIFY(wait_for_analysis(w));
-    QCOMPARE(w.parameters()->editor<QComboBox>("rkhd.model")->currentData().toString(), QStringLiteral("filter"));
     QVERIFY(w.parameters()->editor<QCheckBox>("rkhd.smoother")->isChecked());
     QCOMPARE(w.session().analysis()->robust->heading_deg, smoothed);
   }

@@ -26,7 +26,7 @@ const char* const kCoefficientNames[5] = {"A", "B", "C", "D", "E"};
 bool has_rkhd_trace(const Analysis& a) { return a.robust && !a.robust->state_deg.empty(); }
 
 QString why_no_rkhd_trace(const Analysis& a) {
-  return a.robust ? QStringLiteral("RKHD's rules model has no single filter (--rkhd-model filter has)")
+  return a.robust ? QStringLiteral("the walk has no steps: RKHD's filter has no state to draw")
                   : QStringLiteral("no corridor directions: RKHD did not run");
 }
 

@@ -194,17 +194,18 @@ QString position_html(const StepExplanation& e) {
 
 QString robust_html(const RobustAtStep& r) {
   QString body = para(tr("Its own turn test (the gyro over a window of steps, with hysteresis) says: <b>%1</b>. "
-                         "Its heading is carried from the last step by the gyro, then updated by the corrected compass "
-                         "(not while turning: the phone's compass lags) and by a matched corridor.")
+                         "It is one Kalman filter of the heading, the compass's error model (A … E) and the gyro's bias: "
+                         "the gyro carries the heading from the last step, the compass corrected by the model is a "
+                         "measurement (not while turning: the phone's compass lags; down-weighted where implausible), "
+                         "and so is a matched corridor.")
                           .arg(r.turning ? tr("turning") : tr("straight")));
-  body += para(r.measured ? tr("The step matched a corridor (gate and normalised innovation passed) and updated its one, "
-                               "walk-long filter.")
-                          : tr("The step did not update its filter."));
-  body += para(r.predicted_sd_deg < r.support_sd_deg
-                   ? verdict(true, tr("√(h P hᵀ) = %1 &lt; %2 at this heading: the model is supported here, the correction applies.")
-                                       .arg(deg(r.predicted_sd_deg, 2), deg(r.support_sd_deg)))
-                   : verdict(false, tr("√(h P hᵀ) = %1 ≥ %2 at this heading: nothing was learned here, the raw heading is kept.")
-                                        .arg(deg(r.predicted_sd_deg, 2), deg(r.support_sd_deg))));
+  body += para(r.measured ? tr("The step took its corridor as a measurement (gate and normalised innovation passed).")
+                          : tr("The step took no corridor: its heading is the gyro-carried compass, corrected by the model."));
+  body += para(r.smoothed ? tr("Shown smoothed: forward through the walk, then back, so the corridors after this step count too.")
+                          : tr("Shown in real time: from this step and the steps before it."));
+  body += para(tr("√(h P hᵀ) = %1 at this heading: the sd of the model's correction here, small where the walk "
+                     "taught the model, near its prior where it never went")
+                      .arg(deg(r.predicted_sd_deg, 2)));
   return section(QStringLiteral("rkhd"), tr("RKHD (Headway's own method, not in the paper)"), body);
 }
 

@@ -5,22 +5,12 @@ namespace headway {
 
 HeadingKalman::HeadingKalman(double p0, double q, double r) : q_(q), r_(r), p_(Matrix5::Identity() * p0) {}
 
-HeadingKalman::HeadingKalman(const Eigen::Matrix<double, 5, 1>& p0_diagonal, double q, double r)
-    : q_(q), r_(r), p_(p0_diagonal.asDiagonal()) {}
-
 KalmanUpdate HeadingKalman::update(double xi_deg, double z_deg) {
   predict();
   return correct(xi_deg, z_deg);
 }
 
 void HeadingKalman::predict() { p_.diagonal().array() += q_; }
-
-double HeadingKalman::correction_deg(double xi_deg) const { return heading_correction_deg(coeffs_, xi_deg); }
-
-double HeadingKalman::correction_variance(double xi_deg) const {
-  const ModelRow h = heading_model_row(xi_deg);
-  return h.dot((p_ * h.transpose()).transpose());
-}
 
 KalmanUpdate HeadingKalman::correct(double xi_deg, double z_deg) {
   const ModelRow h = heading_model_row(xi_deg);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "headway/heading/heading_smoother.hpp"
+// RKHD: the filter, its smoother and the leg-wise assignment of corridors (robust_heading.hpp).
+#include "headway/heading/robust_heading.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -302,7 +303,6 @@ std::vector<std::optional<double>> assign(const Pass& s, const StepInputs& in, c
     // is worth IPIN RKHD 2.34 → 2.11 m, MS 2.99 → 2.96 m, IPIN trial 25 rep. 2's diagonal legs
     // 3.93 → 2.20 m; docs/decisions.md).
     const double p_mid = s.p_smooth[(a + b) / 2](0, 0);
-    // Each matched step's corridor reaches the middle through the gyro's process noise between them.
     const std::size_t mid = (a + b) / 2;
     double own = 0.0;
     for (std::size_t i = a; i <= b; ++i) {
@@ -329,15 +329,15 @@ std::vector<std::optional<double>> assign(const Pass& s, const StepInputs& in, c
 
 }  // namespace
 
-RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const double> sgyr,
-                                    std::span<const double> directions, const RobustHeadingOptions& o,
-                                    std::span<const double> yaw, std::span<const double> t) {
+RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<const double> sgyr,
+                                       std::span<const double> directions, const RobustHeadingOptions& o,
+                                       std::span<const double> yaw, std::span<const double> t) {
   validate_directions(directions);
   if (xi.size() != sgyr.size()) throw std::invalid_argument("headings and gyro sums differ in length");
   if (!yaw.empty() && yaw.size() != xi.size()) throw std::invalid_argument("headings and gyro yaws differ in length");
   if (!t.empty() && t.size() != xi.size()) throw std::invalid_argument("headings and step times differ in length");
   if (!(o.pause_sd_deg >= 0.0) || !(o.pause_after_s >= 0.0) || o.association_passes < 1) {
-    throw std::invalid_argument("RKHD filter options out of range");
+    throw std::invalid_argument("RKHD options out of range");
   }
   const std::size_t n = xi.size();
   RobustHeadingResult r;
@@ -385,7 +385,7 @@ RobustHeadingResult run_rkhd_filter(std::span<const double> xi, std::span<const 
   }
   r.updates = f.corridor_updates;
   r.rejected = f.downweighted + legs_rejected;
-  r.inflations = in.pauses;
+  r.pauses = in.pauses;
   r.disturbed = in.disturbed;
   const std::size_t all = f.compass_updates + f.corridor_updates;
   r.nis_mean = all > 0 ? f.nis_sum / static_cast<double>(all) : 0.0;

@@ -7,9 +7,6 @@ namespace {
 using P = Parameters;
 using R = RobustHeadingOptions;
 
-ParameterValue get_model(const P& p) { return std::string(to_string(p.robust.model)); }
-void set_model(P& p, const ParameterValue& v) { p.robust.model = *parse_rkhd_model(std::get<std::string>(v)); }
-
 // A real-valued RKHD option.
 template <auto Field>
 ParameterRow rk(ParameterRow row) {
@@ -29,14 +26,9 @@ ParameterRow rk_toggle(ParameterRow row) {
 }  // namespace
 
 void add_rkhd_rows(std::vector<ParameterRow>& rows) {
-  rows.push_back(choice({.key = "rkhd.model", .label = "RKHD model",
-                         .help = "filter: one Kalman filter of the heading, the compass's error model and the gyro's bias; "
-                                 "rules: the rule-based filter it replaced",
-                         .group = kGroupRkhd, .choices = {"filter", "rules"}},
-                        get_model, set_model));
   rows.push_back(rk_toggle<&R::smoother>(
       {.key = "rkhd.smoother", .label = "RKHD smoother",
-       .help = "filter: forward-backward (Rauch-Tung-Striebel) with the corridors assigned leg by leg; off: real time"}));
+       .help = "forward-backward (Rauch-Tung-Striebel) with the corridors assigned leg by leg; off: real time"}));
   rows.push_back(rk_toggle<&R::gyro_propagation>(
       {.key = "rkhd.gyro_propagation", .label = "RKHD gyro propagation",
        .help = "the gyro carries the heading from step to step; off: the corrected compass alone"}));
@@ -51,22 +43,22 @@ void add_rkhd_rows(std::vector<ParameterRow>& rows) {
                                    .min = 0.0, .max = 1e4, .min_open = true, .decimals = 1}));
   rows.push_back(rk<&R::gyro_bias_prior_sd_dps>({.key = "rkhd.gyro_bias_prior_sd_dps", .label = "RKHD gyro bias sd",
                                                  .unit = "deg/s",
-                                                 .help = "filter: prior sd of the z-gyro's bias, a state it estimates; 0: no bias state",
+                                                 .help = "prior sd of the z-gyro's bias, a state it estimates; 0: no bias state",
                                                  .min = 0.0, .max = 10.0}));
   rows.push_back(rk<&R::pause_after_s>({.key = "rkhd.pause_after_s", .label = "RKHD pause after", .unit = "s",
-                                        .help = "filter: a step interval longer than this is a pause (the phone may turn in the hand)",
+                                        .help = "a step interval longer than this is a pause (the phone may turn in the hand)",
                                         .min = 0.0, .max = 600.0, .decimals = 1}));
   rows.push_back(rk<&R::pause_sd_deg>({.key = "rkhd.pause_sd_deg", .label = "RKHD pause sd", .unit = "deg/s^(1/2)",
-                                       .help = "filter: heading sd added per square-root second of a pause; 0: a pause changes nothing",
+                                       .help = "heading sd added per square-root second of a pause; 0: a pause changes nothing",
                                        .min = 0.0, .max = 90.0, .decimals = 1}));
   rows.push_back(rk<&R::gyro_bias_drift_sd_dps>({.key = "rkhd.gyro_bias_drift_sd_dps", .label = "RKHD gyro bias drift",
-                                                 .unit = "deg/s/s^(1/2)", .help = "filter: the gyro bias's random walk",
+                                                 .unit = "deg/s/s^(1/2)", .help = "the gyro bias's random walk",
                                                  .advanced = true, .min = 0.0, .max = 1.0, .decimals = 4}));
   rows.push_back(rk_integer<&R::association_passes>({.key = "rkhd.association_passes", .label = "RKHD association passes",
-                                                     .help = "filter: most re-assignments of the corridors to the legs",
+                                                     .help = "most re-assignments of the corridors to the legs",
                                                      .advanced = true, .min = 1.0, .max = 50.0}));
   rows.push_back(rk<&R::leg_bend_deg>({.key = "rkhd.leg_bend_deg", .label = "RKHD leg bend", .unit = "deg",
-                                       .help = "filter: a leg ends where its heading has bent this far from its start",
+                                       .help = "a leg ends where its heading has bent this far from its start",
                                        .advanced = true, .min = 0.0, .max = 180.0, .min_open = true, .decimals = 1}));
   rows.push_back(rk_integer<&R::turn_window_steps>({.key = "rkhd.turn_window_steps", .label = "RKHD turn window",
                                                     .help = "the z-gyro is summed over the steps i-w to i+w to find turns",
@@ -77,9 +69,6 @@ void add_rkhd_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(rk<&R::turn_off_deg>({.key = "rkhd.turn_off_deg", .label = "RKHD turn off", .unit = "deg",
                                        .help = "and ends where it falls below this",
                                        .advanced = true, .min = 0.0, .max = 360.0, .decimals = 1}));
-  rows.push_back(rk_integer<&R::settle_steps>({.key = "rkhd.settle_steps", .label = "RKHD settle steps",
-                                               .help = "rules: straight steps after a turn that are not measurements",
-                                               .advanced = true, .min = 0.0, .max = 100.0}));
   rows.push_back(rk<&R::jitter_sd_deg>({.key = "rkhd.jitter_sd_deg", .label = "RKHD jitter sd", .unit = "deg",
                                         .help = "gait jitter of the compass per step (R = jitter^2); the start value where it is estimated",
                                         .advanced = true, .min = 0.0, .max = 45.0, .min_open = true, .decimals = 1}));
@@ -101,15 +90,6 @@ void add_rkhd_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(rk<&R::prior_sd_trig_deg>({.key = "rkhd.prior_sd_trig_deg", .label = "RKHD prior sd of B-E", .unit = "deg",
                                             .help = "prior sd of the coefficients B to E of the error model",
                                             .advanced = true, .min = 0.0, .max = 90.0, .min_open = true, .decimals = 1}));
-  rows.push_back(rk<&R::support_sd_deg>({.key = "rkhd.support_sd_deg", .label = "RKHD support sd", .unit = "deg",
-                                         .help = "rules: the model corrects the compass only where its sd at the heading is below this",
-                                         .advanced = true, .min = 0.0, .max = 90.0, .min_open = true, .decimals = 1}));
-  rows.push_back(rk_integer<&R::disturbance_run>({.key = "rkhd.disturbance_run", .label = "RKHD disturbance run",
-                                                  .help = "rules: this many rejected or out-of-gate straight steps in a row inflate P",
-                                                  .advanced = true, .min = 1.0, .max = 10000.0}));
-  rows.push_back(rk<&R::inflation>({.key = "rkhd.inflation", .label = "RKHD inflation",
-                                    .help = "rules: the factor P is multiplied by then",
-                                    .advanced = true, .min = 1.0, .max = 1e6, .decimals = 1}));
   rows.push_back(rk_integer<&R::consistency_window_steps>({.key = "rkhd.consistency_window_steps", .label = "RKHD consistency window",
                                                            .help = "compass and gyro are compared over this many steps",
                                                            .advanced = true, .min = 1.0, .max = 1000.0}));
@@ -122,13 +102,6 @@ void add_rkhd_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(rk<&R::gyro_scale_sd>({.key = "rkhd.gyro_scale_sd", .label = "RKHD gyro scale sd",
                                         .help = "the gyro's scale error, a fraction of the rotation measured",
                                         .advanced = true, .min = 0.0, .max = 1.0, .decimals = 3}));
-  rows.push_back(rk_integer<&R::compass_rejections_reset>({.key = "rkhd.compass_rejections_reset", .label = "RKHD compass resets",
-                                                           .help = "rules: this many compass rejections in a row restart the heading from the compass",
-                                                           .advanced = true, .min = 1.0, .max = 10000.0}));
-  rows.push_back(rk<&R::compass_sd_unsupported_deg>({.key = "rkhd.compass_sd_unsupported_deg", .label = "RKHD unsupported compass sd",
-                                                     .unit = "deg",
-                                                     .help = "rules: the raw compass's error where the model is not supported",
-                                                     .advanced = true, .min = 0.0, .max = 180.0, .min_open = true, .decimals = 1}));
 }
 
 }  // namespace headway::parameter_rows

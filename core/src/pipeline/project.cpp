@@ -87,6 +87,17 @@ void upgrade_version_1(json& j) {
   }
 }
 
+// Options RKHD no longer has, those of its rule-based model (docs/decisions.md): files of either
+// version written before hold them, with any value, and open without them (the filter is RKHD).
+constexpr const char* kRetiredRkhdKeys[] = {"model",     "settle_steps",          "support_sd_deg",
+                                            "disturbance_run", "inflation", "compass_rejections_reset",
+                                            "compass_sd_unsupported_deg"};
+
+void drop_retired_keys(json& j) {
+  if (!j.contains("rkhd") || !j["rkhd"].is_object()) return;
+  for (const char* key : kRetiredRkhdKeys) j["rkhd"].erase(key);
+}
+
 void read_parameters(const json& j, Project& p, const std::string& path) {
   json sections = json::object();
   for (const char* s : kParameterSections) {
@@ -120,6 +131,7 @@ Project project_from_json(const std::string& text, const std::string& path) {
                                   std::to_string(kProjectVersion) + ")");
   }
   if (version.get<int>() == 1) upgrade_version_1(j);
+  drop_retired_keys(j);
   Project p;
   const json rec = j.value("recording", json::object());
   if (!rec.contains("path") || !rec["path"].is_string() || rec["path"].get<std::string>().empty()) {

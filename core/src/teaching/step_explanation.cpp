@@ -106,7 +106,7 @@ RobustAtStep explain_robust(const Analysis& a, std::size_t step) {
   rb.turning = a.robust->turning[step];
   rb.measured = a.robust->measured[step];
   rb.predicted_sd_deg = a.robust->predicted_sd_deg[step];
-  rb.support_sd_deg = a.robust_options.support_sd_deg;
+  rb.smoothed = a.robust_options.smoother;
   return rb;
 }
 

@@ -28,8 +28,6 @@ class HeadingKalman {
 
   /// x = 0, P = p0 I.
   HeadingKalman(double p0, double q, double r);
-  /// x = 0, P = diag(p0_diagonal).
-  HeadingKalman(const Eigen::Matrix<double, 5, 1>& p0_diagonal, double q, double r);
 
   /// One step of the paper's filter: predict() then correct().
   KalmanUpdate update(double xi_deg, double z_deg);
@@ -38,13 +36,6 @@ class HeadingKalman {
   void predict();
   /// The measurement update alone (Joseph form).
   KalmanUpdate correct(double xi_deg, double z_deg);
-  /// h x and h P hᵀ at a heading: the predicted correction and its variance (no update).
-  double correction_deg(double xi_deg) const;
-  double correction_variance(double xi_deg) const;
-  double measurement_variance() const { return r_; }
-  void set_measurement_variance(double r) { r_ = r; }
-  /// P ← factor · P (forgetting, after evidence that the error model changed).
-  void inflate(double factor) { p_ *= factor; }
 
   const HeadingErrorCoefficients& coefficients() const { return coeffs_; }
   const Matrix5& covariance() const { return p_; }

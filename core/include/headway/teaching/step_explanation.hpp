@@ -70,9 +70,9 @@ struct MpfAtStep {                ///< MPF (Headway's map-matched particle filte
 
 struct RobustAtStep {             ///< RKHD (Headway's own method) at the step
   bool turning = false;           ///< its windowed turn test
-  bool measured = false;          ///< the step updated its filter
-  double predicted_sd_deg = 0.0;  ///< √(h P hᵀ) at the step's heading
-  double support_sd_deg = 0.0;    ///< corrections only below this
+  bool measured = false;          ///< the step took a corridor as a measurement
+  double predicted_sd_deg = 0.0;  ///< √(h P hᵀ): the sd of the model's correction at the step's raw heading
+  bool smoothed = true;           ///< the estimate given the whole walk (the smoother), or the steps so far
 };
 
 struct StepExplanation {
