@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// RKHD's filter (issue 13): simulated walks of the kinds that make a heading method fail.
-// Three of these failed until the compass model's row was evaluated at the state's expected compass
-// heading instead of at the noisy reading (the filter fitted the reading's jitter as a slope of δ:
-// the corridor-less walk ended 5.0° off where the raw compass is 1.2°). NOT YET: the 20°-off leg
-// (DISABLED_) is still matched to its corridor (16.4° mean error there where 3 is asked): the
-// leg-wise test falls back to the gate alone; see docs/rkhd.md for the fix tried and why it is not in.
-// Session 6: still matched with the gyro-bias state and with the cavity counting the gyro's noise
-// between each corridor update and the leg's middle (which helped the benchmark). Likely cause: the
-// first association pass has no corridor, so the heading is known only up to A and every leg
-// within the gate is taken; the compass model then bends to fit the wrong leg.
+// RKHD's filter: simulated walks of the kinds that make a heading method fail. The compass model's
+// row is evaluated at the state's expected compass heading, not at the noisy reading (at the
+// reading, the filter fits the reading's jitter as a slope of δ: the corridor-less walk ends 5.0°
+// off where the raw compass is 1.2°). NOT YET: the 20°-off leg (DISABLED_) is still matched to its
+// corridor (16.4° mean error there where 3 is asked), with the gyro-bias state and with the cavity
+// counting the gyro's noise between each corridor update and the leg's middle: the leg-wise test
+// falls back to the gate alone (docs/decisions.md has the fixes tried). Likely cause: the first
+// association pass has no corridor, so the heading is known only up to A and every leg within the
+// gate is taken; the compass model then bends to fit the wrong leg.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// RKHD (issue 8): its turn test and the behaviours it was designed for, on simulated walks; the
+// RKHD: its turn test and the behaviours it was designed for, on simulated walks; the
 // walks that challenge its filter's corridor assignment are in test_rkhd_filter.cpp.
 #include <gtest/gtest.h>
 

@@ -563,7 +563,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.session().analysis()->robust->heading_deg, smoothed);
   }
 
-  // Issue 13: the stride ramp in the panel, saved, and explained at a step that walks part of its length.
+  // The stride ramp in the panel, saved, and explained at a step that walks part of its length.
   void the_stride_ramp_is_a_parameter_and_the_panel_explains_a_part_stride() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("ramp.headway"));
@@ -599,7 +599,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("pdr.stride_ramp")->value(), 0.2);
   }
 
-  // Issue 13: the period rule in the panel, saved, and explained at a hurried step.
+  // The period rule in the panel, saved, and explained at a hurried step.
   void the_least_stride_period_is_a_parameter_and_the_panel_explains_a_hurried_step() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("period.headway"));
@@ -629,7 +629,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.parameters()->editor<QDoubleSpinBox>("pdr.min_stride_period_ratio")->value(), 0.95);
   }
 
-  // Issue 13: the pause rule's two options in the panel, saved with the project, undone.
+  // The pause rule's two options in the panel, saved with the project, undone.
   void rkhds_pause_options_are_parameters_saved_with_the_project() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("pause.headway"));
