@@ -182,9 +182,13 @@ void parameters_from_json(const nlohmann::json& j, Parameters& p) {
   if (!j.is_object()) throw ParameterError("the parameters must be an object of sections");
   std::map<std::string, const ParameterRow*, std::less<>> rows;
   for (const ParameterRow& row : parameter_table()) rows[std::string(row.key)] = &row;
-  for (const auto& [section, values] : j.items()) {
+  for (auto s = j.begin(); s != j.end(); ++s) {
+    const std::string& section = s.key();
+    const nlohmann::json& values = s.value();
     if (!values.is_object()) throw ParameterError(section + " must be an object");
-    for (const auto& [name, value] : values.items()) {
+    for (auto v = values.begin(); v != values.end(); ++v) {
+      const std::string& name = v.key();
+      const nlohmann::json& value = v.value();
       const auto it = rows.find(section + "." + name);
       if (it == rows.end()) throw ParameterError(section + "." + name + ": no such parameter");
       try {

@@ -34,7 +34,7 @@ std::string project_to_json(const Project& p) {
   j["directions_deg"] = p.directions_deg ? json(*p.directions_deg) : json();
   if (p.directions_from_walk) j["directions_from_walk"] = true;
   const json parameters = parameters_to_json(p);
-  for (const auto& [section, values] : parameters.items()) j[section] = values;
+  for (auto it = parameters.begin(); it != parameters.end(); ++it) j[it.key()] = it.value();
   if (p.lesson) j["lesson"] = lesson_to_json(*p.lesson);
   j["view"] = p.view;
   return j.dump(2) + "\n";
