@@ -181,25 +181,25 @@ QWidget* ParameterPanel::editor(std::string_view key) const {
 }
 
 void ParameterPanel::show_value(const Row& r, const ParameterValue& v) {
-  if (auto* c = qobject_cast<QCheckBox*>(r.editor)) {
-    c->setChecked(std::get<bool>(v));
-  } else if (auto* c = qobject_cast<QComboBox*>(r.editor)) {
+  if (auto* check = qobject_cast<QCheckBox*>(r.editor)) {
+    check->setChecked(std::get<bool>(v));
+  } else if (auto* combo = qobject_cast<QComboBox*>(r.editor)) {
     const QString name = std::holds_alternative<std::string>(v) ? QString::fromStdString(std::get<std::string>(v)) : QString();
-    c->setCurrentIndex(std::max(0, c->findData(name)));
-  } else if (auto* l = qobject_cast<QLineEdit*>(r.editor)) {
-    l->setText(std::holds_alternative<double>(v) ? QString::number(std::get<double>(v), 'g', 17) : QString());
-  } else if (auto* s = qobject_cast<QSpinBox*>(r.editor)) {
-    s->setValue(static_cast<int>(std::get<double>(v)));
-  } else if (auto* s = qobject_cast<QDoubleSpinBox*>(r.editor)) {
-    s->setValue(std::get<double>(v));
+    combo->setCurrentIndex(std::max(0, combo->findData(name)));
+  } else if (auto* line = qobject_cast<QLineEdit*>(r.editor)) {
+    line->setText(std::holds_alternative<double>(v) ? QString::number(std::get<double>(v), 'g', 17) : QString());
+  } else if (auto* whole = qobject_cast<QSpinBox*>(r.editor)) {
+    whole->setValue(static_cast<int>(std::get<double>(v)));
+  } else if (auto* real = qobject_cast<QDoubleSpinBox*>(r.editor)) {
+    real->setValue(std::get<double>(v));
   }
 }
 
 ParameterValue ParameterPanel::value_of(const Row& r) const {
   const ParameterValue shown = r.row->get(shown_);
-  if (auto* c = qobject_cast<QCheckBox*>(r.editor)) return c->isChecked();
-  if (auto* c = qobject_cast<QComboBox*>(r.editor)) {
-    const QString name = c->currentData().toString();
+  if (auto* check = qobject_cast<QCheckBox*>(r.editor)) return check->isChecked();
+  if (auto* combo = qobject_cast<QComboBox*>(r.editor)) {
+    const QString name = combo->currentData().toString();
     return name.isEmpty() ? ParameterValue() : ParameterValue(name.toStdString());
   }
   if (auto* l = qobject_cast<QLineEdit*>(r.editor)) {
@@ -210,12 +210,12 @@ ParameterValue ParameterPanel::value_of(const Row& r) const {
       return shown;  // shown in red by emit_edited; the value last set is kept
     }
   }
-  if (auto* s = qobject_cast<QSpinBox*>(r.editor)) {
+  if (auto* whole = qobject_cast<QSpinBox*>(r.editor)) {
     // A value beyond what the box can show (a seed over 2^31) is kept while the box is not edited.
     const double v = std::get<double>(shown);
-    return s->value() == static_cast<int>(std::clamp(v, static_cast<double>(s->minimum()), static_cast<double>(s->maximum())))
+    return whole->value() == static_cast<int>(std::clamp(v, static_cast<double>(whole->minimum()), static_cast<double>(whole->maximum())))
                ? shown
-               : ParameterValue(static_cast<double>(s->value()));
+               : ParameterValue(static_cast<double>(whole->value()));
   }
   const auto* s = qobject_cast<QDoubleSpinBox*>(r.editor);
   // The box rounds to its decimals: the exact value set stays until the user changes it.
