@@ -172,8 +172,8 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
 
 // The plans found beside recordings and the walks that failed, on stderr; returns how many failed.
 // The walks' warnings of one kind (a plan taken from beside the recording, whole or for its walls).
+// Keyed by what the walks were told: "no plan or directions in the row: using the MS ILC floor files".
 struct WarningKind {
-  std::string what;                ///< "no plan or directions in the row: using the MS ILC floor files"
   std::vector<std::string> lines;  ///< each walk's whole line
   std::set<std::string> sources;   ///< the distinct plans taken
 };
@@ -190,20 +190,19 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
       const std::string head = s.plan_walls_only ? "the row gives directions but no plan: MPF takes " : "no plan or directions in the row: using ";
       const std::string kind = head + s.plan_source.substr(0, s.plan_source.find(" in "));
       WarningKind& k = kinds[kind];
-      k.what = kind;
       k.lines.push_back(walks[w].recording + ": warning: " + head + s.plan_source + " (--no-auto-plan turns this off)");
       k.sources.insert(s.plan_source);
     }
     if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
   }
   std::string log;
-  for (const auto& [name, k] : kinds) {
+  for (const auto& [what, k] : kinds) {
     for (const std::string& l : k.lines) log += l + '\n';
     if (k.lines.size() == 1) {
       std::cerr << k.lines.front() << '\n';
       continue;
     }
-    std::cerr << "warning: " << k.lines.size() << " walks: " << k.what << " beside them (" << k.sources.size()
+    std::cerr << "warning: " << k.lines.size() << " walks: " << what << " beside them (" << k.sources.size()
               << (k.sources.size() == 1 ? " plan" : " plans") << "; e.g. " << k.lines.front()
               << "; each walk in warnings.log)\n";
   }

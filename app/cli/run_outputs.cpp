@@ -17,7 +17,8 @@ namespace {
 std::string steps_csv(const Analysis& a) {
   const PdrResult& pdr = a.pdr();
   MethodTracks tracks{};
-  for (std::size_t k = 0; k < tracks.size(); ++k) tracks[k] = &a.result(paper_methods()[k]).track;
+  const std::vector<Method> paper = paper_methods();
+  for (std::size_t k = 0; k < tracks.size(); ++k) tracks[k] = &a.result(paper[k]).track;
   std::string out = "step,t_s,length_m,heading_raw_deg,gyro_z_sum_deg,x_m,y_m";
   if (a.methods) out += ',' + method_heading_header() + ',' + method_position_header() + ',' + rkhd_header(true);
   if (a.has(Method::mpf)) out += ',' + mpf_header();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <random>
 #include <stdexcept>
 
@@ -83,12 +84,12 @@ MeanInterval bootstrap_group_mean(std::span<const double> values, std::span<cons
 
 MeanInterval bootstrap_mean(std::span<const double> values, std::span<const std::string> groups, std::size_t resamples,
                             std::uint64_t seed) {
-  const MeanInterval by_group = bootstrap_group_mean(values, groups, resamples, seed);
-  if (by_group.groups >= kLeastBootstrapGroups) return by_group;
+  const std::size_t distinct = std::set<std::string>(groups.begin(), groups.end()).size();
+  if (distinct >= kLeastBootstrapGroups) return bootstrap_group_mean(values, groups, resamples, seed);
   std::vector<std::string> each(values.size());
   for (std::size_t i = 0; i < each.size(); ++i) each[i] = std::to_string(i);
   MeanInterval r = bootstrap_group_mean(values, each, resamples, seed);
-  r.groups = by_group.groups;
+  r.groups = distinct;
   r.walks_resampled = true;
   return r;
 }

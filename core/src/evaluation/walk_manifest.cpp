@@ -156,22 +156,18 @@ std::optional<std::string> ipin_trial(const std::string& file_name) {
   return "trial" + m[1].str();
 }
 
-// Dataset and group from a dataset's own layout; false where the path follows none.
-bool layout_groups(const fs::path& recording, WalkEntry& w) {
+// Dataset and group from a dataset's own layout; `w` unchanged where the path follows none.
+void layout_groups(const fs::path& recording, WalkEntry& w) {
   const fs::path folder = recording.parent_path();
   if (folder.filename() == "path_data_files" && folder.has_parent_path() && folder.parent_path().has_parent_path()) {
     const fs::path floor = folder.parent_path();
     const std::string site = floor.parent_path().filename().string();
-    if (site.empty() || floor.filename().empty()) return false;
+    if (site.empty() || floor.filename().empty()) return;
     w.dataset = site;
     w.group = site + "/" + floor.filename().string();
-    return true;
+    return;
   }
-  if (const auto trial = ipin_trial(recording.filename().string())) {
-    w.group = *trial;
-    return true;  // the dataset stays the folder's
-  }
-  return false;
+  if (const auto trial = ipin_trial(recording.filename().string())) w.group = *trial;  // the dataset stays the folder's
 }
 }  // namespace
 

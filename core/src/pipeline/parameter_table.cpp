@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <map>
 
 #include "parameter_rows.hpp"
 
@@ -180,8 +179,6 @@ ParameterValue value_from_json(const nlohmann::json& v) {
 
 void parameters_from_json(const nlohmann::json& j, Parameters& p) {
   if (!j.is_object()) throw ParameterError("the parameters must be an object of sections");
-  std::map<std::string, const ParameterRow*, std::less<>> rows;
-  for (const ParameterRow& row : parameter_table()) rows[std::string(row.key)] = &row;
   for (auto s = j.begin(); s != j.end(); ++s) {
     const std::string& section = s.key();
     const nlohmann::json& values = s.value();
@@ -189,10 +186,10 @@ void parameters_from_json(const nlohmann::json& j, Parameters& p) {
     for (auto v = values.begin(); v != values.end(); ++v) {
       const std::string& name = v.key();
       const nlohmann::json& value = v.value();
-      const auto it = rows.find(section + "." + name);
-      if (it == rows.end()) throw ParameterError(section + "." + name + ": no such parameter");
+      const ParameterRow* row = find_parameter(section + "." + name);
+      if (!row) throw ParameterError(section + "." + name + ": no such parameter");
       try {
-        set_parameter(*it->second, p, value_from_json(value));
+        set_parameter(*row, p, value_from_json(value));
       } catch (const ParameterError& e) {
         throw ParameterError(section + "." + name + ": " + e.what());
       }
