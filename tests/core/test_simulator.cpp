@@ -77,7 +77,7 @@ TEST(Simulator, CompassErrorWithoutAnomaliesFitsTheFiveTermModel) {
   const SimResult sim = simulate_walk(s);
   const Recording rec = read_ipin_log(sim.ipin_log, "sim");
   DiagnosticSink sink;
-  const ImuGrid grid = make_imu_grid(rec, sink);
+  const ImuGrid grid = make_imu_grid(rec, PdrOptions{}, sink);
   const Attitude att = estimate_attitude(grid);
   const std::vector<double> compass = compass_heading_deg(grid, att);
   std::vector<double> xi, err;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "headway/base/angles.hpp"
+#include "headway/pdr/pdr.hpp"
 
 namespace headway {
 namespace {
@@ -23,7 +24,7 @@ void warn_gaps(std::span<const Vec3Sample> s, const char* name, const std::strin
 
 }  // namespace
 
-ImuGrid make_imu_grid(const Recording& rec, DiagnosticSink& sink) {
+ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& /*options*/, DiagnosticSink& sink) {
   ImuGrid g;
   const double dt = median_interval_s(rec.accel);
   if (!(dt > 0.0)) throw InputError(rec.source_path, 0, "accelerometer has fewer than two distinct timestamps");

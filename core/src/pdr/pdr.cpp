@@ -99,7 +99,7 @@ double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t wi
 PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   DiagnosticSink sink;
   PdrResult r;
-  ImuGrid grid = make_imu_grid(rec, sink);
+  ImuGrid grid = make_imu_grid(rec, o, sink);
   Attitude att = estimate_attitude(grid, o.gravity_window_s);
 
   r.heading_source = o.heading_source.value_or(rec.orientation.empty() ? HeadingSource::fused : HeadingSource::device);

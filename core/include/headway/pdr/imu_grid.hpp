@@ -10,6 +10,8 @@
 
 namespace headway {
 
+struct PdrOptions;
+
 struct ImuGrid {
   double rate_hz = 0.0;
   std::vector<double> t_s;
@@ -22,7 +24,7 @@ struct ImuGrid {
 /// Resamples accelerometer, gyroscope and magnetometer onto a uniform grid at the
 /// accelerometer's median rate, over the time all required streams cover. Gaps longer than
 /// 0.5 s in a stream are reported as warnings.
-ImuGrid make_imu_grid(const Recording& rec, DiagnosticSink& sink);
+ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& options, DiagnosticSink& sink);
 
 struct Attitude {
   Vec3Series up;                       ///< unit vector of "up" in the device frame (low-passed accel)
