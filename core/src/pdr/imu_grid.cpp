@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "headway/base/angles.hpp"
+#include "headway/io/file_output.hpp"
 #include "headway/pdr/pdr.hpp"
 
 namespace headway {
@@ -22,9 +23,80 @@ void warn_gaps(std::span<const Vec3Sample> s, const char* name, const std::strin
   }
 }
 
+struct TimeSpan {
+  double t0_s = 0.0, t1_s = 0.0;
+  double duration_s() const { return t1_s - t0_s; }
+};
+
+// The longest stretch of [t0, t1] that no stream leaves without a sample for more than
+// `longest_gap_s`; `stretches` counts the stretches the gaps cut [t0, t1] into.
+TimeSpan longest_stretch(std::initializer_list<std::span<const Vec3Sample>> streams, TimeSpan whole,
+                         double longest_gap_s, std::size_t& stretches) {
+  std::vector<TimeSpan> gaps;
+  for (const auto& s : streams) {
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      if (s[i].t_s - s[i - 1].t_s > longest_gap_s) gaps.push_back({s[i - 1].t_s, s[i].t_s});
+    }
+  }
+  std::sort(gaps.begin(), gaps.end(), [](const TimeSpan& a, const TimeSpan& b) { return a.t0_s < b.t0_s; });
+  TimeSpan best{whole.t0_s, whole.t0_s}, current{whole.t0_s, whole.t1_s};
+  stretches = 0;
+  for (const TimeSpan& g : gaps) {
+    if (g.t1_s <= current.t0_s) continue;  // inside a gap already passed
+    if (g.t0_s >= whole.t1_s) break;
+    const TimeSpan before{current.t0_s, std::max(current.t0_s, g.t0_s)};
+    if (before.duration_s() > 0.0) ++stretches;
+    if (before.duration_s() > best.duration_s()) best = before;
+    current.t0_s = g.t1_s;
+  }
+  if (current.t0_s < whole.t1_s) {
+    ++stretches;
+    if (current.duration_s() > best.duration_s()) best = current;
+  }
+  return best;
+}
+
+std::size_t samples_within(std::span<const Vec3Sample> s, TimeSpan span) {
+  const auto first = std::lower_bound(s.begin(), s.end(), span.t0_s, [](const Vec3Sample& a, double t) { return a.t_s < t; });
+  const auto last = std::upper_bound(first, s.end(), span.t1_s, [](double t, const Vec3Sample& a) { return t < a.t_s; });
+  return static_cast<std::size_t>(last - first);
+}
+
+// Where a stream's clock stops for longer than the longest gap the grid bridges (a logger paused,
+// a clock that jumped by hours or a year), the analysis keeps the longest stretch between such gaps:
+// a grid across them would be a pause of that length, as large in memory as the gap is long.
+TimeSpan stretch_to_analyse(const Recording& rec, TimeSpan whole, double rate_hz, double longest_gap_s,
+                            DiagnosticSink& sink) {
+  std::size_t stretches = 0;
+  const TimeSpan kept = rec.mag.empty() ? longest_stretch({rec.accel, rec.gyro}, whole, longest_gap_s, stretches)
+                                        : longest_stretch({rec.accel, rec.gyro, rec.mag}, whole, longest_gap_s, stretches);
+  if (!(kept.duration_s() > 0.0)) {
+    throw InputError(rec.source_path, 0, "the sensor streams have no stretch of time without a gap longer than " +
+                                             format_fixed(longest_gap_s, 1) + " s (pdr.longest_gap_s)");
+  }
+  if (stretches > 1) {
+    sink.warn(rec.source_path, 0,
+              "the sensors' clock has gaps longer than " + format_fixed(longest_gap_s, 1) + " s (pdr.longest_gap_s) that cut "
+                  "the recording into " + std::to_string(stretches) + " stretches: the analysis keeps the longest, t = " +
+                  format_fixed(kept.t0_s, 3) + " to " + format_fixed(kept.t1_s, 3) + " s, and leaves out the rest",
+              "recording split at clock gaps");
+  }
+  // Gaps up to longest_gap_s each are bridged; many of them could still make a grid far larger
+  // than the file: refuse one over four times the accelerometer's samples plus one whole gap.
+  const double grid_samples = kept.duration_s() * rate_hz;
+  const double accel_samples = static_cast<double>(samples_within(rec.accel, kept));
+  if (grid_samples > 4.0 * accel_samples + rate_hz * longest_gap_s) {
+    throw InputError(rec.source_path, 0, "the accelerometer has " + std::to_string(samples_within(rec.accel, kept)) +
+                                             " samples over " + format_fixed(kept.duration_s(), 1) + " s: its clock's gaps "
+                                             "leave most of that time without samples (a grid at " + format_fixed(rate_hz, 0) +
+                                             " Hz would need " + format_fixed(grid_samples, 0) + ")");
+  }
+  return kept;
+}
+
 }  // namespace
 
-ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& /*options*/, DiagnosticSink& sink) {
+ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& options, DiagnosticSink& sink) {
   ImuGrid g;
   const double dt = median_interval_s(rec.accel);
   if (!(dt > 0.0)) throw InputError(rec.source_path, 0, "accelerometer has fewer than two distinct timestamps");
@@ -44,9 +116,10 @@ ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& /*options*/, Diagn
     t1 = std::min(t1, rec.mag.back().t_s);
   }
   if (!(t1 > t0)) throw InputError(rec.source_path, 0, "the sensor streams do not overlap in time");
-  const auto n = static_cast<std::size_t>(std::floor((t1 - t0) * g.rate_hz)) + 1;
+  const TimeSpan kept = stretch_to_analyse(rec, {t0, t1}, g.rate_hz, options.longest_gap_s, sink);
+  const auto n = static_cast<std::size_t>(std::floor(kept.duration_s() * g.rate_hz)) + 1;
   g.t_s.resize(n);
-  for (std::size_t i = 0; i < n; ++i) g.t_s[i] = t0 + static_cast<double>(i) / g.rate_hz;
+  for (std::size_t i = 0; i < n; ++i) g.t_s[i] = kept.t0_s + static_cast<double>(i) / g.rate_hz;
   g.acc = interpolate_vec3(rec.accel, g.t_s);
   g.gyro = interpolate_vec3(rec.gyro, g.t_s);
   if (g.has_mag) g.mag = interpolate_vec3(rec.mag, g.t_s);

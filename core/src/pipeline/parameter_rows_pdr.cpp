@@ -82,6 +82,11 @@ void add_pdr_rows(std::vector<ParameterRow>& rows) {
       {.key = "pdr.gravity_window_s", .label = "Gravity window", .unit = "s",
        .help = "averaging window of the gravity estimate that levels the phone",
        .group = kGroupHeading, .advanced = true, .min = 0.0, .max = 10.0, .min_open = true}));
+  rows.push_back(number<&P::pdr, &PdrOptions::longest_gap_s>(
+      {.key = "pdr.longest_gap_s", .label = "Longest clock gap", .unit = "s",
+       .help = "a sensor whose clock has no sample for longer than this splits the recording there and the longest "
+               "part is analysed (a logger paused, a clock that jumped); shorter gaps are interpolated across",
+       .group = kGroupPdr, .advanced = true, .min = 1.0, .max = 86400.0, .decimals = 1}));
   rows.push_back(optional_number<&P::pdr, &PdrOptions::start_x_m>(
       {.key = "pdr.start_x_m", .label = "Start x", .unit = "m",
        .help = "start position's x in the plan's frame; auto: the first truth point's (else 0)",

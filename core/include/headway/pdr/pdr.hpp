@@ -76,6 +76,7 @@ struct PdrOptions {
   double declination_deg = 0.0;                 ///< added to magnetic headings, degrees east positive
   double fusion_weight = 0.02;                  ///< W of eq. 6, per sample of the IMU grid
   double gravity_window_s = 1.0;                ///< averaging window of the gravity estimate, s
+  double longest_gap_s = 300.0;                 ///< a longer gap in a sensor's clock splits the recording (imu_grid.hpp)
   StepDetectionOptions detection;
   std::optional<double> start_x_m, start_y_m;   ///< default: the first truth point (0, 0)
   std::optional<double> start_time_s;           ///< default: the first truth point's time
