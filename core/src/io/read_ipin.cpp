@@ -225,6 +225,9 @@ Recording read_ipin_log(std::string_view text, const std::string& path, const Re
       }
       throw InputError(path, lines.line_number(), problem);
     }
+    if (used && lines.last_line_unterminated()) {
+      sink.warn(path, lines.line_number(), "the last line has no line end: the file may be cut off there (read as it is)");
+    }
   }
   if (records == 0) {
     throw InputError(path, 0, text.empty() ? "file is empty" : "no ACCE/GYRO/MAGN/AHRS/POSI records found");

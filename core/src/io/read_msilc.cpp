@@ -129,6 +129,9 @@ Recording read_msilc_trace(std::string_view text, const std::string& path, const
       throw InputError(path, lines.line_number(), problem);
     }
     add_record(kind, type, t_s, v, streams, rec, path, lines.line_number());
+    if (lines.last_line_unterminated()) {
+      sink.warn(path, lines.line_number(), "the last line has no line end: the file may be cut off there (read as it is)");
+    }
   }
   if (records == 0) {
     throw InputError(path, 0, text.empty() ? "file is empty" : "no sensor or waypoint records found");

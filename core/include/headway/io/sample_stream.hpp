@@ -2,7 +2,8 @@
 #pragma once
 // Collects the samples of one sensor stream while a reader parses a file, and checks their clock:
 // a small step back in time is a warning (the stream is sorted at the end), a larger one is an
-// error naming the line.
+// error naming the line; a jump forward of more than a minute is a warning naming the line (what
+// the analysis does with the gap is the IMU grid's choice, imu_grid.hpp).
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@ namespace headway {
 
 /// Backward time steps up to this are treated as harmless reordering.
 inline constexpr double kBackwardToleranceS = 0.2;
+/// Forward time steps over this are reported with their line.
+inline constexpr double kForwardJumpReportedS = 60.0;
 
 template <class Sample>
 class SampleStream {
@@ -31,6 +34,11 @@ class SampleStream {
       sink_.warn(file_, line, name_ + " sample out of time order by " + std::to_string(back_s) + " s; reordered",
                  name_ + " samples out of time order");
       needs_sort_ = true;
+    }
+    if (!samples_.empty() && s.t_s - last_t_s_ > kForwardJumpReportedS) {
+      sink_.warn(file_, line, name_ + " clock jumps forward by " + std::to_string(s.t_s - last_t_s_) + " s (from " +
+                                  std::to_string(last_t_s_) + " to " + std::to_string(s.t_s) + ")",
+                 name_ + " clock jumps");
     }
     last_t_s_ = std::max(last_t_s_, s.t_s);
     samples_.push_back(s);

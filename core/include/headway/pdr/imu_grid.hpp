@@ -23,7 +23,10 @@ struct ImuGrid {
 
 /// Resamples accelerometer, gyroscope and magnetometer onto a uniform grid at the
 /// accelerometer's median rate, over the time all required streams cover. Gaps longer than
-/// 0.5 s in a stream are reported as warnings.
+/// 0.5 s in a stream are reported as warnings and interpolated across; a gap longer than
+/// options.longest_gap_s splits the recording, and the longest part between such gaps is kept
+/// (a warning says which). The grid is never larger than four times the accelerometer's samples
+/// plus one longest gap: a clock that leaves more time uncovered is an InputError.
 ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& options, DiagnosticSink& sink);
 
 struct Attitude {
