@@ -59,6 +59,7 @@ add_library(headway_core STATIC
   src/evaluation/walk_manifest.cpp
   src/evaluation/set_statistics.cpp
   src/evaluation/walk_set.cpp
+  src/evaluation/duplicate_walks.cpp
   src/evaluation/walker_transfer.cpp
   src/evaluation/set_summary.cpp
   src/evaluation/set_tables.cpp

@@ -183,7 +183,7 @@ struct WarningKind {
 std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResult& result, const std::string& out) {
   constexpr std::size_t kFailuresShown = 10;
   std::map<std::string, WarningKind> kinds;
-  std::vector<std::string> failures;
+  std::vector<std::string> failures, repeats;
   for (std::size_t w = 0; w < walks.size(); ++w) {
     const WalkScore& s = result.scores[0][w];
     if (!s.plan_source.empty()) {
@@ -193,9 +193,16 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
       k.lines.push_back(walks[w].recording + ": warning: " + head + s.plan_source + " (--no-auto-plan turns this off)");
       k.sources.insert(s.plan_source);
     }
-    if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
+    if (s.repeats) repeats.push_back(walks[w].recording + ": warning: " + s.error);
+    else if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
   }
   std::string log;
+  for (const std::string& l : repeats) log += l + '\n';
+  if (repeats.size() == 1) std::cerr << repeats.front() << '\n';
+  if (repeats.size() > 1) {
+    std::cerr << "warning: " << repeats.size() << " walks repeat an earlier walk of the set byte for byte and are scored once "
+              << "(e.g. " << repeats.front() << "; each in warnings.log)\n";
+  }
   for (const auto& [what, k] : kinds) {
     for (const std::string& l : k.lines) log += l + '\n';
     if (k.lines.size() == 1) {
@@ -252,8 +259,11 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   summary["walks"] = walks.size();
   summary["failed"] = failed;
   summary["mpf_seeds"] = req.mpf_seeds;
+  summary["assumptions"] = assumptions_json(req.base.options.pdr);
   std::string md = with_mpf_seeds_note(summary_md(figures, req.baseline, "Walk set: " + std::to_string(walks.size()) + " walks"),
                                        req.mpf_seeds, req.base.options.mpf.filter.seed);
+  const std::size_t first_table = md.find("\n### ");
+  md.insert(first_table == std::string::npos ? md.size() : first_table + 1, assumptions_md(req.base.options.pdr));
   const SweepOutputs sweep = write_sweep_outputs(req, walks, e.result, summary);
   md += sweep.md;
   if (req.calibrate_by) md += calibrated_section(req, walks, e.fits, summary);

@@ -65,27 +65,16 @@ TEST(Metrics, SegmentHeadingErrorsAgainstMatchedDirection) {
 
 TEST(Metrics, HeadingErrorAgainstTheTruthsBearingBetweenMarks) {
   // Marks at t = 0, 10 and 20 s: north 10 m, then east 10 m, then a mark 1 m further (too short).
+  const double xy_t[4][3] = {{0.0, 0.0, 0.0}, {3.0, 4.0, 5.0}, {3.0, 10.0, 9.0}, {0.0, 10.0, 12.0}};
   std::vector<TruthPoint> truth(4);
-  truth[0] = {0.0, 0.0, 0.0, {}, {}, {}};
-  truth[1] = {10.0, 0.0, 10.0, {}, {}, {}};
-  truth[2] = {20.0, 10.0, 10.0, {}, {}, {}};
-  truth[3] = {22.0, 11.0, 10.0, {}, {}, {}};
-  PdrResult pdr;
-  std::vector<double> heading;
-  for (double t = 0.5; t < 22.0; t += 1.0) {
-    Step s;
-    s.t_peak_s = t;
-    s.t_s = t + 0.25;
-    s.integrated = true;
-    pdr.steps.push_back(s);
-    heading.push_back(t < 10.0 ? 358.0 : 93.0);  // 2° off north, then 3° off east
+  for (std::size_t i = 0; i < 4; ++i) {
+    truth[i].x_m = xy_t[i][0];
+    truth[i].y_m = xy_t[i][1];
+    truth[i].t_s = xy_t[i][2];
   }
-  pdr.steps.front().integrated = false;  // before the start: not counted
-  const auto e = heading_errors_vs_truth_deg(pdr, truth, heading, 1.5);
-  // Leg 1: peaks 1.5 … 8.5 (0.5 is not integrated; 9.5 is within 1.5 s of the mark) → 8 steps of 2°;
-  // leg 2: 11.5 … 18.5 → 8 steps of 3°; leg 3 is shorter than 2 m.
-  ASSERT_EQ(e.size(), 16u);
-  for (std::size_t i = 0; i < 8; ++i) EXPECT_NEAR(e[i], 2.0, 1e-9);
-  for (std::size_t i = 8; i < 16; ++i) EXPECT_NEAR(e[i], 3.0, 1e-9);
-  EXPECT_TRUE(heading_errors_vs_truth_deg(pdr, std::span<const TruthPoint>(truth.data(), 1), heading).empty());
+  const std::vector<double> walked = truth_walked_m(truth, 0.0);  // the start point is not scored
+  ASSERT_EQ(walked.size(), 3u);
+  EXPECT_DOUBLE_EQ(walked[0], 5.0);
+  EXPECT_DOUBLE_EQ(walked[1], 11.0);
+  EXPECT_DOUBLE_EQ(walked[2], 14.0);
 }

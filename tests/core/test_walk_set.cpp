@@ -7,12 +7,14 @@
 #include <stdexcept>
 
 #include "headway/base/diagnostics.hpp"
+#include "headway/evaluation/duplicate_walks.hpp"
 #include "headway/evaluation/set_statistics.hpp"
 #include "headway/evaluation/set_summary.hpp"
 #include "headway/evaluation/set_tables.hpp"
 #include "headway/evaluation/walk_manifest.hpp"
 #include "headway/evaluation/walk_set.hpp"
 #include "headway/metrics/metrics.hpp"
+#include "test_support.hpp"
 
 using namespace headway;
 
@@ -223,6 +225,12 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   EXPECT_DOUBLE_EQ(ohd.mean_of_means_m, 3.0);
   EXPECT_EQ(ohd.pooled_errors_m.size(), 4u);
   EXPECT_DOUBLE_EQ(ohd.pooled_p75_m, 4.0);  // of {2, 2, 4, 4}: rank 2.25, between 4 and 4
+  EXPECT_DOUBLE_EQ(ohd.pooled_p50_m, 3.0);  // rank 1.5, between 2 and 4
+  EXPECT_DOUBLE_EQ(ohd.pooled_p90_m, 4.0);
+  EXPECT_DOUBLE_EQ(ohd.pooled_p95_m, 4.0);
+  EXPECT_FALSE(ohd.median_growth_m_per_100m);  // the walks have no distance walked
+  EXPECT_NE(summary_md(f, Method::ghd, "Walk set").find("| method | p50 (CEP) | p75 (EvAAL) | p90 | p95 (CE95) |"),
+            std::string::npos);
   EXPECT_EQ(ohd.best_on, 0u);
   EXPECT_DOUBLE_EQ(ohd.minus_baseline_m->mean, 3.0 - 1.25);
   const MethodSetFigures& ghd = f[0].methods[1];
@@ -269,4 +277,35 @@ TEST(MeanOverRuns, AveragesEachTruthPointAndTheHeadingError) {
   EXPECT_THROW(mean_over_runs({run({1.0, 2.0}, 1.0), run({1.0}, 1.0)}), std::invalid_argument);
   EXPECT_THROW(mean_over_runs({}), std::invalid_argument);
   EXPECT_THROW(mean_over_runs({WalkMethodScore{}}), std::invalid_argument);
+}
+
+TEST(RepeatedWalks, ATraceShippedTwiceIsScoredOnce) {
+  const headway::test::TempDir dir;
+  const std::string walk = headway::test::read_file(std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt");
+  const std::string a = headway::test::write_file(dir.str() + "/floor/a.txt", walk);
+  const std::string b = headway::test::write_file(dir.str() + "/floor/b.txt", walk);        // a copy under another name
+  const std::string c = headway::test::write_file(dir.str() + "/floor/c.txt", walk + "\n");  // other bytes
+  std::vector<WalkEntry> walks = walks_in_folder(dir.str(), {a, b, c});
+  name_walks(walks);
+  std::vector<std::optional<std::size_t>> repeats = find_repeated_walks(walks);
+  ASSERT_EQ(repeats.size(), 3u);
+  EXPECT_FALSE(repeats[0]);
+  ASSERT_TRUE(repeats[1]);
+  EXPECT_EQ(*repeats[1], 0u);
+  EXPECT_FALSE(repeats[2]);
+  // The same bytes in a row that asks for another analysis are not a repeat.
+  walks[1].directions_deg = std::vector<double>{0.0, 90.0};
+  EXPECT_FALSE(find_repeated_walks(walks)[1]);
+  walks[1].directions_deg.reset();
+  // The evaluation keeps the row, with its status, and does not count it in the figures.
+  const WalkSetResult r = evaluate_walk_set(walks, {AnalysisOptions{}}, 2);
+  EXPECT_TRUE(r.scores[0][0].ok);
+  EXPECT_FALSE(r.scores[0][1].ok);
+  EXPECT_EQ(r.scores[0][1].repeats, std::optional<std::size_t>(0));
+  EXPECT_NE(r.scores[0][1].error.find(walks[0].name), std::string::npos) << r.scores[0][1].error;
+  const std::vector<DatasetFigures> figures = summarise_walk_set(walks, r.scores[0], {Method::ohd}, Method::ohd);
+  ASSERT_FALSE(figures.empty());
+  EXPECT_EQ(figures[0].repeated, 1u);
+  EXPECT_EQ(figures[0].failed, 0u);
+  EXPECT_NE(walks_csv(walks, r.scores[0], {Method::ohd}).find("repeats: the same recording"), std::string::npos);
 }

@@ -17,7 +17,8 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
   std::vector<std::size_t> scored;  // walks with every method scored
   for (std::size_t w : members) {
     const WalkScore& s = scores[w];
-    if (!s.ok) ++d.failed;
+    if (s.repeats) ++d.repeated;
+    else if (!s.ok) ++d.failed;
     else if (!s.has_methods || std::isnan(s.mean_m(Method::ohd))) ++d.without_truth;
     else scored.push_back(w);
   }
@@ -48,7 +49,18 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
       for (double v : means) sum += v;
       f.mean_of_means_m = sum / static_cast<double>(means.size());
       f.median_of_means_m = median(means);
-      f.pooled_p75_m = error_stats(f.pooled_errors_m).p75;
+      std::vector<double> pooled = f.pooled_errors_m;
+      std::sort(pooled.begin(), pooled.end());
+      f.pooled_p50_m = quantile_of_sorted(pooled, 0.50);
+      f.pooled_p75_m = quantile_of_sorted(pooled, 0.75);
+      f.pooled_p90_m = quantile_of_sorted(pooled, 0.90);
+      f.pooled_p95_m = quantile_of_sorted(pooled, 0.95);
+      std::vector<double> growth;
+      for (std::size_t w : with_m) {
+        if (const auto g = error_growth_m_per_100m(scores[w], m)) growth.push_back(*g);
+      }
+      f.growth_walks = growth.size();
+      if (!growth.empty()) f.median_growth_m_per_100m = median(growth);
       if (m != baseline) {
         std::vector<double> diff;
         std::vector<std::string> groups;

@@ -90,13 +90,13 @@ std::string fold_of(const WalkEntry& w, const std::string& column) {
 std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<WalkScore>& scores,
                       const std::vector<Method>& methods) {
   std::string csv =
-      "dataset,group,recording,method,steps,distance_m,truth_points,mean_m,p75_m,max_m,rmse_m,heading_error_deg,status\n";
+      "dataset,group,recording,method,steps,distance_m,truth_points,mean_m,p75_m,max_m,rmse_m,heading_error_deg,error_growth_m_per_100m,status\n";
   for (std::size_t w = 0; w < walks.size(); ++w) {
     const WalkEntry& e = walks[w];
     const WalkScore& s = scores[w];
     const std::string head = csv_text(e.dataset) + ',' + csv_text(e.group) + ',' + csv_text(e.recording) + ',';
     if (!s.ok) {
-      csv += head + ",,,,,,,,,," + csv_text("failed: " + s.error) + '\n';
+      csv += head + ",,,,,,,,,,," + csv_text((s.repeats ? "repeats: " : "failed: ") + s.error) + '\n';
       continue;
     }
     for (Method m : methods) {
@@ -111,12 +111,33 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
         csv += ",,,,";
       }
       csv += (ms.heading_vs_truth_deg ? format_fixed(ms.heading_vs_truth_deg->mean, 3) : std::string()) + ',';
+      const std::optional<double> growth = error_growth_m_per_100m(s, m);
+      csv += (growth ? format_fixed(*growth, 3) : std::string()) + ',';
       csv += !s.has_methods ? "no corridor directions" : ms.position_m ? "ok" : "no truth point after the start";
       csv += '\n';
     }
   }
   return csv;
 }
+
+namespace {
+// The field's figures of the dataset's pooled errors and the error's growth with distance walked.
+std::string pooled_table_md(const DatasetFigures& d) {
+  std::string md = "| method | p50 (CEP) | p75 (EvAAL) | p90 | p95 (CE95) | error growth, m/100 m |\n"
+                   "| --- | --- | --- | --- | --- | --- |\n";
+  bool any = false;
+  for (const MethodSetFigures& f : d.methods) {
+    if (f.walks == 0) continue;
+    any = true;
+    md += "| " + std::string(to_string(f.method)) + " | " + format_fixed(f.pooled_p50_m, 2) + " | " +
+          format_fixed(f.pooled_p75_m, 2) + " | " + format_fixed(f.pooled_p90_m, 2) + " | " + format_fixed(f.pooled_p95_m, 2) +
+          " | " + (f.median_growth_m_per_100m ? format_fixed(*f.median_growth_m_per_100m, 2) : std::string("–"));
+    if (f.median_growth_m_per_100m && f.growth_walks < f.walks) md += " (" + std::to_string(f.growth_walks) + " walks)";
+    md += " |\n";
+  }
+  return any ? md + "\n" : std::string();
+}
+}  // namespace
 
 nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method baseline) {
   nlohmann::json out = nlohmann::json::object();
@@ -125,18 +146,27 @@ nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method b
   nlohmann::json datasets = nlohmann::json::array();
   for (const DatasetFigures& d : figures) {
     nlohmann::json j = {{"dataset", d.dataset}, {"walks", d.walks}, {"failed", d.failed}, {"without_truth", d.without_truth}};
+    if (d.repeated) j["repeated"] = d.repeated;
     nlohmann::json methods = nlohmann::json::object();
     for (const MethodSetFigures& f : d.methods) {
       nlohmann::json m = {{"walks", f.walks},
                           {"mean_of_walk_means_m", f.mean_of_means_m},
                           {"median_of_walk_means_m", f.median_of_means_m},
                           {"pooled_p75_m", f.pooled_p75_m},
+                          {"pooled_p50_m", f.pooled_p50_m},
+                          {"pooled_p90_m", f.pooled_p90_m},
+                          {"pooled_p95_m", f.pooled_p95_m},
+                          {"ce95_m", f.pooled_p95_m},
+                          {"evaal_score_m", f.pooled_p75_m},
                           {"reference_points", f.pooled_errors_m.size()},
                           {"best_on_walks", f.best_on},
                           {"worse_than_better_of_ohd_ghd", f.worse_than_ohd_ghd}};
       nlohmann::json worse = nlohmann::json::array();
       for (const auto& v : f.worse_walks) worse.push_back({{"walk", v.name}, {"mean_m", v.mean_m}, {"better_of_ohd_ghd_m", v.better_of_ohd_ghd_m}});
       m["worse_walks"] = worse;
+      if (f.median_growth_m_per_100m) {
+        m["error_growth_m_per_100m"] = {{"median_over_walks", *f.median_growth_m_per_100m}, {"walks", f.growth_walks}};
+      }
       if (f.walks == 0) m = {{"walks", 0}, {"note", "no walk with a position error"}};
       if (f.minus_baseline_m) {
         m["minus_" + std::string(to_string(baseline)) + "_m"] = {{"mean", f.minus_baseline_m->mean},
@@ -187,6 +217,7 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
   for (const DatasetFigures& d : figures) {
     md += "### " + d.dataset + " (" + std::to_string(d.walks) + " walks";
     if (d.failed) md += ", " + std::to_string(d.failed) + " failed";
+    if (d.repeated) md += ", " + std::to_string(d.repeated) + " repeating another, scored once";
     if (d.without_truth) md += ", " + std::to_string(d.without_truth) + " without truth or directions";
     md += ")\n\n| method | mean | median | pooled p75 | best on | worse than OHD/GHD | − " + b + " (95 % CI) |\n";
     md += "| --- | --- | --- | --- | --- | --- | --- |\n";
@@ -204,7 +235,7 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
             std::to_string(f.best_on) + " | " + std::to_string(f.worse_than_ohd_ghd) + " | ";
       md += (f.minus_baseline_m ? interval_md(*f.minus_baseline_m) : std::string("baseline")) + " |\n";
     }
-    md += "\n";
+    md += "\n" + pooled_table_md(d);
     for (const MethodSetFigures& f : d.methods) {
       if (!f.minus_baseline_m || !f.minus_baseline_m->walks_resampled) continue;
       md += "‡ " + std::to_string(f.minus_baseline_m->groups) + " group" + (f.minus_baseline_m->groups == 1 ? "" : "s") +
@@ -230,6 +261,24 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
     if (!worse.empty()) md += "Worse than the better of OHD and GHD (m; that one in brackets):\n\n" + worse + "\n";
   }
   return md;
+}
+
+nlohmann::json assumptions_json(const PdrOptions& pdr) {
+  const bool start_set = pdr.start_x_m || pdr.start_y_m;
+  return {{"start_position", start_set ? "given: pdr.start_x_m, pdr.start_y_m" : "given: the first truth point"},
+          {"start_time", pdr.start_time_s ? "given: pdr.start_time_s" : "given: the first truth point's"},
+          {"start_heading", "not given: the sensors' own (the heading source's at the first step)"},
+          {"alignment", "none: no rotation, translation or scale fitted to the truth before scoring"},
+          {"matching", "each truth point against the trajectory at its time, linear between steps"},
+          {"floor", "not scored (one floor per walk)"}};
+}
+
+std::string assumptions_md(const PdrOptions& pdr) {
+  const bool start_set = pdr.start_x_m || pdr.start_y_m;
+  return std::string("Assumed: the start position given (") + (start_set ? "pdr.start_x_m, pdr.start_y_m" : "the first truth point") +
+         ") and its time (" + (pdr.start_time_s ? "pdr.start_time_s" : "the first truth point's") +
+         "); the start heading not given (the sensors' own); no alignment to the truth before scoring; each truth point "
+         "matched to the trajectory at its time; floors not scored.\n\n";
 }
 
 std::string headline_md(const std::vector<DatasetFigures>& figures, Method baseline, Method highlight) {

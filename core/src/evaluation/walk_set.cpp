@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "headway/evaluation/duplicate_walks.hpp"
 #include "headway/io/read_recording.hpp"
 #include "headway/metrics/walker_calibration.hpp"
 #include "headway/plan/plan.hpp"
@@ -18,6 +19,12 @@ namespace headway {
 double WalkScore::mean_m(Method m) const {
   const auto& p = methods[static_cast<std::size_t>(m)].position_m;
   return p ? p->mean : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::optional<double> error_growth_m_per_100m(const WalkScore& s, Method m) {
+  const WalkMethodScore& ms = s.methods[static_cast<std::size_t>(m)];
+  if (!ms.ran || ms.position_errors_m.size() != s.truth_walked_m.size()) return std::nullopt;
+  return error_growth_m_per_100m(ms.position_errors_m, s.truth_walked_m);
 }
 
 AnalysisOptions options_for_walk(const WalkEntry& walk, AnalysisOptions o) {
@@ -52,6 +59,7 @@ WalkScore score_analysis(const Analysis& a) {
   }
   s.has_methods = a.methods.has_value();
   if (!s.has_methods) return s;
+  s.truth_walked_m = truth_walked_m(a.recording().truth, a.pdr().start_time_s);
   for (Method m : kMethods) {
     WalkMethodScore& out = s.methods[static_cast<std::size_t>(m)];
     out = score_method(a, m);
@@ -149,12 +157,27 @@ WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<
   r.mpf_first_seed = variants.empty() ? 1 : variants.front().mpf.filter.seed;
   r.walks = std::move(walks);
   r.scores.assign(variants.size(), std::vector<WalkScore>(r.walks.size()));
+  const std::vector<std::optional<std::size_t>> repeats = find_repeated_walks(r.walks);
+  for (std::size_t i = 0; i < r.walks.size(); ++i) {
+    if (!repeats[i]) continue;
+    for (auto& scores : r.scores) {
+      scores[i].repeats = repeats[i];
+      scores[i].error = "the same recording, byte for byte, in the same kind of row as walk " + r.walks[*repeats[i]].name +
+                        " (" + r.walks[*repeats[i]].recording + "): scored once";
+    }
+  }
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex lock;
   auto worker = [&] {
     for (std::size_t i = next++; i < r.walks.size(); i = next++) {
       if (progress.cancel && progress.cancel->load()) return;
+      if (repeats[i]) {
+        const std::lock_guard guard(lock);
+        ++done;
+        if (progress.walk_done) progress.walk_done(done, r.walks.size(), r.walks[i]);
+        continue;
+      }
       std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress, auto_plan, mpf_seeds);
       const std::lock_guard guard(lock);
       for (std::size_t v = 0; v < variants.size(); ++v) r.scores[v][i] = std::move(s[v]);

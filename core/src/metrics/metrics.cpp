@@ -26,11 +26,38 @@ ErrorStats error_stats(std::vector<double> e) {
   double var = 0.0;
   for (double v : e) var += (v - s.mean) * (v - s.mean);
   s.std = std::sqrt(var / n);
-  const double rank = 0.75 * (n - 1.0);
+  s.p75 = quantile_of_sorted(e, 0.75);
+  return s;
+}
+
+double quantile_of_sorted(std::span<const double> e, double q) {
+  if (e.empty()) return std::nan("");
+  const double rank = std::clamp(q, 0.0, 1.0) * static_cast<double>(e.size() - 1);
   const auto lo = static_cast<std::size_t>(std::floor(rank));
   const std::size_t hi = std::min(lo + 1, e.size() - 1);
-  s.p75 = e[lo] + (rank - static_cast<double>(lo)) * (e[hi] - e[lo]);
-  return s;
+  return e[lo] + (rank - static_cast<double>(lo)) * (e[hi] - e[lo]);
+}
+
+std::optional<double> error_growth_m_per_100m(std::span<const double> errors_m, std::span<const double> walked_m) {
+  constexpr double kLeastWalkedM = 10.0;
+  const std::size_t n = std::min(errors_m.size(), walked_m.size());
+  if (n < 2 || !(walked_m[n - 1] >= kLeastWalkedM)) return std::nullopt;
+  double de = 0.0, dd = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    de += walked_m[i] * errors_m[i];
+    dd += walked_m[i] * walked_m[i];
+  }
+  return 100.0 * de / dd;
+}
+
+std::vector<double> truth_walked_m(std::span<const TruthPoint> truth, double t0_s) {
+  std::vector<double> out;
+  double walked = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (i > 0) walked += std::hypot(truth[i].x_m - truth[i - 1].x_m, truth[i].y_m - truth[i - 1].y_m);
+    if (truth[i].t_s > t0_s) out.push_back(walked);
+  }
+  return out;
 }
 
 TimedTrack timed_track(const PdrResult& pdr, const Track& track) {

@@ -17,6 +17,9 @@ struct MethodSetFigures {
   double mean_of_means_m = 0.0;      ///< the mean of the walks' mean errors
   double median_of_means_m = 0.0;    ///< their median
   double pooled_p75_m = 0.0;         ///< p75 of every reference-point error of the dataset, pooled (the IPIN metric)
+  double pooled_p50_m = 0.0, pooled_p90_m = 0.0, pooled_p95_m = 0.0;  ///< the same errors' p50 (CEP), p90, p95 (CE95)
+  std::optional<double> median_growth_m_per_100m;  ///< median over walks of error_growth_m_per_100m
+  std::size_t growth_walks = 0;                    ///< the walks that have one (10 m walked or more)
   std::size_t best_on = 0;           ///< walks on which this method has the lowest mean among the methods compared
   /// Walks on which the method is worse than the better of OHD and GHD by more than 30 % and
   /// 0.5 m together (the robustness criterion of Headway's own method).
@@ -36,6 +39,7 @@ struct MethodSetFigures {
 struct DatasetFigures {
   std::string dataset;
   std::size_t walks = 0, failed = 0, without_truth = 0;
+  std::size_t repeated = 0;  ///< walks that repeat an earlier one (find_repeated_walks), not scored
   std::vector<MethodSetFigures> methods;  ///< in the order asked
 };
 

@@ -28,12 +28,18 @@ struct WalkMethodScore {
   std::optional<ErrorStats> heading_vs_truth_deg;
 };
 
+struct WalkScore;
+/// The method's error growth on the walk (error_growth_m_per_100m), none without enough walked.
+std::optional<double> error_growth_m_per_100m(const WalkScore& s, Method m);
+
 struct WalkScore {
   bool ok = false;
-  std::string error;                  ///< why the walk failed ("file:line: error: ...")
+  std::string error;                  ///< why the walk failed ("file:line: error: ..."), or which walk it repeats
+  std::optional<std::size_t> repeats; ///< the earlier walk of the set it repeats (find_repeated_walks): not scored
   std::size_t steps = 0;
   double distance_m = 0.0;            ///< the steps' summed length
   std::size_t truth_points = 0;       ///< scored truth points (after the start)
+  std::vector<double> truth_walked_m; ///< the distance walked along the truth to each scored point
   bool has_methods = false;           ///< false without corridor directions
   std::string plan_source;            ///< where the plan found beside the recording came from, if one was used
   bool plan_walls_only = false;       ///< that plan serves MPF's walls only (the row named directions)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Accuracy metrics (defined in words and formulas in the README, "Metrics").
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -18,6 +19,21 @@ struct ErrorStats {
   double min = 0.0, mean = 0.0, max = 0.0, std = 0.0, rmse = 0.0, p75 = 0.0;
 };
 ErrorStats error_stats(std::vector<double> errors);
+
+/// The q-quantile (q in [0, 1]) of sorted values, linear between order statistics at rank
+/// q·(n−1) (NumPy's and R's type 7); NaN when there are none.
+double quantile_of_sorted(std::span<const double> sorted, double q);
+
+/// How fast a walk's error grows with the distance walked: the least-squares slope through the
+/// origin (the start is given, so its error is zero) of the errors e_i against the distance walked
+/// along the truth to each point d_i, Σ d_i e_i / Σ d_i², in metres per 100 m walked. The error
+/// accumulation gradient of PDR benchmarking (the PDR Benchmark Standardization Committee's EAG),
+/// taken over distance rather than time. None when fewer than two points or under 10 m walked.
+std::optional<double> error_growth_m_per_100m(std::span<const double> errors_m, std::span<const double> walked_m);
+
+/// The distance walked along the truth, from its first point, to each truth point after `t0_s`
+/// (the points position_errors_m scores).
+std::vector<double> truth_walked_m(std::span<const TruthPoint> truth, double t0_s);
 
 /// A trajectory in time: the start point at the start time, then the position after each
 /// integrated step at the step's end time.
