@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "headway/base/diagnostics.hpp"
@@ -238,9 +239,40 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   EXPECT_TRUE(f[0].methods[1].worse_walks.empty());
   // The summary names them once, under their dataset, not again under "all".
   const std::string md = summary_md(f, Method::ghd, "Walk set");
-  const std::string line = "- rkhd: " + walks[0].name + " 10.00 (1.00), " + walks[1].name + " 10.00 (1.50)\n";
-  EXPECT_NE(md.find(line), std::string::npos) << md;
-  EXPECT_EQ(md.find(line, md.find(line) + 1), std::string::npos) << md;
+  const std::string rows = "| rkhd | " + walks[0].name + " | 10.00 | 1.00 | +9.00 |\n| rkhd | " + walks[1].name + " | 10.00 | 1.50 | +8.50 |\n";
+  EXPECT_NE(md.find(rows), std::string::npos) << md;
+  EXPECT_EQ(md.find(rows, md.find(rows) + 1), std::string::npos) << md;
+}
+
+// 300 walks on which RKHD is worse than OHD and GHD: the summary names the 10 furthest above them,
+// in that order, and counts the others; no line runs long.
+TEST(SetSummary, AListOfWorseWalksNamesTheTenWorstAndCountsTheRest) {
+  std::vector<WalkEntry> walks(300);
+  std::vector<WalkScore> scores(300);
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    walks[w].dataset = "site";
+    walks[w].group = "floor" + std::to_string(w % 7);
+    walks[w].name = "site_" + std::string(60, 'n') + std::to_string(w);
+    scores[w].ok = scores[w].has_methods = true;
+    const double rkhd_m = 3.0 + static_cast<double>((w * 37) % 300) / 100.0;  // 3.00 to 5.99, each once
+    for (const auto& [m, mean_m] : {std::pair{Method::ohd, 1.0}, std::pair{Method::ghd, 1.2}, std::pair{Method::rkhd, rkhd_m}}) {
+      scores[w].methods[static_cast<std::size_t>(m)].position_m = error_stats({mean_m});
+    }
+  }
+  const auto f = summarise_walk_set(walks, scores, {Method::ohd, Method::ghd, Method::rkhd}, Method::ghd, 100);
+  ASSERT_EQ(f[0].methods[2].worse_walks.size(), 300u);
+  const std::string md = summary_md(f, Method::ghd, "Walk set");
+  std::size_t longest = 0;
+  std::istringstream in(md);
+  std::vector<std::string> rows;
+  for (std::string l; std::getline(in, l);) {
+    longest = std::max(longest, l.size());
+    if (l.rfind("| rkhd | nnn", 0) == 0) rows.push_back(l);
+  }
+  EXPECT_EQ(rows.size(), kWorstWalksListed) << md;
+  EXPECT_EQ(rows.front(), "| rkhd | " + std::string(60, 'n') + "227 | 5.99 | 1.00 | +4.99 |");  // 227 · 37 mod 300 = 299
+  EXPECT_NE(md.find("| rkhd | 290 more in walks.csv"), std::string::npos) << md;
+  EXPECT_LE(longest, 2000u);
 }
 
 // MPF scored over several seeds: the mean error at each truth point, its statistics from those means.

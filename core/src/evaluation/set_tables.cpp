@@ -163,6 +163,35 @@ std::size_t most_walks(const DatasetFigures& d) {
   for (const MethodSetFigures& f : d.methods) n = std::max(n, f.walks);
   return n;
 }
+
+// The walks on which each method but OHD and GHD fails the robustness criterion: a table of the
+// kWorstWalksListed by most metres over the better of OHD and GHD per method, and how many more.
+std::string worse_walks_md(const DatasetFigures& d) {
+  const std::string prefix = d.dataset + "_";  // under its dataset's heading: the names without it
+  std::string rows;
+  for (const MethodSetFigures& f : d.methods) {
+    if (f.worse_walks.empty() || f.method == Method::ohd || f.method == Method::ghd) continue;
+    std::vector<MethodSetFigures::WorseWalk> worst = f.worse_walks;
+    std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) {
+      return a.mean_m - a.better_of_ohd_ghd_m > b.mean_m - b.better_of_ohd_ghd_m;
+    });
+    const std::string method = to_string(f.method);
+    for (std::size_t k = 0; k < std::min(worst.size(), kWorstWalksListed); ++k) {
+      const auto& v = worst[k];
+      const std::string name = v.name.rfind(prefix, 0) == 0 ? v.name.substr(prefix.size()) : v.name;
+      rows += "| " + method + " | " + name + " | " + format_fixed(v.mean_m, 2) + " | " + format_fixed(v.better_of_ohd_ghd_m, 2) +
+              " | " + signed_num(v.mean_m - v.better_of_ohd_ghd_m, 2) + " |\n";
+    }
+    if (worst.size() > kWorstWalksListed) {
+      rows += "| " + method + " | " + std::to_string(worst.size() - kWorstWalksListed) +
+              " more in walks.csv (listed in summary.json's worse_walks) | | | |\n";
+    }
+  }
+  if (rows.empty()) return {};
+  return "Worse than the better of OHD and GHD (m): per method, the walks with the largest difference, " +
+         std::to_string(kWorstWalksListed) + " at most:\n\n| method | walk | error | better of OHD and GHD | difference |\n"
+         "| --- | --- | --- | --- | --- |\n" + rows + "\n";
+}
 }  // namespace
 
 std::string with_mpf_seeds_note(std::string md, int mpf_seeds, std::uint64_t first_seed) {
@@ -214,20 +243,7 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
     }
     // Which walks fail the robustness criterion (once, under their dataset; not again under "all").
     if (d.dataset == "all" && figures.size() > 1) continue;
-    std::string worse;
-    const std::string prefix = d.dataset + "_";  // under its dataset's heading: the names without it
-    for (const MethodSetFigures& f : d.methods) {
-      if (f.worse_walks.empty() || f.method == Method::ohd || f.method == Method::ghd) continue;
-      worse += "- " + std::string(to_string(f.method)) + ":";
-      for (std::size_t k = 0; k < f.worse_walks.size(); ++k) {
-        const auto& v = f.worse_walks[k];
-        const std::string name = v.name.rfind(prefix, 0) == 0 ? v.name.substr(prefix.size()) : v.name;
-        worse += std::string(k ? "," : "") + " " + name + " " + format_fixed(v.mean_m, 2) + " (" +
-                 format_fixed(v.better_of_ohd_ghd_m, 2) + ")";
-      }
-      worse += "\n";
-    }
-    if (!worse.empty()) md += "Worse than the better of OHD and GHD (m; that one in brackets):\n\n" + worse + "\n";
+    md += worse_walks_md(d);
   }
   return md;
 }
