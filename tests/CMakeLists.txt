@@ -41,7 +41,7 @@ headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp
              widgets/test_decimated_curve.cpp widgets/test_column_envelope.cpp widgets/test_decimated_graph.cpp
              widgets/test_shaded_windows.cpp widgets/test_signals_plot_reuse.cpp
-             widgets/test_series_envelope.cpp)
+             widgets/test_series_envelope.cpp widgets/test_walk_set_report.cpp)
 target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
 target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)

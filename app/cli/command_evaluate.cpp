@@ -120,13 +120,13 @@ std::string calibrated_section(const EvaluateRequest& req, const std::vector<Wal
 // (Qt's widgets live there), while the workers go on. Each walk's outputs go to walks/NAME/.
 struct Evaluated {
   WalkSetResult result;
-  std::vector<QByteArray> walk_pngs;
+  std::vector<QString> walk_figures;  ///< per walk, its trajectories.png relative to r.out (empty: not written)
   std::vector<std::optional<StraightLegFit>> fits;  ///< with --calibrate-by: each walk's own K fit
 };
 
 Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry>& walks) {
   Evaluated e;
-  e.walk_pngs.resize(walks.size());
+  e.walk_figures.resize(walks.size());
   e.fits.resize(walks.size());
   const bool terminal = ::isatty(STDERR_FILENO);
   ThumbnailQueue thumbs;
@@ -158,8 +158,9 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
     thumbs.items.pop_front();
     guard.unlock();
     try {
-      e.walk_pngs[item.walk] = trajectory_png(*item.analysis, item.options, walks[item.walk]);
-      write_file_atomically(req.out + "/walks/" + walks[item.walk].name + "/trajectories.png", e.walk_pngs[item.walk].toStdString());
+      const std::string figure = "walks/" + walks[item.walk].name + "/trajectories.png";
+      write_file_atomically(req.out + "/" + figure, trajectory_png(*item.analysis, item.options, walks[item.walk]).toStdString());
+      e.walk_figures[item.walk] = QString::fromStdString(figure);
     } catch (const std::exception& ex) {
       thumb_error = ex.what();
     }
@@ -219,7 +220,7 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
 }
 
 void write_report(const EvaluateRequest& req, const std::vector<WalkEntry>& walks, const Evaluated& e,
-                  const std::vector<DatasetFigures>& figures, const std::string& md, const std::vector<QByteArray>& sweep_pngs) {
+                  const std::vector<DatasetFigures>& figures, const std::string& md, const std::vector<std::string>& sweep_figures) {
   widgets::WalkSetReport r;
   r.title = QObject::tr("Headway: %1 walks").arg(walks.size());
   r.provenance = QString::fromStdString(req.command);
@@ -228,9 +229,9 @@ void write_report(const EvaluateRequest& req, const std::vector<WalkEntry>& walk
   r.methods = req.methods;
   r.figures = figures;
   r.tables_md = QString::fromStdString(md);
-  r.sweep_pngs = sweep_pngs;
-  r.walk_pngs = e.walk_pngs;
-  for (const WalkEntry& w : walks) r.walk_links.push_back(QStringLiteral("walks/%1/summary.json").arg(QString::fromStdString(w.name)));
+  for (const std::string& f : sweep_figures) r.sweep_figures.push_back(QString::fromStdString(f));
+  r.walk_figures = e.walk_figures;
+  for (const WalkEntry& w : walks) r.walk_links.push_back(QStringLiteral("walks/%1/").arg(QString::fromStdString(w.name)));
   widgets::write_walk_set_report(req.out, r);
 }
 
@@ -261,7 +262,7 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   write_file_atomically(req.out + "/summary.md", md);
   const bool with_rkhd = std::find(req.methods.begin(), req.methods.end(), Method::rkhd) != req.methods.end();
   write_file_atomically(req.out + "/headline.md", headline_md(figures, req.baseline, with_rkhd ? Method::rkhd : req.methods.back()));
-  if (req.report) write_report(req, walks, e, figures, md, sweep.pngs);
+  if (req.report) write_report(req, walks, e, figures, md, sweep.figures);
   std::cerr << walks.size() - failed << " of " << walks.size() << " walks evaluated";
   if (!req.grid.empty()) std::cerr << " under " << req.grid.size() << " sweep points";
   std::cerr << " -> " << req.out << "/summary.md\n";

@@ -47,9 +47,10 @@ std::string sweep_table_md(const EvaluateRequest& r, const std::vector<std::vect
   return md + "\n";
 }
 
-// One sensitivity figure per dataset: each method's mean over the grid points.
-std::vector<QByteArray> sweep_figures_png(const EvaluateRequest& r, const std::vector<std::vector<DatasetFigures>>& sweep_figures) {
-  std::vector<QByteArray> pngs;
+// One sensitivity figure per dataset, each method's mean over the grid points, written to
+// r.out/sweep_DATASET.png; returns the files' names.
+std::vector<std::string> write_sweep_figures(const EvaluateRequest& r, const std::vector<std::vector<DatasetFigures>>& sweep_figures) {
+  std::vector<std::string> files;
   for (std::size_t di = 0; di < sweep_figures.front().size(); ++di) {
     std::vector<double> x;
     QStringList labels;
@@ -68,10 +69,10 @@ std::vector<QByteArray> sweep_figures_png(const EvaluateRequest& r, const std::v
     const QString name = QString::fromStdString(sweep_figures.front()[di].dataset);
     const QString axis = r.sweeps.size() == 1 ? QString::fromStdString(std::string(r.sweeps.front().row->key)) : QObject::tr("grid point");
     plot.show_sweep(QObject::tr("Sensitivity, %1").arg(name), axis, x, labels, r.methods, y);
-    pngs.push_back(widgets::plot_png(plot, 720, 440));
-    write_file_atomically(r.out + "/sweep_" + name.toStdString() + ".png", pngs.back().toStdString());
+    files.push_back("sweep_" + name.toStdString() + ".png");
+    write_file_atomically(r.out + "/" + files.back(), widgets::plot_png(plot, 720, 440).toStdString());
   }
-  return pngs;
+  return files;
 }
 }  // namespace
 
@@ -93,7 +94,7 @@ SweepOutputs write_sweep_outputs(const EvaluateRequest& r, const std::vector<Wal
     out.md += cross_validation_md(r.grid, walks, cvs, *r.folds);
   }
   out.md += sweep_table_md(r, sweep_figures);
-  if (r.report) out.pngs = sweep_figures_png(r, sweep_figures);
+  if (r.report) out.figures = write_sweep_figures(r, sweep_figures);
   return out;
 }
 

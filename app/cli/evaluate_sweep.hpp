@@ -2,7 +2,6 @@
 #pragma once
 // `evaluate --sweep`'s outputs: every grid point's figures, the leave-one-group-out
 // cross-validation with --folds, and the sensitivity figures.
-#include <QByteArray>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -14,7 +13,7 @@ namespace headway::cli {
 
 struct SweepOutputs {
   std::string md;                ///< summary.md's cross-validation and sweep sections
-  std::vector<QByteArray> pngs;  ///< the sensitivity figures (with the report), one per dataset
+  std::vector<std::string> figures;  ///< the sensitivity figures' files in r.out (with the report), one per dataset
 };
 
 /// Writes sweep.csv and, with the report, sweep_DATASET.png under r.out; sets summary["sweep"].

@@ -74,8 +74,22 @@ TEST(CliEvaluate, AManifestOfSampleWalksEndToEnd) {
   const std::string md = read_file(out + "/summary.md");
   EXPECT_NE(md.find("| khd |"), std::string::npos) << md;
   const std::string html = read_file(out + "/report.html");
-  EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(html.find("base64"), std::string::npos);  // figures are files beside it, loaded lazily
+  std::size_t images = 0;
+  for (auto at = html.find("<img "); at != std::string::npos; at = html.find("<img ", at + 1), ++images) {
+    const std::string tag = html.substr(at, html.find('>', at) - at);
+    EXPECT_NE(tag.find(" loading=\"lazy\""), std::string::npos) << tag;
+    const auto src = tag.find(" src=\"") + 6;
+    EXPECT_TRUE(std::filesystem::is_regular_file(out + "/" + tag.substr(src, tag.find('"', src) - src))) << tag;
+  }
+  EXPECT_EQ(images, 4u + 5u);  // the dataset's four figures; the five walks, each among the worst of a method
+  for (const char* kind : {"cdf", "sorted_walk_errors", "error_against_length", "errors_by_group"}) {
+    EXPECT_NE(html.find(std::string("src=\"figures/") + kind + "_simulated.png\""), std::string::npos) << kind;
+  }
+  EXPECT_NE(html.find("src=\"walks/simulated_walk_2/trajectories.png\""), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"walks/simulated_walk_2/\">simulated_walk_2</a>"), std::string::npos);
   EXPECT_NE(html.find("<table>"), std::string::npos);
+  EXPECT_NE(html.find("<table id=\"walks\">"), std::string::npos);
   for (const char* w : {"simulated_walk", "simulated_walk_2"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/walks/" + w + "/summary.json")) << w;
     EXPECT_TRUE(std::filesystem::exists(out + "/walks/" + w + "/trajectories.png")) << w;

@@ -2,7 +2,11 @@
 #include "headway/widgets/walk_set_plots.hpp"
 
 #include <QBuffer>
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <numbers>
+#include <string_view>
 
 #include "headway/widgets/method_style.hpp"
 
@@ -13,6 +17,12 @@ void start(QCustomPlot& p, const QString& title, const QString& x, const QString
   p.clearGraphs();
   p.clearItems();
   p.clearPlottables();
+  if (p.legend->layout() == p.plotLayout()) {  // below the axes (legend_below): back inside them
+    p.plotLayout()->take(p.legend);
+    p.plotLayout()->simplify();
+    p.axisRect()->insetLayout()->addElement(p.legend, Qt::AlignRight | Qt::AlignTop);
+    p.legend->setFillOrder(QCPLegend::foRowsFirst);
+  }
   if (p.plotLayout()->rowCount() > 1) p.plotLayout()->removeAt(0);
   p.plotLayout()->simplify();
   p.plotLayout()->insertRow(0);
@@ -20,15 +30,153 @@ void start(QCustomPlot& p, const QString& title, const QString& x, const QString
   p.plotLayout()->addElement(0, 0, t);
   p.xAxis->setLabel(x);
   p.yAxis->setLabel(y);
+  p.xAxis->setTickLabelRotation(0);
+  p.axisRect()->setMinimumMargins(QMargins());
   p.legend->setVisible(true);
   p.legend->setFont(QFont(QStringLiteral("DejaVu Sans"), 8));
   p.setBackground(Qt::white);
+}
+
+// The legend in a row of its own below the axes, three entries to a line: over the plot it would
+// hide walks.
+void legend_below(QCustomPlot& p) {
+  const int row = p.plotLayout()->rowCount();
+  p.plotLayout()->addElement(row, 0, p.legend);
+  p.legend->setFillOrder(QCPLegend::foColumnsFirst);
+  p.legend->setWrap(3);
+  p.legend->setBorderPen(Qt::NoPen);
+  p.plotLayout()->setRowStretchFactor(row, 0.001);
 }
 
 QPen method_pen(Method m) {
   QPen pen(method_color(m));
   pen.setWidthF(1.6);
   return pen;
+}
+
+// The value at quantile q of sorted values, linear between order statistics (rank q·(n−1)).
+double quantile_of_sorted(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return std::nan("");
+  const double rank = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (rank - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+// The walks' mean errors of a method, sorted; walks that failed or have none left out.
+std::vector<double> sorted_walk_means(const std::vector<WalkScore>& scores, const std::vector<std::size_t>& walks, Method m) {
+  std::vector<double> out;
+  for (std::size_t w : walks) {
+    const double v = scores[w].ok ? scores[w].mean_m(m) : std::nan("");
+    if (!std::isnan(v)) out.push_back(v);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The top of the error axis: above the largest error, unless a few lie far above the rest (the
+// largest over 1.5 times the 99th percentile): then 1.3 times that percentile, with a note of how
+// many are off the scale.
+double error_axis_top(QCustomPlot& p, std::vector<double> errors_m) {
+  std::sort(errors_m.begin(), errors_m.end());
+  if (errors_m.empty()) return 1.0;
+  const double p99 = quantile_of_sorted(errors_m, 0.99), largest = errors_m.back();
+  if (errors_m.size() < 50 || largest <= 1.5 * p99) return std::max(1.0, largest * 1.05);
+  const double top = 1.3 * p99;
+  const auto above = errors_m.end() - std::upper_bound(errors_m.begin(), errors_m.end(), top);
+  auto* note = new QCPItemText(&p);
+  note->position->setType(QCPItemPosition::ptAxisRectRatio);
+  note->position->setCoords(0.99, 0.01);
+  note->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
+  note->setFont(QFont(QStringLiteral("DejaVu Sans"), 8));
+  note->setColor(QColor(90, 90, 90));
+  note->setText(QObject::tr("%1 walk means above %2 m, off the scale (the largest %3 m)").arg(above).arg(top, 0, 'f', 1).arg(largest, 0, 'f', 1));
+  return top;
+}
+
+// Points sorted by x cut into bins of equal count (at least 10 points each, at most 12 bins): each
+// bin's median x and median y. Empty below 30 points, where a trend says little.
+std::pair<QVector<double>, QVector<double>> binned_medians(const std::vector<std::pair<double, double>>& points) {
+  QVector<double> mx, my;
+  if (points.size() < 30) return {mx, my};
+  const std::size_t bins = std::min<std::size_t>(12, points.size() / 10);
+  for (std::size_t b = 0; b < bins; ++b) {
+    const std::size_t from = b * points.size() / bins, to = (b + 1) * points.size() / bins;
+    std::vector<double> xs, ys;
+    for (std::size_t i = from; i < to; ++i) {
+      xs.push_back(points[i].first);
+      ys.push_back(points[i].second);
+    }
+    std::sort(ys.begin(), ys.end());
+    mx << quantile_of_sorted(xs, 0.5);  // xs are sorted: the points are
+    my << quantile_of_sorted(ys, 0.5);
+  }
+  return {mx, my};
+}
+
+struct GroupOfWalks {
+  std::string name;
+  std::vector<std::size_t> walks;
+};
+
+// Names in the order a reader expects: runs of digits by their value ("trial2" before "trial10").
+bool natural_less(const std::string& a, const std::string& b) {
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (digit(a[i]) && digit(b[j])) {
+      std::size_t ie = i, je = j;
+      while (ie < a.size() && digit(a[ie])) ++ie;
+      while (je < b.size() && digit(b[je])) ++je;
+      std::string_view x(a.data() + i, ie - i), y(b.data() + j, je - j);
+      while (x.size() > 1 && x.front() == '0') x.remove_prefix(1);
+      while (y.size() > 1 && y.front() == '0') y.remove_prefix(1);
+      if (x.size() != y.size()) return x.size() < y.size();
+      if (x != y) return x < y;
+      i = ie;
+      j = je;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+// The walks by group, in natural order of their names; where there are more than `most` groups,
+// the `most` with the most walks. `groups_in_all` is set to how many there are.
+std::vector<GroupOfWalks> largest_groups(const std::vector<WalkEntry>& entries, const std::vector<std::size_t>& walks,
+                                         std::size_t most, std::size_t& groups_in_all) {
+  std::map<std::string, std::vector<std::size_t>> by_name;
+  for (std::size_t w : walks) by_name[entries[w].group].push_back(w);
+  std::vector<GroupOfWalks> groups;
+  for (auto& [name, members] : by_name) groups.push_back({name, std::move(members)});
+  groups_in_all = groups.size();
+  auto by_name_naturally = [](const GroupOfWalks& a, const GroupOfWalks& b) { return natural_less(a.name, b.name); };
+  std::sort(groups.begin(), groups.end(), by_name_naturally);
+  if (groups.size() <= most) return groups;
+  std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.walks.size() > b.walks.size(); });
+  groups.resize(most);
+  std::sort(groups.begin(), groups.end(), by_name_naturally);
+  return groups;
+}
+
+// A box of sorted values: quartiles, median, whiskers to the furthest values within 1.5
+// interquartile ranges of the box, the values beyond as outliers.
+void add_box(QCPStatisticalBox& boxes, double key, const std::vector<double>& sorted) {
+  const double q1 = quantile_of_sorted(sorted, 0.25), q3 = quantile_of_sorted(sorted, 0.75);
+  const double reach = 1.5 * (q3 - q1);
+  double low = q1, high = q3;
+  QVector<double> outliers;
+  for (double v : sorted) {
+    if (v < q1 - reach || v > q3 + reach) outliers << v;
+    else {
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+  }
+  boxes.addData(key, low, q1, quantile_of_sorted(sorted, 0.5), q3, high, outliers);
 }
 
 }  // namespace
@@ -58,38 +206,126 @@ void ErrorCdfPlot::show_figures(const DatasetFigures& d) {
   axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignRight | Qt::AlignBottom);
 }
 
-void WalkErrorsPlot::show_walks(const QString& title, const std::vector<WalkEntry>& entries,
-                                const std::vector<WalkScore>& scores, const std::vector<std::size_t>& walks,
-                                const std::vector<Method>& methods) {
-  start(*this, title, tr("walk"), tr("mean position error (m)"));
-  auto ticker = QSharedPointer<QCPAxisTickerText>::create();
-  for (std::size_t k = 0; k < walks.size(); ++k) {
-    const WalkEntry& w = entries[walks[k]];
-    ticker->addTick(static_cast<double>(k + 1), QString::fromStdString(w.group));
-  }
-  xAxis->setTicker(ticker);
-  xAxis->setTickLabelRotation(60);
-  xAxis->setTickLabelFont(QFont(QStringLiteral("DejaVu Sans"), 7));
-  double max_y = 1.0;
+void SortedWalkErrorsPlot::show_walks(const QString& title, const std::vector<WalkScore>& scores,
+                                      const std::vector<std::size_t>& walks, const std::vector<Method>& methods) {
+  start(*this, title, tr("walks at or below the error (%)"), tr("mean position error of the walk (m)"));
+  std::vector<double> shown_m;
   for (Method m : methods) {
+    const std::vector<double> sorted = sorted_walk_means(scores, walks, m);
+    if (sorted.empty()) continue;
     QVector<double> x, y;
-    for (std::size_t k = 0; k < walks.size(); ++k) {
-      const double v = scores[walks[k]].mean_m(m);
-      if (std::isnan(v)) continue;
-      x << static_cast<double>(k + 1);
-      y << v;
-      max_y = std::max(max_y, v);
+    const double n = static_cast<double>(sorted.size());
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
+      x << 100.0 * static_cast<double>(i + 1) / n;
+      y << sorted[i];
     }
+    shown_m.insert(shown_m.end(), sorted.begin(), sorted.end());
     QCPGraph* g = addGraph();
     g->setPen(method_pen(m));
-    g->setLineStyle(QCPGraph::lsNone);
-    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, method_color(m), method_color(m), 6));
-    g->setName(method_label(m));
+    if (sorted.size() <= 40) g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4));
+    g->setName(tr("%1  median %2 m, %3 walks").arg(method_label(m)).arg(quantile_of_sorted(sorted, 0.5), 0, 'f', 2).arg(sorted.size()));
     g->setData(x, y, true);
   }
-  xAxis->setRange(0.3, static_cast<double>(walks.size()) + 0.7);
-  yAxis->setRange(0.0, max_y * 1.08);
+  xAxis->setRange(0.0, 100.0);
+  yAxis->setRange(0.0, error_axis_top(*this, shown_m));
   axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignLeft | Qt::AlignTop);
+}
+
+void ErrorAgainstLengthPlot::show_walks(const QString& title, const std::vector<WalkScore>& scores,
+                                        const std::vector<std::size_t>& walks, const std::vector<Method>& methods) {
+  start(*this, title, tr("walk length: the steps' summed length (m); lines: the median error of walks of similar length"),
+        tr("mean position error of the walk (m)"));
+  legend_below(*this);
+  double max_x = 1.0;
+  std::vector<double> shown_m;
+  for (Method m : methods) {
+    std::vector<std::pair<double, double>> points;  // (length, error), by length
+    for (std::size_t w : walks) {
+      const double e = scores[w].ok ? scores[w].mean_m(m) : std::nan("");
+      if (!std::isnan(e)) points.emplace_back(scores[w].distance_m, e);
+    }
+    if (points.empty()) continue;
+    std::sort(points.begin(), points.end());
+    QVector<double> x, y;
+    for (const auto& [length_m, error_m] : points) {
+      x << length_m;
+      y << error_m;
+      max_x = std::max(max_x, length_m);
+      shown_m.push_back(error_m);
+    }
+    QColor dot = method_color(m);
+    dot.setAlpha(points.size() > 100 ? 80 : 200);
+    QCPGraph* dots = addGraph();
+    dots->setLineStyle(QCPGraph::lsNone);
+    dots->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, dot, points.size() > 100 ? 3.5 : 6));
+    dots->setData(x, y, true);
+    dots->setName(method_label(m));
+    const auto [median_x, median_y] = binned_medians(points);
+    if (median_x.isEmpty()) continue;
+    dots->removeFromLegend();
+    QCPGraph* line = addGraph();
+    QPen pen = method_pen(m);
+    pen.setWidthF(2.6);
+    line->setPen(pen);
+    line->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 5));
+    line->setData(median_x, median_y, true);
+    line->setName(method_label(m));
+  }
+  xAxis->setRange(0.0, max_x * 1.03);
+  yAxis->setRange(0.0, error_axis_top(*this, shown_m));
+}
+
+void GroupErrorsBoxPlot::show_walks(const QString& title, const std::vector<WalkEntry>& entries,
+                                    const std::vector<WalkScore>& scores, const std::vector<std::size_t>& walks,
+                                    const std::vector<Method>& methods) {
+  std::size_t groups_in_all = 0;
+  const std::vector<GroupOfWalks> groups = largest_groups(entries, walks, kMostGroupsShown, groups_in_all);
+  const QString shown_title = groups.size() < groups_in_all
+                                  ? tr("%1 (the %2 largest of %3 groups)").arg(title).arg(groups.size()).arg(groups_in_all)
+                                  : title;
+  start(*this, shown_title, tr("group (walks)"), tr("mean position error of the walk (m)"));
+  legend_below(*this);
+  auto ticker = QSharedPointer<QCPAxisTickerText>::create();
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    ticker->addTick(static_cast<double>(g + 1), QStringLiteral("%1 (%2)").arg(QString::fromStdString(groups[g].name)).arg(groups[g].walks.size()));
+  }
+  xAxis->setTicker(ticker);
+  const QFont label_font(QStringLiteral("DejaVu Sans"), 8);
+  xAxis->setTickLabelFont(label_font);
+  if (groups.size() > 5) {  // slanted, each label from its group down to the right: room for the last one's
+    constexpr double kSlantDeg = 35.0;
+    xAxis->setTickLabelRotation(kSlantDeg);
+    const double last_px = QFontMetricsF(label_font).horizontalAdvance(ticker->ticks().last());
+    axisRect()->setMinimumMargins(QMargins(0, 0, static_cast<int>(last_px * std::cos(kSlantDeg * std::numbers::pi / 180.0)) + 6, 0));
+  }
+  std::vector<Method> shown;
+  for (Method m : methods) {
+    if (!sorted_walk_means(scores, walks, m).empty()) shown.push_back(m);
+  }
+  const double slot = 0.84 / static_cast<double>(std::max<std::size_t>(1, shown.size()));
+  std::vector<double> shown_m;
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    auto* boxes = new QCPStatisticalBox(xAxis, yAxis);
+    const QColor colour = method_color(shown[k]);
+    boxes->setName(method_label(shown[k]));
+    boxes->setPen(QPen(colour, 1.2));
+    boxes->setBrush(QColor(colour.red(), colour.green(), colour.blue(), 60));
+    boxes->setMedianPen(QPen(colour.darker(140), 2.2));
+    boxes->setWhiskerPen(QPen(colour, 1.0));
+    boxes->setWhiskerBarPen(QPen(colour, 1.0));
+    boxes->setOutlierStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, colour, 3));
+    boxes->setWidth(slot * 0.8);
+    boxes->setWhiskerWidth(slot * 0.4);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const std::vector<double> sorted = sorted_walk_means(scores, groups[g].walks, shown[k]);
+      if (sorted.empty()) continue;
+      const double key = static_cast<double>(g + 1) - 0.42 + slot * (static_cast<double>(k) + 0.5);
+      add_box(*boxes, key, sorted);
+      shown_m.insert(shown_m.end(), sorted.begin(), sorted.end());
+    }
+  }
+  xAxis->setRange(0.5, static_cast<double>(groups.size()) + 0.5);
+  yAxis->setRange(0.0, error_axis_top(*this, shown_m));
 }
 
 void SweepPlot::show_sweep(const QString& title, const QString& x_title, const std::vector<double>& x,

@@ -2,20 +2,17 @@
 #include "headway/widgets/walk_set_report.hpp"
 
 #include <QStringList>
-#include <cmath>
+#include <filesystem>
+#include <set>
 
 #include "headway/io/file_output.hpp"
-#include "headway/widgets/method_style.hpp"
 #include "headway/widgets/walk_set_plots.hpp"
+#include "walk_set_table.hpp"
 
 namespace headway::widgets {
 namespace {
 
-QString img(const QByteArray& png, const QString& alt, int width = 0) {
-  const QString w = width > 0 ? QStringLiteral(" width=\"%1\"").arg(width) : QString();
-  return QStringLiteral("<img%1 alt=\"%2\" src=\"data:image/png;base64,%3\">")
-      .arg(w, alt.toHtmlEscaped(), QString::fromLatin1(png.toBase64()));
-}
+constexpr int kFigureWidthPx = 640, kFigureHeightPx = 440;
 
 QStringList cells(const QString& row) {
   QString r = row.trimmed();
@@ -24,6 +21,53 @@ QStringList cells(const QString& row) {
   QStringList out;
   for (const QString& c : r.split(QLatin1Char('|'))) out << c.trimmed();
   return out;
+}
+
+// A dataset's name as part of a file name: letters, digits, '-', '_' and '.' kept, anything else '_'.
+QString file_stem(const std::string& dataset) {
+  QString stem = QString::fromStdString(dataset);
+  for (QChar& c : stem) {
+    if (!(c.isLetterOrNumber() && c.unicode() < 128) && c != QLatin1Char('-') && c != QLatin1Char('_') && c != QLatin1Char('.')) {
+      c = QLatin1Char('_');
+    }
+  }
+  return stem.isEmpty() || stem.startsWith(QLatin1Char('.')) ? QStringLiteral("_") + stem : stem;
+}
+
+QString lazy_img(const QString& file, const QString& alt, int width_px, int height_px) {
+  const QString size = width_px > 0 ? QStringLiteral(" width=\"%1\" height=\"%2\"").arg(width_px).arg(height_px) : QString();
+  return QStringLiteral("<img loading=\"lazy\"%1 alt=\"%2\" src=\"%3\">").arg(size, alt.toHtmlEscaped(), relative_url(file));
+}
+
+// The dataset's four figures.
+void add_dataset_figures(const WalkSetReport& r, const DatasetFigures& d, const QString& stem, std::vector<SetFigure>& out) {
+  std::vector<std::size_t> members;
+  for (std::size_t w = 0; w < r.walks.size(); ++w) {
+    if (r.walks[w].dataset == d.dataset) members.push_back(w);
+  }
+  const QString name = QString::fromStdString(d.dataset);
+  auto add = [&](const QString& kind, const QString& caption, QCustomPlot& plot, int width_px) {
+    out.push_back({name, QStringLiteral("figures/%1_%2.png").arg(kind, stem), caption, plot_png(plot, width_px, kFigureHeightPx),
+                   width_px, kFigureHeightPx});
+  };
+  ErrorCdfPlot cdf;
+  cdf.show_figures(d);
+  add(QStringLiteral("cdf"), QObject::tr("Position error CDF, %1").arg(name), cdf, kFigureWidthPx);
+  SortedWalkErrorsPlot sorted;
+  const QString sorted_title = QObject::tr("The walks' mean errors, sorted, %1").arg(name);
+  sorted.show_walks(sorted_title, r.scores, members, r.methods);
+  add(QStringLiteral("sorted_walk_errors"), sorted_title, sorted, kFigureWidthPx);
+  ErrorAgainstLengthPlot against_length;
+  const QString length_title = QObject::tr("Mean error against walk length, %1").arg(name);
+  against_length.show_walks(length_title, r.scores, members, r.methods);
+  add(QStringLiteral("error_against_length"), length_title, against_length, kFigureWidthPx);
+  GroupErrorsBoxPlot by_group;
+  const QString group_title = QObject::tr("Mean error per group, %1").arg(name);
+  by_group.show_walks(group_title, r.walks, r.scores, members, r.methods);
+  std::set<std::string> groups;
+  for (std::size_t w : members) groups.insert(r.walks[w].group);
+  const auto shown = static_cast<int>(std::min(groups.size(), GroupErrorsBoxPlot::kMostGroupsShown));
+  add(QStringLiteral("errors_by_group"), group_title, by_group, std::max(kFigureWidthPx, 60 * shown));
 }
 
 }  // namespace
@@ -37,7 +81,7 @@ QString markdown_tables_to_html(const QString& md) {
     if (t.startsWith(QLatin1Char('|'))) {
       const QStringList c = cells(t);
       if (!in_table) {
-        html += QStringLiteral("<table>");
+        html += QStringLiteral("<table>\n");
         in_table = true;
         header_done = false;
       }
@@ -48,7 +92,7 @@ QString markdown_tables_to_html(const QString& md) {
       const QString tag = header_done ? QStringLiteral("td") : QStringLiteral("th");
       html += QStringLiteral("<tr>");
       for (const QString& x : c) html += QStringLiteral("<%1>%2</%1>").arg(tag, x.toHtmlEscaped());
-      html += QStringLiteral("</tr>");
+      html += QStringLiteral("</tr>\n");
       continue;
     }
     if (in_table) {
@@ -58,7 +102,7 @@ QString markdown_tables_to_html(const QString& md) {
     if (t.isEmpty()) continue;
     if (t.startsWith(QLatin1String("### "))) html += QStringLiteral("<h3>%1</h3>\n").arg(t.mid(4).toHtmlEscaped());
     else if (t.startsWith(QLatin1String("## "))) html += QStringLiteral("<h2>%1</h2>\n").arg(t.mid(3).toHtmlEscaped());
-    else html += QStringLiteral("<p>%1</p>\n").arg(t.toHtmlEscaped());
+    else html += QStringLiteral("<p>%1</p>\n").arg(escaped_wrapped(t));
   }
   if (in_table) html += QStringLiteral("</table>\n");
   return html;
@@ -66,65 +110,57 @@ QString markdown_tables_to_html(const QString& md) {
 
 std::vector<SetFigure> walk_set_figures(const WalkSetReport& r) {
   std::vector<SetFigure> out;
+  std::set<QString> stems;
   for (const DatasetFigures& d : r.figures) {
     if (d.dataset == "all") continue;
-    std::vector<std::size_t> members;
-    for (std::size_t w = 0; w < r.walks.size(); ++w) {
-      if (r.walks[w].dataset == d.dataset) members.push_back(w);
-    }
-    const QString name = QString::fromStdString(d.dataset);
-    ErrorCdfPlot cdf;
-    cdf.show_figures(d);
-    out.push_back({QStringLiteral("cdf_") + name, plot_png(cdf, 640, 440)});
-    WalkErrorsPlot per_walk;
-    per_walk.show_walks(QObject::tr("Mean position error per walk, %1").arg(name), r.walks, r.scores, members, r.methods);
-    out.push_back({QStringLiteral("walk_errors_") + name, plot_png(per_walk, 640, 440)});
+    QString stem = file_stem(d.dataset);
+    while (stems.count(stem)) stem += QLatin1Char('_');  // two names alike once made safe
+    stems.insert(stem);
+    add_dataset_figures(r, d, stem, out);
   }
   return out;
 }
 
 QString walk_set_report_html(const WalkSetReport& r, const std::vector<SetFigure>& figures) {
-  QString body;
-  body += QStringLiteral("<h1>%1</h1>\n<p class=\"prov\">%2</p>\n").arg(r.title.toHtmlEscaped(), r.provenance.toHtmlEscaped());
-  for (std::size_t k = 0; k + 1 < figures.size(); k += 2) {
-    body += QStringLiteral("<div class=\"row\">%1%2</div>\n")
-                .arg(img(figures[k].png, figures[k].name), img(figures[k + 1].png, figures[k + 1].name));
-  }
-  for (const QByteArray& png : r.sweep_pngs) body += img(png, QStringLiteral("sweep")) + QStringLiteral("\n");
-  body += markdown_tables_to_html(r.tables_md);
-  body += QStringLiteral("<h2>Walks</h2>\n<div class=\"walks\">");
-  for (std::size_t w = 0; w < r.walks.size(); ++w) {
-    const WalkEntry& e = r.walks[w];
-    const WalkScore& s = r.scores[w];
-    QString caption = QString::fromStdString(e.name).toHtmlEscaped();
-    if (!s.ok) caption += QStringLiteral("<br><span class=\"fail\">%1</span>").arg(QString::fromStdString(s.error).toHtmlEscaped());
-    for (Method m : r.methods) {
-      if (s.ok && !std::isnan(s.mean_m(m))) {
-        caption += QStringLiteral("<br><span style=\"color:%1\">%2 %3 m</span>")
-                       .arg(method_color(m).name(), QString::fromLatin1(to_string(m)).toUpper())
-                       .arg(s.mean_m(m), 0, 'f', 2);
-      }
+  QString body = QStringLiteral("<h1>%1</h1>\n<p class=\"prov\">%2</p>\n").arg(r.title.toHtmlEscaped(), escaped_wrapped(r.provenance));
+  body += QStringLiteral("<p>Contents: <a href=\"#figures\">figures</a> · <a href=\"#tables\">tables</a> · "
+                         "<a href=\"#worst\">the worst walks</a> · <a href=\"#walks-table\">every walk</a>. The figures are "
+                         "the PNG files in figures/ beside this page; each walk's outputs are in walks/.</p>\n");
+  body += QStringLiteral("<h2 id=\"figures\">Figures</h2>\n");
+  for (std::size_t k = 0; k < figures.size(); ++k) {
+    const SetFigure& f = figures[k];
+    if (k == 0 || f.dataset != figures[k - 1].dataset) {
+      if (k > 0) body += QStringLiteral("</div>\n");
+      body += QStringLiteral("<h3>%1</h3>\n<div class=\"figures\">\n").arg(f.dataset.toHtmlEscaped());
     }
-    const QString picture = w < r.walk_pngs.size() && !r.walk_pngs[w].isEmpty() ? img(r.walk_pngs[w], QString::fromStdString(e.name), 300)
-                                                                               : QString();
-    const QString link = w < r.walk_links.size() ? r.walk_links[w] : QString();
-    body += QStringLiteral("<figure>%1<figcaption>%2</figcaption></figure>")
-                .arg(link.isEmpty() ? picture : QStringLiteral("<a href=\"%1\">%2</a>").arg(link.toHtmlEscaped(), picture), caption);
+    body += lazy_img(f.file, f.caption, f.width_px, f.height_px) + QStringLiteral("\n");
   }
-  body += QStringLiteral("</div>\n");
+  if (!figures.empty()) body += QStringLiteral("</div>\n");
+  if (!r.sweep_figures.empty()) body += QStringLiteral("<h3>Sweep</h3>\n<div class=\"figures\">\n");
+  for (const QString& file : r.sweep_figures) body += lazy_img(file, QStringLiteral("sweep"), 0, 0) + QStringLiteral("\n");
+  if (!r.sweep_figures.empty()) body += QStringLiteral("</div>\n");
+  body += QStringLiteral("<div id=\"tables\">\n") + markdown_tables_to_html(r.tables_md) + QStringLiteral("</div>\n");
+  body += worst_walks_html(r);
+  body += walks_table_html(r);
   return QStringLiteral(
-             "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>%1</title><style>"
-             "body{font-family:'DejaVu Sans',sans-serif;margin:24px;color:#222}"
-             "table{border-collapse:collapse;margin:8px 0 18px}td,th{border:1px solid #ccc;padding:3px 8px;font-size:13px}"
-             "th{background:#f2f2f2}.row img{margin-right:8px}.prov{color:#666;font-size:12px}"
-             ".walks{display:flex;flex-wrap:wrap}figure{margin:6px;font-size:11px;width:300px}.fail{color:#b00}"
+             "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>%1</title>\n<style>\n"
+             "body{font-family:'DejaVu Sans',sans-serif;margin:24px;color:#222}\n"
+             "table{border-collapse:collapse;margin:8px 0 18px}td,th{border:1px solid #ccc;padding:3px 8px;font-size:13px}\n"
+             "th{background:#f2f2f2}.prov{color:#666;font-size:12px}img{max-width:100%;height:auto}\n"
+             ".figures{display:flex;flex-wrap:wrap;gap:8px}.gallery{display:flex;flex-wrap:wrap}\n"
+             "figure{margin:6px;font-size:11px;width:240px}.fail{color:#b00}.best{font-weight:bold}\n"
+             "#walks th{cursor:pointer;position:sticky;top:0}#walks td:nth-child(n+4){text-align:right}\n"
+             "#walks th[data-sorted=up]::after{content:' \\25B2'}#walks th[data-sorted=down]::after{content:' \\25BC'}\n"
              "</style></head><body>\n%2</body></html>\n")
       .arg(r.title.toHtmlEscaped(), body);
 }
 
 void write_walk_set_report(const std::string& dir, const WalkSetReport& r) {
   const std::vector<SetFigure> figures = walk_set_figures(r);
-  for (const SetFigure& f : figures) write_file_atomically(dir + "/" + f.name.toStdString() + ".png", f.png.toStdString());
+  std::error_code ec;
+  std::filesystem::create_directories(dir + "/figures", ec);
+  if (ec) throw std::runtime_error(dir + "/figures: cannot create: " + ec.message());
+  for (const SetFigure& f : figures) write_file_atomically(dir + "/" + f.file.toStdString(), f.png.toStdString());
   write_file_atomically(dir + "/report.html", walk_set_report_html(r, figures).toStdString());
 }
 

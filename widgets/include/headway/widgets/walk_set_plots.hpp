@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The plots of a walk-set evaluation (QCustomPlot): the cumulative distribution of the
-// reference-point errors per method (the figure indoor-positioning papers show), each walk's mean
-// error per method, and a sweep's sensitivity. The GUI's Set tab and `headway-cli evaluate`'s
-// report draw the same widgets.
+// reference-point errors per method (the figure indoor-positioning papers show), the walks' mean
+// errors sorted, against walk length and per group, and a sweep's sensitivity. The GUI's Set tab
+// and `headway-cli evaluate`'s report draw the same widgets.
 #include <QByteArray>
 #include <QString>
 #include <QStringList>
@@ -23,11 +23,33 @@ class ErrorCdfPlot : public QCustomPlot {
   void show_figures(const DatasetFigures& d);
 };
 
-/// Each walk's mean position error (y, m) per method, walks along x (labelled below).
-class WalkErrorsPlot : public QCustomPlot {
+/// The walks' mean position errors of each method, sorted: x the percentage of the method's walks
+/// at or below the error (y, m), one curve per method. Reads the same at 10 walks and at 10,000.
+class SortedWalkErrorsPlot : public QCustomPlot {
  public:
   using QCustomPlot::QCustomPlot;
-  /// `walks` are the indices (into `entries`/`scores`) of the walks to show, in order.
+  /// `walks` are the indices (into `scores`) of the walks to show.
+  void show_walks(const QString& title, const std::vector<WalkScore>& scores, const std::vector<std::size_t>& walks,
+                  const std::vector<Method>& methods);
+};
+
+/// Each walk's mean position error (y, m) against its length (x, m: the steps' summed length), a
+/// dot per walk and method; with enough walks, a line per method through the median error of walks
+/// of similar length.
+class ErrorAgainstLengthPlot : public QCustomPlot {
+ public:
+  using QCustomPlot::QCustomPlot;
+  void show_walks(const QString& title, const std::vector<WalkScore>& scores, const std::vector<std::size_t>& walks,
+                  const std::vector<Method>& methods);
+};
+
+/// The walks' mean position errors per group (WalkEntry::group) and method: a box per group and
+/// method (quartiles, median, whiskers to the furthest walk within 1.5 interquartile ranges, dots
+/// beyond), the groups along x with their walk counts. At most kMostGroupsShown groups, the largest.
+class GroupErrorsBoxPlot : public QCustomPlot {
+ public:
+  static constexpr std::size_t kMostGroupsShown = 24;
+  using QCustomPlot::QCustomPlot;
   void show_walks(const QString& title, const std::vector<WalkEntry>& entries, const std::vector<WalkScore>& scores,
                   const std::vector<std::size_t>& walks, const std::vector<Method>& methods);
 };
