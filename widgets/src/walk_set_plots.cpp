@@ -233,8 +233,8 @@ void SortedWalkErrorsPlot::show_walks(const QString& title, const std::vector<Wa
 
 void ErrorAgainstLengthPlot::show_walks(const QString& title, const std::vector<WalkScore>& scores,
                                         const std::vector<std::size_t>& walks, const std::vector<Method>& methods) {
-  start(*this, title, tr("walk length: the steps' summed length (m); lines: the median error of walks of similar length"),
-        tr("mean position error of the walk (m)"));
+  const QString length_axis = tr("walk length: the steps' summed length (m)");
+  start(*this, title, length_axis, tr("mean position error of the walk (m)"));
   legend_below(*this);
   double max_x = 1.0;
   std::vector<double> shown_m;
@@ -270,6 +270,7 @@ void ErrorAgainstLengthPlot::show_walks(const QString& title, const std::vector<
     line->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 5));
     line->setData(median_x, median_y, true);
     line->setName(method_label(m));
+    xAxis->setLabel(tr("%1; lines: the median error of walks of similar length").arg(length_axis));
   }
   xAxis->setRange(0.0, max_x * 1.03);
   yAxis->setRange(0.0, error_axis_top(*this, shown_m));

@@ -137,7 +137,7 @@ QString walk_set_report_html(const WalkSetReport& r, const std::vector<SetFigure
   }
   if (!figures.empty()) body += QStringLiteral("</div>\n");
   if (!r.sweep_figures.empty()) body += QStringLiteral("<h3>Sweep</h3>\n<div class=\"figures\">\n");
-  for (const QString& file : r.sweep_figures) body += lazy_img(file, QStringLiteral("sweep"), 0, 0) + QStringLiteral("\n");
+  for (const QString& file : r.sweep_figures) body += lazy_img(file, QObject::tr("Sensitivity: %1").arg(file), 0, 0) + QStringLiteral("\n");
   if (!r.sweep_figures.empty()) body += QStringLiteral("</div>\n");
   body += QStringLiteral("<div id=\"tables\">\n") + markdown_tables_to_html(r.tables_md) + QStringLiteral("</div>\n");
   body += worst_walks_html(r);
