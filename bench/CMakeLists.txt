@@ -7,7 +7,8 @@ target_link_libraries(headway_bench_pipeline PRIVATE headway_core benchmark::ben
 add_executable(headway_bench_export bench_export.cpp)
 target_link_libraries(headway_bench_export PRIVATE headway_widgets benchmark::benchmark)
 add_executable(headway_bench_gui bench_gui.cpp)
-target_compile_definitions(headway_bench_gui PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(headway_bench_gui PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
 target_link_libraries(headway_bench_gui PRIVATE headway_gui Qt6::Test benchmark::benchmark)
 add_executable(headway_bench_evaluate bench_evaluate.cpp)
 target_compile_definitions(headway_bench_evaluate PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")

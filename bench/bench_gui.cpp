@@ -1,21 +1,29 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The desktop application's speed on a one-hour recording (the simulator's one-hour loop):
-// recomputation after a corridor edit, redrawing the plots, and opening the sample project.
+// recomputation after a corridor edit, redrawing the plots, and opening the sample project; and
+// the event loop's longest stall while the window opens and evaluates the 503-walk set.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTest>
+
+#include "event_loop_stall_meter.hpp"
 
 #include "headway/io/read_recording.hpp"
 #include "headway/simulation/simulator.hpp"
 #include "headway/widgets/analysis_plots.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
+#include "headway/widgets/walk_set_panel.hpp"
 #include "main_window.hpp"
 
 namespace {
@@ -177,6 +185,39 @@ void BM_OpenSampleProject(benchmark::State& state) {
   }
 }
 
+// Opening a walk set in the window, from the File menu's call to the set shown (its table, figures
+// and tables): the time reported is the event loop's longest stall (the window unable to repaint),
+// with the whole evaluation's wall time and the walks beside it. `set` is relative to the shared
+// data: the 503 walks' manifest, or the 466 MS ILC traces as a plain dataset folder.
+void BM_OpenWalkSet(benchmark::State& state, const char* set) {
+  const QString path = QStringLiteral(HEADWAY_SHARED_DATA_DIR "/") + QString::fromLatin1(set);
+  if (!QFileInfo::exists(path)) {
+    state.SkipWithError("the shared data is not beside the checkout");
+    return;
+  }
+  for (auto _ : state) {
+    headway::gui::MainWindow w(false);
+    w.resize(1440, 900);
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) state.SkipWithError("the window was not shown");
+    QTest::qWait(200);  // the window's own first paint is not the opening's
+    QSignalSpy evaluated(w.walk_set(), &headway::widgets::WalkSetPanel::evaluated);
+    QElapsedTimer clock;
+    clock.start();
+    const headway::bench::EventLoopStallMeter stalls;
+    w.open_walk_set(path);
+    const double returned_ms = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+    if (!evaluated.wait(600000)) state.SkipWithError("the set was not evaluated within 10 minutes");
+    const double evaluated_s = static_cast<double>(clock.elapsed()) * 1e-3;
+    QTest::qWait(300);  // whatever is drawn after the result arrived
+    state.SetIterationTime(static_cast<double>(stalls.longest_ms()) * 1e-3);
+    state.counters["evaluated_s"] = evaluated_s;
+    state.counters["stall_at_s"] = static_cast<double>(stalls.longest_at_ms()) * 1e-3;
+    state.counters["open_returned_ms"] = returned_ms;
+    state.counters["walks"] = static_cast<double>(w.walk_set()->walks().size());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -196,6 +237,13 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMillisecond)
       ->UseManualTime()
       ->Iterations(5);
+  const std::pair<const char*, const char*> walk_sets[] = {{"manifest", "bench/walks-all.csv"}, {"folder", "bench/more/msilc2020"}};
+  for (const auto& [name, set] : walk_sets) {
+    benchmark::RegisterBenchmark((std::string("BM_OpenWalkSet/") + name).c_str(), BM_OpenWalkSet, set)
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime()
+        ->Iterations(1);
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "event_loop_stall_meter.hpp"
 #include "headway/io/text_scan.hpp"
 #include "headway/widgets/map_view.hpp"
 #include "main_window.hpp"
@@ -32,32 +33,7 @@ constexpr bool kSanitized = headway::test::kSanitizedBuild;  // the timing budge
     QSKIP("shared recordings not found beside the checkout");                                              \
   }
 
-// The longest gap between the ticks of a 10 ms timer on the GUI thread while it runs: how long the
-// window was unable to repaint or take a click.
-class StallMeter {
- public:
-  StallMeter() {
-    timer_.setInterval(10);
-    QObject::connect(&timer_, &QTimer::timeout, [this] {
-      const qint64 now = clock_.elapsed();
-      if (now - last_ms_ > longest_ms_) {
-        longest_ms_ = now - last_ms_;
-        longest_at_ms_ = last_ms_;
-      }
-      last_ms_ = now;
-    });
-    clock_.start();
-    timer_.start();
-  }
-  qint64 longest_ms() const { return longest_ms_; }
-  /// When the longest stall began, from the meter's start.
-  qint64 longest_at_ms() const { return longest_at_ms_; }
-
- private:
-  QTimer timer_;
-  QElapsedTimer clock_;
-  qint64 last_ms_ = 0, longest_ms_ = 0, longest_at_ms_ = 0;
-};
+using StallMeter = headway::bench::EventLoopStallMeter;
 }  // namespace
 
 class LongLogGuiTest : public QObject {
