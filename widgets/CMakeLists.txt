@@ -34,6 +34,10 @@ add_library(headway_widgets STATIC
   src/pipeline_panel.cpp
   src/walk_set_plots.cpp
   src/walk_set_report.cpp
+  src/walk_set_table_model.cpp
+  src/walk_set_background.cpp
+  src/set_page_view.cpp
+  src/set_figures.cpp
   src/walk_set_panel.cpp
   include/headway/widgets/walk_set_panel.hpp
   include/headway/widgets/analysis_plots.hpp

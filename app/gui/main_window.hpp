@@ -74,9 +74,9 @@ class MainWindow : public QMainWindow {
   static QStringList lesson_paths();
 
   void open_path(const QString& path);  ///< a recording, or a project (.headway)
-  /// A walk set (a manifest or a folder) in the Walks dock, evaluated with the current parameters;
-  /// false (and a message) when it cannot be read.
-  bool open_walk_set(const QString& path);
+  /// A walk set (a manifest or a folder) in the Walks dock, raised: found, read and evaluated with
+  /// the current parameters in the background; a set that cannot be read is a message.
+  void open_walk_set(const QString& path);
   /// Opens one walk of a set with its row's directions, declination and plan.
   void open_walk(const WalkEntry& walk);
   widgets::WalkSetPanel* walk_set() const { return walk_set_; }
@@ -108,6 +108,7 @@ class MainWindow : public QMainWindow {
   void build_toolbar();
   void show_about();
   void build_walk_set(QMenu* file);  // main_window_walks.cpp
+  void raise_walk_set();
   void build_docks();  // the plots, corridors, parameters, metrics and log docks, and the corridor actions
   QDockWidget* add_dock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area);
   QWidget* build_plot_tabs();

@@ -59,29 +59,37 @@ void MainWindow::build_walk_set(QMenu* file) {
   });
   connect(&session_, &Session::projectChanged, debounce, qOverload<>(&QTimer::start));
   connect(walk_set_, &widgets::WalkSetPanel::openWalk, this, &MainWindow::open_walk);
+  connect(walk_set_, &widgets::WalkSetPanel::opened, this, [this] {
+    log(tr("Walk set %1: %2 walks, evaluating with the current parameters").arg(walk_set_->set_path()).arg(walk_set_->walks().size()),
+        false);
+    raise_walk_set();
+  });
+  connect(walk_set_, &widgets::WalkSetPanel::openFailed, this, [this](const QString& error) {
+    log(error, true);
+    if (interactive_) QMessageBox::warning(this, tr("Cannot open the walk set"), error);
+  });
   connect(walk_set_, &widgets::WalkSetPanel::evaluated, this, [this] {
     log(tr("Walk set evaluated: %1 walks").arg(walk_set_->walks().size()), false);
   });
 }
 
-bool MainWindow::open_walk_set(const QString& path) {
-  try {
-    walk_set_->open_set(path);
-  } catch (const std::exception& e) {
-    log(QString::fromStdString(e.what()), true);
-    if (interactive_) QMessageBox::warning(this, tr("Cannot open the walk set"), QString::fromStdString(e.what()));
-    return false;
-  }
-  if (!walk_set_dock_->isVisible()) {
+// The Walks dock shown (tabbed with the plots the first time) and raised, now and once the window
+// has laid its docks out.
+void MainWindow::raise_walk_set() {
+  if (walk_set_dock_->isHidden()) {
     if (auto* plots = findChild<QDockWidget*>(QStringLiteral("plots"))) tabifyDockWidget(plots, walk_set_dock_);
     walk_set_dock_->show();
   }
   walk_set_dock_->raise();
-  QTimer::singleShot(0, walk_set_dock_, &QDockWidget::raise);  // again once the window is laid out
+  QTimer::singleShot(0, walk_set_dock_, &QDockWidget::raise);
+}
+
+void MainWindow::open_walk_set(const QString& path) {
+  raise_walk_set();
+  walk_set_->open_set(path);
   walk_set_key_ = options_key(session_.project());
   walk_set_->evaluate(set_options(session_.project()));
-  log(tr("Walk set %1: %2 walks, evaluating with the current parameters").arg(path).arg(walk_set_->walks().size()), false);
-  return true;
+  log(tr("Walk set %1: finding its walks").arg(path), false);
 }
 
 void MainWindow::open_walk(const WalkEntry& walk) {

@@ -22,7 +22,9 @@
 #include "headway/widgets/pipeline_panel.hpp"
 #include "headway/widgets/playback_bar.hpp"
 #include "headway/widgets/walk_set_panel.hpp"
-#include <QTableWidget>
+#include <QComboBox>
+#include <QTableView>
+#include <QTabWidget>
 #include "headway/teaching/step_explanation.hpp"
 #include <QTextBrowser>
 #include "headway/base/angles.hpp"
@@ -93,6 +95,23 @@ void expect_one_step_everywhere(MainWindow& w, int step) {
 }
 
 const QString kLessons = QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data/lessons");
+
+// A manifest of the three sample walks, one group each; its path.
+QString write_sample_manifest(const QTemporaryDir& dir) {
+  const QString samples = QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data");
+  QFile manifest(dir.filePath(QStringLiteral("walks.csv")));
+  if (!manifest.open(QIODevice::WriteOnly)) return {};
+  manifest.write(QStringLiteral("recording,dataset,group,plan,directions_deg\n"
+                                "%1/sessi-4th-floor/walk.txt,sim,4th,%1/sessi-4th-floor/plan.json,\n"
+                                "%1/rectangle-3rd-floor/walk.txt,sim,3rd,,\"0 90 180 270\"\n"
+                                "%1/b-to-c-5th-floor/walk.txt,sim,5th,%1/b-to-c-5th-floor/plan.json,\n")
+                     .arg(samples)
+                     .toUtf8());
+  return manifest.fileName();
+}
+
+// The text of a cell of the Walks panel's table, as shown (sorted and filtered).
+QString cell(const QAbstractItemModel* rows, int row, int column) { return rows->index(row, column).data().toString(); }
 }  // namespace
 
 class MainWindowTest : public QObject {
@@ -701,51 +720,45 @@ class MainWindowTest : public QObject {
 
   void a_walk_set_evaluates_sorts_and_opens_a_walk() {
     QTemporaryDir dir;
-    const QString samples = QStringLiteral(HEADWAY_SOURCE_DIR "/sample_data");
-    QFile manifest(dir.filePath(QStringLiteral("walks.csv")));
-    QVERIFY(manifest.open(QIODevice::WriteOnly));
-    manifest.write(QStringLiteral("recording,dataset,group,plan,directions_deg\n"
-                                  "%1/sessi-4th-floor/walk.txt,sim,4th,%1/sessi-4th-floor/plan.json,\n"
-                                  "%1/rectangle-3rd-floor/walk.txt,sim,3rd,,\"0 90 180 270\"\n"
-                                  "%1/b-to-c-5th-floor/walk.txt,sim,5th,%1/b-to-c-5th-floor/plan.json,\n")
-                       .arg(samples)
-                       .toUtf8());
-    manifest.close();
+    const QString manifest = write_sample_manifest(dir);
     MainWindow w(false);
     w.resize(1400, 900);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QSignalSpy evaluated(w.walk_set(), &headway::widgets::WalkSetPanel::evaluated);
-    QVERIFY(w.open_walk_set(manifest.fileName()));
+    w.open_walk_set(manifest);
     QVERIFY(evaluated.wait(30000));
-    QTableWidget* table = w.walk_set()->table();
-    QCOMPARE(table->rowCount(), 3);
+    QAbstractItemModel* rows = w.walk_set()->table()->model();
+    QCOMPARE(rows->rowCount(), 3);
     const int khd_column = 4 + 3;  // dataset, group, walk, steps, then ohd, ghd, lhd, khd, rkhd
-    for (int r = 0; r < 3; ++r) QVERIFY(table->item(r, khd_column)->data(Qt::DisplayRole).toDouble() > 0.0);
-    table->sortItems(khd_column, Qt::DescendingOrder);
-    for (int r = 0; r + 1 < 3; ++r) {
-      QVERIFY(table->item(r, khd_column)->data(Qt::DisplayRole).toDouble() >=
-              table->item(r + 1, khd_column)->data(Qt::DisplayRole).toDouble());
-    }
+    for (int r = 0; r < 3; ++r) QVERIFY(cell(rows, r, khd_column).toDouble() > 0.0);
+    w.walk_set()->table()->sortByColumn(khd_column, Qt::DescendingOrder);
+    for (int r = 0; r + 1 < 3; ++r) QVERIFY(cell(rows, r, khd_column).toDouble() >= cell(rows, r + 1, khd_column).toDouble());
     // A malformed set leaves the panel as it was.
     QFile bad(dir.filePath(QStringLiteral("bad.csv")));
     QVERIFY(bad.open(QIODevice::WriteOnly));
     bad.write("path,group\nx,y\n");
     bad.close();
-    QVERIFY(!w.open_walk_set(bad.fileName()));
-    QCOMPARE(table->rowCount(), 3);
+    QSignalSpy failed(w.walk_set(), &headway::widgets::WalkSetPanel::openFailed);
+    w.open_walk_set(bad.fileName());
+    QVERIFY(failed.wait(10000));
+    QVERIFY2(failed.front().front().toString().contains(QStringLiteral("bad.csv")), qPrintable(failed.front().front().toString()));
+    QTRY_VERIFY(!w.walk_set()->busy());
+    QCOMPARE(rows->rowCount(), 3);
+    QCOMPARE(w.walk_set()->set_path(), manifest);
     // Double-clicking the rectangle's row opens it with the row's directions.
     int row = -1;
     for (int r = 0; r < 3; ++r) {
-      if (table->item(r, 2)->toolTip().contains(QStringLiteral("rectangle-3rd-floor"))) row = r;
+      if (rows->index(r, 2).data(Qt::ToolTipRole).toString().contains(QStringLiteral("rectangle-3rd-floor"))) row = r;
     }
     QVERIFY(row >= 0);
+    QTableView* table = w.walk_set()->table();
     QTRY_VERIFY(table->isVisible());
-    table->scrollToItem(table->item(row, 2));
-    const QRect cell = table->visualItemRect(table->item(row, 2));
-    QVERIFY2(table->viewport()->rect().contains(cell.center()), qPrintable(QStringLiteral("%1 %2").arg(cell.y()).arg(table->viewport()->height())));
-    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
-    QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    table->scrollTo(rows->index(row, 2));
+    const QRect box = table->visualRect(rows->index(row, 2));
+    QVERIFY2(table->viewport()->rect().contains(box.center()), qPrintable(QStringLiteral("%1 %2").arg(box.y()).arg(table->viewport()->height())));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, box.center());
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, box.center());
     QTRY_VERIFY2_WITH_TIMEOUT(w.session().analysis() != nullptr &&
                                  QString::fromStdString(w.session().project().recording_path).contains(QStringLiteral("rectangle-3rd-floor")) &&
                                  w.session().analysis()->methods.has_value(),
@@ -785,18 +798,18 @@ class MainWindowTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QSignalSpy evaluated(w.walk_set(), &headway::widgets::WalkSetPanel::evaluated);
-    QVERIFY(w.open_walk_set(manifest.fileName()));
+    w.open_walk_set(manifest.fileName());
     QVERIFY(evaluated.wait(30000));
     const int mpf_column = 4 + 5;  // dataset, group, walk, steps, then ohd, ghd, lhd, khd, rkhd, mpf
-    QTableWidget* table = w.walk_set()->table();
-    const double one_seed = table->item(0, mpf_column)->data(Qt::DisplayRole).toDouble();
-    const double rkhd = table->item(0, mpf_column - 1)->data(Qt::DisplayRole).toDouble();
+    QAbstractItemModel* rows = w.walk_set()->table()->model();
+    const double one_seed = cell(rows, 0, mpf_column).toDouble();
+    const double rkhd = cell(rows, 0, mpf_column - 1).toDouble();
     QVERIFY(one_seed > 0.0);
     // Three seeds: the set is evaluated again, MPF's error moves (its mean over the runs), RKHD's does not.
     w.walk_set()->mpf_seeds()->setValue(3);
     QVERIFY(evaluated.wait(30000));
-    QVERIFY(std::abs(table->item(0, mpf_column)->data(Qt::DisplayRole).toDouble() - one_seed) > 0.005);
-    QCOMPARE(table->item(0, mpf_column - 1)->data(Qt::DisplayRole).toDouble(), rkhd);
+    QVERIFY(std::abs(cell(rows, 0, mpf_column).toDouble() - one_seed) > 0.005);
+    QCOMPARE(cell(rows, 0, mpf_column - 1).toDouble(), rkhd);
     QCOMPARE(w.walk_set()->result()->walks.size(), std::size_t{1});
     w.walk_set()->export_report(dir.path());
     QFile summary(dir.filePath(QStringLiteral("summary.md")));

@@ -122,7 +122,7 @@ class PlanOnOpenTest : public QObject {
     w.resize(1400, 900);
     w.show();
     w.open_path(floor);
-    QCOMPARE(w.walk_set()->walks().size(), std::size_t(2));
+    QTRY_COMPARE(w.walk_set()->walks().size(), std::size_t(2));  // found off the GUI thread
     QTRY_VERIFY_WITH_TIMEOUT(!w.walk_set()->busy() && w.walk_set()->result().has_value(), 60000);
     const auto& scores = w.walk_set()->result()->scores.front();
     for (const auto& s : scores) {

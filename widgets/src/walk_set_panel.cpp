@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/widgets/walk_set_panel.hpp"
 
+#include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
@@ -10,68 +11,56 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QSortFilterProxyModel>
 #include <QSpinBox>
+#include <QStyle>
 #include <QTabWidget>
-#include <QTableWidget>
-#include <QTextBrowser>
+#include <QTableView>
+#include <QTextDocument>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
-#include <cmath>
+#include <map>
 #include <thread>
 
 #include "headway/evaluation/set_tables.hpp"
 #include "headway/io/file_output.hpp"
-#include "headway/io/find_recordings.hpp"
-#include "headway/widgets/method_style.hpp"
-#include "headway/widgets/walk_set_plots.hpp"
 #include "headway/widgets/walk_set_report.hpp"
+#include "set_figures.hpp"
+#include "set_page_view.hpp"
+#include "walk_set_background.hpp"
+#include "walk_set_table_model.hpp"
 
 namespace headway::widgets {
-namespace {
-
-const std::vector<Method> kAll(std::begin(kMethods), std::end(kMethods));
-
-// A numeric cell that sorts by its value.
-QTableWidgetItem* number_item(double v, int decimals) {
-  auto* item = new QTableWidgetItem;
-  if (std::isnan(v)) {
-    item->setText(QStringLiteral("–"));
-    item->setData(Qt::UserRole, 1e300);
-  } else {
-    item->setData(Qt::DisplayRole, std::round(v * std::pow(10.0, decimals)) / std::pow(10.0, decimals));
-  }
-  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  return item;
-}
-
-// From best (green) to worst (red) among a row's methods.
-QColor rank_color(double rank) {
-  const double t = std::clamp(rank, 0.0, 1.0);
-  return QColor::fromHsvF(static_cast<float>((1.0 - t) * 0.33), 0.35f, 1.0f);
-}
-
-enum Column { kDataset, kGroup, kWalk, kSteps, kFirstMethod };
-
-}  // namespace
 
 WalkSetPanel::WalkSetPanel(QWidget* parent) : QWidget(parent) {
+  pool_.setMaxThreadCount(2);  // a set found beside the evaluation of the one before
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(build_status_bar());
   layout->addWidget(build_tabs(), 1);
-  connect_evaluation();
   connect_controls();
 }
 
-// The status line, MPF's seeds, the progress, cancel and export.
+WalkSetPanel::~WalkSetPanel() {
+  cancel();
+  pool_.waitForDone();
+}
+
+// The status line, the group filter, MPF's seeds, the progress, cancel and export.
 QHBoxLayout* WalkSetPanel::build_status_bar() {
   auto* bar = new QHBoxLayout;
   status_ = new QLabel(tr("No walk set: File › Open walk set"), this);
   status_->setWordWrap(true);
+  group_filter_ = new QComboBox(this);
+  group_filter_->setToolTip(tr("Show the walks of one group (a floor, a trial) or of every group"));
+  group_filter_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  group_filter_->setEnabled(false);
   progress_ = new QProgressBar(this);
   progress_->setVisible(false);
-  progress_->setMaximumWidth(160);
+  progress_->setMinimumWidth(160);
+  progress_->setFormat(tr("%v of %m walks"));
   cancel_button_ = new QPushButton(tr("Cancel"), this);
   cancel_button_->setVisible(false);
   export_button_ = new QPushButton(tr("Export report…"), this);
@@ -83,6 +72,7 @@ QHBoxLayout* WalkSetPanel::build_status_bar() {
   mpf_seeds_->setPrefix(tr("MPF seeds: "));
   mpf_seeds_->setToolTip(tr("MPF runs this many times per walk (seeds S, S+1, …) and is scored by its mean error at each truth point"));
   bar->addWidget(status_, 1);
+  bar->addWidget(group_filter_);
   bar->addWidget(mpf_seeds_);
   bar->addWidget(progress_);
   bar->addWidget(cancel_button_);
@@ -90,53 +80,46 @@ QHBoxLayout* WalkSetPanel::build_status_bar() {
   return bar;
 }
 
-// The tabs: the walks' table (sortable, one column per method) and the set's error CDF and summary.
+// The tabs: the walks' table (sorted and filtered by a proxy, one column per method) and the set's page.
 QTabWidget* WalkSetPanel::build_tabs() {
   tabs_ = new QTabWidget(this);
-  table_ = new QTableWidget(this);
-  table_->setColumnCount(kFirstMethod + static_cast<int>(kMethodCount));
-  QStringList headers{tr("dataset"), tr("group"), tr("walk"), tr("steps")};
-  for (Method m : kMethods) headers << tr("%1 (m)").arg(QString::fromLatin1(to_string(m)).toUpper());
-  table_->setHorizontalHeaderLabels(headers);
+  model_ = new WalkSetTableModel(this);
+  rows_shown_ = new QSortFilterProxyModel(this);
+  rows_shown_->setSourceModel(model_);
+  rows_shown_->setSortRole(WalkSetTableModel::kSortRole);
+  rows_shown_->setFilterRole(WalkSetTableModel::kGroupKeyRole);
+  table_ = new QTableView(this);
+  table_->setModel(rows_shown_);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);  // the set's order until a header is clicked
   table_->setSortingEnabled(true);
   table_->verticalHeader()->setVisible(false);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
+  // Sized by fit_columns: ResizeToContents would lay out every cell's text again at each sort,
+  // filter or new score, hundreds of milliseconds on a set of hundreds of walks.
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
   tabs_->addTab(table_, tr("Walks"));
-  auto* set_tab = new QWidget(this);
-  auto* set_layout = new QVBoxLayout(set_tab);
-  cdf_ = new ErrorCdfPlot(set_tab);
-  cdf_->setMinimumHeight(220);
-  summary_ = new QTextBrowser(set_tab);
-  set_layout->addWidget(cdf_, 3);
-  set_layout->addWidget(summary_, 2);
-  tabs_->addTab(set_tab, tr("Set"));
+  set_page_ = new SetPageView(this);
+  set_page_->setOpenLinks(false);
+  set_page_->document()->setDefaultStyleSheet(QStringLiteral("th, td { padding: 1px 8px; } th { text-align: left; }"));
+  tabs_->addTab(set_page_, tr("Set"));
   return tabs_;
 }
 
-// The evaluation's end (its result shown, or its cancellation) and cancel.
-void WalkSetPanel::connect_evaluation() {
-  watcher_ = new QFutureWatcher<WalkSetResult>(this);
-  connect(watcher_, &QFutureWatcher<WalkSetResult>::finished, this, [this] {
-    progress_->setVisible(false);
-    cancel_button_->setVisible(false);
-    WalkSetResult r = watcher_->result();
-    if (r.cancelled) {
-      status_->setText(tr("Evaluation cancelled"));
-      return;
-    }
-    result_ = std::move(r);
-    show_result();
-    Q_EMIT evaluated();
-  });
-  connect(cancel_button_, &QPushButton::clicked, this, &WalkSetPanel::cancel);
-}
+QTextBrowser* WalkSetPanel::set_page() const { return set_page_; }
 
-// MPF's seeds re-evaluate, export writes the report, a double click opens a walk, a timer shows progress.
+// MPF's seeds re-evaluate, the group filter filters, export writes the report, a double click opens
+// a walk, cancel cancels, a timer shows the progress.
 void WalkSetPanel::connect_controls() {
   connect(mpf_seeds_, &QSpinBox::valueChanged, this, [this] {
-    if (last_options_ && !walks_.empty()) evaluate(*last_options_);
+    if (last_options_ && !walks_.empty() && !finding_) start_evaluation();
+  });
+  connect(group_filter_, &QComboBox::currentIndexChanged, this, [this] {
+    const QString key = group_filter_->currentData().toString();
+    rows_shown_->setFilterRegularExpression(key.isEmpty() ? QRegularExpression()
+                                                          : QRegularExpression(QLatin1Char('^') + QRegularExpression::escape(key) + QLatin1Char('$')));
   });
   connect(export_button_, &QPushButton::clicked, this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the walk set's report to"));
@@ -148,139 +131,194 @@ void WalkSetPanel::connect_controls() {
       QMessageBox::warning(this, tr("Export failed"), QString::fromStdString(e.what()));
     }
   });
-  connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
-    const QTableWidgetItem* item = table_->item(row, kWalk);
-    if (!item) return;
-    const auto index = item->data(Qt::UserRole).toULongLong();
-    if (index < walks_.size()) Q_EMIT openWalk(walks_[index]);
+  connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
+    const auto walk = index.data(WalkSetTableModel::kWalkIndexRole).toULongLong();
+    if (index.isValid() && walk < walks_.size()) Q_EMIT openWalk(walks_[walk]);
   });
+  connect(cancel_button_, &QPushButton::clicked, this, &WalkSetPanel::cancel);
   auto* timer = new QTimer(this);  // progress from the workers' counter
   connect(timer, &QTimer::timeout, this, [this] {
-    if (done_ && progress_->isVisible()) progress_->setValue(static_cast<int>(done_->load()));
+    if (done_ && running_) progress_->setValue(static_cast<int>(done_->load()));
   });
   timer->start(100);
 }
 
-WalkSetPanel::~WalkSetPanel() {
-  cancel();
-  watcher_->waitForFinished();
+void WalkSetPanel::open_set(const QString& path) {
+  const std::uint64_t request = ++open_request_;
+  finding_ = true;
+  status_->setText(tr("Finding the walks of %1…").arg(QFileInfo(path).fileName()));
+  auto* watcher = new QFutureWatcher<FoundWalkSet>(this);
+  connect(watcher, &QFutureWatcher<FoundWalkSet>::finished, this, [this, watcher, request, path] {
+    watcher->deleteLater();
+    if (request == open_request_) take_found_set(path, watcher->result());
+  });
+  watcher->setFuture(QtConcurrent::run(&pool_, [p = path.toStdString()] { return find_walk_set(p); }));
 }
 
-void WalkSetPanel::open_set(const QString& path) {
-  const std::string p = path.toStdString();
-  std::vector<WalkEntry> walks;
-  if (QFileInfo(path).isDir() && !is_recording(p)) {
-    walks = walks_in_folder(p, find_recordings(p));
-    if (walks.empty()) throw InputError(p, 0, "no recordings found in this folder");
-  } else {
-    walks = read_walk_manifest(p);
+// The set found replaces the panel's (whose evaluation stops); a set that cannot be read leaves it.
+void WalkSetPanel::take_found_set(const QString& path, FoundWalkSet found) {
+  finding_ = false;
+  if (!found.error.empty()) {
+    const QString error = QString::fromStdString(found.error);
+    status_->setText(has_set() ? tr("%1 (still showing %2)").arg(error, QFileInfo(path_).fileName()) : error);
+    Q_EMIT openFailed(error);
+    return;
   }
-  cancel();
-  watcher_->waitForFinished();
-  walks_ = std::move(walks);
+  drop_evaluation();
+  walks_ = std::move(found.walks);
   path_ = path;
   result_.reset();
   figures_.clear();
-  fill_table();
+  figure_specs_.clear();
+  summary_md_.clear();
+  tables_html_.clear();
+  model_->set_walks(walks_);
+  fit_columns();
+  fill_group_filter();
+  set_page_->clear_figures();
+  set_page_->show_page(QString());
+  export_button_->setEnabled(false);
   status_->setText(tr("%1: %2 walks").arg(QFileInfo(path).fileName()).arg(walks_.size()));
+  Q_EMIT opened();
+  if (last_options_) start_evaluation();
+}
+
+// "All groups", then each group in the set's order with its count (the dataset named where two
+// datasets share a group's name).
+void WalkSetPanel::fill_group_filter() {
+  std::vector<const WalkEntry*> firsts;
+  std::map<QString, std::size_t> counts;
+  std::map<QString, std::size_t> datasets_of_name;
+  for (const WalkEntry& w : walks_) {
+    if (counts[group_key(w)]++ == 0) {
+      firsts.push_back(&w);
+      ++datasets_of_name[QString::fromStdString(w.group)];
+    }
+  }
+  const QSignalBlocker quiet(group_filter_);
+  group_filter_->clear();
+  group_filter_->addItem(tr("All groups (%1 walks)").arg(walks_.size()), QString());
+  for (const WalkEntry* w : firsts) {
+    const QString group = QString::fromStdString(w->group);
+    const QString name = datasets_of_name[group] > 1 ? QString::fromStdString(w->dataset) + QStringLiteral(" / ") + group : group;
+    group_filter_->addItem(tr("%1 (%2)").arg(name).arg(counts[group_key(*w)]), group_key(*w));
+  }
+  group_filter_->setEnabled(firsts.size() > 1);
+  rows_shown_->setFilterRegularExpression(QRegularExpression());
+}
+
+// Each column as wide as its widest text (the header's or a cell's), measured with the font alone.
+void WalkSetPanel::fit_columns() {
+  const QFontMetrics cells(table_->font()), header(table_->horizontalHeader()->font());
+  const int padding = 2 * table_->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table_) + 12;
+  for (int c = 0; c < model_->columnCount(); ++c) {
+    int width = header.horizontalAdvance(model_->headerData(c, Qt::Horizontal).toString()) + padding + 16;  // and the sort arrow
+    QString widest;
+    for (int r = 0; r < model_->rowCount(); ++r) {
+      const QString text = model_->index(r, c).data().toString();
+      if (text.size() > widest.size()) widest = text;
+    }
+    width = std::max(width, cells.horizontalAdvance(widest) + padding);
+    table_->horizontalHeader()->resizeSection(c, width);
+  }
 }
 
 void WalkSetPanel::evaluate(const AnalysisOptions& options) {
   last_options_ = options;
-  if (walks_.empty()) return;
+  if (!finding_ && !walks_.empty()) start_evaluation();
+}
+
+// Stops the running evaluation (without waiting: its walk finishes on the worker) and its drawing.
+void WalkSetPanel::drop_evaluation() {
   cancel();
-  watcher_->waitForFinished();
+  ++run_;
+  running_ = drawing_ = false;
+  progress_->setVisible(false);
+  cancel_button_->setVisible(false);
+}
+
+void WalkSetPanel::start_evaluation() {
+  drop_evaluation();
+  const std::uint64_t run = run_;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   done_ = std::make_shared<std::atomic<std::size_t>>(0);
+  running_ = true;
   progress_->setRange(0, static_cast<int>(walks_.size()));
   progress_->setValue(0);
   progress_->setVisible(true);
   cancel_button_->setVisible(true);
-  status_->setText(tr("Evaluating %1 walks…").arg(walks_.size()));
-  auto walks = walks_;
-  auto cancel = cancel_;
-  auto done = done_;
-  const unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
-  const int seeds = mpf_seeds_->value();
-  watcher_->setFuture(QtConcurrent::run([walks, options, cancel, done, jobs, seeds] {
-    WalkSetProgress p;
-    p.cancel = cancel.get();
-    p.walk_done = [done](std::size_t n, std::size_t, const WalkEntry&) { done->store(n); };
-    return evaluate_walk_set(walks, {options}, jobs, p, true, seeds);
-  }));
+  status_->setText(tr("%1: evaluating %2 walks…").arg(QFileInfo(path_).fileName()).arg(walks_.size()));
+  WalkSetRun job{walks_, *last_options_, std::max(1u, std::thread::hardware_concurrency()), mpf_seeds_->value(), cancel_, done_};
+  auto* watcher = new QFutureWatcher<EvaluatedWalkSet>(this);
+  connect(watcher, &QFutureWatcher<EvaluatedWalkSet>::finished, this, [this, watcher, run] {
+    watcher->deleteLater();
+    if (run == run_) take_evaluation(watcher->future().takeResult());
+  });
+  watcher->setFuture(QtConcurrent::run(&pool_, [job = std::move(job)] { return evaluate_walk_set_run(job); }));
 }
 
 void WalkSetPanel::cancel() {
   if (cancel_) cancel_->store(true);
 }
 
-bool WalkSetPanel::busy() const { return watcher_->isRunning(); }
+bool WalkSetPanel::busy() const { return finding_ || running_ || drawing_; }
 
-void WalkSetPanel::fill_table() {
-  table_->setSortingEnabled(false);
-  table_->setRowCount(static_cast<int>(walks_.size()));
-  for (std::size_t w = 0; w < walks_.size(); ++w) {
-    const WalkEntry& e = walks_[w];
-    const int row = static_cast<int>(w);
-    table_->setItem(row, kDataset, new QTableWidgetItem(QString::fromStdString(e.dataset)));
-    table_->setItem(row, kGroup, new QTableWidgetItem(QString::fromStdString(e.group)));
-    auto* name = new QTableWidgetItem(QString::fromStdString(e.name));
-    name->setData(Qt::UserRole, static_cast<qulonglong>(w));
-    name->setToolTip(QString::fromStdString(e.recording));
-    table_->setItem(row, kWalk, name);
-    const WalkScore* s = result_ ? &result_->scores[0][w] : nullptr;
-    table_->setItem(row, kSteps, s && s->ok ? number_item(static_cast<double>(s->steps), 0) : new QTableWidgetItem);
-    std::vector<double> means;
-    for (Method m : kMethods) means.push_back(s && s->ok ? s->mean_m(m) : std::nan(""));
-    std::vector<double> sorted;
-    for (double v : means) {
-      if (!std::isnan(v)) sorted.push_back(v);
-    }
-    std::sort(sorted.begin(), sorted.end());
-    for (std::size_t k = 0; k < kMethodCount; ++k) {
-      QTableWidgetItem* item = number_item(means[k], 2);
-      if (!std::isnan(means[k]) && sorted.size() > 1) {
-        const auto rank = std::lower_bound(sorted.begin(), sorted.end(), means[k]) - sorted.begin();
-        item->setBackground(rank_color(static_cast<double>(rank) / static_cast<double>(sorted.size() - 1)));
-      }
-      if (s && !s->ok) item->setToolTip(QString::fromStdString(s->error));
-      table_->setItem(row, kFirstMethod + static_cast<int>(k), item);
-    }
-    if (s && !s->ok) table_->item(row, kWalk)->setForeground(QColor(170, 0, 0));
+// The table and the tables at once; the figures one dataset at a time, so that the window repaints
+// between them.
+void WalkSetPanel::take_evaluation(EvaluatedWalkSet evaluated) {
+  running_ = false;
+  progress_->setVisible(false);
+  cancel_button_->setVisible(false);
+  if (evaluated.result.cancelled) {
+    status_->setText(tr("%1: evaluation cancelled").arg(QFileInfo(path_).fileName()));
+    return;
   }
-  table_->setSortingEnabled(true);
-}
-
-void WalkSetPanel::show_result() {
-  figures_ = summarise_walk_set(walks_, result_->scores[0], kAll, Method::ghd);
-  fill_table();
+  result_ = std::move(evaluated.result);
+  figures_ = std::move(evaluated.figures);
+  summary_md_ = std::move(evaluated.summary_md);
+  tables_html_ = std::move(evaluated.tables_html);
+  model_->set_rows(std::move(evaluated.rows));
+  fit_columns();
   std::size_t failed = 0;
-  for (const WalkScore& s : result_->scores[0]) failed += s.ok ? 0 : 1;
+  for (const WalkScore& s : result_->scores.front()) failed += s.ok ? 0 : 1;
   status_->setText(tr("%1: %2 walks evaluated%3").arg(QFileInfo(path_).fileName())
                        .arg(walks_.size() - failed)
                        .arg(failed ? tr(", %1 failed (hover the row)").arg(failed) : QString()));
-  if (!figures_.empty()) cdf_->show_figures(figures_.size() > 1 ? figures_.back() : figures_.front());
-  cdf_->replot();
-  summary_->setHtml(markdown_tables_to_html(QString::fromStdString(
-      with_mpf_seeds_note(summary_md(figures_, Method::ghd, "Walk set"), result_->mpf_seeds, result_->mpf_first_seed))));
+  figure_specs_ = set_figure_specs(figures_);
+  set_page_->clear_figures();
+  set_page_->show_page(tables_html_);
   export_button_->setEnabled(true);
+  drawing_ = true;
+  QTimer::singleShot(0, this, [this, run = run_] { draw_figures(run, 0); });
+}
+
+// The report's figures one at a time, each in its own turn of the event loop; the page once all are drawn.
+void WalkSetPanel::draw_figures(std::uint64_t run, std::size_t figure) {
+  if (run != run_) return;  // another set or evaluation since
+  if (figure < figure_specs_.size()) {
+    const SetFigureSpec& spec = figure_specs_[figure];
+    set_page_->add_figure(spec.name, draw_set_figure(spec, figures_, walks_, result_->scores.front(), walk_set_methods()));
+    QTimer::singleShot(0, this, [this, run, figure] { draw_figures(run, figure + 1); });
+    return;
+  }
+  set_page_->show_page(tables_html_);
+  drawing_ = false;
+  Q_EMIT evaluated();
 }
 
 void WalkSetPanel::export_report(const QString& folder) const {
   if (!result_) throw std::runtime_error("the walk set has not been evaluated yet");
   const std::string dir = folder.toStdString();
-  const std::string md = with_mpf_seeds_note(summary_md(figures_, Method::ghd, "Walk set: " + std::to_string(walks_.size()) + " walks"),
-                                             result_->mpf_seeds, result_->mpf_first_seed);
-  write_file_atomically(dir + "/walks.csv", walks_csv(walks_, result_->scores[0], kAll));
-  write_file_atomically(dir + "/summary.md", md);
+  write_file_atomically(dir + "/walks.csv", walks_csv(walks_, result_->scores.front(), walk_set_methods()));
+  write_file_atomically(dir + "/summary.md", summary_md_);
   WalkSetReport r;
   r.title = tr("Headway: %1 walks").arg(walks_.size());
   r.provenance = tr("Walk set %1, evaluated in the desktop application with its current parameters").arg(path_);
   r.walks = walks_;
-  r.scores = result_->scores[0];
-  r.methods = kAll;
+  r.scores = result_->scores.front();
+  r.methods = walk_set_methods();
   r.figures = figures_;
-  r.tables_md = QString::fromStdString(md);
+  r.tables_md = QString::fromStdString(summary_md_);
   write_walk_set_report(dir, r);
 }
 
