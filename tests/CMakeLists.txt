@@ -125,6 +125,15 @@ headway_gui_test_entries(headway_gui_plan_tests "" 120
   an_ipin_cal_sets_the_plans_north nothing_beside_a_recording_proposes_the_walks_axes_applied_by_one_click
   opening_a_floor_folder_opens_its_traces_as_a_walk_set_with_the_floor)
 
+# The Walks panel: raised when a set opens, filtered by group, the report's figures, cancelled mid-run.
+add_executable(headway_gui_walk_set_tests gui/test_walk_set_gui.cpp)
+set_target_properties(headway_gui_walk_set_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_walk_set_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(headway_gui_walk_set_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+headway_gui_test_entries(headway_gui_walk_set_tests "walk_set." 180
+  the_panel_is_raised_for_a_set_asked_for_before_the_window_shows the_table_is_filtered_by_group_with_one_decimals_per_column
+  the_set_tab_shows_the_reports_figures_and_tables another_set_or_closing_the_window_mid_run_stops_the_evaluation)
+
 # The desktop application on a one-hour log: responsive while loading, progress, Cancel.
 add_executable(headway_gui_long_log_tests gui/test_long_log_gui.cpp)
 set_target_properties(headway_gui_long_log_tests PROPERTIES AUTOMOC ON)

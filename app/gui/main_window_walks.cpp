@@ -73,15 +73,22 @@ void MainWindow::build_walk_set(QMenu* file) {
   });
 }
 
-// The Walks dock shown (tabbed with the plots the first time) and raised, now and once the window
-// has laid its docks out.
+// The Walks dock shown (tabbed with the plots the first time) and made the current tab, now and
+// once the window has laid its docks out (a set asked for on the command line is opened before the
+// window shows). QWidget::raise does nothing for a widget that is already its parent's topmost
+// child, so a dock raised before the window showed would stay under the plots: lowered first, the
+// raise is always a change of order, which is what makes a tabbed dock the current tab.
 void MainWindow::raise_walk_set() {
   if (walk_set_dock_->isHidden()) {
     if (auto* plots = findChild<QDockWidget*>(QStringLiteral("plots"))) tabifyDockWidget(plots, walk_set_dock_);
     walk_set_dock_->show();
   }
-  walk_set_dock_->raise();
-  QTimer::singleShot(0, walk_set_dock_, &QDockWidget::raise);
+  auto raise = [dock = walk_set_dock_] {
+    dock->lower();
+    dock->raise();
+  };
+  raise();
+  QTimer::singleShot(0, walk_set_dock_, raise);
 }
 
 void MainWindow::open_walk_set(const QString& path) {
