@@ -159,6 +159,18 @@ TEST(WalkManifest, AFolderInADatasetsOwnLayoutTakesItsDatasetAndGroupFromIt) {
   EXPECT_EQ(w[5].group, "walk_a");
 }
 
+// A folder named through ".." (a relative path, a build tree's data folder) gives the walks the same
+// datasets as the folder's plain name.
+TEST(WalkManifest, AFolderNamedThroughDotDotTakesTheSameDatasets) {
+  const std::vector<WalkEntry> w =
+      walks_in_folder("/checkout/../data", {"/checkout/../data/ipin/IPIN2023_T3_TrainingTrial22_repetition01.txt",
+                                            "/checkout/../data/other/walk_a/walk.txt"});
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0].dataset, "data");
+  EXPECT_EQ(w[1].dataset, "other");
+  EXPECT_EQ(w[1].group, "walk_a");
+}
+
 TEST(SetStatistics, CrossValidationChoosesOnTheOtherGroups) {
   // Three groups, two candidates. Candidate 0 is better on g1 and g2, candidate 1 on g3.
   // Holding out g3, candidate 0 is chosen (best on g1, g2) and scores g3 badly: the

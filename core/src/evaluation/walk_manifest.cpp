@@ -179,7 +179,7 @@ std::vector<WalkEntry> walks_in_folder(const std::string& folder, const std::vec
     WalkEntry w;
     w.recording = r;
     w.source = folder;
-    const fs::path rel = fs::path(r).lexically_relative(root);
+    const fs::path rel = fs::path(r).lexically_normal().lexically_relative(root);  // both normal: "a/../b" is "b"
     auto it = rel.begin();
     // Walks two or more levels down take their first level as the dataset (a folder of datasets).
     const std::size_t depth = static_cast<std::size_t>(std::distance(rel.begin(), rel.end()));
