@@ -176,7 +176,7 @@ void WalkSetPanel::take_found_set(const QString& path, FoundWalkSet found) {
   fit_columns();
   fill_group_filter();
   set_page_->clear_figures();
-  set_page_->show_page(QString());
+  set_page_->show_page(tr("<p>The set's figures and tables, as in its report, once it is evaluated.</p>"));
   export_button_->setEnabled(false);
   status_->setText(tr("%1: %2 walks").arg(QFileInfo(path).fileName()).arg(walks_.size()));
   Q_EMIT opened();
