@@ -194,14 +194,18 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
       k.lines.push_back(walks[w].recording + ": warning: " + head + s.plan_source + " (--no-auto-plan turns this off)");
       k.sources.insert(s.plan_source);
     }
-    if (s.repeats) repeats.push_back(walks[w].recording + ": warning: " + s.error);
-    else if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
+    if (s.repeats) {
+      const WalkEntry& first = walks[*s.repeats];
+      repeats.push_back(walks[w].recording + ": warning: the same bytes as walk " + first.name + " (" + first.recording +
+                        ") in the same kind of row: both are scored, so it weighs twice in the figures");
+    }
+    if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
   }
   std::string log;
   for (const std::string& l : repeats) log += l + '\n';
   if (repeats.size() == 1) std::cerr << repeats.front() << '\n';
   if (repeats.size() > 1) {
-    std::cerr << "warning: " << repeats.size() << " walks repeat an earlier walk of the set byte for byte and are scored once "
+    std::cerr << "warning: " << repeats.size() << " walks repeat an earlier walk of the set byte for byte and weigh twice "
               << "(e.g. " << repeats.front() << "; each in warnings.log)\n";
   }
   for (const auto& [what, k] : kinds) {

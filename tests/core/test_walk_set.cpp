@@ -162,6 +162,18 @@ TEST(WalkManifest, AFolderInADatasetsOwnLayoutTakesItsDatasetAndGroupFromIt) {
   EXPECT_EQ(w[5].group, "walk_a");
 }
 
+// A folder named through ".." (a relative path, a build tree's data folder) gives the walks the same
+// datasets as the folder's plain name.
+TEST(WalkManifest, AFolderNamedThroughDotDotTakesTheSameDatasets) {
+  const std::vector<WalkEntry> w =
+      walks_in_folder("/checkout/../data", {"/checkout/../data/ipin/IPIN2023_T3_TrainingTrial22_repetition01.txt",
+                                            "/checkout/../data/other/walk_a/walk.txt"});
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0].dataset, "data");
+  EXPECT_EQ(w[1].dataset, "other");
+  EXPECT_EQ(w[1].group, "walk_a");
+}
+
 TEST(SetStatistics, CrossValidationChoosesOnTheOtherGroups) {
   // Three groups, two candidates. Candidate 0 is better on g1 and g2, candidate 1 on g3.
   // Holding out g3, candidate 0 is chosen (best on g1, g2) and scores g3 badly: the
@@ -311,33 +323,33 @@ TEST(MeanOverRuns, AveragesEachTruthPointAndTheHeadingError) {
   EXPECT_THROW(mean_over_runs({WalkMethodScore{}}), std::invalid_argument);
 }
 
-TEST(RepeatedWalks, ATraceShippedTwiceIsScoredOnce) {
+TEST(RepeatedWalks, ATraceShippedTwiceIsScoredWithTheWalkItRepeatsNamed) {
   const headway::test::TempDir dir;
   const std::string walk = headway::test::read_file(std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt");
   const std::string a = headway::test::write_file(dir.str() + "/floor/a.txt", walk);
   const std::string b = headway::test::write_file(dir.str() + "/floor/b.txt", walk);        // a copy under another name
   const std::string c = headway::test::write_file(dir.str() + "/floor/c.txt", walk + "\n");  // other bytes
-  std::vector<WalkEntry> walks = walks_in_folder(dir.str(), {a, b, c});
+  std::vector<WalkEntry> walks = walks_in_folder(dir.str(), {a, b, c, a});                 // and a listed twice
   name_walks(walks);
   std::vector<std::optional<std::size_t>> repeats = find_repeated_walks(walks);
-  ASSERT_EQ(repeats.size(), 3u);
+  ASSERT_EQ(repeats.size(), 4u);
   EXPECT_FALSE(repeats[0]);
-  ASSERT_TRUE(repeats[1]);
-  EXPECT_EQ(*repeats[1], 0u);
+  EXPECT_EQ(repeats[1], std::optional<std::size_t>(0));
   EXPECT_FALSE(repeats[2]);
+  EXPECT_EQ(repeats[3], std::optional<std::size_t>(0));
   // The same bytes in a row that asks for another analysis are not a repeat.
   walks[1].directions_deg = std::vector<double>{0.0, 90.0};
   EXPECT_FALSE(find_repeated_walks(walks)[1]);
   walks[1].directions_deg.reset();
-  // The evaluation keeps the row, with its status, and does not count it in the figures.
+  // The evaluation scores every row, and says which repeats which.
+  walks.pop_back();
   const WalkSetResult r = evaluate_walk_set(walks, {AnalysisOptions{}}, 2);
   EXPECT_TRUE(r.scores[0][0].ok);
-  EXPECT_FALSE(r.scores[0][1].ok);
+  EXPECT_TRUE(r.scores[0][1].ok);
   EXPECT_EQ(r.scores[0][1].repeats, std::optional<std::size_t>(0));
-  EXPECT_NE(r.scores[0][1].error.find(walks[0].name), std::string::npos) << r.scores[0][1].error;
+  EXPECT_EQ(r.scores[0][1].steps, r.scores[0][0].steps);
   const std::vector<DatasetFigures> figures = summarise_walk_set(walks, r.scores[0], {Method::ohd}, Method::ohd);
   ASSERT_FALSE(figures.empty());
   EXPECT_EQ(figures[0].repeated, 1u);
   EXPECT_EQ(figures[0].failed, 0u);
-  EXPECT_NE(walks_csv(walks, r.scores[0], {Method::ohd}).find("repeats: the same recording"), std::string::npos);
 }

@@ -7,12 +7,11 @@
 
 #include "headway/io/file_output.hpp"
 #include "headway/widgets/walk_set_plots.hpp"
+#include "set_figures.hpp"
 #include "walk_set_table.hpp"
 
 namespace headway::widgets {
 namespace {
-
-constexpr int kFigureWidthPx = 640, kFigureHeightPx = 440;
 
 QStringList cells(const QString& row) {
   QString r = row.trimmed();
@@ -23,51 +22,9 @@ QStringList cells(const QString& row) {
   return out;
 }
 
-// A dataset's name as part of a file name: letters, digits, '-', '_' and '.' kept, anything else '_'.
-QString file_stem(const std::string& dataset) {
-  QString stem = QString::fromStdString(dataset);
-  for (QChar& c : stem) {
-    if (!(c.isLetterOrNumber() && c.unicode() < 128) && c != QLatin1Char('-') && c != QLatin1Char('_') && c != QLatin1Char('.')) {
-      c = QLatin1Char('_');
-    }
-  }
-  return stem.isEmpty() || stem.startsWith(QLatin1Char('.')) ? QStringLiteral("_") + stem : stem;
-}
-
 QString lazy_img(const QString& file, const QString& alt, int width_px, int height_px) {
   const QString size = width_px > 0 ? QStringLiteral(" width=\"%1\" height=\"%2\"").arg(width_px).arg(height_px) : QString();
   return QStringLiteral("<img loading=\"lazy\"%1 alt=\"%2\" src=\"%3\">").arg(size, alt.toHtmlEscaped(), relative_url(file));
-}
-
-// The dataset's four figures.
-void add_dataset_figures(const WalkSetReport& r, const DatasetFigures& d, const QString& stem, std::vector<SetFigure>& out) {
-  std::vector<std::size_t> members;
-  for (std::size_t w = 0; w < r.walks.size(); ++w) {
-    if (r.walks[w].dataset == d.dataset) members.push_back(w);
-  }
-  const QString name = QString::fromStdString(d.dataset);
-  auto add = [&](const QString& kind, const QString& caption, QCustomPlot& plot, int width_px) {
-    out.push_back({name, QStringLiteral("figures/%1_%2.png").arg(kind, stem), caption, plot_png(plot, width_px, kFigureHeightPx),
-                   width_px, kFigureHeightPx});
-  };
-  ErrorCdfPlot cdf;
-  cdf.show_figures(d);
-  add(QStringLiteral("cdf"), QObject::tr("Position error CDF, %1").arg(name), cdf, kFigureWidthPx);
-  SortedWalkErrorsPlot sorted;
-  const QString sorted_title = QObject::tr("The walks' mean errors, sorted, %1").arg(name);
-  sorted.show_walks(sorted_title, r.scores, members, r.methods);
-  add(QStringLiteral("sorted_walk_errors"), sorted_title, sorted, kFigureWidthPx);
-  ErrorAgainstLengthPlot against_length;
-  const QString length_title = QObject::tr("Mean error against walk length, %1").arg(name);
-  against_length.show_walks(length_title, r.scores, members, r.methods);
-  add(QStringLiteral("error_against_length"), length_title, against_length, kFigureWidthPx);
-  GroupErrorsBoxPlot by_group;
-  const QString group_title = QObject::tr("Mean error per group, %1").arg(name);
-  by_group.show_walks(group_title, r.walks, r.scores, members, r.methods);
-  std::set<std::string> groups;
-  for (std::size_t w : members) groups.insert(r.walks[w].group);
-  const auto shown = static_cast<int>(std::min(groups.size(), GroupErrorsBoxPlot::kMostGroupsShown));
-  add(QStringLiteral("errors_by_group"), group_title, by_group, std::max(kFigureWidthPx, 60 * shown));
 }
 
 }  // namespace
@@ -110,13 +67,10 @@ QString markdown_tables_to_html(const QString& md) {
 
 std::vector<SetFigure> walk_set_figures(const WalkSetReport& r) {
   std::vector<SetFigure> out;
-  std::set<QString> stems;
-  for (const DatasetFigures& d : r.figures) {
-    if (d.dataset == "all") continue;
-    QString stem = file_stem(d.dataset);
-    while (stems.count(stem)) stem += QLatin1Char('_');  // two names alike once made safe
-    stems.insert(stem);
-    add_dataset_figures(r, d, stem, out);
+  for (const SetFigureSpec& spec : set_figure_specs(r.figures, r.walks)) {
+    const std::unique_ptr<QCustomPlot> plot = make_set_figure(spec, r.figures, r.walks, r.scores, r.methods);
+    out.push_back({QString::fromStdString(r.figures[spec.dataset].dataset), QStringLiteral("figures/%1.png").arg(spec.name),
+                   spec.caption, plot_png(*plot, spec.width_px, spec.height_px), spec.width_px, spec.height_px});
   }
   return out;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "headway/evaluation/duplicate_walks.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -23,12 +24,28 @@ std::string row_key(const WalkEntry& w, std::uintmax_t size) {
   return key.str();
 }
 
-std::optional<std::string> file_bytes(const std::string& path) {
+// FNV-1a over the file's bytes, read in blocks; nullopt when it cannot be read.
+std::optional<std::uint64_t> file_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
+  std::uint64_t h = 1469598103934665603ULL;
+  char block[1 << 16];
+  while (in) {
+    in.read(block, sizeof block);
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(block[i]);
+      h *= 1099511628211ULL;
+    }
+  }
+  return h;
+}
+
+bool same_bytes(const std::string& a, const std::string& b) {
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  std::ostringstream sa, sb;
+  sa << fa.rdbuf();
+  sb << fb.rdbuf();
+  return fa && fb && sa.str() == sb.str();
 }
 
 }  // namespace
@@ -37,25 +54,37 @@ std::vector<std::optional<std::size_t>> find_repeated_walks(const std::vector<Wa
   namespace fs = std::filesystem;
   std::vector<std::optional<std::size_t>> repeats(walks.size());
   std::map<std::string, std::vector<std::size_t>> same_row;  // the walks of one row key, in order
+  std::vector<std::string> canonical(walks.size());
   for (std::size_t w = 0; w < walks.size(); ++w) {
     std::error_code ec;
     if (!fs::is_regular_file(walks[w].recording, ec)) continue;
     const std::uintmax_t size = fs::file_size(walks[w].recording, ec);
-    if (!ec) same_row[row_key(walks[w], size)].push_back(w);
+    if (ec) continue;
+    canonical[w] = fs::weakly_canonical(walks[w].recording, ec).string();
+    same_row[row_key(walks[w], size)].push_back(w);
   }
   for (const auto& entry : same_row) {
     const std::vector<std::size_t>& members = entry.second;
     if (members.size() < 2) continue;
-    // Files of the same size: read each once and compare bytes (sets rarely have many).
-    std::vector<std::optional<std::string>> bytes;
-    for (std::size_t w : members) bytes.push_back(file_bytes(walks[w].recording));
-    for (std::size_t i = 1; i < members.size(); ++i) {
-      for (std::size_t j = 0; j < i && bytes[i]; ++j) {
-        if (!repeats[members[j]] && bytes[j] && *bytes[j] == *bytes[i]) {
-          repeats[members[i]] = members[j];
+    // The first walk of each file (by path) and of each content hash; a later one repeats it.
+    std::map<std::string, std::size_t> first_of_path;
+    std::map<std::uint64_t, std::vector<std::size_t>> first_of_hash;
+    for (std::size_t w : members) {
+      if (const auto it = first_of_path.find(canonical[w]); it != first_of_path.end()) {
+        repeats[w] = it->second;
+        continue;
+      }
+      first_of_path.emplace(canonical[w], w);
+      const std::optional<std::uint64_t> h = file_hash(walks[w].recording);
+      if (!h) continue;
+      std::vector<std::size_t>& alike = first_of_hash[*h];
+      for (std::size_t earlier : alike) {
+        if (same_bytes(walks[earlier].recording, walks[w].recording)) {
+          repeats[w] = earlier;
           break;
         }
       }
+      if (!repeats[w]) alike.push_back(w);
     }
   }
   return repeats;

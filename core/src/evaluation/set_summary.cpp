@@ -18,7 +18,7 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
   for (std::size_t w : members) {
     const WalkScore& s = scores[w];
     if (s.repeats) ++d.repeated;
-    else if (!s.ok) ++d.failed;
+    if (!s.ok) ++d.failed;
     else if (!s.has_methods || std::isnan(s.mean_m(Method::ohd))) ++d.without_truth;
     else scored.push_back(w);
   }

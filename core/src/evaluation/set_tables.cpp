@@ -96,7 +96,7 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
     const WalkScore& s = scores[w];
     const std::string head = csv_text(e.dataset) + ',' + csv_text(e.group) + ',' + csv_text(e.recording) + ',';
     if (!s.ok) {
-      csv += head + ",,,,,,,,,,," + csv_text((s.repeats ? "repeats: " : "failed: ") + s.error) + '\n';
+      csv += head + ",,,,,,,,,,," + csv_text("failed: " + s.error) + '\n';
       continue;
     }
     for (Method m : methods) {
@@ -114,6 +114,7 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
       const std::optional<double> growth = error_growth_m_per_100m(s, m);
       csv += (growth ? format_fixed(*growth, 3) : std::string()) + ',';
       csv += !s.has_methods ? "no corridor directions" : ms.position_m ? "ok" : "no truth point after the start";
+      if (s.repeats) csv += "; the same bytes as " + walks[*s.repeats].name;
       csv += '\n';
     }
   }
@@ -246,7 +247,7 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
   for (const DatasetFigures& d : figures) {
     md += "### " + d.dataset + " (" + std::to_string(d.walks) + " walks";
     if (d.failed) md += ", " + std::to_string(d.failed) + " failed";
-    if (d.repeated) md += ", " + std::to_string(d.repeated) + " repeating another, scored once";
+    if (d.repeated) md += ", " + std::to_string(d.repeated) + " repeating another byte for byte";
     if (d.without_truth) md += ", " + std::to_string(d.without_truth) + " without truth or directions";
     md += ")\n\n| method | mean | median | pooled p75 | best on | worse than OHD/GHD | − " + b + " (95 % CI) |\n";
     md += "| --- | --- | --- | --- | --- | --- | --- |\n";

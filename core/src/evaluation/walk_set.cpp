@@ -158,29 +158,18 @@ WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<
   r.walks = std::move(walks);
   r.scores.assign(variants.size(), std::vector<WalkScore>(r.walks.size()));
   const std::vector<std::optional<std::size_t>> repeats = find_repeated_walks(r.walks);
-  for (std::size_t i = 0; i < r.walks.size(); ++i) {
-    if (!repeats[i]) continue;
-    for (auto& scores : r.scores) {
-      scores[i].repeats = repeats[i];
-      scores[i].error = "the same recording, byte for byte, in the same kind of row as walk " + r.walks[*repeats[i]].name +
-                        " (" + r.walks[*repeats[i]].recording + "): scored once";
-    }
-  }
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex lock;
   auto worker = [&] {
     for (std::size_t i = next++; i < r.walks.size(); i = next++) {
       if (progress.cancel && progress.cancel->load()) return;
-      if (repeats[i]) {
-        const std::lock_guard guard(lock);
-        ++done;
-        if (progress.walk_done) progress.walk_done(done, r.walks.size(), r.walks[i]);
-        continue;
-      }
       std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress, auto_plan, mpf_seeds);
       const std::lock_guard guard(lock);
-      for (std::size_t v = 0; v < variants.size(); ++v) r.scores[v][i] = std::move(s[v]);
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        r.scores[v][i] = std::move(s[v]);
+        r.scores[v][i].repeats = repeats[i];
+      }
       ++done;
       if (progress.walk_done) progress.walk_done(done, r.walks.size(), r.walks[i]);
     }

@@ -39,7 +39,7 @@ struct MethodSetFigures {
 struct DatasetFigures {
   std::string dataset;
   std::size_t walks = 0, failed = 0, without_truth = 0;
-  std::size_t repeated = 0;  ///< walks that repeat an earlier one (find_repeated_walks), not scored
+  std::size_t repeated = 0;  ///< walks that repeat an earlier one (find_repeated_walks), scored too
   std::vector<MethodSetFigures> methods;  ///< in the order asked
 };
 

@@ -34,8 +34,8 @@ std::optional<double> error_growth_m_per_100m(const WalkScore& s, Method m);
 
 struct WalkScore {
   bool ok = false;
-  std::string error;                  ///< why the walk failed ("file:line: error: ..."), or which walk it repeats
-  std::optional<std::size_t> repeats; ///< the earlier walk of the set it repeats (find_repeated_walks): not scored
+  std::string error;                  ///< why the walk failed ("file:line: error: ...")
+  std::optional<std::size_t> repeats; ///< the earlier walk of the set it repeats (find_repeated_walks), scored as well
   std::size_t steps = 0;
   double distance_m = 0.0;            ///< the steps' summed length
   std::size_t truth_points = 0;       ///< scored truth points (after the start)
