@@ -63,6 +63,7 @@ add_library(headway_core STATIC
   src/evaluation/walker_transfer.cpp
   src/evaluation/set_summary.cpp
   src/evaluation/set_tables.cpp
+  src/evaluation/set_assumptions.cpp
   src/teaching/step_explanation.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -13,6 +13,7 @@ add_executable(headway-cli
   command_calibrate.cpp
   command_evaluate.cpp
   evaluate_request.cpp
+  evaluate_partial.cpp
   evaluate_sweep.cpp
   floor_image.cpp
   huge_pages.cpp

@@ -30,6 +30,7 @@
 #include "run_outputs.hpp"
 #include "run_request.hpp"
 #include "evaluate_request.hpp"
+#include "evaluate_partial.hpp"
 #include "evaluate_sweep.hpp"
 
 namespace headway::cli {
@@ -61,7 +62,8 @@ std::string failure_line(const WalkEntry& w, const std::string& error) {
 }
 
 // Each walk's trajectories, drawn on the main thread (Qt's widgets live there) while the workers
-// go on with the other walks.
+// go on with the other walks. A worker waits while `most` analyses are queued, so that memory does
+// not grow with the set when drawing is slower than analysing.
 struct ThumbnailQueue {
   struct Item {
     std::size_t walk = 0;
@@ -69,8 +71,9 @@ struct ThumbnailQueue {
     AnalysisOptions options;
   };
   std::mutex lock;
-  std::condition_variable ready;
+  std::condition_variable ready, room;
   std::deque<Item> items;
+  std::size_t most = 4;
   bool finished = false;
 };
 
@@ -130,6 +133,7 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
   e.fits.resize(walks.size());
   const bool terminal = ::isatty(STDERR_FILENO);
   ThumbnailQueue thumbs;
+  thumbs.most = 2 * std::max(1u, req.jobs);
   WalkSetProgress progress;
   progress.walk_done = [&](std::size_t done, std::size_t total, const WalkEntry& w) {
     if (terminal) std::cerr << "\r\033[K[" << done << "/" << total << "] " << w.name << std::flush;
@@ -139,7 +143,8 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
     if (req.calibrate_by) e.fits[index] = fit_step_k_on_straight_legs(an.recording(), an.pdr(), o.pdr.step_k);
     write_run_outputs(an, o, req.out + "/walks/" + w.name, {false, w.plan.value_or(""), {}});
     if (!req.report) return;
-    const std::lock_guard guard(thumbs.lock);
+    std::unique_lock guard(thumbs.lock);
+    thumbs.room.wait(guard, [&] { return thumbs.items.size() < thumbs.most; });
     thumbs.items.push_back({index, std::make_shared<const Analysis>(an), o});
     thumbs.ready.notify_one();
   };
@@ -157,6 +162,7 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
     ThumbnailQueue::Item item = std::move(thumbs.items.front());
     thumbs.items.pop_front();
     guard.unlock();
+    thumbs.room.notify_all();
     try {
       const std::string figure = "walks/" + walks[item.walk].name + "/trajectories.png";
       write_file_atomically(req.out + "/" + figure, trajectory_png(*item.analysis, item.options, walks[item.walk]).toStdString());
@@ -246,16 +252,9 @@ void write_report(const EvaluateRequest& req, const std::vector<WalkEntry>& walk
   widgets::write_walk_set_report(req.out, r);
 }
 
-}  // namespace
-
-int command_evaluate(const std::vector<std::string>& all_args) {
-  const std::optional<EvaluateRequest> request = evaluate_request(all_args);
-  if (!request) return 0;  // the help
-  const EvaluateRequest& req = *request;
-  const std::vector<WalkEntry> walks = read_sets(req.sets);
-  const Evaluated e = evaluate_walks(req, walks);
+// The set's outputs from its walks' scores: walks.csv, summary.json/md, the sweep, the report.
+int write_evaluation(const EvaluateRequest& req, const std::vector<WalkEntry>& walks, const Evaluated& e) {
   const std::size_t failed = report_walks(walks, e.result, req.out);
-
   fs::create_directories(req.out);
   const std::vector<DatasetFigures> figures = summarise_walk_set(walks, e.result.scores[0], req.methods, req.baseline);
   write_file_atomically(req.out + "/walks.csv", walks_csv(walks, e.result.scores[0], req.methods));
@@ -281,6 +280,75 @@ int command_evaluate(const std::vector<std::string>& all_args) {
   if (!req.grid.empty()) std::cerr << " under " << req.grid.size() << " sweep points";
   std::cerr << " -> " << req.out << "/summary.md\n";
   return failed == 0 ? 0 : 1;
+}
+
+// evaluate --merge DIR... --out DIR: the shards' scores put together, then the outputs of one run
+// (the request is the shards' own arguments); each walk's outputs are copied beside them.
+int merge_shards(const std::vector<std::string>& all_args) {
+  std::vector<std::string> dirs;
+  std::optional<std::string> out;
+  for (std::size_t i = 0; i < all_args.size(); ++i) {
+    if (all_args[i] == "--merge") continue;
+    if (all_args[i] == "--out" && i + 1 < all_args.size()) out = all_args[++i];
+    else if (all_args[i].starts_with("--")) throw UsageError("evaluate --merge takes the shards' folders and --out DIR only, not " + all_args[i]);
+    else dirs.push_back(all_args[i]);
+  }
+  if (!out || dirs.empty()) throw UsageError("evaluate --merge needs the shards' folders and --out DIR");
+  std::vector<PartialResult> parts;
+  for (const std::string& d : dirs) parts.push_back(read_partial(d));
+  const PartialResult whole = merge_partials(parts);
+  std::vector<std::string> args = whole.args;
+  args.insert(args.end(), {"--out", *out});
+  std::optional<EvaluateRequest> req = evaluate_request(args);
+  if (!req) return 0;
+  Evaluated e;
+  e.result = whole.result;
+  e.walk_figures.resize(whole.walks.size());
+  e.fits.resize(whole.walks.size());
+  for (const PartialResult& p : parts) {
+    for (const WalkEntry& w : p.walks) {
+      const fs::path from = fs::path(p.dir) / "walks" / w.name, to = fs::path(*out) / "walks" / w.name;
+      if (!fs::exists(from) || fs::equivalent(fs::path(p.dir), fs::path(*out))) continue;
+      fs::create_directories(to);
+      fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+  }
+  for (std::size_t w = 0; w < whole.walks.size(); ++w) {
+    const std::string figure = "walks/" + whole.walks[w].name + "/trajectories.png";
+    if (fs::exists(fs::path(*out) / figure)) e.walk_figures[w] = QString::fromStdString(figure);
+  }
+  return write_evaluation(*req, whole.walks, e);
+}
+
+}  // namespace
+
+int command_evaluate(const std::vector<std::string>& all_args) {
+  if (std::find(all_args.begin(), all_args.end(), "--merge") != all_args.end()) return merge_shards(all_args);
+  const std::optional<EvaluateRequest> request = evaluate_request(all_args);
+  if (!request) return 0;  // the help
+  const EvaluateRequest& req = *request;
+  std::vector<WalkEntry> walks = read_sets(req.sets);
+  PartialResult partial;
+  if (req.shards > 1) {  // every N-th walk from the K-th, named as in the whole set
+    partial.walks_in_set = walks.size();
+    std::vector<WalkEntry> mine;
+    for (std::size_t i = req.shard - 1; i < walks.size(); i += req.shards) {
+      partial.indices.push_back(i);
+      mine.push_back(walks[i]);
+    }
+    walks = std::move(mine);
+  }
+  const Evaluated e = evaluate_walks(req, walks);
+  if (req.shards > 1) {
+    partial.args = req.set_args;
+    partial.shard = req.shard;
+    partial.shards = req.shards;
+    partial.walks = walks;
+    partial.result = e.result;
+    fs::create_directories(req.out);
+    write_file_atomically(req.out + "/partial.json", partial_json(partial).dump() + "\n");
+  }
+  return write_evaluation(req, walks, e);
 }
 
 }  // namespace headway::cli

@@ -15,6 +15,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N] [--mpf-seeds N]\n"
     "         [--sweep KEY=V1,V2,...]... [--folds COLUMN] [--calibrate-by COLUMN] [--baseline METHOD] [--no-report]\n"
+    "         [--shard K/N]\n"
+    "       headway-cli evaluate --merge DIR... --out DIR\n"
     "  SET                   a walk manifest (CSV: recording, dataset, group, directions_deg, declination_deg,\n"
     "                        plan, profile, notes) or a folder searched for recordings\n"
     "  --methods LIST        methods to compare, e.g. ohd,ghd,rkhd (default: all)\n"
@@ -29,6 +31,8 @@ constexpr const char* kUsage =
     "                        straight truth legs of the walks with the same COLUMN (one walker and phone: dataset,\n"
     "                        or a manifest column) in other groups (calibration.csv, a section of summary.md)\n"
     "  --no-report           skip report.html and the trajectory figures\n"
+    "  --shard K/N           evaluate every N-th walk from the K-th and write partial.json (for --merge)\n"
+    "  --merge DIR...        the summary, figures and report of shards' outputs, as one run's\n"
     "  --no-auto-plan        a row without plan or directions does not take the plan found beside its recording\n";
 
 // "KEY=V1,V2,...": a numeric parameter (by key, flag or old name) and its values, each checked
@@ -107,6 +111,33 @@ void read_counts(const Arguments& a, EvaluateRequest& r) {
     r.mpf_seeds = static_cast<int>(*n);
   }
 }
+// --shard K/N, and the arguments a merge of the shards runs again (without --shard and --out).
+void read_shard(const Arguments& a, const std::vector<std::string>& all_args, EvaluateRequest& r) {
+  for (std::size_t i = 0; i < all_args.size(); ++i) {
+    const std::string& s = all_args[i];
+    if (s == "--shard" || s == "--out") {
+      ++i;
+    } else if (!s.starts_with("--shard=") && !s.starts_with("--out=")) {
+      r.set_args.push_back(s);
+    }
+  }
+  const std::optional<std::string> spec = a.get("shard");
+  if (!spec) return;
+  const auto slash = spec->find('/');
+  std::size_t k = 0, n = 0;
+  try {
+    std::size_t used_k = 0, used_n = 0;
+    k = std::stoul(spec->substr(0, slash), &used_k);
+    n = slash == std::string::npos ? 0 : std::stoul(spec->substr(slash + 1), &used_n);
+    if (used_k != slash || used_n != spec->size() - slash - 1) n = 0;
+  } catch (const std::exception&) {
+    n = 0;
+  }
+  if (n < 1 || k < 1 || k > n) throw UsageError("--shard takes K/N with 1 <= K <= N, not '" + *spec + "'");
+  if (r.calibrate_by) throw UsageError("--calibrate-by needs every walk in one run: not with --shard");
+  r.shard = k;
+  r.shards = n;
+}
 }  // namespace
 
 std::vector<Method> parse_methods(const std::string& list) {
@@ -128,7 +159,7 @@ std::optional<EvaluateRequest> evaluate_request(const std::vector<std::string>& 
   std::vector<std::string> sweep_specs;
   const std::vector<std::string> args = take_sweeps(all_args, sweep_specs);
   std::set<std::string> value_options = run_value_options();
-  value_options.insert({"out", "jobs", "mpf-seeds", "methods", "folds", "baseline", "calibrate-by"});
+  value_options.insert({"out", "jobs", "mpf-seeds", "methods", "folds", "baseline", "calibrate-by", "shard"});
   const Arguments a(args, value_options, {"help", "help-all", "no-report", "no-auto-plan"});
   if (a.has("help") || a.has("help-all")) {
     std::cout << kUsage << "Run options:\n" << run_options_help(a);
@@ -152,6 +183,7 @@ std::optional<EvaluateRequest> evaluate_request(const std::vector<std::string>& 
   r.report = !a.has("no-report");
   r.command = "headway-cli evaluate";
   for (const std::string& s : all_args) r.command += " " + s;
+  read_shard(a, all_args, r);
   r.base = run_request(a);
   r.variants = {r.base.options};
   add_grid(a, r);

@@ -33,6 +33,10 @@ struct EvaluateRequest {
   /// The options of each variant: the command line's, then every grid point's.
   std::vector<AnalysisOptions> variants;
   std::vector<SweepPoint> grid;  ///< the grid points (variants 1...)
+  /// With --shard K/N: this run evaluates every N-th walk of the set from the K-th (1-based) and
+  /// writes partial.json beside its outputs; `set_args` are the arguments without --shard and --out.
+  std::size_t shard = 1, shards = 1;
+  std::vector<std::string> set_args;
 };
 
 /// The request of `evaluate`'s arguments; nullopt when they asked for the help (printed).

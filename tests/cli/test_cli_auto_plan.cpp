@@ -165,5 +165,7 @@ TEST(CliAutoPlan, EvaluateSaysAWarningOfManyWalksOnceWithItsCount) {
       << r.output;
   EXPECT_EQ(r.output.find("\n" + floor + "5dd9e7c4c5b77e0006b17335.txt: warning:"), std::string::npos) << "no line of its own";
   const std::string log = read_file(dir.file("out/warnings.log"));
-  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 3) << log;
+  // Three walks' plan warnings, and the third row's: it repeats the first's recording.
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 4) << log;
+  EXPECT_NE(log.find("warning: the same bytes as walk"), std::string::npos) << log;
 }

@@ -271,3 +271,36 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
             std::string::npos)
       << "the README's headline table is stale: run scripts/make-results";
 }
+
+TEST(CliEvaluate, FourShardsMergedGiveTheSingleRunsWalksAndFigures) {
+  TempDir dir;
+  const std::string set = sample_manifest(dir);
+  const std::string whole = dir.file("whole");
+  ASSERT_EQ(run_cli("evaluate " + set + " --out " + whole + " --jobs 2 --no-report").status, 0);
+  std::string shards;
+  for (int k = 1; k <= 4; ++k) {
+    const std::string out = dir.file("shard" + std::to_string(k));
+    const auto r = run_cli("evaluate " + set + " --out " + out + " --jobs 2 --no-report --shard " + std::to_string(k) + "/4");
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_TRUE(std::filesystem::exists(out + "/partial.json"));
+    shards += " " + out;
+  }
+  const std::string merged = dir.file("merged");
+  const auto m = run_cli("evaluate --merge" + shards + " --out " + merged);
+  ASSERT_EQ(m.status, 0) << m.output;
+  EXPECT_EQ(read_file(merged + "/walks.csv"), read_file(whole + "/walks.csv"));
+  auto figures = [](const std::string& path) {
+    nlohmann::json j = nlohmann::json::parse(read_file(path));
+    j.erase("command");  // the one place they differ: how each was made
+    return j;
+  };
+  EXPECT_EQ(figures(merged + "/summary.json"), figures(whole + "/summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(merged + "/walks"));
+  // A shard left out, or one given twice, is a usage error that says so.
+  const auto missing = run_cli("evaluate --merge " + dir.file("shard1") + " " + dir.file("shard2") + " --out " + dir.file("m2"));
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("in none of the shards"), std::string::npos) << missing.output;
+  const auto twice = run_cli("evaluate --merge" + shards + " " + dir.file("shard1") + " --out " + dir.file("m3"));
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_EQ(run_cli("evaluate " + set + " --out " + dir.file("o") + " --shard 5/4").status, 2);
+}
