@@ -14,6 +14,7 @@
 #include "headway/io/read_recording.hpp"
 #include "headway/io/text_scan.hpp"
 #include "headway/pipeline/analysis.hpp"
+#include "sanitized_build.hpp"
 #include "test_support.hpp"
 
 using namespace headway;
@@ -22,6 +23,10 @@ using headway::test::read_file;
 namespace {
 
 const std::string kWalk = std::string(HEADWAY_SOURCE_DIR) + "/sample_data/rectangle-3rd-floor/walk.txt";
+
+// ASan's quarantine keeps freed memory for a while: its builds get a looser bound, which still
+// catches a grid over the year (gigabytes).
+constexpr long kSlackMb = headway::test::kSanitizedBuild ? 1500 : 0;
 
 long max_rss_mb() {
   rusage u{};
@@ -79,7 +84,7 @@ TEST(OddClocks, AClockJumpOfAYearKeepsTheLongerPartInBoundedMemory) {
   const long before_mb = max_rss_mb();
   const Recording jumped = read_ipin_log(shifted_after(log, 0.7 * end_s, 365.0 * 86400.0), "jumped.txt");
   const Analysis a = analyse(jumped, {});
-  EXPECT_LT(max_rss_mb() - before_mb, 200) << "the grid spans the year";
+  EXPECT_LT(max_rss_mb() - before_mb, 200 + kSlackMb) << "the grid spans the year";
   EXPECT_TRUE(has_warning(a.pdr().warnings, "the analysis keeps the longest")) << all_warnings(a);
   EXPECT_TRUE(has_warning(jumped.warnings, "clock jumps forward")) << all_warnings(a);
   // The reader names the line where the clock jumped.
@@ -151,7 +156,7 @@ TEST(OddClocks, ManyGapsThatLeaveMostTimeEmptyAreRefusedNotAllocated) {
     EXPECT_NE(what.find("bursts.csv"), std::string::npos) << what;
     EXPECT_NE(what.find("leave most of that time without samples"), std::string::npos) << what;
   }
-  EXPECT_LT(max_rss_mb() - before_mb, 100);
+  EXPECT_LT(max_rss_mb() - before_mb, 100 + kSlackMb);
 }
 
 TEST(OddClocks, AFileCutOffMidLineIsReadWithAWarningNamingTheLine) {
