@@ -203,7 +203,7 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
     if (s.repeats) {
       const WalkEntry& first = walks[*s.repeats];
       repeats.push_back(walks[w].recording + ": warning: the same bytes as walk " + first.name + " (" + first.recording +
-                        ") in the same kind of row: both are scored, so it weighs twice in the figures");
+                        ") in the same kind of row: it is scored again, so the recording weighs more than once in the figures");
     }
     if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
   }
@@ -211,7 +211,7 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
   for (const std::string& l : repeats) log += l + '\n';
   if (repeats.size() == 1) std::cerr << repeats.front() << '\n';
   if (repeats.size() > 1) {
-    std::cerr << "warning: " << repeats.size() << " walks repeat an earlier walk of the set byte for byte and weigh twice "
+    std::cerr << "warning: " << repeats.size() << " walks repeat an earlier walk of the set byte for byte and are scored again "
               << "(e.g. " << repeats.front() << "; each in warnings.log)\n";
   }
   for (const auto& [what, k] : kinds) {
