@@ -17,6 +17,7 @@
 #include <QtTest>
 #include <memory>
 
+#include "sanitized_build.hpp"
 #include "headway/widgets/walk_set_panel.hpp"
 #include "headway/widgets/walk_set_report.hpp"
 #include "main_window.hpp"
@@ -159,7 +160,7 @@ class WalkSetGuiTest : public QObject {
     QSignalSpy opened(w->walk_set(), &WalkSetPanel::opened);
     QSignalSpy evaluated(w->walk_set(), &WalkSetPanel::evaluated);
     w->open_walk_set(big);
-    QVERIFY(opened.wait(10000));
+    QVERIFY(opened.wait(60000));
     QCOMPARE(w->walk_set()->walks().size(), std::size_t(3000));
     QVERIFY(w->walk_set()->busy());
     w->open_walk_set(small);
@@ -169,7 +170,7 @@ class WalkSetGuiTest : public QObject {
     QCOMPARE(w->walk_set()->result()->walks.size(), std::size_t(3));
     QCOMPARE(w->walk_set()->table()->model()->rowCount(), 3);
     w->open_walk_set(big);
-    QVERIFY(opened.wait(10000));
+    QVERIFY(opened.wait(60000));
     QTest::qWait(300);
     QVERIFY(w->walk_set()->busy());
     QElapsedTimer closing;
@@ -177,7 +178,9 @@ class WalkSetGuiTest : public QObject {
     w.reset();
     qInfo("closed in %lld ms", static_cast<long long>(closing.elapsed()));
     // The whole set takes far longer than its walk in progress.
-    QVERIFY2(closing.elapsed() < 10000, qPrintable(QString::number(closing.elapsed())));
+    // (Under the sanitizers the walk in progress takes several times longer.)
+    const qint64 budget_ms = headway::test::kSanitizedBuild ? 60000 : 10000;
+    QVERIFY2(closing.elapsed() < budget_ms, qPrintable(QString::number(closing.elapsed())));
   }
 };
 
