@@ -40,15 +40,15 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
 /// a line saying so after its title and legend, before the first table.
 std::string with_mpf_seeds_note(std::string md, int mpf_seeds, std::uint64_t first_seed);
 
-/// One table for a front page: a row per dataset, the mean of the walks' mean errors per method
-/// (the best in bold), and each method's paired difference to the baseline with its 95 % interval
-/// for `highlight`.
 /// What the scoring assumed, for summary.json ("assumptions") and summary.md: where the start
 /// position and heading come from, that the trajectories are not aligned to the truth before
 /// scoring, and how truth and trajectory are matched (by time).
 nlohmann::json assumptions_json(const PdrOptions& pdr);
 std::string assumptions_md(const PdrOptions& pdr);
 
+/// One table for a front page: a row per dataset, the mean of the walks' mean errors per method
+/// (the best in bold), and each method's paired difference to the baseline with its 95 % interval
+/// for `highlight`.
 std::string headline_md(const std::vector<DatasetFigures>& figures, Method baseline, Method highlight);
 
 /// sweep.csv: one row per grid point, dataset and method.
