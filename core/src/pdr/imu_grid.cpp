@@ -30,7 +30,7 @@ struct TimeSpan {
 
 // The longest stretch of [t0, t1] that no stream leaves without a sample for more than
 // `longest_gap_s`; `stretches` counts the stretches the gaps cut [t0, t1] into.
-TimeSpan longest_stretch(std::initializer_list<std::span<const Vec3Sample>> streams, TimeSpan whole,
+TimeSpan longest_stretch(std::span<const std::span<const Vec3Sample>> streams, TimeSpan whole,
                          double longest_gap_s, std::size_t& stretches) {
   std::vector<TimeSpan> gaps;
   for (const auto& s : streams) {
@@ -67,9 +67,10 @@ std::size_t samples_within(std::span<const Vec3Sample> s, TimeSpan span) {
 // a grid across them would be a pause of that length, as large in memory as the gap is long.
 TimeSpan stretch_to_analyse(const Recording& rec, TimeSpan whole, double rate_hz, double longest_gap_s,
                             DiagnosticSink& sink) {
+  std::vector<std::span<const Vec3Sample>> streams{rec.accel, rec.gyro};
+  if (!rec.mag.empty()) streams.emplace_back(rec.mag);
   std::size_t stretches = 0;
-  const TimeSpan kept = rec.mag.empty() ? longest_stretch({rec.accel, rec.gyro}, whole, longest_gap_s, stretches)
-                                        : longest_stretch({rec.accel, rec.gyro, rec.mag}, whole, longest_gap_s, stretches);
+  const TimeSpan kept = longest_stretch(streams, whole, longest_gap_s, stretches);
   if (!(kept.duration_s() > 0.0)) {
     throw InputError(rec.source_path, 0, "the sensor streams have no stretch of time without a gap longer than " +
                                              format_fixed(longest_gap_s, 1) + " s (pdr.longest_gap_s)");
@@ -84,9 +85,9 @@ TimeSpan stretch_to_analyse(const Recording& rec, TimeSpan whole, double rate_hz
   // Gaps up to longest_gap_s each are bridged; many of them could still make a grid far larger
   // than the file: refuse one over four times the accelerometer's samples plus one whole gap.
   const double grid_samples = kept.duration_s() * rate_hz;
-  const double accel_samples = static_cast<double>(samples_within(rec.accel, kept));
-  if (grid_samples > 4.0 * accel_samples + rate_hz * longest_gap_s) {
-    throw InputError(rec.source_path, 0, "the accelerometer has " + std::to_string(samples_within(rec.accel, kept)) +
+  const std::size_t accel_samples = samples_within(rec.accel, kept);
+  if (grid_samples > 4.0 * static_cast<double>(accel_samples) + rate_hz * longest_gap_s) {
+    throw InputError(rec.source_path, 0, "the accelerometer has " + std::to_string(accel_samples) +
                                              " samples over " + format_fixed(kept.duration_s(), 1) + " s: its clock's gaps "
                                              "leave most of that time without samples (a grid at " + format_fixed(rate_hz, 0) +
                                              " Hz would need " + format_fixed(grid_samples, 0) + ")");
