@@ -103,6 +103,8 @@ TEST(OddClocks, ALoggerPausedForHoursIsSplitThere) {
   const Recording paused = read_ipin_log(shifted_after(log, 0.25 * end_s, 3.0 * 3600.0), "paused.txt");
   const Analysis a = analyse(paused, {});
   EXPECT_TRUE(has_warning(a.pdr().warnings, "cut the recording into 2 stretches")) << all_warnings(a);
+  // The pause is reported as the split it is, not as a gap interpolated across.
+  EXPECT_FALSE(has_warning(a.pdr().warnings, "interpolated across")) << all_warnings(a);
   // The longer part, after the pause, is analysed: its steps end after the pause.
   ASSERT_FALSE(a.pdr().steps.empty());
   EXPECT_GT(a.pdr().steps.front().t_s, 3.0 * 3600.0);

@@ -11,10 +11,13 @@
 namespace headway {
 namespace {
 
-void warn_gaps(std::span<const Vec3Sample> s, const char* name, const std::string& file, DiagnosticSink& sink) {
+// The gaps the grid bridges: over 0.5 s, up to the longest (a longer one splits the recording and
+// is reported with the split, stretch_to_analyse).
+void warn_gaps(std::span<const Vec3Sample> s, const char* name, const std::string& file, double longest_gap_s,
+               DiagnosticSink& sink) {
   for (std::size_t i = 1; i < s.size(); ++i) {
     const double gap = s[i].t_s - s[i - 1].t_s;
-    if (gap > 0.5) {
+    if (gap > 0.5 && gap <= longest_gap_s) {
       sink.warn(file, 0,
                 std::string(name) + " has a gap of " + std::to_string(gap) + " s at t = " + std::to_string(s[i - 1].t_s) +
                     " s; values are interpolated across it",
@@ -106,13 +109,13 @@ ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& options, Diagnosti
     throw InputError(rec.source_path, 0, "accelerometer rate " + std::to_string(1.0 / dt) +
                                              " Hz is too low for step detection (at least 10 Hz needed)");
   }
-  warn_gaps(rec.accel, "accelerometer", rec.source_path, sink);
-  warn_gaps(rec.gyro, "gyroscope", rec.source_path, sink);
+  warn_gaps(rec.accel, "accelerometer", rec.source_path, options.longest_gap_s, sink);
+  warn_gaps(rec.gyro, "gyroscope", rec.source_path, options.longest_gap_s, sink);
   double t0 = std::max(rec.accel.front().t_s, rec.gyro.front().t_s);
   double t1 = std::min(rec.accel.back().t_s, rec.gyro.back().t_s);
   g.has_mag = !rec.mag.empty();
   if (g.has_mag) {
-    warn_gaps(rec.mag, "magnetometer", rec.source_path, sink);
+    warn_gaps(rec.mag, "magnetometer", rec.source_path, options.longest_gap_s, sink);
     t0 = std::max(t0, rec.mag.front().t_s);
     t1 = std::min(t1, rec.mag.back().t_s);
   }
