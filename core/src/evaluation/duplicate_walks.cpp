@@ -7,6 +7,9 @@
 #include <map>
 #include <sstream>
 
+#include "headway/base/diagnostics.hpp"
+#include "headway/io/text_scan.hpp"
+
 namespace headway {
 namespace {
 
@@ -41,11 +44,11 @@ std::optional<std::uint64_t> file_hash(const std::string& path) {
 }
 
 bool same_bytes(const std::string& a, const std::string& b) {
-  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
-  std::ostringstream sa, sb;
-  sa << fa.rdbuf();
-  sb << fb.rdbuf();
-  return fa && fb && sa.str() == sb.str();
+  try {
+    return read_text_file(a) == read_text_file(b);
+  } catch (const InputError&) {
+    return false;  // unreadable: left to the analysis to report
+  }
 }
 
 }  // namespace
@@ -54,14 +57,11 @@ std::vector<std::optional<std::size_t>> find_repeated_walks(const std::vector<Wa
   namespace fs = std::filesystem;
   std::vector<std::optional<std::size_t>> repeats(walks.size());
   std::map<std::string, std::vector<std::size_t>> same_row;  // the walks of one row key, in order
-  std::vector<std::string> canonical(walks.size());
   for (std::size_t w = 0; w < walks.size(); ++w) {
     std::error_code ec;
     if (!fs::is_regular_file(walks[w].recording, ec)) continue;
     const std::uintmax_t size = fs::file_size(walks[w].recording, ec);
-    if (ec) continue;
-    canonical[w] = fs::weakly_canonical(walks[w].recording, ec).string();
-    same_row[row_key(walks[w], size)].push_back(w);
+    if (!ec) same_row[row_key(walks[w], size)].push_back(w);
   }
   for (const auto& entry : same_row) {
     const std::vector<std::size_t>& members = entry.second;
@@ -70,11 +70,13 @@ std::vector<std::optional<std::size_t>> find_repeated_walks(const std::vector<Wa
     std::map<std::string, std::size_t> first_of_path;
     std::map<std::uint64_t, std::vector<std::size_t>> first_of_hash;
     for (std::size_t w : members) {
-      if (const auto it = first_of_path.find(canonical[w]); it != first_of_path.end()) {
+      std::error_code ec;
+      const std::string canonical = fs::weakly_canonical(walks[w].recording, ec).string();
+      if (const auto it = first_of_path.find(canonical); it != first_of_path.end()) {
         repeats[w] = it->second;
         continue;
       }
-      first_of_path.emplace(canonical[w], w);
+      first_of_path.emplace(canonical, w);
       const std::optional<std::uint64_t> h = file_hash(walks[w].recording);
       if (!h) continue;
       std::vector<std::size_t>& alike = first_of_hash[*h];
