@@ -306,9 +306,11 @@ int merge_shards(const std::vector<std::string>& all_args) {
   e.walk_figures.resize(whole.walks.size());
   e.fits.resize(whole.walks.size());
   for (const PartialResult& p : parts) {
+    std::error_code ec;
+    if (fs::equivalent(fs::path(p.dir), fs::path(*out), ec)) continue;  // merged into a shard's own folder
     for (const WalkEntry& w : p.walks) {
       const fs::path from = fs::path(p.dir) / "walks" / w.name, to = fs::path(*out) / "walks" / w.name;
-      if (!fs::exists(from) || fs::equivalent(fs::path(p.dir), fs::path(*out))) continue;
+      if (!fs::exists(from)) continue;
       fs::create_directories(to);
       fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     }
