@@ -46,6 +46,19 @@ QString write_manifest(const QTemporaryDir& dir, const QString& name, int times)
   return f.fileName();
 }
 
+// A window shown at the size the tests look at.
+void show_window(MainWindow& w) {
+  w.resize(1400, 900);
+  w.show();
+}
+
+// Opens the set and waits for its evaluation: false when it did not end within `timeout_ms`.
+bool open_and_evaluate(MainWindow& w, const QString& manifest, int timeout_ms) {
+  QSignalSpy evaluated(w.walk_set(), &WalkSetPanel::evaluated);
+  w.open_walk_set(manifest);
+  return evaluated.wait(timeout_ms);
+}
+
 // True when the dock is the one of its tab group the window shows.
 bool shown_on_top(QDockWidget* dock) { return dock->isVisible() && !dock->visibleRegion().isEmpty(); }
 
@@ -82,11 +95,8 @@ class WalkSetGuiTest : public QObject {
 
   void the_table_is_filtered_by_group_with_one_decimals_per_column() {
     MainWindow w(false);
-    w.resize(1400, 900);
-    w.show();
-    QSignalSpy evaluated(w.walk_set(), &WalkSetPanel::evaluated);
-    w.open_walk_set(write_manifest(dir_, QStringLiteral("six.csv"), 2));
-    QVERIFY(evaluated.wait(60000));
+    show_window(w);
+    QVERIFY(open_and_evaluate(w, write_manifest(dir_, QStringLiteral("six.csv"), 2), 60000));
     QAbstractItemModel* rows = w.walk_set()->table()->model();
     QCOMPARE(rows->rowCount(), 6);
     QComboBox* groups = w.walk_set()->group_filter();
@@ -121,11 +131,8 @@ class WalkSetGuiTest : public QObject {
   // The Set tab shows the figures the report has (walk_set_figures) and the summary's tables.
   void the_set_tab_shows_the_reports_figures_and_tables() {
     MainWindow w(false);
-    w.resize(1400, 900);
-    w.show();
-    QSignalSpy evaluated(w.walk_set(), &WalkSetPanel::evaluated);
-    w.open_walk_set(write_manifest(dir_, QStringLiteral("set-tab.csv"), 1));
-    QVERIFY(evaluated.wait(30000));
+    show_window(w);
+    QVERIFY(open_and_evaluate(w, write_manifest(dir_, QStringLiteral("set-tab.csv"), 1), 30000));
     headway::widgets::WalkSetReport report;
     report.walks = w.walk_set()->walks();
     report.scores = w.walk_set()->result()->scores.front();
@@ -155,8 +162,7 @@ class WalkSetGuiTest : public QObject {
     const QString big = write_manifest(dir_, QStringLiteral("big.csv"), 1000);
     const QString small = write_manifest(dir_, QStringLiteral("small.csv"), 1);
     auto w = std::make_unique<MainWindow>(false);
-    w->resize(1400, 900);
-    w->show();
+    show_window(*w);
     QSignalSpy opened(w->walk_set(), &WalkSetPanel::opened);
     QSignalSpy evaluated(w->walk_set(), &WalkSetPanel::evaluated);
     w->open_walk_set(big);
