@@ -55,6 +55,7 @@ add_library(headway_core STATIC
   src/pipeline/parameter_rows_mpf.cpp
   src/pipeline/project.cpp
   src/pipeline/trajectory_io.cpp
+  src/evaluation/brought_trajectory.cpp
   src/evaluation/paper_reproduction.cpp
   src/evaluation/walk_manifest.cpp
   src/evaluation/set_statistics.cpp

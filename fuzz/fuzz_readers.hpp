@@ -6,8 +6,11 @@
 #include <string>
 #include <string_view>
 
+#include <cmath>
+
 #include "fuzz_support.hpp"
 #include "headway/io/heading_steps_csv.hpp"
+#include "headway/evaluation/brought_trajectory.hpp"
 #include "headway/evaluation/walk_manifest.hpp"
 #include "headway/io/read_recording.hpp"
 
@@ -46,6 +49,16 @@ inline void walk_manifest(std::string_view in) {
   }
   std::sort(names.begin(), names.end());
   if (std::adjacent_find(names.begin(), names.end()) != names.end()) throw FuzzFinding("two walks of a manifest share a name");
+}
+
+/// A trajectory brought from outside (TUM or CSV): what it accepted has finite poses whose times increase.
+inline void brought_trajectory(std::string_view in) {
+  const TimedTrack t = parse_brought_track(in, "/fuzz/mine.tum");
+  if (t.t_s.empty() || t.x_m.size() != t.t_s.size() || t.y_m.size() != t.t_s.size()) throw FuzzFinding("a trajectory accepted without poses");
+  for (std::size_t i = 0; i < t.t_s.size(); ++i) {
+    if (!std::isfinite(t.t_s[i]) || !std::isfinite(t.x_m[i]) || !std::isfinite(t.y_m[i])) throw FuzzFinding("a pose accepted with a value not finite");
+    if (i > 0 && !(t.t_s[i] > t.t_s[i - 1])) throw FuzzFinding("a trajectory accepted whose time does not increase");
+  }
 }
 
 inline void format_detector(std::string_view in) {

@@ -76,7 +76,7 @@ def main():
         add('geojson_floor', small_geojson(p))
     for p in files('bench/walks.csv', shared) + files('fuzz/seeds/walk_manifest/*'):
         add('walk_manifest', whole(p))
-    for t in ('headway_csv', 'heading_steps_csv', 'sensor_logger_folder'):
+    for t in ('headway_csv', 'heading_steps_csv', 'sensor_logger_folder', 'brought_trajectory'):
         for p in files(f'fuzz/seeds/{t}/*'):
             add(t, whole(p))
     # The detector sees a few of everything that is a file.

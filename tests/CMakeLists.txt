@@ -32,6 +32,7 @@ headway_test(headway_numerics_tests
   core/test_parameter_table.cpp
   core/test_method_registry.cpp
   core/test_walk_set.cpp
+  core/test_brought_trajectory.cpp
   core/test_walker_transfer.cpp
   core/test_map_matching.cpp
   core/test_mpf_analysis.cpp
@@ -46,7 +47,7 @@ target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
 target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 
-headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp
+headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp cli/test_cli_brought.cpp
              cli/test_cli_auto_plan.cpp cli/test_cli_mpf.cpp cli/test_cli_parameters.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
 target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui headway_version)
@@ -133,7 +134,8 @@ target_link_libraries(headway_gui_walk_set_tests PRIVATE headway_gui Qt6::Test h
 target_include_directories(headway_gui_walk_set_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 headway_gui_test_entries(headway_gui_walk_set_tests "walk_set." 180
   the_panel_is_raised_for_a_set_asked_for_before_the_window_shows the_table_is_filtered_by_group_with_one_decimals_per_column
-  the_set_tab_shows_the_reports_figures_and_tables another_set_or_closing_the_window_mid_run_stops_the_evaluation)
+  the_set_tab_shows_the_reports_figures_and_tables a_brought_trajectory_is_a_column_and_drawn_on_the_walks_map
+  another_set_or_closing_the_window_mid_run_stops_the_evaluation)
 
 # The desktop application on a one-hour log: responsive while loading, progress, Cancel.
 add_executable(headway_gui_long_log_tests gui/test_long_log_gui.cpp)

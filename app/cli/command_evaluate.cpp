@@ -22,6 +22,7 @@
 #include "floor_image.hpp"
 #include "headway/io/file_output.hpp"
 #include "headway/io/find_recordings.hpp"
+#include "headway/pipeline/method_registry.hpp"
 #include "headway/widgets/analysis_plots.hpp"
 #include "headway/widgets/walk_set_plots.hpp"
 #include "headway/widgets/walk_set_report.hpp"
@@ -77,12 +78,19 @@ struct ThumbnailQueue {
   bool finished = false;
 };
 
-QByteArray trajectory_png(const Analysis& a, const AnalysisOptions& o, const WalkEntry& w) {
+QByteArray trajectory_png(const Analysis& a, const AnalysisOptions& o, const WalkEntry& w,
+                          const std::vector<BroughtTrajectory>& brought) {
   widgets::TrajectoryPlot plot;
   widgets::PlotContext ctx;
   ctx.title = QString::fromStdString(w.name);
   ctx.plan = o.plan;
   ctx.floor_image = load_floor_image(o.plan, w.plan.value_or(""));
+  for (const BroughtTrajectory& b : brought) {
+    try {
+      ctx.brought.push_back({b.method, read_brought_track(brought_path(b, w))});
+    } catch (const std::exception&) {  // its error is the walk's row in walks.csv
+    }
+  }
   plot.show_analysis(a, ctx);
   plot.prepare_for_size(480, 380);
   return widgets::plot_png(plot, 480, 380);
@@ -105,7 +113,7 @@ std::string calibrated_section(const EvaluateRequest& req, const std::vector<Wal
            ',' + (k[w].step_k ? format_fixed(*k[w].step_k, 4) : std::string()) + ',' + std::to_string(k[w].from_walks) + '\n';
   }
   write_file_atomically(req.out + "/calibration.csv", csv);
-  const WalkSetResult r = evaluate_walk_set(calibrated, {req.base.options}, req.jobs, {}, req.base.auto_plan, req.mpf_seeds);
+  const WalkSetResult r = evaluate_walk_set(calibrated, {req.base.options}, req.jobs, {}, req.base.auto_plan, req.mpf_seeds, req.brought);
   const std::vector<DatasetFigures> figures = summarise_walk_set(calibrated, r.scores[0], req.methods, baseline);
   summary["calibrated"] = {{"by", walker_column}, {"figures", summary_json(figures, baseline)}};
   std::size_t without = 0;
@@ -149,7 +157,7 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
     thumbs.ready.notify_one();
   };
   std::thread runner([&] {
-    e.result = evaluate_walk_set(walks, req.variants, req.jobs, progress, req.base.auto_plan, req.mpf_seeds);
+    e.result = evaluate_walk_set(walks, req.variants, req.jobs, progress, req.base.auto_plan, req.mpf_seeds, req.brought);
     const std::lock_guard guard(thumbs.lock);
     thumbs.finished = true;
     thumbs.ready.notify_one();
@@ -165,7 +173,7 @@ Evaluated evaluate_walks(const EvaluateRequest& req, const std::vector<WalkEntry
     thumbs.room.notify_all();
     try {
       const std::string figure = "walks/" + walks[item.walk].name + "/trajectories.png";
-      write_file_atomically(req.out + "/" + figure, trajectory_png(*item.analysis, item.options, walks[item.walk]).toStdString());
+      write_file_atomically(req.out + "/" + figure, trajectory_png(*item.analysis, item.options, walks[item.walk], req.brought).toStdString());
       e.walk_figures[item.walk] = QString::fromStdString(figure);
     } catch (const std::exception& ex) {
       thumb_error = ex.what();
@@ -184,6 +192,26 @@ struct WarningKind {
   std::vector<std::string> lines;  ///< each walk's whole line
   std::set<std::string> sources;   ///< the distinct plans taken
 };
+
+// The walks on which a brought method's trajectory could not be scored: each line for
+// warnings.log, and on stderr one line per method (the walk's own where it is the only one).
+std::string report_brought(const std::vector<WalkEntry>& walks, const WalkSetResult& result) {
+  std::map<std::string, std::vector<std::string>> lines;  // by method
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    for (const auto& [m, score] : result.scores[0][w].brought) {
+      if (score.error.empty()) continue;
+      const std::string name(method_info(m).name);
+      lines[name].push_back(walks[w].recording + ": warning: " + name + " not scored: " + score.error);
+    }
+  }
+  std::string log;
+  for (const auto& [name, l] : lines) {
+    for (const std::string& line : l) log += line + '\n';
+    if (l.size() == 1) std::cerr << l.front() << '\n';
+    else std::cerr << "warning: " << l.size() << " walks: " << name << " not scored (e.g. " << l.front() << "; each in warnings.log)\n";
+  }
+  return log;
+}
 
 // Every walk's warnings and failures to OUT/warnings.log; on stderr one line per kind of warning
 // (a walk's own line where it is the only one), and the first failures.
@@ -207,7 +235,7 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
     }
     if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
   }
-  std::string log;
+  std::string log = report_brought(walks, result);
   for (const std::string& l : repeats) log += l + '\n';
   if (repeats.size() == 1) std::cerr << repeats.front() << '\n';
   if (repeats.size() > 1) {
@@ -282,6 +310,17 @@ int write_evaluation(const EvaluateRequest& req, const std::vector<WalkEntry>& w
   return failed == 0 ? 0 : 1;
 }
 
+// The brought methods: --trajectory's and the manifests' trajectory_NAME columns, scored after
+// Headway's methods asked for.
+void bring_trajectories(EvaluateRequest& req, const std::vector<WalkEntry>& walks) {
+  try {
+    req.brought = brought_trajectories(walks, req.brought);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("a manifest's trajectory column: ") + e.what());
+  }
+  for (const BroughtTrajectory& b : req.brought) req.methods.push_back(b.method);
+}
+
 // evaluate --merge DIR... --out DIR: the shards' scores put together, then the outputs of one run
 // (the request is the shards' own arguments); each walk's outputs are copied beside them.
 int merge_shards(const std::vector<std::string>& all_args) {
@@ -301,6 +340,7 @@ int merge_shards(const std::vector<std::string>& all_args) {
   args.insert(args.end(), {"--out", *out});
   std::optional<EvaluateRequest> req = evaluate_request(args);
   if (!req) return 0;
+  bring_trajectories(*req, whole.walks);
   Evaluated e;
   e.result = whole.result;
   e.walk_figures.resize(whole.walks.size());
@@ -326,10 +366,11 @@ int merge_shards(const std::vector<std::string>& all_args) {
 
 int command_evaluate(const std::vector<std::string>& all_args) {
   if (std::find(all_args.begin(), all_args.end(), "--merge") != all_args.end()) return merge_shards(all_args);
-  const std::optional<EvaluateRequest> request = evaluate_request(all_args);
+  std::optional<EvaluateRequest> request = evaluate_request(all_args);
   if (!request) return 0;  // the help
-  const EvaluateRequest& req = *request;
+  EvaluateRequest& req = *request;
   std::vector<WalkEntry> walks = read_sets(req.sets);
+  bring_trajectories(req, walks);
   PartialResult partial;
   if (req.shards > 1) {  // every N-th walk from the K-th, named as in the whole set
     partial.walks_in_set = walks.size();

@@ -7,6 +7,7 @@
 
 #include "arguments.hpp"
 #include "headway/base/diagnostics.hpp"
+#include "headway/pipeline/method_registry.hpp"
 
 namespace headway::cli {
 namespace {
@@ -59,16 +60,30 @@ WalkEntry entry_from(const json& j) {
   return w;
 }
 
+json method_score_json(const WalkMethodScore& m) {
+  json j = {{"ran", m.ran}, {"position_m", stats_json(m.position_m)}, {"errors_m", m.position_errors_m},
+            {"heading_vs_truth_deg", stats_json(m.heading_vs_truth_deg)}};
+  if (!m.error.empty()) j["error"] = m.error;
+  return j;
+}
+WalkMethodScore method_score_from(const json& j) {
+  WalkMethodScore m;
+  m.ran = j.at("ran").get<bool>();
+  m.position_m = stats_from(j.at("position_m"));
+  m.position_errors_m = j.at("errors_m").get<std::vector<double>>();
+  m.heading_vs_truth_deg = stats_from(j.at("heading_vs_truth_deg"));
+  m.error = j.value("error", std::string());
+  return m;
+}
+
 json score_json(const WalkScore& s) {
-  json methods = json::array();
-  for (const WalkMethodScore& m : s.methods) {
-    methods.push_back({{"ran", m.ran}, {"position_m", stats_json(m.position_m)}, {"errors_m", m.position_errors_m},
-                       {"heading_vs_truth_deg", stats_json(m.heading_vs_truth_deg)}});
-  }
+  json methods = json::array(), brought = json::object();
+  for (const WalkMethodScore& m : s.methods) methods.push_back(method_score_json(m));
+  for (const auto& [m, score] : s.brought) brought[std::string(method_info(m).name)] = method_score_json(score);
   return {{"ok", s.ok}, {"error", s.error}, {"repeats", optional_json(s.repeats)}, {"steps", s.steps},
           {"distance_m", s.distance_m}, {"truth_points", s.truth_points}, {"truth_walked_m", s.truth_walked_m},
           {"has_methods", s.has_methods}, {"plan_source", s.plan_source}, {"plan_walls_only", s.plan_walls_only},
-          {"methods", methods}};
+          {"methods", methods}, {"brought", brought}};
 }
 WalkScore score_from(const json& j) {
   WalkScore s;
@@ -84,11 +99,10 @@ WalkScore score_from(const json& j) {
   s.plan_walls_only = j.at("plan_walls_only").get<bool>();
   const json& methods = j.at("methods");
   if (methods.size() != s.methods.size()) throw std::invalid_argument("the methods differ from this build's");
-  for (std::size_t m = 0; m < s.methods.size(); ++m) {
-    s.methods[m].ran = methods[m].at("ran").get<bool>();
-    s.methods[m].position_m = stats_from(methods[m].at("position_m"));
-    s.methods[m].position_errors_m = methods[m].at("errors_m").get<std::vector<double>>();
-    s.methods[m].heading_vs_truth_deg = stats_from(methods[m].at("heading_vs_truth_deg"));
+  for (std::size_t m = 0; m < s.methods.size(); ++m) s.methods[m] = method_score_from(methods[m]);
+  const json brought = j.value("brought", json::object());
+  for (const auto& [name, score] : brought.items()) {
+    s.brought.emplace_back(brought_method(name), method_score_from(score));
   }
   return s;
 }

@@ -15,7 +15,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: headway-cli evaluate SET... --out DIR [run options] [--methods LIST] [--jobs N] [--mpf-seeds N]\n"
     "         [--sweep KEY=V1,V2,...]... [--folds COLUMN] [--calibrate-by COLUMN] [--baseline METHOD] [--no-report]\n"
-    "         [--shard K/N]\n"
+    "         [--trajectory NAME=PATTERN]... [--shard K/N]\n"
     "       headway-cli evaluate --merge DIR... --out DIR\n"
     "  SET                   a walk manifest (CSV: recording, dataset, group, directions_deg, declination_deg,\n"
     "                        plan, profile, notes) or a folder searched for recordings\n"
@@ -30,6 +30,10 @@ constexpr const char* kUsage =
     "  --calibrate-by COLUMN also score every walk with K calibrated on another walk: the median K fitted on the\n"
     "                        straight truth legs of the walks with the same COLUMN (one walker and phone: dataset,\n"
     "                        or a manifest column) in other groups (calibration.csv, a section of summary.md)\n"
+    "  --trajectory NAME=PATTERN  score trajectories of your own method as method NAME: PATTERN is a path in\n"
+    "                        which {stem} is the recording's name without extension (TUM, or CSV t_s,x_m,y_m on\n"
+    "                        the recording's clock and frame, as `run --tum` writes); a manifest column\n"
+    "                        trajectory_NAME gives a walk's own file\n"
     "  --no-report           skip report.html and the trajectory figures\n"
     "  --shard K/N           evaluate every N-th walk from the K-th and write partial.json (for --merge)\n"
     "  --merge DIR...        the summary, figures and report of shards' outputs, as one run's\n"
@@ -84,14 +88,17 @@ void add_grid(const Arguments& a, EvaluateRequest& r) {
 }
 
 // --sweep may be given many times, so it is taken out before the other arguments are parsed.
-std::vector<std::string> take_sweeps(const std::vector<std::string>& all_args, std::vector<std::string>& specs) {
+// The values of an option that may be repeated (--sweep, --trajectory), taken out of the arguments.
+std::vector<std::string> take_repeated(const std::vector<std::string>& all_args, const std::string& option,
+                                       const char* value_name, std::vector<std::string>& values) {
   std::vector<std::string> args;
+  const std::string flag = "--" + option;
   for (std::size_t i = 0; i < all_args.size(); ++i) {
-    if (all_args[i] == "--sweep") {
-      if (i + 1 >= all_args.size()) throw UsageError("--sweep needs KEY=V1,V2,...");
-      specs.push_back(all_args[++i]);
-    } else if (all_args[i].starts_with("--sweep=")) {
-      specs.push_back(all_args[i].substr(8));
+    if (all_args[i] == flag) {
+      if (i + 1 >= all_args.size()) throw UsageError(flag + " needs " + value_name);
+      values.push_back(all_args[++i]);
+    } else if (all_args[i].starts_with(flag + "=")) {
+      values.push_back(all_args[i].substr(flag.size() + 1));
     } else {
       args.push_back(all_args[i]);
     }
@@ -156,8 +163,9 @@ std::vector<Method> parse_methods(const std::string& list) {
 }
 
 std::optional<EvaluateRequest> evaluate_request(const std::vector<std::string>& all_args) {
-  std::vector<std::string> sweep_specs;
-  const std::vector<std::string> args = take_sweeps(all_args, sweep_specs);
+  std::vector<std::string> sweep_specs, trajectory_specs;
+  const std::vector<std::string> args =
+      take_repeated(take_repeated(all_args, "sweep", "KEY=V1,V2,...", sweep_specs), "trajectory", "NAME=PATTERN", trajectory_specs);
   std::set<std::string> value_options = run_value_options();
   value_options.insert({"out", "jobs", "mpf-seeds", "methods", "folds", "baseline", "calibrate-by", "shard"});
   const Arguments a(args, value_options, {"help", "help-all", "no-report", "no-auto-plan"});
@@ -171,6 +179,13 @@ std::optional<EvaluateRequest> evaluate_request(const std::vector<std::string>& 
   r.sets = a.positional();
   r.methods = a.get("methods") ? parse_methods(*a.get("methods")) : std::vector<Method>(std::begin(kMethods), std::end(kMethods));
   r.baseline = parse_methods(a.get("baseline").value_or("ghd")).front();
+  for (const std::string& spec : trajectory_specs) {
+    try {
+      r.brought.push_back(parse_brought_trajectory(spec));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--trajectory: ") + e.what());
+    }
+  }
   read_counts(a, r);
   for (const std::string& spec : sweep_specs) r.sweeps.push_back(parse_sweep(spec));
   if (a.has("profile")) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "headway/evaluation/brought_trajectory.hpp"
 #include "headway/evaluation/set_tables.hpp"
 #include "headway/pipeline/parameter_table.hpp"
 #include "run_request.hpp"
@@ -21,7 +22,8 @@ struct Sweep {
 struct EvaluateRequest {
   std::vector<std::string> sets;  ///< manifests or folders
   std::string out;
-  std::vector<Method> methods;
+  std::vector<Method> methods;  ///< Headway's asked for, then the brought ones (once the set is read)
+  std::vector<BroughtTrajectory> brought;  ///< --trajectory's; with the manifest's columns once the set is read
   Method baseline = Method::ghd;
   unsigned jobs = 1;
   int mpf_seeds = 1;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // headway: the desktop application. Thin: it parses the command line and opens the main window.
-//   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--explain SECTION] [--walk-set SET] [--screenshot OUT.png]
+//   headway [LOG | PROJECT.headway] [--project FILE] [--teaching] [--step N] [--tab NAME] [--explain SECTION] [--walk-set SET [--trajectory NAME=PATTERN]...] [--screenshot OUT.png]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
@@ -16,7 +16,7 @@ namespace {
 
 // The command line's options, in the order --help lists them.
 struct CommandLine {
-  QCommandLineOption walk_set, project, teaching, explain, step, tab, screenshot;
+  QCommandLineOption walk_set, trajectory, project, teaching, explain, step, tab, screenshot;
 };
 
 CommandLine command_line_options() {
@@ -37,7 +37,12 @@ CommandLine command_line_options() {
   const QCommandLineOption walk_set(QStringLiteral("walk-set"),
                                     QStringLiteral("Open a walk set (a manifest or a folder) in the Walks panel."),
                                     QStringLiteral("SET"));
-  return {walk_set, project, teaching, explain, step, tab, screenshot};
+  const QCommandLineOption trajectory(QStringLiteral("trajectory"),
+                                      QStringLiteral("With --walk-set: score and draw trajectories of your own method as "
+                                                     "method NAME ({stem} in PATTERN: the recording's name; TUM or CSV "
+                                                     "t_s,x_m,y_m). Repeat for several."),
+                                      QStringLiteral("NAME=PATTERN"));
+  return {walk_set, trajectory, project, teaching, explain, step, tab, screenshot};
 }
 
 // Opens what the command line names and puts the window where it asks; returns the file opened.
@@ -45,6 +50,13 @@ QString apply_command_line(headway::gui::MainWindow& window, const QCommandLineP
   QString file = parser.value(c.project);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
   if (!file.isEmpty()) window.open_path(file);
+  for (const QString& spec : parser.values(c.trajectory)) {
+    try {
+      window.bring_trajectory(spec.toStdString());
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "headway: --trajectory: " << e.what() << '\n';
+    }
+  }
   if (parser.isSet(c.walk_set)) window.open_walk_set(parser.value(c.walk_set));
   if (parser.isSet(c.teaching)) window.set_teaching(true);
   if (parser.isSet(c.tab)) window.show_plot_tab(parser.value(c.tab));
@@ -97,7 +109,7 @@ int main(int argc, char** argv) {
   parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("a recording or a .headway project"));
   const CommandLine options = command_line_options();
-  for (const QCommandLineOption* o : {&options.walk_set, &options.project, &options.teaching, &options.explain,
+  for (const QCommandLineOption* o : {&options.walk_set, &options.trajectory, &options.project, &options.teaching, &options.explain,
                                       &options.step, &options.tab, &options.screenshot}) {
     parser.addOption(*o);
   }

@@ -106,6 +106,7 @@ widgets::PlotContext MainWindow::plot_context() const {
   ctx.plan = session_.project().plan;
   ctx.floor_image = session_.floor_image();
   for (std::size_t k = 0; k < kMethodCount; ++k) ctx.visible[k] = method_visible_[k] ? method_visible_[k]->isChecked() : true;
+  if (!overlay_for_.isEmpty() && overlay_for_ == session_.recording_path()) ctx.brought = overlay_;
   return ctx;
 }
 

@@ -7,7 +7,9 @@
 #include <array>
 #include <vector>
 
+#include "headway/evaluation/brought_trajectory.hpp"
 #include "headway/evaluation/walk_manifest.hpp"
+#include "headway/widgets/analysis_plot.hpp"
 #include "headway/plan/plan_import.hpp"
 #include "session.hpp"
 #include "settings_writer.hpp"
@@ -80,6 +82,15 @@ class MainWindow : public QMainWindow {
   /// Opens one walk of a set with its row's directions, declination and plan.
   void open_walk(const WalkEntry& walk);
   widgets::WalkSetPanel* walk_set() const { return walk_set_; }
+  /// NAME=PATTERN: trajectories of the user's own method, brought beside Headway's in the walk
+  /// sets opened from now on (scored in the Walks panel, drawn on the map of a walk opened from
+  /// it). Throws std::invalid_argument for a spec parse_brought_trajectory refuses.
+  void bring_trajectory(const std::string& spec);
+  /// Draws a trajectory file (TUM, or CSV t_s,x_m,y_m) over the open recording's map as a brought
+  /// method named after the file; false, with the error in the log, when it cannot be read.
+  bool overlay_trajectory(const QString& path);
+  /// The brought trajectories drawn over the open recording.
+  const std::vector<widgets::PlotContext::BroughtTrack>& overlaid() const { return overlay_; }
   bool save_to(const QString& path);
 
   // The plan tools (the menu's dialogs call these; tests too).
@@ -109,6 +120,7 @@ class MainWindow : public QMainWindow {
   void show_about();
   void build_walk_set(QMenu* file);  // main_window_walks.cpp
   void raise_walk_set();
+  void overlay_walk_trajectories(const WalkEntry& walk);
   void build_docks();  // the plots, corridors, parameters, metrics and log docks, and the corridor actions
   QDockWidget* add_dock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area);
   QWidget* build_plot_tabs();
@@ -162,6 +174,9 @@ class MainWindow : public QMainWindow {
   widgets::WalkSetPanel* walk_set_ = nullptr;
   QDockWidget* walk_set_dock_ = nullptr;
   std::string walk_set_key_;  ///< the options the walk set was last evaluated with
+  std::vector<BroughtTrajectory> brought_;  ///< bring_trajectory's, for the sets opened
+  std::vector<widgets::PlotContext::BroughtTrack> overlay_;  ///< drawn while overlay_for_ is the recording open
+  QString overlay_for_;
 };
 
 }  // namespace headway::gui

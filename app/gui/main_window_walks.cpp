@@ -3,10 +3,14 @@
 // parameters change, and opening a walk of the set with its row's options.
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QRegularExpression>
 #include <QMenu>
 #include <QMessageBox>
 #include <QTimer>
 
+#include "headway/evaluation/brought_trajectory.hpp"
+#include "headway/pipeline/method_registry.hpp"
 #include "headway/pipeline/parameter_table.hpp"
 #include "headway/plan/plan.hpp"
 #include "headway/widgets/walk_set_panel.hpp"
@@ -46,6 +50,12 @@ void MainWindow::build_walk_set(QMenu* file) {
   file->addAction(tr("Open walk set &folder…"), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a folder of recordings as a walk set"));
     if (!dir.isEmpty()) open_walk_set(dir);
+  });
+  file->addAction(tr("Over&lay a trajectory (TUM, CSV)…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Draw a trajectory of your own method over the map"),
+                                                      QFileInfo(session_.recording_path()).absolutePath(),
+                                                      tr("Trajectories (*.tum *.txt *.csv);;All files (*)"));
+    if (!path.isEmpty()) overlay_trajectory(path);
   });
   auto* debounce = new QTimer(this);
   debounce->setSingleShot(true);
@@ -99,9 +109,51 @@ void MainWindow::open_walk_set(const QString& path) {
   log(tr("Walk set %1: finding its walks").arg(path), false);
 }
 
+void MainWindow::bring_trajectory(const std::string& spec) {
+  brought_.push_back(parse_brought_trajectory(spec));
+  walk_set_->set_brought(brought_);
+}
+
+bool MainWindow::overlay_trajectory(const QString& path) {
+  if (session_.recording_path().isEmpty()) {
+    log(tr("Open a recording first: a trajectory is drawn over its map"), true);
+    return false;
+  }
+  try {
+    QString name = QFileInfo(path).completeBaseName();
+    name.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_.-]")), QStringLiteral("_"));
+    const Method m = brought_method(name.left(32).toStdString());
+    if (overlay_for_ != session_.recording_path()) overlay_.clear();
+    overlay_for_ = session_.recording_path();
+    std::erase_if(overlay_, [m](const widgets::PlotContext::BroughtTrack& b) { return b.method == m; });
+    overlay_.push_back({m, read_brought_track(path.toStdString())});
+    log(tr("Drew %1 over the map (%2 poses)").arg(name).arg(overlay_.back().track.t_s.size()), false);
+  } catch (const std::exception& e) {
+    log(QString::fromStdString(e.what()), true);
+    return false;
+  }
+  refresh_views(false);
+  return true;
+}
+
+// The set's brought trajectories of a walk opened from it, drawn over its map; one that cannot be
+// read is a message (its row in the panel says why too).
+void MainWindow::overlay_walk_trajectories(const WalkEntry& walk) {
+  overlay_.clear();
+  overlay_for_ = session_.recording_path();
+  for (const BroughtTrajectory& b : walk_set_->brought()) {
+    try {
+      overlay_.push_back({b.method, read_brought_track(brought_path(b, walk))});
+    } catch (const std::exception& e) {
+      log(QString::fromStdString(e.what()), true);
+    }
+  }
+}
+
 void MainWindow::open_walk(const WalkEntry& walk) {
   if (!maybe_save()) return;
   session_.open_recording(QString::fromStdString(walk.recording));
+  overlay_walk_trajectories(walk);
   // The row's options, as `evaluate` applies them: its directions and declination, then its plan.
   Parameters parameters = session_.project();
   if (walk.declination_deg) parameters.pdr.declination_deg = *walk.declination_deg;

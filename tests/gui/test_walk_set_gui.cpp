@@ -18,6 +18,10 @@
 #include <memory>
 
 #include "sanitized_build.hpp"
+#include "headway/io/read_recording.hpp"
+#include "headway/pipeline/trajectory_io.hpp"
+#include "headway/plan/plan.hpp"
+#include "headway/widgets/map_view.hpp"
 #include "headway/widgets/walk_set_panel.hpp"
 #include "headway/widgets/walk_set_report.hpp"
 #include "main_window.hpp"
@@ -57,6 +61,14 @@ bool open_and_evaluate(MainWindow& w, const QString& manifest, int timeout_ms) {
   QSignalSpy evaluated(w.walk_set(), &WalkSetPanel::evaluated);
   w.open_walk_set(manifest);
   return evaluated.wait(timeout_ms);
+}
+
+// True when a plot has a plottable of that name (its legend's entry).
+bool named_plottable(QCustomPlot& plot, const QString& name) {
+  for (int i = 0; i < plot.plottableCount(); ++i) {
+    if (plot.plottable(i)->name() == name) return true;
+  }
+  return false;
 }
 
 // True when the dock is the one of its tab group the window shows.
@@ -154,6 +166,51 @@ class WalkSetGuiTest : public QObject {
     w.walk_set()->tabs()->setCurrentIndex(1);
     QTest::qWait(50);
     QVERIFY(!w.walk_set()->set_page()->grab().isNull());
+  }
+
+  // A manifest's trajectory_NAME column brings the user's own method: a column of the table, scored
+  // as Headway's methods are, and drawn on the map of the walk opened from the set; a file drawn over
+  // a recording opened alone is drawn too, and one that cannot be read is an error in the log.
+  void a_brought_trajectory_is_a_column_and_drawn_on_the_walks_map() {
+    const QString walk = kSamples + QStringLiteral("/sessi-4th-floor/walk.txt");
+    const QString plan = kSamples + QStringLiteral("/sessi-4th-floor/plan.json");
+    headway::AnalysisOptions o;
+    o.plan = headway::read_plan(plan.toStdString());
+    const headway::Analysis a = headway::analyse(headway::read_recording(walk.toStdString()), o);
+    const QString tum = dir_.filePath(QStringLiteral("ours_rkhd.tum"));
+    QFile out(tum);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(QByteArray::fromStdString(headway::tum_trajectory(a, a.rkhd)));
+    out.close();
+    QFile m(dir_.filePath(QStringLiteral("brought.csv")));
+    QVERIFY(m.open(QIODevice::WriteOnly));
+    m.write(QStringLiteral("recording,dataset,group,plan,trajectory_ours\n%1,sim,4th,%2,ours_rkhd.tum\n"
+                           "%3/rectangle-3rd-floor/walk.txt,sim,3rd,%3/rectangle-3rd-floor/plan.json,\n")
+                .arg(walk, plan, kSamples)
+                .toUtf8());
+    m.close();
+    MainWindow w(false);
+    show_window(w);
+    QVERIFY(open_and_evaluate(w, m.fileName(), 30000));
+    QAbstractItemModel* rows = w.walk_set()->table()->model();
+    const int last = rows->columnCount() - 1;
+    QCOMPARE(last, kFirstMethodColumn + static_cast<int>(headway::kMethodCount));
+    QCOMPARE(rows->headerData(last, Qt::Horizontal).toString(), QStringLiteral("ours (m)"));
+    QCOMPARE(rows->index(0, last).data().toString(), rows->index(0, kFirstMethodColumn + 4).data().toString());  // RKHD's
+    QCOMPARE(rows->index(1, last).data().toString(), QStringLiteral("–"));  // no file in its row
+    QVERIFY(w.walk_set()->set_page()->toPlainText().contains(QStringLiteral("ours")));
+    // Opened from the set, the walk's map draws the trajectory under its name.
+    QSignalSpy ready(&w.session(), &headway::gui::Session::analysisReady);
+    w.open_walk(w.walk_set()->walks().front());
+    QVERIFY(ready.wait(30000));
+    QCOMPARE(w.overlaid().size(), std::size_t(1));
+    auto* map = w.findChild<headway::widgets::MapView*>();
+    QVERIFY(map);
+    QTRY_VERIFY(named_plottable(*map, QStringLiteral("ours")));
+    // Drawn over a recording of its own; a file that is no trajectory is refused in the log.
+    QVERIFY(w.overlay_trajectory(tum));
+    QVERIFY(named_plottable(*map, QStringLiteral("ours_rkhd")));
+    QVERIFY(!w.overlay_trajectory(m.fileName()));
   }
 
   // Another set opened mid-run replaces the first (whose result never shows); the window closed

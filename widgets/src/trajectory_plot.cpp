@@ -69,6 +69,10 @@ void TrajectoryPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   } else {
     track_curve(a.raw_track, QPen(method_color(Method::ohd), 1.8), QStringLiteral("raw heading"));
   }
+  for (const PlotContext::BroughtTrack& b : ctx.brought) {
+    const QVector<double> x(b.track.x_m.begin(), b.track.x_m.end()), y(b.track.y_m.begin(), b.track.y_m.end());
+    fill_curve(new_path_curve(), x, y, line_pen(method_color(b.method), 1.8, x.size()), method_label(b.method));
+  }
   QCPCurve* start = add_curve(this, {a.pdr().start_x_m}, {a.pdr().start_y_m}, QPen(Qt::black), QStringLiteral("start"));
   start->setLineStyle(QCPCurve::lsNone);
   start->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssStar, QPen(Qt::black, 2), QBrush(Qt::yellow), 14));

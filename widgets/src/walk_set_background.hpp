@@ -18,15 +18,20 @@ namespace headway::widgets {
 /// A set's walks, or why there are none.
 struct FoundWalkSet {
   std::vector<WalkEntry> walks;
+  std::vector<BroughtTrajectory> brought;  ///< the trajectories given, then those of the manifest's trajectory_NAME columns
+  std::vector<Method> methods;             ///< the set's methods: Headway's, then the brought ones
   std::string error;  ///< empty when the set was found
 };
 
-/// Reads a manifest, or searches a folder that is no recording itself; never throws.
-FoundWalkSet find_walk_set(const std::string& path);
+/// Reads a manifest, or searches a folder that is no recording itself, with the trajectories
+/// `given` (NAME=PATTERN) brought beside its own; never throws.
+FoundWalkSet find_walk_set(const std::string& path, const std::vector<BroughtTrajectory>& given = {});
 
 /// One evaluation of a set, as the panel starts it.
 struct WalkSetRun {
   std::vector<WalkEntry> walks;
+  std::vector<BroughtTrajectory> brought;
+  std::vector<Method> methods;  ///< what it is summarised with (FoundWalkSet::methods)
   AnalysisOptions options;
   unsigned threads = 1;
   int mpf_seeds = 1;
@@ -42,9 +47,6 @@ struct EvaluatedWalkSet {
   std::string summary_md;               ///< summary.md as `headway-cli evaluate` writes it
   QString tables_html;                  ///< the same tables as HTML
 };
-
-/// The methods a set is evaluated and summarised with: every method.
-const std::vector<Method>& walk_set_methods();
 
 /// Evaluates the run's walks on its threads and summarises them against GHD.
 EvaluatedWalkSet evaluate_walk_set_run(const WalkSetRun& run);

@@ -152,7 +152,7 @@ void WalkSetPanel::open_set(const QString& path) {
     watcher->deleteLater();
     if (request == open_request_) take_found_set(path, watcher->result());
   });
-  watcher->setFuture(QtConcurrent::run(&pool_, [p = path.toStdString()] { return find_walk_set(p); }));
+  watcher->setFuture(QtConcurrent::run(&pool_, [p = path.toStdString(), given = given_brought_] { return find_walk_set(p, given); }));
 }
 
 // The set found replaces the panel's (whose evaluation stops); a set that cannot be read leaves it.
@@ -166,13 +166,15 @@ void WalkSetPanel::take_found_set(const QString& path, FoundWalkSet found) {
   }
   drop_evaluation();
   walks_ = std::move(found.walks);
+  brought_ = std::move(found.brought);
+  methods_ = std::move(found.methods);
   path_ = path;
   result_.reset();
   figures_.clear();
   figure_specs_.clear();
   summary_md_.clear();
   tables_html_.clear();
-  model_->set_walks(walks_);
+  model_->set_walks(walks_, methods_);
   fit_columns();
   fill_group_filter();
   set_page_->clear_figures();
@@ -248,7 +250,8 @@ void WalkSetPanel::start_evaluation() {
   progress_->setVisible(true);
   cancel_button_->setVisible(true);
   status_->setText(tr("%1: evaluating %2 walks…").arg(QFileInfo(path_).fileName()).arg(walks_.size()));
-  WalkSetRun job{walks_, *last_options_, std::max(1u, std::thread::hardware_concurrency()), mpf_seeds_->value(), cancel_, done_};
+  WalkSetRun job{walks_, brought_, methods_, *last_options_, std::max(1u, std::thread::hardware_concurrency()),
+                 mpf_seeds_->value(), cancel_, done_};
   auto* watcher = new QFutureWatcher<EvaluatedWalkSet>(this);
   connect(watcher, &QFutureWatcher<EvaluatedWalkSet>::finished, this, [this, watcher, run] {
     watcher->deleteLater();
@@ -297,7 +300,7 @@ void WalkSetPanel::draw_figures(std::uint64_t run, std::size_t figure) {
   if (run != run_) return;  // another set or evaluation since
   if (figure < figure_specs_.size()) {
     const SetFigureSpec& spec = figure_specs_[figure];
-    set_page_->add_figure(spec.name, draw_set_figure(spec, figures_, walks_, result_->scores.front(), walk_set_methods()));
+    set_page_->add_figure(spec.name, draw_set_figure(spec, figures_, walks_, result_->scores.front(), methods_));
     QTimer::singleShot(0, this, [this, run, figure] { draw_figures(run, figure + 1); });
     return;
   }
@@ -309,14 +312,14 @@ void WalkSetPanel::draw_figures(std::uint64_t run, std::size_t figure) {
 void WalkSetPanel::export_report(const QString& folder) const {
   if (!result_) throw std::runtime_error("the walk set has not been evaluated yet");
   const std::string dir = folder.toStdString();
-  write_file_atomically(dir + "/walks.csv", walks_csv(walks_, result_->scores.front(), walk_set_methods()));
+  write_file_atomically(dir + "/walks.csv", walks_csv(walks_, result_->scores.front(), methods_));
   write_file_atomically(dir + "/summary.md", summary_md_);
   WalkSetReport r;
   r.title = tr("Headway: %1 walks").arg(walks_.size());
   r.provenance = tr("Walk set %1, evaluated in the desktop application with its current parameters").arg(path_);
   r.walks = walks_;
   r.scores = result_->scores.front();
-  r.methods = walk_set_methods();
+  r.methods = methods_;
   r.figures = figures_;
   r.tables_md = QString::fromStdString(summary_md_);
   write_walk_set_report(dir, r);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "headway/pipeline/method_registry.hpp"
+
 namespace headway::widgets {
 namespace {
 
@@ -19,7 +21,7 @@ QColor rank_color(double rank) {
 
 }  // namespace
 
-std::vector<WalkRow> walk_rows(const std::vector<WalkScore>& scores) {
+std::vector<WalkRow> walk_rows(const std::vector<WalkScore>& scores, const std::vector<Method>& methods) {
   std::vector<WalkRow> rows(scores.size());
   for (std::size_t w = 0; w < scores.size(); ++w) {
     const WalkScore& s = scores[w];
@@ -29,13 +31,14 @@ std::vector<WalkRow> walk_rows(const std::vector<WalkScore>& scores) {
     r.error = s.error;
     r.steps = s.steps;
     std::vector<double> sorted;
-    for (std::size_t k = 0; k < kMethodCount; ++k) {
-      r.mean_m[k] = s.ok ? s.mean_m(kMethods[k]) : kNoValue;
+    r.mean_m.assign(methods.size(), kNoValue);
+    r.rank.assign(methods.size(), kNoValue);
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      if (s.ok) r.mean_m[k] = s.mean_m(methods[k]);
       if (!std::isnan(r.mean_m[k])) sorted.push_back(r.mean_m[k]);
     }
     std::sort(sorted.begin(), sorted.end());
-    for (std::size_t k = 0; k < kMethodCount; ++k) {
-      r.rank[k] = kNoValue;
+    for (std::size_t k = 0; k < methods.size(); ++k) {
       if (std::isnan(r.mean_m[k]) || sorted.size() < 2) continue;
       const auto below = std::lower_bound(sorted.begin(), sorted.end(), r.mean_m[k]) - sorted.begin();
       r.rank[k] = static_cast<double>(below) / static_cast<double>(sorted.size() - 1);
@@ -48,8 +51,9 @@ QString group_key(const WalkEntry& walk) {
   return QString::fromStdString(walk.dataset) + QChar(0x1f) + QString::fromStdString(walk.group);
 }
 
-void WalkSetTableModel::set_walks(const std::vector<WalkEntry>& walks) {
+void WalkSetTableModel::set_walks(const std::vector<WalkEntry>& walks, const std::vector<Method>& methods) {
   beginResetModel();
+  methods_ = methods;
   names_.clear();
   names_.reserve(walks.size());
   for (const WalkEntry& w : walks) {
@@ -63,6 +67,10 @@ void WalkSetTableModel::set_walks(const std::vector<WalkEntry>& walks) {
 void WalkSetTableModel::set_rows(std::vector<WalkRow> rows) {
   rows_ = std::move(rows);
   rows_.resize(std::min(rows_.size(), names_.size()));
+  for (WalkRow& r : rows_) {  // rows of the set's methods, whatever they were computed for
+    r.mean_m.resize(methods_.size(), kNoValue);
+    r.rank.resize(methods_.size(), kNoValue);
+  }
   if (!names_.empty()) Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
 }
 
@@ -71,7 +79,7 @@ int WalkSetTableModel::rowCount(const QModelIndex& parent) const {
 }
 
 int WalkSetTableModel::columnCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : kFirstMethod + static_cast<int>(kMethodCount);
+  return parent.isValid() ? 0 : kFirstMethod + static_cast<int>(methods_.size());
 }
 
 QVariant WalkSetTableModel::display(std::size_t walk, int column) const {
@@ -131,7 +139,9 @@ QVariant WalkSetTableModel::headerData(int section, Qt::Orientation orientation,
     default: break;
   }
   const auto k = static_cast<std::size_t>(section - kFirstMethod);
-  return k < kMethodCount ? QVariant(tr("%1 (m)").arg(QString::fromLatin1(to_string(kMethods[k])).toUpper())) : QVariant();
+  if (k >= methods_.size()) return {};
+  const QString name = QString::fromUtf8(to_string(methods_[k]));
+  return tr("%1 (m)").arg(is_brought(methods_[k]) ? name : name.toUpper());  // a brought name as its owner spells it
 }
 
 }  // namespace headway::widgets

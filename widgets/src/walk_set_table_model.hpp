@@ -6,7 +6,6 @@
 // QSortFilterProxyModel on kGroupKeyRole.
 #include <QAbstractTableModel>
 #include <QString>
-#include <array>
 #include <string>
 #include <vector>
 
@@ -20,13 +19,13 @@ struct WalkRow {
   bool ok = false;
   std::string error;        ///< why the walk failed
   std::size_t steps = 0;
-  std::array<double, kMethodCount> mean_m{};  ///< NaN where the method has no error
+  std::vector<double> mean_m;  ///< per method of the set, in its order; NaN where the method has no error
   /// Among the row's methods with an error, 0 for the best to 1 for the worst; NaN without a rank.
-  std::array<double, kMethodCount> rank{};
+  std::vector<double> rank;
 };
 
-/// The rows of a set's scores (computed where the scores are, off the GUI thread).
-std::vector<WalkRow> walk_rows(const std::vector<WalkScore>& scores);
+/// The rows of a set's scores for its methods (computed where the scores are, off the GUI thread).
+std::vector<WalkRow> walk_rows(const std::vector<WalkScore>& scores, const std::vector<Method>& methods);
 
 /// What the group filter matches: the walk's dataset and group.
 QString group_key(const WalkEntry& walk);
@@ -41,8 +40,8 @@ class WalkSetTableModel : public QAbstractTableModel {
 
   using QAbstractTableModel::QAbstractTableModel;
 
-  /// A new set: its walks, not evaluated yet.
-  void set_walks(const std::vector<WalkEntry>& walks);
+  /// A new set: its walks, not evaluated yet, and the methods it is scored with (a column each).
+  void set_walks(const std::vector<WalkEntry>& walks, const std::vector<Method>& methods);
   /// The set's scores, one row per walk (fewer or none: the walks not evaluated).
   void set_rows(std::vector<WalkRow> rows);
 
@@ -58,6 +57,7 @@ class WalkSetTableModel : public QAbstractTableModel {
     QString dataset, group, walk, recording, group_key;
   };
   std::vector<Names> names_;
+  std::vector<Method> methods_;
   std::vector<WalkRow> rows_;
 };
 

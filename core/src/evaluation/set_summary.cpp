@@ -32,7 +32,7 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
       if (std::isnan(s.mean_m(m))) continue;
       with_m.push_back(w);
       means.push_back(s.mean_m(m));
-      const auto& e = s.methods[static_cast<std::size_t>(m)].position_errors_m;
+      const auto& e = s.score(m).position_errors_m;
       f.pooled_errors_m.insert(f.pooled_errors_m.end(), e.begin(), e.end());
       double best = std::numeric_limits<double>::infinity();
       for (Method o : methods) best = std::min(best, s.mean_m(o));

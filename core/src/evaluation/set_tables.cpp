@@ -7,6 +7,7 @@
 #include <map>
 
 #include "headway/io/file_output.hpp"
+#include "headway/pipeline/method_registry.hpp"
 
 namespace headway {
 namespace {
@@ -100,8 +101,9 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
       continue;
     }
     for (Method m : methods) {
-      const WalkMethodScore& ms = s.methods[static_cast<std::size_t>(m)];
-      if (s.has_methods && !ms.ran) continue;  // MPF on a walk without walls: no row rather than an empty one
+      const WalkMethodScore& ms = s.score(m);
+      // MPF on a walk without walls: no row rather than an empty one
+      if (!is_brought(m) && s.has_methods && !ms.ran) continue;
       csv += head + to_string(m) + ',' + std::to_string(s.steps) + ',' + format_fixed(s.distance_m, 2) + ',' +
              std::to_string(s.truth_points) + ',';
       if (ms.position_m) {
@@ -113,7 +115,10 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
       csv += (ms.heading_vs_truth_deg ? format_fixed(ms.heading_vs_truth_deg->mean, 3) : std::string()) + ',';
       const std::optional<double> growth = error_growth_m_per_100m(s, m);
       csv += (growth ? format_fixed(*growth, 3) : std::string()) + ',';
-      csv += !s.has_methods ? "no corridor directions" : ms.position_m ? "ok" : "no truth point after the start";
+      csv += !ms.error.empty()                      ? csv_text("failed: " + ms.error)
+             : !s.has_methods && !is_brought(m) ? "no corridor directions"
+             : ms.position_m                    ? "ok"
+                                                : "no truth point after the start";
       if (s.repeats) csv += "; the same bytes as " + walks[*s.repeats].name;
       csv += '\n';
     }

@@ -12,17 +12,35 @@
 #include "headway/io/read_recording.hpp"
 #include "headway/metrics/walker_calibration.hpp"
 #include "headway/plan/plan.hpp"
+#include "headway/pipeline/method_registry.hpp"
 #include "headway/plan/plan_beside.hpp"
 
 namespace headway {
 
+const WalkMethodScore& WalkScore::score(Method m) const {
+  if (!is_brought(m)) return methods[static_cast<std::size_t>(m)];
+  for (const auto& [method, score] : brought) {
+    if (method == m) return score;
+  }
+  static const WalkMethodScore none;
+  return none;
+}
+
+WalkMethodScore& WalkScore::score(Method m) {
+  if (!is_brought(m)) return methods[static_cast<std::size_t>(m)];
+  for (auto& [method, score] : brought) {
+    if (method == m) return score;
+  }
+  return brought.emplace_back(m, WalkMethodScore{}).second;
+}
+
 double WalkScore::mean_m(Method m) const {
-  const auto& p = methods[static_cast<std::size_t>(m)].position_m;
+  const auto& p = score(m).position_m;
   return p ? p->mean : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::optional<double> error_growth_m_per_100m(const WalkScore& s, Method m) {
-  const WalkMethodScore& ms = s.methods[static_cast<std::size_t>(m)];
+  const WalkMethodScore& ms = s.score(m);
   if (!ms.ran || ms.position_errors_m.size() != s.truth_walked_m.size()) return std::nullopt;
   return error_growth_m_per_100m(ms.position_errors_m, s.truth_walked_m);
 }
@@ -95,9 +113,28 @@ WalkMethodScore mean_over_runs(const std::vector<WalkMethodScore>& runs) {
 
 namespace {
 
+// The brought methods' scores on a walk (its analysis gives the truth and the start time).
+std::vector<std::pair<Method, WalkMethodScore>> score_brought(const WalkEntry& walk, const Analysis& a,
+                                                              const std::vector<BroughtTrajectory>& brought) {
+  std::vector<std::pair<Method, WalkMethodScore>> out;
+  if (a.recording().truth.empty()) return out;
+  for (const BroughtTrajectory& b : brought) {
+    WalkMethodScore& score = out.emplace_back(b.method, WalkMethodScore{}).second;
+    try {
+      const std::string path = brought_path(b, walk);
+      score = score_brought_track(read_brought_track(path), a.recording().truth, a.pdr().start_time_s, path);
+    } catch (const std::exception& e) {
+      score = WalkMethodScore{};
+      score.error = e.what();
+    }
+  }
+  return out;
+}
+
 // One walk under every variant; the PDR result is reused between variants with the same PDR inputs.
 std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, const std::vector<AnalysisOptions>& variants,
-                                     const WalkSetProgress& progress, bool auto_plan, int mpf_seeds) {
+                                     const WalkSetProgress& progress, bool auto_plan, int mpf_seeds,
+                                     const std::vector<BroughtTrajectory>& brought) {
   std::vector<WalkScore> out(variants.size());
   try {
     const Recording recording = read_recording(walk.recording);
@@ -121,6 +158,7 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
       out[v] = score_analysis(a);
       out[v].plan_source = plan_source;
       out[v].plan_walls_only = walls_only;
+      out[v].brought = v == 0 ? score_brought(walk, a, brought) : out[0].brought;
       if (v == 0 && progress.first_variant) progress.first_variant(index, a, o);
       WalkMethodScore& mpf = out[v].methods[static_cast<std::size_t>(Method::mpf)];
       if (mpf_seeds > 1 && mpf.ran) {  // the other seeds, on the same PDR and heading methods
@@ -150,7 +188,8 @@ std::vector<WalkScore> evaluate_walk(std::size_t index, const WalkEntry& walk, c
 }  // namespace
 
 WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants, unsigned jobs,
-                                const WalkSetProgress& progress, bool auto_plan, int mpf_seeds) {
+                                const WalkSetProgress& progress, bool auto_plan, int mpf_seeds,
+                                const std::vector<BroughtTrajectory>& brought) {
   if (mpf_seeds < 1) throw std::invalid_argument("MPF's seeds per walk must be at least 1");
   WalkSetResult r;
   r.mpf_seeds = mpf_seeds;
@@ -164,7 +203,7 @@ WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<
   auto worker = [&] {
     for (std::size_t i = next++; i < r.walks.size(); i = next++) {
       if (progress.cancel && progress.cancel->load()) return;
-      std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress, auto_plan, mpf_seeds);
+      std::vector<WalkScore> s = evaluate_walk(i, r.walks[i], variants, progress, auto_plan, mpf_seeds, brought);
       const std::lock_guard guard(lock);
       for (std::size_t v = 0; v < variants.size(); ++v) {
         r.scores[v][i] = std::move(s[v]);

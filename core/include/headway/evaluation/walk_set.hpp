@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "headway/base/diagnostics.hpp"
+#include "headway/evaluation/brought_trajectory.hpp"
 #include "headway/evaluation/walk_manifest.hpp"
 #include "headway/metrics/metrics.hpp"
 #include "headway/pipeline/analysis.hpp"
@@ -26,6 +27,7 @@ struct WalkMethodScore {
   std::optional<ErrorStats> position_m;
   std::vector<double> position_errors_m;
   std::optional<ErrorStats> heading_vs_truth_deg;
+  std::string error;  ///< why a brought method has no score on the walk ("file:line: error: ..."), its row's status
 };
 
 struct WalkScore;
@@ -43,8 +45,13 @@ struct WalkScore {
   bool has_methods = false;           ///< false without corridor directions
   std::string plan_source;            ///< where the plan found beside the recording came from, if one was used
   bool plan_walls_only = false;       ///< that plan serves MPF's walls only (the row named directions)
-  std::array<WalkMethodScore, kMethodCount> methods;
+  std::array<WalkMethodScore, kMethodCount> methods;  ///< Headway's own, in kMethods order
+  std::vector<std::pair<Method, WalkMethodScore>> brought;  ///< the brought methods scored on the walk
 
+  /// Any method's score: Headway's own, or a brought one's (one that did not run when the walk has none).
+  const WalkMethodScore& score(Method m) const;
+  /// The score to fill in, a brought method's added when the walk has none yet.
+  WalkMethodScore& score(Method m);
   /// The method's mean position error, NaN when it has none.
   double mean_m(Method m) const;
 };
@@ -83,9 +90,12 @@ struct WalkSetResult {
 /// point over the runs (and the mean of the runs' mean heading errors), so that a table does not
 /// rest on one seed's luck (a run that gave no trajectory is left out of the mean). The walk's own
 /// outputs (first_variant) are the first seed's.
+/// Each `brought` method's trajectory (brought_path) is read and scored on every walk with truth,
+/// the same score under every variant; a file that is missing, malformed or on another clock is
+/// that method's error on that walk (WalkMethodScore::error), not the walk's.
 WalkSetResult evaluate_walk_set(std::vector<WalkEntry> walks, const std::vector<AnalysisOptions>& variants,
                                 unsigned jobs, const WalkSetProgress& progress = {}, bool auto_plan = true,
-                                int mpf_seeds = 1);
+                                int mpf_seeds = 1, const std::vector<BroughtTrajectory>& brought = {});
 
 /// The score of MPF over several runs of it on one walk (each run's score, the same truth points):
 /// the mean error at each truth point, its statistics, and the mean of the runs' mean heading

@@ -5,6 +5,7 @@
 // needs to run, and where an analysis keeps its result. Adding a method is one row here, its
 // enumerator in Method, and its implementation.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -25,12 +26,25 @@ struct MethodInfo {
   MethodResult Analysis::*result = nullptr;  ///< where an analysis keeps its result
 };
 
-/// Every method, in kMethods order.
+/// Every method of Headway's own, in kMethods order (not the brought ones).
 std::span<const MethodInfo> method_registry();
+/// Headway's method's row, or a brought method's (brought_method).
 const MethodInfo& method_info(Method m);
 /// The methods that are (paper) or are not (Headway's own) the paper's four, in order.
 std::vector<Method> paper_methods();
 /// "ohd, ghd, lhd, khd, rkhd, mpf": the names, for messages; only heading sources if asked.
 std::string method_names(bool heading_sources_only = false);
+
+/// A method brought from outside: the trajectories another program wrote (`evaluate --trajectory
+/// NAME=PATTERN`, a manifest's `trajectory_NAME` column), scored and drawn beside Headway's own.
+/// Its Method value lies past Headway's (kMethodCount and on), so that every table, figure and
+/// legend finds its name and colour through method_info as for any method. Registered once per
+/// process by name (the same name gives the same value); its label is its name, its colour the
+/// next of a palette apart from Headway's. Throws std::invalid_argument for a name that is not 1 to
+/// 32 of [A-Za-z0-9_.-], that is one of Headway's methods, or past the 16th brought.
+Method brought_method(std::string_view name);
+/// A brought method's value, when that name was registered.
+std::optional<Method> find_brought_method(std::string_view name);
+bool is_brought(Method m);
 
 }  // namespace headway

@@ -10,6 +10,7 @@
 
 #include <qcustomplot.h>
 
+#include "headway/metrics/metrics.hpp"
 #include "headway/pipeline/analysis.hpp"
 
 namespace headway::widgets {
@@ -21,6 +22,13 @@ struct PlotContext {
   QImage floor_image;            ///< the plan's image, null when none
   std::array<bool, kMethodCount> visible{true, true, true, true, true, true};  ///< per method, in kMethods order
   bool visible_method(Method m) const { return visible[static_cast<std::size_t>(m)]; }
+  /// Trajectories brought from outside (a brought method's, on the recording's clock and frame),
+  /// drawn beside Headway's methods in their colours and names.
+  struct BroughtTrack {
+    Method method = Method::ohd;
+    TimedTrack track;
+  };
+  std::vector<BroughtTrack> brought;
 };
 
 class AnalysisPlot : public QCustomPlot {

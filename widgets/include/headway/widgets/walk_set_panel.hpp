@@ -44,6 +44,12 @@ class WalkSetPanel : public QWidget {
   /// the panel's set (opened) and is evaluated with the options last given to evaluate(); when it
   /// cannot be read, openFailed says why and the panel keeps the set it had.
   void open_set(const QString& path);
+  /// Trajectories brought beside Headway's methods in the sets opened from now on (the manifest's
+  /// trajectory_NAME columns are brought as well).
+  void set_brought(std::vector<BroughtTrajectory> given) { given_brought_ = std::move(given); }
+  /// The set's brought trajectories, and its methods (Headway's, then the brought ones).
+  const std::vector<BroughtTrajectory>& brought() const { return brought_; }
+  const std::vector<Method>& methods() const { return methods_; }
   /// Evaluates the set with these options (again, when they change); the previous run is cancelled.
   /// While a set is being found, it is evaluated with them once found.
   void evaluate(const AnalysisOptions& options);
@@ -89,6 +95,8 @@ class WalkSetPanel : public QWidget {
   void take_evaluation(EvaluatedWalkSet evaluated);
   void draw_figures(std::uint64_t run, std::size_t figure);
   std::vector<WalkEntry> walks_;
+  std::vector<BroughtTrajectory> given_brought_, brought_;
+  std::vector<Method> methods_;
   QString path_;
   std::optional<WalkSetResult> result_;
   std::vector<DatasetFigures> figures_;
