@@ -33,6 +33,7 @@ add_library(headway_widgets STATIC
   src/step_explanation_html.cpp
   src/pipeline_panel.cpp
   src/walk_set_plots.cpp
+  src/set_plot_style.cpp
   src/walk_set_report.cpp
   src/walk_set_table.cpp
   src/walk_set_table_model.cpp

@@ -8,60 +8,12 @@
 #include <numbers>
 #include <string_view>
 
+#include "headway/metrics/metrics.hpp"
 #include "headway/widgets/method_style.hpp"
+#include "set_plot_style.hpp"
 
 namespace headway::widgets {
 namespace {
-
-void start(QCustomPlot& p, const QString& title, const QString& x, const QString& y) {
-  p.clearGraphs();
-  p.clearItems();
-  p.clearPlottables();
-  if (p.legend->layout() == p.plotLayout()) {  // below the axes (legend_below): back inside them
-    p.plotLayout()->take(p.legend);
-    p.plotLayout()->simplify();
-    p.axisRect()->insetLayout()->addElement(p.legend, Qt::AlignRight | Qt::AlignTop);
-    p.legend->setFillOrder(QCPLegend::foRowsFirst);
-  }
-  if (p.plotLayout()->rowCount() > 1) p.plotLayout()->removeAt(0);
-  p.plotLayout()->simplify();
-  p.plotLayout()->insertRow(0);
-  auto* t = new QCPTextElement(&p, title, QFont(QStringLiteral("DejaVu Sans"), 10, QFont::Bold));
-  p.plotLayout()->addElement(0, 0, t);
-  p.xAxis->setLabel(x);
-  p.yAxis->setLabel(y);
-  p.xAxis->setTickLabelRotation(0);
-  p.axisRect()->setMinimumMargins(QMargins());
-  p.legend->setVisible(true);
-  p.legend->setFont(QFont(QStringLiteral("DejaVu Sans"), 8));
-  p.setBackground(Qt::white);
-}
-
-// The legend in a row of its own below the axes, three entries to a line: over the plot it would
-// hide walks.
-void legend_below(QCustomPlot& p) {
-  const int row = p.plotLayout()->rowCount();
-  p.plotLayout()->addElement(row, 0, p.legend);
-  p.legend->setFillOrder(QCPLegend::foColumnsFirst);
-  p.legend->setWrap(3);
-  p.legend->setBorderPen(Qt::NoPen);
-  p.plotLayout()->setRowStretchFactor(row, 0.001);
-}
-
-QPen method_pen(Method m) {
-  QPen pen(method_color(m));
-  pen.setWidthF(1.6);
-  return pen;
-}
-
-// The value at quantile q of sorted values, linear between order statistics (rank q·(n−1)).
-double quantile_of_sorted(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return std::nan("");
-  const double rank = q * static_cast<double>(sorted.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t above = std::min(below + 1, sorted.size() - 1);
-  return sorted[below] + (rank - static_cast<double>(below)) * (sorted[above] - sorted[below]);
-}
 
 // The walks' mean errors of a method, sorted; walks that failed or have none left out.
 std::vector<double> sorted_walk_means(const std::vector<WalkScore>& scores, const std::vector<std::size_t>& walks, Method m) {
@@ -72,46 +24,6 @@ std::vector<double> sorted_walk_means(const std::vector<WalkScore>& scores, cons
   }
   std::sort(out.begin(), out.end());
   return out;
-}
-
-// The top of the error axis: above the largest error, unless a few lie far above the rest (the
-// largest over 1.5 times the 99th percentile): then 1.3 times that percentile, with a note of how
-// many are off the scale.
-double error_axis_top(QCustomPlot& p, std::vector<double> errors_m) {
-  std::sort(errors_m.begin(), errors_m.end());
-  if (errors_m.empty()) return 1.0;
-  const double p99 = quantile_of_sorted(errors_m, 0.99), largest = errors_m.back();
-  if (errors_m.size() < 50 || largest <= 1.5 * p99) return std::max(1.0, largest * 1.05);
-  const double top = 1.3 * p99;
-  const auto above = errors_m.end() - std::upper_bound(errors_m.begin(), errors_m.end(), top);
-  auto* note = new QCPItemText(&p);
-  note->position->setType(QCPItemPosition::ptAxisRectRatio);
-  note->position->setCoords(0.99, 0.01);
-  note->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
-  note->setFont(QFont(QStringLiteral("DejaVu Sans"), 8));
-  note->setColor(QColor(90, 90, 90));
-  note->setText(QObject::tr("%1 walk means above %2 m, off the scale (the largest %3 m)").arg(above).arg(top, 0, 'f', 1).arg(largest, 0, 'f', 1));
-  return top;
-}
-
-// Points sorted by x cut into bins of equal count (at least 10 points each, at most 12 bins): each
-// bin's median x and median y. Empty below 30 points, where a trend says little.
-std::pair<QVector<double>, QVector<double>> binned_medians(const std::vector<std::pair<double, double>>& points) {
-  QVector<double> mx, my;
-  if (points.size() < 30) return {mx, my};
-  const std::size_t bins = std::min<std::size_t>(12, points.size() / 10);
-  for (std::size_t b = 0; b < bins; ++b) {
-    const std::size_t from = b * points.size() / bins, to = (b + 1) * points.size() / bins;
-    std::vector<double> xs, ys;
-    for (std::size_t i = from; i < to; ++i) {
-      xs.push_back(points[i].first);
-      ys.push_back(points[i].second);
-    }
-    std::sort(ys.begin(), ys.end());
-    mx << quantile_of_sorted(xs, 0.5);  // xs are sorted: the points are
-    my << quantile_of_sorted(ys, 0.5);
-  }
-  return {mx, my};
 }
 
 struct GroupOfWalks {
@@ -182,7 +94,7 @@ void add_box(QCPStatisticalBox& boxes, double key, const std::vector<double>& so
 }  // namespace
 
 void ErrorCdfPlot::show_figures(const DatasetFigures& d) {
-  start(*this, tr("Position error CDF, %1 (%2 walks)").arg(QString::fromStdString(d.dataset)).arg(d.walks),
+  start_set_plot(*this, tr("Position error CDF, %1 (%2 walks)").arg(QString::fromStdString(d.dataset)).arg(d.walks),
         tr("position error at the reference points (m)"), tr("fraction of reference points"));
   double max_x = 1.0;
   for (const MethodSetFigures& f : d.methods) {
@@ -208,7 +120,7 @@ void ErrorCdfPlot::show_figures(const DatasetFigures& d) {
 
 void SortedWalkErrorsPlot::show_walks(const QString& title, const std::vector<WalkScore>& scores,
                                       const std::vector<std::size_t>& walks, const std::vector<Method>& methods) {
-  start(*this, title, tr("walks at or below the error (%)"), tr("mean position error of the walk (m)"));
+  start_set_plot(*this, title, tr("walks at or below the error (%)"), tr("mean position error of the walk (m)"));
   std::vector<double> shown_m;
   for (Method m : methods) {
     const std::vector<double> sorted = sorted_walk_means(scores, walks, m);
@@ -234,7 +146,7 @@ void SortedWalkErrorsPlot::show_walks(const QString& title, const std::vector<Wa
 void ErrorAgainstLengthPlot::show_walks(const QString& title, const std::vector<WalkScore>& scores,
                                         const std::vector<std::size_t>& walks, const std::vector<Method>& methods) {
   const QString length_axis = tr("walk length: the steps' summed length (m)");
-  start(*this, title, length_axis, tr("mean position error of the walk (m)"));
+  start_set_plot(*this, title, length_axis, tr("mean position error of the walk (m)"));
   legend_below(*this);
   double max_x = 1.0;
   std::vector<double> shown_m;
@@ -284,7 +196,7 @@ void GroupErrorsBoxPlot::show_walks(const QString& title, const std::vector<Walk
   const QString shown_title = groups.size() < groups_in_all
                                   ? tr("%1 (the %2 largest of %3 groups)").arg(title).arg(groups.size()).arg(groups_in_all)
                                   : title;
-  start(*this, shown_title, tr("group (walks)"), tr("mean position error of the walk (m)"));
+  start_set_plot(*this, shown_title, tr("group (walks)"), tr("mean position error of the walk (m)"));
   legend_below(*this);
   auto ticker = QSharedPointer<QCPAxisTickerText>::create();
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -332,7 +244,7 @@ void GroupErrorsBoxPlot::show_walks(const QString& title, const std::vector<Walk
 void SweepPlot::show_sweep(const QString& title, const QString& x_title, const std::vector<double>& x,
                            const QStringList& labels, const std::vector<Method>& methods,
                            const std::vector<std::vector<double>>& y) {
-  start(*this, title, x_title, tr("mean of the walks' mean errors (m)"));
+  start_set_plot(*this, title, x_title, tr("mean of the walks' mean errors (m)"));
   if (!labels.isEmpty()) {
     auto ticker = QSharedPointer<QCPAxisTickerText>::create();
     for (int i = 0; i < labels.size(); ++i) ticker->addTick(x[static_cast<std::size_t>(i)], labels[i]);
