@@ -34,6 +34,7 @@ add_library(headway_widgets STATIC
   src/pipeline_panel.cpp
   src/walk_set_plots.cpp
   src/set_plot_style.cpp
+  src/error_growth_plot.cpp
   src/walk_set_report.cpp
   src/walk_set_table.cpp
   src/walk_set_table_model.cpp

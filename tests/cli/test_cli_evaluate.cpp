@@ -82,8 +82,8 @@ TEST(CliEvaluate, AManifestOfSampleWalksEndToEnd) {
     const auto src = tag.find(" src=\"") + 6;
     EXPECT_TRUE(std::filesystem::is_regular_file(out + "/" + tag.substr(src, tag.find('"', src) - src))) << tag;
   }
-  EXPECT_EQ(images, 4u + 5u);  // the dataset's four figures; the five walks, each among the worst of a method
-  for (const char* kind : {"cdf", "sorted_walk_errors", "error_against_length", "errors_by_group"}) {
+  EXPECT_EQ(images, 5u + 5u);  // the dataset's five figures; the five walks, each among the worst of a method
+  for (const char* kind : {"cdf", "sorted_walk_errors", "error_against_length", "error_growth", "errors_by_group"}) {
     EXPECT_NE(html.find(std::string("src=\"figures/") + kind + "_simulated.png\""), std::string::npos) << kind;
   }
   EXPECT_NE(html.find("src=\"walks/simulated_walk_2/trajectories.png\""), std::string::npos);

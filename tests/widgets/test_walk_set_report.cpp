@@ -159,9 +159,10 @@ TEST_F(WalkSetReportAtScale, ItsImagesAreFilesBesideItLoadedLazily) {
     EXPECT_TRUE(std::filesystem::is_regular_file(dir_->file(file.toStdString()))) << file.toStdString();
     files.insert(file.toStdString());
   }
-  // Per dataset the CDF, the sorted errors, the error against length and the box plot per group.
+  // Per dataset the CDF, the sorted errors, the error against length and distance walked, and the
+  // box plot per group.
   for (const char* dataset : {"floors", "trials", "one-group"}) {
-    for (const char* kind : {"cdf", "sorted_walk_errors", "error_against_length", "errors_by_group"}) {
+    for (const char* kind : {"cdf", "sorted_walk_errors", "error_against_length", "error_growth", "errors_by_group"}) {
       EXPECT_EQ(files.count(std::string("figures/") + kind + "_" + dataset + ".png"), 1u) << kind << " " << dataset;
     }
   }

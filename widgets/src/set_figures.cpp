@@ -49,6 +49,8 @@ std::vector<SetFigureSpec> set_figure_specs(const std::vector<DatasetFigures>& f
                      QObject::tr("The walks' mean errors, sorted, %1").arg(name)});
     specs.push_back({Kind::error_against_length, d, QStringLiteral("error_against_length_") + stem,
                      QObject::tr("Mean error against walk length, %1").arg(name)});
+    specs.push_back({Kind::error_growth, d, QStringLiteral("error_growth_") + stem,
+                     QObject::tr("Error against distance walked, %1").arg(name)});
     SetFigureSpec by_group{Kind::errors_by_group, d, QStringLiteral("errors_by_group_") + stem,
                            QObject::tr("Mean error per group, %1").arg(name)};
     by_group.width_px = std::max(by_group.width_px, 60 * groups_shown);
@@ -77,6 +79,11 @@ std::unique_ptr<QCustomPlot> make_set_figure(const SetFigureSpec& spec, const st
     case Kind::error_against_length: {
       auto plot = std::make_unique<ErrorAgainstLengthPlot>();
       plot->show_walks(spec.caption, scores, members, methods);
+      return plot;
+    }
+    case Kind::error_growth: {
+      auto plot = std::make_unique<ErrorGrowthPlot>();
+      plot->show_walks(spec.caption, d, scores, members, methods);
       return plot;
     }
     case Kind::errors_by_group: {

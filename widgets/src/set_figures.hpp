@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The walk set's figures, per dataset (not "all"): the error CDF, the walks' mean errors sorted,
-// against walk length, and per group. One list for the report (walk_set_figures, as PNG files)
+// against walk length, the error against distance walked, and per group. One list for the report (walk_set_figures, as PNG files)
 // and the Walks panel's Set tab, which draws one per turn of the event loop so that the window
 // repaints between them.
 #include <QImage>
@@ -16,7 +16,7 @@
 namespace headway::widgets {
 
 struct SetFigureSpec {
-  enum class Kind { error_cdf, sorted_walk_errors, error_against_length, errors_by_group };
+  enum class Kind { error_cdf, sorted_walk_errors, error_against_length, error_growth, errors_by_group };
   Kind kind = Kind::error_cdf;
   std::size_t dataset = 0;  ///< its index in the set's figures
   QString name;             ///< the file stem: KIND_DATASET ("cdf_msilc2020"), unique in the set

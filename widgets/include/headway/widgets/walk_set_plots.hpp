@@ -2,7 +2,8 @@
 #pragma once
 // The plots of a walk-set evaluation (QCustomPlot): the cumulative distribution of the
 // reference-point errors per method (the figure indoor-positioning papers show), the walks' mean
-// errors sorted, against walk length and per group, and a sweep's sensitivity. The GUI's Set tab
+// errors sorted, against walk length and per group, the error against distance walked, and a
+// sweep's sensitivity. The GUI's Set tab
 // and `headway-cli evaluate`'s report draw the same widgets.
 #include <QByteArray>
 #include <QString>
@@ -41,6 +42,18 @@ class ErrorAgainstLengthPlot : public QCustomPlot {
   using QCustomPlot::QCustomPlot;
   void show_walks(const QString& title, const std::vector<WalkScore>& scores, const std::vector<std::size_t>& walks,
                   const std::vector<Method>& methods);
+};
+
+/// The position error at each truth point (y, m) against the distance walked along the truth to it
+/// (x, m), the points of a dataset's walks pooled: per method, a line through the median error of
+/// points at similar distance walked (dots below 30 points), and a dashed line from the origin, as
+/// far as those lines go, at its median error growth over walks (m per 100 m: the PDR benchmarking committee's error
+/// accumulation gradient), which its legend entry gives.
+class ErrorGrowthPlot : public QCustomPlot {
+ public:
+  using QCustomPlot::QCustomPlot;
+  void show_walks(const QString& title, const DatasetFigures& d, const std::vector<WalkScore>& scores,
+                  const std::vector<std::size_t>& walks, const std::vector<Method>& methods);
 };
 
 /// The walks' mean position errors per group (WalkEntry::group) and method: a box per group and
