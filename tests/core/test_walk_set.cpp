@@ -251,22 +251,27 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   EXPECT_EQ(ghd.best_on, 2u);
   EXPECT_FALSE(ghd.minus_baseline_m);
   const MethodSetFigures& rkhd = f[2].methods[2];
-  EXPECT_EQ(rkhd.worse_than_ohd_ghd, 3u);  // 10 m against 1 to 2 m
-  ASSERT_EQ(rkhd.worse_walks.size(), 3u);
-  EXPECT_EQ(rkhd.worse_walks[2].name, walks[2].name);
-  EXPECT_DOUBLE_EQ(rkhd.worse_walks[2].mean_m, 10.0);
-  EXPECT_DOUBLE_EQ(rkhd.worse_walks[2].better_of_ohd_ghd_m, 2.0);
-  EXPECT_TRUE(f[0].methods[1].worse_walks.empty());
+  EXPECT_EQ(rkhd.harms, 3u);  // 10 m against OHD's 3 m
+  EXPECT_EQ(rkhd.helps, 0u);
+  ASSERT_EQ(rkhd.harmed_walks.size(), 3u);
+  EXPECT_EQ(rkhd.harmed_walks[2].name, walks[2].name);
+  EXPECT_DOUBLE_EQ(rkhd.harmed_walks[2].mean_m, 10.0);
+  EXPECT_DOUBLE_EQ(rkhd.harmed_walks[2].ohd_m, 3.0);
+  // GHD helps where OHD is worse than it by more than 30 % and 1 m: 3 m against 1 and 1.5 m, not 2 m.
+  EXPECT_EQ(f[2].methods[1].helps, 2u);
+  EXPECT_EQ(f[2].methods[1].harms, 0u);
+  EXPECT_TRUE(f[0].methods[1].harmed_walks.empty());
+  EXPECT_EQ(ohd.harms + ohd.helps, 0u);
   // The summary names them once, under their dataset, not again under "all".
   const std::string md = summary_md(f, Method::ghd, "Walk set");
-  const std::string rows = "| rkhd | " + walks[0].name + " | 10.00 | 1.00 | +9.00 |\n| rkhd | " + walks[1].name + " | 10.00 | 1.50 | +8.50 |\n";
+  const std::string rows = "| rkhd | " + walks[0].name + " | 10.00 | 3.00 | +7.00 |\n| rkhd | " + walks[1].name + " | 10.00 | 3.00 | +7.00 |\n";
   EXPECT_NE(md.find(rows), std::string::npos) << md;
   EXPECT_EQ(md.find(rows, md.find(rows) + 1), std::string::npos) << md;
 }
 
-// 300 walks on which RKHD is worse than OHD and GHD: the summary names the 10 furthest above them,
+// 300 walks on which RKHD harms (worse than OHD by 30 % and 1 m): the summary names the 10 furthest above it,
 // in that order, and counts the others; no line runs long.
-TEST(SetSummary, AListOfWorseWalksNamesTheTenWorstAndCountsTheRest) {
+TEST(SetSummary, AListOfHarmedWalksNamesTheTenWorstAndCountsTheRest) {
   std::vector<WalkEntry> walks(300);
   std::vector<WalkScore> scores(300);
   for (std::size_t w = 0; w < walks.size(); ++w) {
@@ -280,7 +285,7 @@ TEST(SetSummary, AListOfWorseWalksNamesTheTenWorstAndCountsTheRest) {
     }
   }
   const auto f = summarise_walk_set(walks, scores, {Method::ohd, Method::ghd, Method::rkhd}, Method::ghd, 100);
-  ASSERT_EQ(f[0].methods[2].worse_walks.size(), 300u);
+  ASSERT_EQ(f[0].methods[2].harmed_walks.size(), 300u);
   const std::string md = summary_md(f, Method::ghd, "Walk set");
   std::size_t longest = 0;
   std::istringstream in(md);

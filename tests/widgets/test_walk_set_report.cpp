@@ -172,7 +172,7 @@ TEST_F(WalkSetReportAtScale, ItsImagesAreFilesBesideItLoadedLazily) {
 }
 
 TEST_F(WalkSetReportAtScale, ListsOfWalksStopAtTheTenWorstPerMethodAndSayHowManyMore) {
-  // summary.md: under each dataset, at most 10 rows per method of the walks worse than OHD/GHD.
+  // summary.md: under each dataset, at most 10 rows per method of the walks it harms.
   std::map<std::pair<std::string, std::string>, std::size_t> rows;  // (dataset, method): walks named
   std::string dataset;
   for (const std::string& l : lines_of(*md_)) {
@@ -186,7 +186,7 @@ TEST_F(WalkSetReportAtScale, ListsOfWalksStopAtTheTenWorstPerMethodAndSayHowMany
   }
   EXPECT_GT(named, kWorstWalksListed);
   EXPECT_GT(count_of(*md_, " more in walks.csv"), 0u) << *md_;
-  EXPECT_NE(md_->find("per method, the walks with the largest difference, 10 at most"), std::string::npos);
+  EXPECT_NE(md_->find("per method the 10 furthest above it"), std::string::npos);
   // The report's gallery: at most the 10 worst of each of the six methods, and the count of the rest.
   const std::size_t gallery = count_of(*html_, "<figure>");
   EXPECT_GE(gallery, kWorstWalksListed);

@@ -37,11 +37,12 @@ DatasetFigures summarise(const std::string& name, const std::vector<std::size_t>
       double best = std::numeric_limits<double>::infinity();
       for (Method o : methods) best = std::min(best, s.mean_m(o));
       if (s.mean_m(m) <= best) ++f.best_on;
-      const double reference = std::min(s.mean_m(Method::ohd), s.mean_m(Method::ghd));
-      if (s.mean_m(m) > 1.3 * reference && s.mean_m(m) - reference > 0.5) {
-        ++f.worse_than_ohd_ghd;
-        f.worse_walks.push_back({walks[w].name, s.mean_m(m), reference});
+      const double mine = s.mean_m(m), ohd = s.mean_m(Method::ohd);
+      if (mine > kHarmRatio * ohd && mine - ohd > kHarmMetres) {
+        ++f.harms;
+        f.harmed_walks.push_back({walks[w].name, mine, ohd});
       }
+      if (ohd > kHarmRatio * mine && ohd - mine > kHarmMetres) ++f.helps;
     }
     f.walks = means.size();
     if (!means.empty()) {

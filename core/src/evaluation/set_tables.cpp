@@ -166,10 +166,11 @@ nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method b
                           {"evaal_score_m", f.pooled_p75_m},
                           {"reference_points", f.pooled_errors_m.size()},
                           {"best_on_walks", f.best_on},
-                          {"worse_than_better_of_ohd_ghd", f.worse_than_ohd_ghd}};
-      nlohmann::json worse = nlohmann::json::array();
-      for (const auto& v : f.worse_walks) worse.push_back({{"walk", v.name}, {"mean_m", v.mean_m}, {"better_of_ohd_ghd_m", v.better_of_ohd_ghd_m}});
-      m["worse_walks"] = worse;
+                          {"harms_vs_ohd", f.harms},
+                          {"helps_vs_ohd", f.helps}};
+      nlohmann::json harmed = nlohmann::json::array();
+      for (const auto& v : f.harmed_walks) harmed.push_back({{"walk", v.name}, {"mean_m", v.mean_m}, {"ohd_m", v.ohd_m}});
+      m["harmed_walks"] = harmed;
       if (f.median_growth_m_per_100m) {
         m["error_growth_m_per_100m"] = {{"median_over_walks", *f.median_growth_m_per_100m}, {"walks", f.growth_walks}};
       }
@@ -200,32 +201,30 @@ std::size_t most_walks(const DatasetFigures& d) {
   return n;
 }
 
-// The walks on which each method but OHD and GHD fails the robustness criterion: a table of the
-// kWorstWalksListed by most metres over the better of OHD and GHD per method, and how many more.
-std::string worse_walks_md(const DatasetFigures& d) {
+// The walks each method harms (worse than OHD by more than 30 % and 1 m): a table of the
+// kWorstWalksListed by most metres over OHD per method, and how many more.
+std::string harmed_walks_md(const DatasetFigures& d) {
   const std::string prefix = d.dataset + "_";  // under its dataset's heading: the names without it
   std::string rows;
   for (const MethodSetFigures& f : d.methods) {
-    if (f.worse_walks.empty() || f.method == Method::ohd || f.method == Method::ghd) continue;
-    std::vector<MethodSetFigures::WorseWalk> worst = f.worse_walks;
-    std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) {
-      return a.mean_m - a.better_of_ohd_ghd_m > b.mean_m - b.better_of_ohd_ghd_m;
-    });
+    if (f.harmed_walks.empty()) continue;
+    std::vector<MethodSetFigures::HarmedWalk> worst = f.harmed_walks;
+    std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.mean_m - a.ohd_m > b.mean_m - b.ohd_m; });
     const std::string method = to_string(f.method);
     for (std::size_t k = 0; k < std::min(worst.size(), kWorstWalksListed); ++k) {
       const auto& v = worst[k];
       const std::string name = v.name.rfind(prefix, 0) == 0 ? v.name.substr(prefix.size()) : v.name;
-      rows += "| " + method + " | " + name + " | " + format_fixed(v.mean_m, 2) + " | " + format_fixed(v.better_of_ohd_ghd_m, 2) +
-              " | " + signed_num(v.mean_m - v.better_of_ohd_ghd_m, 2) + " |\n";
+      rows += "| " + method + " | " + name + " | " + format_fixed(v.mean_m, 2) + " | " + format_fixed(v.ohd_m, 2) + " | " +
+              signed_num(v.mean_m - v.ohd_m, 2) + " |\n";
     }
     if (worst.size() > kWorstWalksListed) {
       rows += "| " + method + " | " + std::to_string(worst.size() - kWorstWalksListed) +
-              " more in walks.csv (listed in summary.json's worse_walks) | | | |\n";
+              " more in walks.csv (listed in summary.json's harmed_walks) | | | |\n";
     }
   }
   if (rows.empty()) return {};
-  return "Worse than the better of OHD and GHD (m): per method, the walks with the largest difference, " +
-         std::to_string(kWorstWalksListed) + " at most:\n\n| method | walk | error | better of OHD and GHD | difference |\n"
+  return "Harmed: the walks on which a method is worse than OHD by more than 30 % and 1 m, per method the " +
+         std::to_string(kWorstWalksListed) + " furthest above it:\n\n| method | walk | error | OHD | difference |\n"
          "| --- | --- | --- | --- | --- |\n" + rows + "\n";
 }
 }  // namespace
@@ -246,7 +245,7 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
   std::string md = "## " + title + "\n\n";
   md += "Mean position error at the truth points after the start (m): the mean and median over walks of each "
         "walk's mean, the p75 of every reference point pooled, the walks on which the method is best, the walks "
-        "on which it is worse than the better of OHD and GHD by more than 30 % and 0.5 m, and the mean paired "
+        "it harms and helps (worse, or better, than OHD by more than 30 % and 1 m), and the mean paired "
         "difference to " + b + " with its 95 % bootstrap interval (groups resampled, 10,000 times; walks where a "
         "dataset has fewer than " + std::to_string(kLeastBootstrapGroups) + " groups, marked ‡).\n\n";
   for (const DatasetFigures& d : figures) {
@@ -254,20 +253,20 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
     if (d.failed) md += ", " + std::to_string(d.failed) + " failed";
     if (d.repeated) md += ", " + std::to_string(d.repeated) + " repeating another byte for byte";
     if (d.without_truth) md += ", " + std::to_string(d.without_truth) + " without truth or directions";
-    md += ")\n\n| method | mean | median | pooled p75 | best on | worse than OHD/GHD | − " + b + " (95 % CI) |\n";
-    md += "| --- | --- | --- | --- | --- | --- | --- |\n";
+    md += ")\n\n| method | mean | median | pooled p75 | best on | harms | helps | − " + b + " (95 % CI) |\n";
+    md += "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     const std::size_t scored = most_walks(d);
     for (const MethodSetFigures& f : d.methods) {
       const std::string name = to_string(f.method);
       if (f.walks == 0) {
         md += "| " + name + " | no walk with a position error" +
-              (f.method == Method::mpf ? std::string(" (MPF needs a plan with walls)") : std::string()) + " | | | | | |\n";
+              (f.method == Method::mpf ? std::string(" (MPF needs a plan with walls)") : std::string()) + " | | | | | | |\n";
         continue;
       }
       const std::string label = f.walks < scored ? name + " (" + std::to_string(f.walks) + " walks)" : name;
       md += "| " + label + " | " + format_fixed(f.mean_of_means_m, 2) + " | " +
             format_fixed(f.median_of_means_m, 2) + " | " + format_fixed(f.pooled_p75_m, 2) + " | " +
-            std::to_string(f.best_on) + " | " + std::to_string(f.worse_than_ohd_ghd) + " | ";
+            std::to_string(f.best_on) + " | " + std::to_string(f.harms) + " | " + std::to_string(f.helps) + " | ";
       md += (f.minus_baseline_m ? interval_md(*f.minus_baseline_m) : std::string("baseline")) + " |\n";
     }
     md += "\n" + pooled_table_md(d);
@@ -278,9 +277,9 @@ std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseli
             "too narrow where walks of a group are alike.\n\n";
       break;
     }
-    // Which walks fail the robustness criterion (once, under their dataset; not again under "all").
+    // Which walks are harmed (once, under their dataset; not again under "all").
     if (d.dataset == "all" && figures.size() > 1) continue;
-    md += worse_walks_md(d);
+    md += harmed_walks_md(d);
   }
   return md;
 }
@@ -321,7 +320,7 @@ std::string headline_md(const std::vector<DatasetFigures>& figures, Method basel
 std::string sweep_csv(const std::vector<SweepPoint>& grid, const std::vector<std::vector<DatasetFigures>>& figures) {
   std::string csv;
   for (const auto& [name, v] : grid.front().values) csv += name + ',';
-  csv += "dataset,method,walks,mean_m,median_m,pooled_p75_m,worse_than_better_of_ohd_ghd\n";
+  csv += "dataset,method,walks,mean_m,median_m,pooled_p75_m,harms_vs_ohd,helps_vs_ohd\n";
   for (std::size_t i = 0; i < grid.size(); ++i) {
     std::string head;
     for (const auto& [name, v] : grid[i].values) head += format_fixed(v, 6) + ',';
@@ -330,9 +329,9 @@ std::string sweep_csv(const std::vector<SweepPoint>& grid, const std::vector<std
         csv += head + csv_text(d.dataset) + ',' + to_string(f.method) + ',' + std::to_string(f.walks) + ',';
         if (f.walks > 0) {
           csv += format_fixed(f.mean_of_means_m, 4) + ',' + format_fixed(f.median_of_means_m, 4) + ',' +
-                 format_fixed(f.pooled_p75_m, 4) + ',' + std::to_string(f.worse_than_ohd_ghd);
+                 format_fixed(f.pooled_p75_m, 4) + ',' + std::to_string(f.harms) + ',' + std::to_string(f.helps);
         } else {
-          csv += ",,,";
+          csv += ",,,,";
         }
         csv += '\n';
       }

@@ -11,6 +11,10 @@
 
 namespace headway {
 
+/// A method harms a walk where its mean error is above OHD's by more than 30 % and 1 m together
+/// (helps: OHD's above its by as much): a change of a few decimetres on a short walk is neither.
+inline constexpr double kHarmRatio = 1.3, kHarmMetres = 1.0;
+
 struct MethodSetFigures {
   Method method = Method::ohd;
   std::size_t walks = 0;             ///< walks with a position error
@@ -21,15 +25,16 @@ struct MethodSetFigures {
   std::optional<double> median_growth_m_per_100m;  ///< median over walks of error_growth_m_per_100m
   std::size_t growth_walks = 0;                    ///< the walks that have one (10 m walked or more)
   std::size_t best_on = 0;           ///< walks on which this method has the lowest mean among the methods compared
-  /// Walks on which the method is worse than the better of OHD and GHD by more than 30 % and
-  /// 0.5 m together (the robustness criterion of Headway's own method).
-  std::size_t worse_than_ohd_ghd = 0;
-  struct WorseWalk {
-    std::string name;                ///< the walk (WalkEntry::name)
-    double mean_m = 0.0;             ///< the method's mean error on it
-    double better_of_ohd_ghd_m = 0.0;
+  /// Against the raw heading (do no harm): the walks on which the method is worse than OHD by more
+  /// than kHarmRatio and kHarmMetres together (harms), and those on which OHD is worse than it by
+  /// as much (helps). Zero for OHD itself.
+  std::size_t harms = 0, helps = 0;
+  struct HarmedWalk {
+    std::string name;     ///< the walk (WalkEntry::name)
+    double mean_m = 0.0;  ///< the method's mean error on it
+    double ohd_m = 0.0;   ///< OHD's
   };
-  std::vector<WorseWalk> worse_walks;  ///< those walks, in the set's order
+  std::vector<HarmedWalk> harmed_walks;  ///< the walks it harms, in the set's order
   /// Paired with the baseline: the mean over walks of (this − baseline) walk mean errors, with a
   /// 95 % bootstrap interval that resamples whole groups. Absent for the baseline itself.
   std::optional<MeanInterval> minus_baseline_m;

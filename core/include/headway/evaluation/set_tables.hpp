@@ -32,9 +32,8 @@ std::string walks_csv(const std::vector<WalkEntry>& walks, const std::vector<Wal
 inline constexpr std::size_t kWorstWalksListed = 10;
 
 nlohmann::json summary_json(const std::vector<DatasetFigures>& figures, Method baseline);
-/// Per dataset a table of the methods' figures and, for every method but OHD and GHD, the
-/// kWorstWalksListed walks on which it is furthest above the better of OHD and GHD (of those
-/// worse by more than 30 % and 0.5 m), with how many more there are.
+/// Per dataset a table of the methods' figures (with the walks each harms and helps against OHD)
+/// and, per method, the kWorstWalksListed walks it harms by the most metres, with how many more.
 std::string summary_md(const std::vector<DatasetFigures>& figures, Method baseline, const std::string& title);
 /// summary_md's text with, when MPF was scored over several seeds (evaluate_walk_set's mpf_seeds),
 /// a line saying so after its title and legend, before the first table.
