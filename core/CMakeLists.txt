@@ -30,6 +30,7 @@ add_library(headway_core STATIC
   src/heading/heading_methods.cpp
   src/heading/robust_heading.cpp
   src/heading/heading_smoother.cpp
+  src/heading/rkhd_legs.cpp
   src/plan/plan.cpp
   src/plan/plan_frame.cpp
   src/plan/plan_import.cpp

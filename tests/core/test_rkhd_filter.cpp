@@ -2,12 +2,10 @@
 // RKHD's filter: simulated walks of the kinds that make a heading method fail. The compass model's
 // row is evaluated at the state's expected compass heading, not at the noisy reading (at the
 // reading, the filter fits the reading's jitter as a slope of δ: the corridor-less walk ends 5.0°
-// off where the raw compass is 1.2°). NOT YET: the 20°-off leg (DISABLED_) is still matched to its
-// corridor (16.4° mean error there where 3 is asked), with the gyro-bias state and with the cavity
-// counting the gyro's noise between each corridor update and the leg's middle: the leg-wise test
-// falls back to the gate alone (docs/decisions.md has the fixes tried). Likely cause: the first
-// association pass has no corridor, so the heading is known only up to A and every leg within the
-// gate is taken; the compass model then bends to fit the wrong leg.
+// off where the raw compass is 1.2°). A leg 20° off its corridor keeps its own heading because each
+// leg is tested against a leg at any angle, and the first assignment fits the compass's offset to
+// all the legs at once (legs taken one at a time on the first, vague heading, every leg within the
+// gate took its corridor and the model bent to fit the wrong one).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,7 +74,7 @@ const std::vector<double> kAxes{0.0, 90.0, 180.0, 270.0};
 
 }  // namespace
 
-TEST(RkhdFilter, DISABLED_ALegTwentyDegreesOffTheCorridorsKeepsItsOwnHeading) {
+TEST(RkhdFilter, ALegTwentyDegreesOffTheCorridorsKeepsItsOwnHeading) {
   // On the corridors, then 30 steps at 110° (20° off 90°, inside the gate), then back on a corridor.
   const Walk w = walk({{0.0, 40}, {90.0, 40}, {110.0, 30}, {90.0, 30}, {180.0, 30}}, offset(6.0), 1);
   const auto r = run(w, kAxes);
@@ -140,19 +138,62 @@ TEST(RkhdFilter, WithoutCorridorsThatFitItIsTheGyroCarriedCompass) {
   EXPECT_LT(mean_abs_error(r.heading_deg, w.truth, 0, w.xi.size()), raw / static_cast<double>(w.xi.size()));
 }
 
+TEST(RkhdFilter, AnAtriumWalkTheCorridorsDoNotDescribeKeepsTheFusedHeading) {
+  // A walk across a hall at angles the listed directions do not explain (12°, 77°, 151°, 36°: the
+  // first two within the gate of a corridor, but no one offset puts two legs on corridors): no leg
+  // takes a corridor, and the heading is the gyro-carried compass, where the gate alone snaps legs
+  // and bends the model.
+  const Walk w = walk({{12.0, 30}, {77.0, 30}, {151.0, 30}, {36.0, 30}}, offset(0.0), 6);
+  RobustHeadingOptions gate_only = filter();
+  gate_only.corridor_share = 1.0;
+  const auto r = run(w, kAxes);
+  const auto g = run(w, kAxes, gate_only);
+  int matched = 0, matched_gate = 0;
+  for (std::size_t i = 0; i < w.xi.size(); ++i) {
+    matched += r.measured[i];
+    matched_gate += g.measured[i];
+  }
+  EXPECT_EQ(matched, 0);
+  EXPECT_GT(matched_gate, 0);
+  const std::size_t n = w.xi.size();
+  EXPECT_LT(mean_abs_error(r.heading_deg, w.truth, 0, n), 2.0);
+  EXPECT_LT(mean_abs_error(r.heading_deg, w.truth, 0, n), mean_abs_error(g.heading_deg, w.truth, 0, n));
+}
+
+TEST(RkhdFilter, AWalkOnTheCorridorsStillTakesThemAll) {
+  // Every leg on a listed direction with a compass 15° off: the offset fitted to all the legs at
+  // once puts each on its corridor, and the heading is the corridors'.
+  const Walk w = walk({{0.0, 30}, {90.0, 30}, {180.0, 30}, {90.0, 30}}, offset(15.0), 7);
+  const auto r = run(w, kAxes);
+  int straight = 0, matched = 0;
+  for (std::size_t i = 0; i < w.xi.size(); ++i) {
+    straight += !r.turning[i];
+    matched += r.measured[i];
+  }
+  EXPECT_GT(matched, 0.9 * straight);
+  EXPECT_LT(mean_abs_error(r.heading_deg, w.truth, 0, w.xi.size()), 2.0);
+}
+
 TEST(RkhdFilter, BadInputIsRefused) {
   const std::vector<double> xi{10.0, 20.0}, s{0.0, 0.0}, t{0.0};
   EXPECT_THROW(run_robust_heading(xi, s, kAxes, filter(), {}, t), std::invalid_argument);
   RobustHeadingOptions o = filter();
   o.pause_sd_deg = -1.0;
   EXPECT_THROW(run_robust_heading(xi, s, kAxes, o), std::invalid_argument);
+  o = filter();
+  o.corridor_share = 1.5;
+  EXPECT_THROW(run_robust_heading(xi, s, kAxes, o), std::invalid_argument);
+  o = filter();
+  o.leg_sd_deg = 0.0;
+  EXPECT_THROW(run_robust_heading(xi, s, kAxes, o), std::invalid_argument);
 }
 
 TEST(RkhdFilter, ItEstimatesTheGyrosBiasAndTheHeadingStaysOnTheWalk) {
   // A walk along one corridor's direction but with no corridor given (the compass and the gyro
   // alone), its z-gyro reading 1°/s too far clockwise (a phone's uncalibrated bias): carried by the
-  // gyro, the heading drifts 0.55° a step unless the filter learns the bias from the compass.
-  Walk w = walk({{40.0, 80}, {130.0, 80}, {220.0, 80}}, offset(0.0), 11);
+  // gyro, the heading drifts 0.55° a step unless the filter learns the bias from the compass. The
+  // compass errs by a constant alone: with no corridor the model's B…E are held at 0.
+  Walk w = walk({{40.0, 80}, {130.0, 80}, {220.0, 80}}, HeadingErrorCoefficients{}, 11);
   const double bias_dps = 1.0;
   for (std::size_t i = 0; i < w.yaw.size(); ++i) {
     w.yaw[i] += bias_dps * w.t[i];

@@ -144,7 +144,9 @@ TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheLaggingCompassIsNoMeasure
     return e;
   };
   EXPECT_LT(error_after_turn(r), 1.0);
-  EXPECT_GT(error_after_turn(c), 10.0);
+  // The compass alone follows its lag (30° at the turn's end, 6° four steps on) where the legs'
+  // corridors do not hold it.
+  EXPECT_GT(error_after_turn(c), 4.0);
   EXPECT_GE(r.disturbed, 4u);  // the lagging steps fail the compass-against-gyro check
   EXPECT_GT(error_after_turn(u), 2.0);  // taken as measurements, they pull the heading after them
 }

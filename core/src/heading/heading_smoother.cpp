@@ -10,33 +10,12 @@
 
 #include "headway/base/angles.hpp"
 #include "headway/heading/heading_methods.hpp"
+#include "rkhd_legs.hpp"
 
 namespace headway {
 namespace {
 
-// The state: [h, A, B, C, D, E, b]; b is the z-gyro's bias, degrees per second (clockwise).
-constexpr int kBias = 6;
-using StateVec = Eigen::Matrix<double, 7, 1>;
-using StateMat = Eigen::Matrix<double, 7, 7>;
-using StateRow = Eigen::Matrix<double, 1, 7>;
-
-// What the passes share: per step, the gyro's rotation since the last step, the heading's process
-// variance, whether the compass is a measurement, and the compass's variance.
-struct StepInputs {
-  std::vector<double> rotation_deg, process_var, compass_var;
-  std::vector<double> dt_s;  ///< seconds since the previous step (0 without step times): the bias's lever
-  std::vector<bool> compass_ok;
-  std::size_t pauses = 0, disturbed = 0;
-};
-
-struct Pass {
-  std::vector<StateVec> x_pred, x_filt, x_smooth;
-  std::vector<StateMat> p_pred, p_filt, p_smooth;
-  std::vector<bool> matched;
-  std::vector<double> dt_s;  ///< the bias's lever into the heading at each step (0: none)
-  std::size_t compass_updates = 0, corridor_updates = 0, downweighted = 0;
-  double nis_sum = 0.0;
-};
+using namespace rkhd;
 
 // A scalar measurement update (Joseph form); returns ν²/S before it. With `robust`, a ν²/S above
 // the gate is down-weighted (S scaled up) until it sits on the gate.
@@ -150,7 +129,7 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
 // a straight step is matched on the predicted heading).
 void forward(std::span<const double> xi, std::span<const double> directions, const std::vector<bool>& turning,
              const StepInputs& in, const std::vector<std::optional<double>>& assigned, const RobustHeadingOptions& o,
-             Pass& f) {
+             bool heading_terms, Pass& f) {
   const std::size_t n = xi.size();
   f.compass_updates = f.corridor_updates = f.downweighted = 0;
   f.nis_sum = 0.0;
@@ -164,7 +143,10 @@ void forward(std::span<const double> xi, std::span<const double> directions, con
   StateMat p = StateMat::Zero();
   p(0, 0) = 180.0 * 180.0;  // nothing is known of the heading before the first compass reading
   p(1, 1) = o.prior_sd_offset_deg * o.prior_sd_offset_deg;
-  for (int j = 2; j < 6; ++j) p(j, j) = o.prior_sd_trig_deg * o.prior_sd_trig_deg;
+  // B…E held at 0 (a variance of 1e-6 deg², which keeps P definite for the smoother) where no corridor
+  // teaches them: the compass and the gyro alone would fit them to the gyro's scale error and bias.
+  const double trig_var = heading_terms ? o.prior_sd_trig_deg * o.prior_sd_trig_deg : 1e-6;
+  for (int j = 2; j < 6; ++j) p(j, j) = trig_var;
   // Without a bias prior the bias is a decoupled state of unit variance that nothing moves.
   const bool bias = o.gyro_bias_prior_sd_dps > 0.0;
   p(kBias, kBias) = bias ? o.gyro_bias_prior_sd_dps * o.gyro_bias_prior_sd_dps : 1.0;
@@ -184,7 +166,7 @@ void forward(std::span<const double> xi, std::span<const double> directions, con
       p(kBias, kBias) += o.gyro_bias_drift_sd_dps * o.gyro_bias_drift_sd_dps * dt;
     }
     p(0, 0) += in.process_var[i];
-    for (int j = 1; j < 6; ++j) p(j, j) += q;
+    for (int j = 1; j < 6; ++j) p(j, j) += j == 1 || heading_terms ? q : 0.0;
     f.x_pred[i] = x;
     f.p_pred[i] = p;
     if (in.compass_ok[i]) {
@@ -264,69 +246,6 @@ void smooth(Pass& f) {
   }
 }
 
-// The legs (runs of straight steps, unwrapped heading within leg_bend_deg of the first) and the corridor each one takes from a smoothed pass.
-std::vector<std::optional<double>> assign(const Pass& s, const StepInputs& in, const std::vector<bool>& turning,
-                                          std::span<const double> directions, const RobustHeadingOptions& o,
-                                          std::size_t* legs_rejected) {
-  const std::size_t n = turning.size();
-  std::vector<std::optional<double>> out(n);
-  const double c2 = std::max(1e-6, o.corridor_sd_deg * o.corridor_sd_deg);
-  const double vague = 1.0 / (o.prior_sd_offset_deg * o.prior_sd_offset_deg + 4.0 * o.prior_sd_trig_deg * o.prior_sd_trig_deg);
-  // The gyro's process variance summed from the first step: between steps j < k it is q_sum[k] − q_sum[j].
-  std::vector<double> q_sum(n, 0.0);
-  for (std::size_t i = 1; i < n; ++i) q_sum[i] = q_sum[i - 1] + in.process_var[i];
-  *legs_rejected = 0;
-  for (std::size_t a = 0; a < n;) {
-    if (turning[a]) {
-      ++a;
-      continue;
-    }
-    // A leg also ends where its heading bends away from where it began by more than leg_bend_deg
-    // (a gentle bend onto a diagonal is below the turn detector's threshold).
-    std::size_t b = a;
-    while (b + 1 < n && !turning[b + 1] && std::abs(s.x_smooth[b + 1](0) - s.x_smooth[a](0)) < o.leg_bend_deg) ++b;
-    std::vector<double> h;
-    std::size_t matched = 0;
-    for (std::size_t i = a; i <= b; ++i) {
-      h.push_back(s.x_smooth[i](0));
-      matched += s.matched[i] ? 1 : 0;
-    }
-    const double mean = circular_mean(h);
-    const double d = nearest_direction_deg(directions, mean);
-    double nu = 0.0;
-    for (double v : h) nu += angle_diff(d, v);
-    nu /= static_cast<double>(h.size());
-    // The cavity: the leg's own corridor evidence divided out at its middle. Each matched step's
-    // 1/c² reaches the middle through the gyro's process noise between them, 1/(c² + Σ q); divided
-    // out whole, as m/c², it would over-subtract on long legs: the cavity would fall below the vague
-    // level and the test fall back to the gate alone (on the benchmark set the count through the noise
-    // is worth IPIN RKHD 2.34 → 2.11 m, MS 2.99 → 2.96 m, IPIN trial 25 rep. 2's diagonal legs
-    // 3.93 → 2.20 m; docs/decisions.md).
-    const double p_mid = s.p_smooth[(a + b) / 2](0, 0);
-    const std::size_t mid = (a + b) / 2;
-    double own = 0.0;
-    for (std::size_t i = a; i <= b; ++i) {
-      if (!s.matched[i]) continue;
-      own += 1.0 / (c2 + std::abs(q_sum[i] - q_sum[mid]));
-    }
-    const double lambda = 1.0 / p_mid - own;
-    bool ok = false;
-    if (lambda > vague) {
-      const double nu_cav = nu / (lambda * p_mid);
-      ok = std::abs(nu_cav) < o.gate_deg && nu_cav * nu_cav / (1.0 / lambda + c2) < o.nis_gate;
-    } else {  // nothing but the leg itself knows its heading: the gate alone
-      ok = std::abs(nu) < o.gate_deg;
-    }
-    if (ok) {
-      for (std::size_t i = a; i <= b; ++i) out[i] = d;
-    } else {
-      ++*legs_rejected;
-    }
-    a = b + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<const double> sgyr,
@@ -336,7 +255,8 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   if (xi.size() != sgyr.size()) throw std::invalid_argument("headings and gyro sums differ in length");
   if (!yaw.empty() && yaw.size() != xi.size()) throw std::invalid_argument("headings and gyro yaws differ in length");
   if (!t.empty() && t.size() != xi.size()) throw std::invalid_argument("headings and step times differ in length");
-  if (!(o.pause_sd_deg >= 0.0) || !(o.pause_after_s >= 0.0) || o.association_passes < 1) {
+  if (!(o.pause_sd_deg >= 0.0) || !(o.pause_after_s >= 0.0) || o.association_passes < 1 ||
+      !(o.corridor_share >= 0.0 && o.corridor_share <= 1.0) || !(o.leg_sd_deg > 0.0)) {
     throw std::invalid_argument("RKHD options out of range");
   }
   const std::size_t n = xi.size();
@@ -353,15 +273,23 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   if (o.smoother) {
     std::vector<std::optional<double>> assigned(n);
     for (int pass = 0; pass <= o.association_passes; ++pass) {
-      forward(xi, directions, r.turning, in, assigned, o, f);
+      forward(xi, directions, r.turning, in, assigned, o, true, f);
       smooth(f);
       if (pass == o.association_passes) break;
-      auto next = assign(f, in, r.turning, directions, o, &legs_rejected);
+      auto next = pass == 0 && o.corridor_share < 1.0
+                      ? first_assignment(legs_of(f, r.turning, o), n, directions, o, &legs_rejected)
+                      : assign(f, in, r.turning, directions, o, &legs_rejected);
       if (next == assigned) break;
       assigned = std::move(next);
     }
+    // No corridor: the fallback is the gyro-carried compass with its offset alone (B…E held at 0).
+    const bool any = std::any_of(assigned.begin(), assigned.end(), [](const auto& d) { return d.has_value(); });
+    if (!any && o.corridor_share < 1.0) {
+      forward(xi, directions, r.turning, in, assigned, o, false, f);
+      smooth(f);
+    }
   } else {
-    forward(xi, directions, r.turning, in, {}, o, f);
+    forward(xi, directions, r.turning, in, {}, o, true, f);
     f.x_smooth = f.x_filt;
     f.p_smooth = f.p_filt;
   }

@@ -22,10 +22,15 @@
 //   Offline (smoother on) the corridors are assigned leg by leg (a leg: a run of straight steps):
 //   a leg takes the corridor nearest to its smoothed heading when, without the leg's own corridor
 //   evidence (the "cavity": the smoothed heading with that evidence divided out), it lies within the
-//   gate and its ν²/(P + corridor_sd²) is below nis_gate. A leg that fails keeps the gyro-carried,
-//   model-corrected compass. The assignment starts from the gyro and compass alone and is iterated
-//   (forward filter, Rauch–Tung–Striebel backward pass, re-assignment) until it no longer changes,
-//   so a corridor seen after a turn corrects the steps before it.
+//   gate, its ν²/(P + corridor_sd²) is below nis_gate, and the corridor explains it better than a leg
+//   at any angle (corridor_share · N(ν; 0, P + leg_sd²) against (1 − corridor_share) / the spacing
+//   of the directions). A leg that fails keeps the gyro-carried, model-corrected compass. The first
+//   assignment, on the gyro and compass alone, fits the compass's offset to all the legs at once as
+//   a mixture of legs on corridors and legs at any angle, and takes no corridor at all where that
+//   mixture explains the walk no better than legs at any angle: the fused heading is the fallback.
+//   The assignment is then iterated (forward filter, Rauch–Tung–Striebel backward pass,
+//   re-assignment) until it no longer changes, so a corridor seen after a turn corrects the steps
+//   before it.
 //   Real time (smoother off, for teaching) a straight step is matched at once on the predicted
 //   heading, with the same gate and NIS test, and the output is the forward filter's.
 #include <array>
@@ -54,9 +59,17 @@ struct RobustHeadingOptions {
   double nis_gate = 9.0;             ///< largest ν²/S (3σ) of a measurement before it is down-weighted or refused
   double jitter_sd_deg = 3.0;        ///< the compass's gait jitter: its variance jitter_sd², deg² (the start, with estimate_jitter)
   double process_sd_deg = 0.05;      ///< drift of the coefficients per step: q = process_sd², deg²
-  double prior_sd_offset_deg = 30.0; ///< prior sd of A (a constant offset may be large)
+  double prior_sd_offset_deg = 10.0; ///< prior sd of A, the compass's constant offset
   double prior_sd_trig_deg = 5.0;    ///< prior sd of B…E
   double corridor_sd_deg = 2.0;      ///< walkers' deviation from a matched corridor's axis, degrees
+  /// The prior probability that a straight leg follows a corridor; the other legs cross halls and atria
+  /// at any angle (on the MS floors about half of the truth's leg length lies within 10° of a listed
+  /// direction, a quarter more than 20° off). A leg takes its corridor only where that explains its
+  /// heading better than a leg at any angle would; 1: every leg within the gate (the gate and NIS alone).
+  double corridor_share = 0.5;
+  /// The spread of a leg's mean heading about its corridor: the walker's line in the corridor and the
+  /// compass's error that changes from place to place, which a leg's many steps do not average out.
+  double leg_sd_deg = 8.0;
   int consistency_window_steps = 4;  ///< compass and gyro compared over this many steps …
   double consistency_deg = 10.0;     ///< … a larger disagreement marks a magnetic disturbance
   bool gyro_propagation = true;      ///< the gyro carries the heading from step to step; off: the compass alone
