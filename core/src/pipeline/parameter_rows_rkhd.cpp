@@ -23,34 +23,9 @@ ParameterRow rk_toggle(ParameterRow row) {
   row.group = kGroupRkhd;
   return toggle<&P::robust, Field>(row);
 }
-}  // namespace
 
-void add_rkhd_rows(std::vector<ParameterRow>& rows) {
-  rows.push_back(rk_toggle<&R::smoother>(
-      {.key = "rkhd.smoother", .label = "RKHD smoother",
-       .help = "forward-backward (Rauch-Tung-Striebel) with the corridors assigned leg by leg; off: real time"}));
-  rows.push_back(rk_toggle<&R::gyro_propagation>(
-      {.key = "rkhd.gyro_propagation", .label = "RKHD gyro propagation",
-       .help = "the gyro carries the heading from step to step; off: the corrected compass alone"}));
-  rows.push_back(rk<&R::gate_deg>({.key = "rkhd.gate_deg", .label = "RKHD gate", .unit = "deg",
-                                   .help = "largest |corridor - corrected heading| for a step to be matched to a corridor",
-                                   .min = 0.0, .max = 90.0, .min_open = true, .decimals = 1}));
-  rows.push_back(rk<&R::corridor_sd_deg>({.key = "rkhd.corridor_sd_deg", .label = "RKHD corridor sd", .unit = "deg",
-                                          .help = "how far walkers stray from a matched corridor's axis: the corridor's weight",
-                                          .min = 0.0, .max = 45.0, .min_open = true, .decimals = 1}));
-  rows.push_back(rk<&R::nis_gate>({.key = "rkhd.nis_gate", .label = "RKHD NIS gate",
-                                   .help = "largest normalised innovation squared of a measurement (9: 3 sigma)",
-                                   .min = 0.0, .max = 1e4, .min_open = true, .decimals = 1}));
-  rows.push_back(rk<&R::gyro_bias_prior_sd_dps>({.key = "rkhd.gyro_bias_prior_sd_dps", .label = "RKHD gyro bias sd",
-                                                 .unit = "deg/s",
-                                                 .help = "prior sd of the z-gyro's bias, a state it estimates; 0: no bias state",
-                                                 .min = 0.0, .max = 10.0}));
-  rows.push_back(rk<&R::pause_after_s>({.key = "rkhd.pause_after_s", .label = "RKHD pause after", .unit = "s",
-                                        .help = "a step interval longer than this is a pause (the phone may turn in the hand)",
-                                        .min = 0.0, .max = 600.0, .decimals = 1}));
-  rows.push_back(rk<&R::pause_sd_deg>({.key = "rkhd.pause_sd_deg", .label = "RKHD pause sd", .unit = "deg/s^(1/2)",
-                                       .help = "heading sd added per square-root second of a pause; 0: a pause changes nothing",
-                                       .min = 0.0, .max = 90.0, .decimals = 1}));
+// The advanced rows: the filter's constants, shown in the Parameters panel's advanced section.
+void add_rkhd_advanced_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(rk<&R::gyro_bias_drift_sd_dps>({.key = "rkhd.gyro_bias_drift_sd_dps", .label = "RKHD gyro bias drift",
                                                  .unit = "deg/s/s^(1/2)", .help = "the gyro bias's random walk",
                                                  .advanced = true, .min = 0.0, .max = 1.0, .decimals = 4}));
@@ -102,6 +77,44 @@ void add_rkhd_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(rk<&R::gyro_scale_sd>({.key = "rkhd.gyro_scale_sd", .label = "RKHD gyro scale sd",
                                         .help = "the gyro's scale error, a fraction of the rotation measured",
                                         .advanced = true, .min = 0.0, .max = 1.0, .decimals = 3}));
+}
+}  // namespace
+
+void add_rkhd_rows(std::vector<ParameterRow>& rows) {
+  rows.push_back(rk_toggle<&R::smoother>(
+      {.key = "rkhd.smoother", .label = "RKHD smoother",
+       .help = "forward-backward (Rauch-Tung-Striebel) with the corridors assigned leg by leg; off: real time"}));
+  rows.push_back(rk_toggle<&R::gyro_propagation>(
+      {.key = "rkhd.gyro_propagation", .label = "RKHD gyro propagation",
+       .help = "the gyro carries the heading from step to step; off: the corrected compass alone"}));
+  rows.push_back(rk<&R::gate_deg>({.key = "rkhd.gate_deg", .label = "RKHD gate", .unit = "deg",
+                                   .help = "largest |corridor - corrected heading| for a step to be matched to a corridor",
+                                   .min = 0.0, .max = 90.0, .min_open = true, .decimals = 1}));
+  rows.push_back(rk<&R::corridor_sd_deg>({.key = "rkhd.corridor_sd_deg", .label = "RKHD corridor sd", .unit = "deg",
+                                          .help = "how far walkers stray from a matched corridor's axis: the corridor's weight",
+                                          .min = 0.0, .max = 45.0, .min_open = true, .decimals = 1}));
+  rows.push_back(rk<&R::corridor_share>({.key = "rkhd.corridor_share", .label = "RKHD corridor share",
+                                         .help = "prior probability that a straight leg follows a corridor (the rest cross halls at "
+                                                 "any angle); 1: every leg within the gate takes its corridor",
+                                         .min = 0.0, .max = 1.0, .decimals = 2}));
+  rows.push_back(rk<&R::leg_sd_deg>({.key = "rkhd.leg_sd_deg", .label = "RKHD leg sd", .unit = "deg",
+                                     .help = "spread of a leg's mean heading about its corridor (the walker's line, the "
+                                             "compass's local error)",
+                                     .min = 0.0, .max = 45.0, .min_open = true, .decimals = 1}));
+  rows.push_back(rk<&R::nis_gate>({.key = "rkhd.nis_gate", .label = "RKHD NIS gate",
+                                   .help = "largest normalised innovation squared of a measurement (9: 3 sigma)",
+                                   .min = 0.0, .max = 1e4, .min_open = true, .decimals = 1}));
+  rows.push_back(rk<&R::gyro_bias_prior_sd_dps>({.key = "rkhd.gyro_bias_prior_sd_dps", .label = "RKHD gyro bias sd",
+                                                 .unit = "deg/s",
+                                                 .help = "prior sd of the z-gyro's bias, a state it estimates; 0: no bias state",
+                                                 .min = 0.0, .max = 10.0}));
+  rows.push_back(rk<&R::pause_after_s>({.key = "rkhd.pause_after_s", .label = "RKHD pause after", .unit = "s",
+                                        .help = "a step interval longer than this is a pause (the phone may turn in the hand)",
+                                        .min = 0.0, .max = 600.0, .decimals = 1}));
+  rows.push_back(rk<&R::pause_sd_deg>({.key = "rkhd.pause_sd_deg", .label = "RKHD pause sd", .unit = "deg/s^(1/2)",
+                                       .help = "heading sd added per square-root second of a pause; 0: a pause changes nothing",
+                                       .min = 0.0, .max = 90.0, .decimals = 1}));
+  add_rkhd_advanced_rows(rows);
 }
 
 }  // namespace headway::parameter_rows
