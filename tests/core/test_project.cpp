@@ -124,6 +124,8 @@ TEST(Project, AVersionOneFileOpensWithItsOldNamesAndWhatItComputedThen) {
       "v1.headway");
   EXPECT_EQ(v1.robust.gyro_bias_prior_sd_dps, 0.25);
   EXPECT_EQ(v1.robust.pause_after_s, 1.5);
+  EXPECT_EQ(v1.robust.corridor_share, 1.0);  // before the test against a leg at any angle
+  EXPECT_EQ(v1.robust.prior_sd_offset_deg, 30.0);
   // Written again, it is version 2 with every parameter under its key.
   const nlohmann::json j = nlohmann::json::parse(project_to_json(v1));
   EXPECT_EQ(j["version"], 2);
@@ -147,6 +149,8 @@ TEST(Project, AVersionOneFileWithTheRuleBasedRkhdOpensWithTheFilter) {
   RobustHeadingOptions expected;
   expected.gate_deg = 20.0;
   expected.pause_after_s = 1.5;  // version 1 without the pause's onset
+  expected.corridor_share = 1.0;  // nor the test against a leg at any angle
+  expected.prior_sd_offset_deg = 30.0;
   EXPECT_EQ(v1.robust, expected);
   const nlohmann::json j = nlohmann::json::parse(project_to_json(v1));
   for (const char* key : {"model", "settle_steps", "support_sd_deg", "disturbance_run", "inflation",

@@ -79,6 +79,9 @@ void upgrade_version_1(json& j) {
       rk.erase("gyro_bias_sd_dps");
     }
     if (!rk.contains("pause_after_s")) rk["pause_after_s"] = 1.5;  // the onset before it was an option
+    // Before legs were tested against a leg at any angle: the gate alone, and A's prior of 30°.
+    if (!rk.contains("corridor_share")) rk["corridor_share"] = 1.0;
+    if (!rk.contains("prior_sd_offset_deg")) rk["prior_sd_offset_deg"] = 30.0;
   }
   if (j.contains("pdr") && j["pdr"].is_object()) {
     json& pdr = j["pdr"];
