@@ -266,10 +266,8 @@ TEST(CliEvaluate, TheResultsInTheDocsAreUpToDate) {
   const std::string results = read_file(std::string(HEADWAY_SOURCE_DIR) + "/docs/results.md");
   EXPECT_NE(results.find("<!-- bench:begin -->\n" + block + "<!-- bench:end -->"), std::string::npos)
       << "docs/results.md's benchmark section is stale: run scripts/make-results";
-  const std::string readme = read_file(std::string(HEADWAY_SOURCE_DIR) + "/README.md");
-  EXPECT_NE(readme.find("<!-- headline:begin -->\n" + read_file(dir.file("default/headline.md")) + "<!-- headline:end -->"),
-            std::string::npos)
-      << "the README's headline table is stale: run scripts/make-results";
+  // The README's headline and docs/results.md's population section come from the 503 walks of
+  // walks-all.csv: scripts/make-results regenerates them (a minute's run, not a test's).
 }
 
 TEST(CliEvaluate, FourShardsMergedGiveTheSingleRunsWalksAndFigures) {

@@ -802,13 +802,18 @@ class MainWindowTest : public QObject {
     QVERIFY(evaluated.wait(30000));
     const int mpf_column = 4 + 5;  // dataset, group, walk, steps, then ohd, ghd, lhd, khd, rkhd, mpf
     QAbstractItemModel* rows = w.walk_set()->table()->model();
-    const double one_seed = cell(rows, 0, mpf_column).toDouble();
+    auto mpf_mean_m = [&w] { return w.walk_set()->result()->scores.front().front().mean_m(headway::Method::mpf); };
+    const double one_seed = mpf_mean_m();
     const double rkhd = cell(rows, 0, mpf_column - 1).toDouble();
     QVERIFY(one_seed > 0.0);
-    // Three seeds: the set is evaluated again, MPF's error moves (its mean over the runs), RKHD's does not.
+    QCOMPARE(cell(rows, 0, mpf_column), QString::number(one_seed, 'f', 2));
+    // Three seeds: the set is evaluated again, MPF's error moves (its mean over the runs, unrounded:
+    // the seeds of a walk may agree to a centimetre), RKHD's does not.
     w.walk_set()->mpf_seeds()->setValue(3);
     QVERIFY(evaluated.wait(30000));
-    QVERIFY(std::abs(cell(rows, 0, mpf_column).toDouble() - one_seed) > 0.005);
+    QCOMPARE(w.walk_set()->result()->mpf_seeds, 3);
+    QVERIFY(std::abs(mpf_mean_m() - one_seed) > 1e-6);
+    QCOMPARE(cell(rows, 0, mpf_column), QString::number(mpf_mean_m(), 'f', 2));
     QCOMPARE(cell(rows, 0, mpf_column - 1).toDouble(), rkhd);
     QCOMPARE(w.walk_set()->result()->walks.size(), std::size_t{1});
     w.walk_set()->export_report(dir.path());
