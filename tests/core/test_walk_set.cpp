@@ -269,6 +269,29 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   EXPECT_EQ(md.find(rows, md.find(rows) + 1), std::string::npos) << md;
 }
 
+// The front page's table: a row per dataset, the best mean in bold, the interval of the highlighted
+// method; a row whose interval resamples walks (fewer than 5 groups) is marked and explained once.
+TEST(SetSummary, TheHeadlineTableMarksAndExplainsAnIntervalOverWalks) {
+  std::vector<WalkEntry> walks(4);
+  std::vector<WalkScore> scores(4);
+  for (std::size_t w = 0; w < walks.size(); ++w) {
+    walks[w].dataset = "floor";
+    walks[w].group = "g" + std::to_string(w % 2);
+    walks[w].name = "walk" + std::to_string(w);
+    scores[w].ok = scores[w].has_methods = true;
+    for (const auto& [m, mean_m] : {std::pair{Method::ohd, 3.0 + 0.1 * static_cast<double>(w)}, std::pair{Method::ghd, 2.0},
+                                    std::pair{Method::rkhd, 1.0 + 0.1 * static_cast<double>(w)}}) {
+      scores[w].methods[static_cast<std::size_t>(m)].position_m = error_stats({mean_m});
+    }
+  }
+  const auto f = summarise_walk_set(walks, scores, {Method::ohd, Method::ghd, Method::rkhd}, Method::ghd, 100);
+  const std::string md = headline_md(f, Method::ghd, Method::rkhd);
+  EXPECT_NE(md.find("| walks | OHD | GHD | RKHD | RKHD − GHD (95 % CI) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| floor (4) | 3.15 | 2.00 | **1.15** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("‡ |"), std::string::npos) << md;
+  EXPECT_NE(md.find("\n‡ fewer than 5 groups in the row"), std::string::npos) << md;
+}
+
 // 300 walks on which RKHD harms (worse than OHD by 30 % and 1 m): the summary names the 10 furthest above it,
 // in that order, and counts the others; no line runs long.
 TEST(SetSummary, AListOfHarmedWalksNamesTheTenWorstAndCountsTheRest) {

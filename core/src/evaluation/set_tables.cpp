@@ -22,8 +22,6 @@ std::string csv_text(std::string s) {
   return out + "\"";
 }
 
-std::string md_num(double v, int decimals) { return std::isnan(v) ? std::string("–") : format_fixed(v, decimals); }
-
 std::string upper(std::string s) {
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;
@@ -314,6 +312,10 @@ std::string headline_md(const std::vector<DatasetFigures>& figures, Method basel
     }
     md += " " + ci + " |\n";
   }
+  if (md.find("‡") != std::string::npos) {
+    md += "\n‡ fewer than " + std::to_string(kLeastBootstrapGroups) +
+          " groups in the row: its interval resamples walks, not groups, and is too narrow where walks of a group are alike.\n";
+  }
   return md;
 }
 
@@ -382,7 +384,7 @@ std::string cross_validation_md(const std::vector<SweepPoint>& grid, const std::
     md += "| " + std::string(to_string(m.method)) + " |";
     auto cell = [](const std::map<std::string, double>& means, const std::string& d) {
       const auto it = means.find(d);
-      return it == means.end() ? std::string("–") : md_num(it->second, 2);
+      return it == means.end() || std::isnan(it->second) ? std::string("–") : format_fixed(it->second, 2);
     };
     for (const std::string& d : datasets) md += " " + cell(cv_means, d) + " | " + cell(in_sample, d) + " |";
     md += " " + grid[m.cv.in_sample_best].label() + " |";
