@@ -193,6 +193,16 @@ struct WarningKind {
   std::set<std::string> sources;   ///< the distinct plans taken
 };
 
+// The lines of one kind of warning: every one for warnings.log (returned); on stderr the line itself
+// where it is the only one, else `many` (their count and an example).
+std::string warn_lines(const std::vector<std::string>& lines, const std::string& many) {
+  std::string log;
+  for (const std::string& l : lines) log += l + '\n';
+  if (lines.size() == 1) std::cerr << lines.front() << '\n';
+  else if (lines.size() > 1) std::cerr << many << '\n';
+  return log;
+}
+
 // The walks on which a brought method's trajectory could not be scored: each line for
 // warnings.log, and on stderr one line per method (the walk's own where it is the only one).
 std::string report_brought(const std::vector<WalkEntry>& walks, const WalkSetResult& result) {
@@ -206,9 +216,8 @@ std::string report_brought(const std::vector<WalkEntry>& walks, const WalkSetRes
   }
   std::string log;
   for (const auto& [name, l] : lines) {
-    for (const std::string& line : l) log += line + '\n';
-    if (l.size() == 1) std::cerr << l.front() << '\n';
-    else std::cerr << "warning: " << l.size() << " walks: " << name << " not scored (e.g. " << l.front() << "; each in warnings.log)\n";
+    log += warn_lines(l, "warning: " + std::to_string(l.size()) + " walks: " + name + " not scored (e.g. " + l.front() +
+                             "; each in warnings.log)");
   }
   return log;
 }
@@ -236,21 +245,15 @@ std::size_t report_walks(const std::vector<WalkEntry>& walks, const WalkSetResul
     if (!s.ok) failures.push_back(failure_line(walks[w], s.error));
   }
   std::string log = report_brought(walks, result);
-  for (const std::string& l : repeats) log += l + '\n';
-  if (repeats.size() == 1) std::cerr << repeats.front() << '\n';
-  if (repeats.size() > 1) {
-    std::cerr << "warning: " << repeats.size() << " walks repeat an earlier walk of the set byte for byte and are scored again "
-              << "(e.g. " << repeats.front() << "; each in warnings.log)\n";
+  if (!repeats.empty()) {
+    log += warn_lines(repeats, "warning: " + std::to_string(repeats.size()) +
+                                   " walks repeat an earlier walk of the set byte for byte and are scored again (e.g. " +
+                                   repeats.front() + "; each in warnings.log)");
   }
   for (const auto& [what, k] : kinds) {
-    for (const std::string& l : k.lines) log += l + '\n';
-    if (k.lines.size() == 1) {
-      std::cerr << k.lines.front() << '\n';
-      continue;
-    }
-    std::cerr << "warning: " << k.lines.size() << " walks: " << what << " beside them (" << k.sources.size()
-              << (k.sources.size() == 1 ? " plan" : " plans") << "; e.g. " << k.lines.front()
-              << "; each walk in warnings.log)\n";
+    log += warn_lines(k.lines, "warning: " + std::to_string(k.lines.size()) + " walks: " + what + " beside them (" +
+                                   std::to_string(k.sources.size()) + (k.sources.size() == 1 ? " plan" : " plans") +
+                                   "; e.g. " + k.lines.front() + "; each walk in warnings.log)");
   }
   for (std::size_t f = 0; f < failures.size(); ++f) {
     log += failures[f] + '\n';

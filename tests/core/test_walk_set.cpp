@@ -269,6 +269,16 @@ TEST(SetSummary, FiguresPerDatasetAndThePairedComparison) {
   EXPECT_EQ(md.find(rows, md.find(rows) + 1), std::string::npos) << md;
 }
 
+namespace {
+// A walk scored with these methods' mean errors (one truth point each).
+WalkScore scored_walk(std::initializer_list<std::pair<Method, double>> means_m) {
+  WalkScore s;
+  s.ok = s.has_methods = true;
+  for (const auto& [m, mean_m] : means_m) s.methods[static_cast<std::size_t>(m)].position_m = error_stats({mean_m});
+  return s;
+}
+}  // namespace
+
 // The front page's table: a row per dataset, the best mean in bold, the interval of the highlighted
 // method; a row whose interval resamples walks (fewer than 5 groups) is marked and explained once.
 TEST(SetSummary, TheHeadlineTableMarksAndExplainsAnIntervalOverWalks) {
@@ -278,11 +288,8 @@ TEST(SetSummary, TheHeadlineTableMarksAndExplainsAnIntervalOverWalks) {
     walks[w].dataset = "floor";
     walks[w].group = "g" + std::to_string(w % 2);
     walks[w].name = "walk" + std::to_string(w);
-    scores[w].ok = scores[w].has_methods = true;
-    for (const auto& [m, mean_m] : {std::pair{Method::ohd, 3.0 + 0.1 * static_cast<double>(w)}, std::pair{Method::ghd, 2.0},
-                                    std::pair{Method::rkhd, 1.0 + 0.1 * static_cast<double>(w)}}) {
-      scores[w].methods[static_cast<std::size_t>(m)].position_m = error_stats({mean_m});
-    }
+    scores[w] = scored_walk({{Method::ohd, 3.0 + 0.1 * static_cast<double>(w)}, {Method::ghd, 2.0},
+                             {Method::rkhd, 1.0 + 0.1 * static_cast<double>(w)}});
   }
   const auto f = summarise_walk_set(walks, scores, {Method::ohd, Method::ghd, Method::rkhd}, Method::ghd, 100);
   const std::string md = headline_md(f, Method::ghd, Method::rkhd);
@@ -301,11 +308,8 @@ TEST(SetSummary, AListOfHarmedWalksNamesTheTenWorstAndCountsTheRest) {
     walks[w].dataset = "site";
     walks[w].group = "floor" + std::to_string(w % 7);
     walks[w].name = "site_" + std::string(60, 'n') + std::to_string(w);
-    scores[w].ok = scores[w].has_methods = true;
     const double rkhd_m = 3.0 + static_cast<double>((w * 37) % 300) / 100.0;  // 3.00 to 5.99, each once
-    for (const auto& [m, mean_m] : {std::pair{Method::ohd, 1.0}, std::pair{Method::ghd, 1.2}, std::pair{Method::rkhd, rkhd_m}}) {
-      scores[w].methods[static_cast<std::size_t>(m)].position_m = error_stats({mean_m});
-    }
+    scores[w] = scored_walk({{Method::ohd, 1.0}, {Method::ghd, 1.2}, {Method::rkhd, rkhd_m}});
   }
   const auto f = summarise_walk_set(walks, scores, {Method::ohd, Method::ghd, Method::rkhd}, Method::ghd, 100);
   ASSERT_EQ(f[0].methods[2].harmed_walks.size(), 300u);

@@ -158,7 +158,7 @@ WalkMethodScore score_brought_track(const TimedTrack& track, std::span<const Tru
   if (scored.empty()) return out;
   const double first = scored.front()->t_s, last = scored.back()->t_s;
   const double covered = std::min(last, track.t_s.back()) - std::max(first, track.t_s.front());
-  if (covered < 0.5 * (last - first) || (last == first && covered < 0.0)) {
+  if (covered < 0.5 * (last - first)) {  // one truth point: its time must lie within the track's
     char b[200];
     std::snprintf(b, sizeof b, "its times (%.3f to %.3f s) cover less than half of the truth's (%.3f to %.3f s): another clock, or another walk's file?",
                   track.t_s.front(), track.t_s.back(), first, last);

@@ -47,7 +47,7 @@ const MethodInfo& method_info(Method m) {
   BroughtRows& b = brought_rows();
   const std::lock_guard guard(b.lock);
   const auto k = static_cast<std::size_t>(m) - kMethodCount;
-  if (static_cast<int>(m) >= static_cast<int>(kMethodCount) && k < b.rows.size()) return b.rows[k];
+  if (is_brought(m) && k < b.rows.size()) return b.rows[k];
   throw std::invalid_argument("no method numbered " + std::to_string(static_cast<int>(m)));
 }
 
