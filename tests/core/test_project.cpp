@@ -151,6 +151,7 @@ TEST(Project, AVersionOneFileWithTheRuleBasedRkhdOpensWithTheFilter) {
   expected.pause_after_s = 1.5;  // version 1 without the pause's onset
   expected.corridor_share = 1.0;  // nor the test against a leg at any angle
   expected.prior_sd_offset_deg = 30.0;
+  expected.compass_place_sd_deg = 0.0;  // nor the compass's error that stays for a few steps
   EXPECT_EQ(v1.robust, expected);
   const nlohmann::json j = nlohmann::json::parse(project_to_json(v1));
   for (const char* key : {"model", "settle_steps", "support_sd_deg", "disturbance_run", "inflation",

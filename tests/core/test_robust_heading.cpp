@@ -112,7 +112,9 @@ TEST(Rkhd, AtAHeadingTheModelNeverSawItsCorrectionIsUncertainAndTheGyroCarriesTh
   std::vector<double> xi, s, truth;
   walk({{0.0, 60}, {200.0, 6}}, 50.0, 2.0, 4, xi, s, truth);  // then a turn to 200°, never walked before
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d);
+  RobustHeadingOptions white;  // the simulated compass errs by its model and white jitter alone
+  white.compass_place_sd_deg = 0.0;
+  const auto r = run_robust_heading(xi, s, d, white);
   EXPECT_LT(r.predicted_sd_deg[50], 1.0);  // learned along 0°
   EXPECT_GT(r.predicted_sd_deg.back(), 4.0 * r.predicted_sd_deg[50]);  // at 200° the model is the prior's
   // The heading there is the gyro's turn from the learned heading: near the truth, where the raw
@@ -131,11 +133,13 @@ TEST(Rkhd, TheGyroCarriesTheHeadingThroughATurnWhileTheLaggingCompassIsNoMeasure
     xi[turn_end + 1 + k] = wrap360(xi[turn_end + 1 + k] - 30.0 * static_cast<double>(5 - k) / 5.0);
   }
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d);
-  RobustHeadingOptions compass_only;
+  RobustHeadingOptions white;  // the simulated compass: its lag and white jitter, no error that stays
+  white.compass_place_sd_deg = 0.0;
+  const auto r = run_robust_heading(xi, s, d, white);
+  RobustHeadingOptions compass_only = white;
   compass_only.gyro_propagation = false;
   const auto c = run_robust_heading(xi, s, d, compass_only);
-  RobustHeadingOptions unchecked;  // the compass a measurement even where it disagrees with the gyro
+  RobustHeadingOptions unchecked = white;  // the compass a measurement even where it disagrees with the gyro
   unchecked.consistency_deg = 1e9;
   const auto u = run_robust_heading(xi, s, d, unchecked);
   const auto error_after_turn = [&](const RobustHeadingResult& x) {
@@ -162,9 +166,17 @@ TEST(Rkhd, AGyroThatWentAstrayDuringAPauseIsCaughtByTheCompass) {
   double cum = 0.0;
   for (std::size_t i = 0; i < yaw.size(); ++i) yaw[i] = (cum += s[i]) + (i >= 40 ? 60.0 : 0.0);
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
-  const auto r = run_robust_heading(xi, s, d, {}, yaw);
+  RobustHeadingOptions white;  // a compass with white jitter alone, as simulated
+  white.compass_place_sd_deg = 0.0;
+  const auto r = run_robust_heading(xi, s, d, white, yaw);
   EXPECT_LT(std::abs(angle_diff(r.heading_deg[36], 90.0)), 4.0);
   for (std::size_t i = 56; i < xi.size(); ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 4.0) << i;
+  // With the defaults the compass also carries an error that stays for a few steps (10°), so a run of
+  // its readings weighs less: the heading still comes back, more slowly (within 5° by the walk's end,
+  // forty steps after the jump). Real walks have step times, and the pause rule takes such a jump.
+  const auto defaults = run_robust_heading(xi, s, d, {}, yaw);
+  EXPECT_LT(std::abs(angle_diff(defaults.heading_deg.back(), 90.0)), 5.0);
+  EXPECT_LT(std::abs(angle_diff(defaults.heading_deg.back(), 90.0)), 0.5 * std::abs(angle_diff(defaults.heading_deg[45], 90.0)));
 }
 
 TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
@@ -194,6 +206,7 @@ TEST(Rkhd, NisIsAboutOneWithTheFiltersOwnNoise) {
   o.nis_gate = 1e9;           // no down-weighting: the innovations' whole distribution
   o.consistency_deg = 1e9;    // and no disturbance detection: this tests the filter's calibration
   o.estimate_jitter = false;  // the compass's jitter is the option's 3°
+  o.compass_place_sd_deg = 0.0;  // and its only noise
   o.gyro_scale_sd = 0.0;      // the gyro's noise is gyro_sd_per_step_deg alone
   o.gyro_bias_prior_sd_dps = 0.0;
   o.corridor_sd_deg = 0.0;    // the walk is exactly on the corridors

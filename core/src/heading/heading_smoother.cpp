@@ -78,7 +78,8 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
   in.rotation_deg.assign(n, 0.0);
   in.process_var.assign(n, 0.0);
   in.dt_s.assign(n, 0.0);
-  in.compass_var.assign(n, o.jitter_sd_deg * o.jitter_sd_deg);
+  in.compass_var.assign(n, o.jitter_sd_deg * o.jitter_sd_deg + o.compass_place_sd_deg * o.compass_place_sd_deg);
+  in.jitter_var = o.jitter_sd_deg * o.jitter_sd_deg;
   in.compass_ok.assign(n, false);
   const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
   std::vector<double> samples, scratch;
@@ -111,7 +112,8 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
         rr = std::pow(std::clamp(1.4826 * scratch[scratch.size() / 2] / std::sqrt(2.0), o.jitter_floor_deg, 10.0), 2);
       }
     }
-    in.compass_var[i] = rr;
+    in.compass_var[i] = rr + o.compass_place_sd_deg * o.compass_place_sd_deg;
+    in.jitter_var = rr;
     bool disturbed = false;
     if (i >= window) {
       double gyro = 0.0;
@@ -317,7 +319,7 @@ RobustHeadingResult run_robust_heading(std::span<const double> xi, std::span<con
   r.disturbed = in.disturbed;
   const std::size_t all = f.compass_updates + f.corridor_updates;
   r.nis_mean = all > 0 ? f.nis_sum / static_cast<double>(all) : 0.0;
-  r.jitter_sd_deg = n > 0 ? std::sqrt(in.compass_var.back()) : o.jitter_sd_deg;
+  r.jitter_sd_deg = std::sqrt(in.jitter_var);
   if (n > 0) r.final_state.x = f.x_smooth.back().segment<5>(1);
   r.gyro_bias_dps.resize(n);
   for (std::size_t i = 0; i < n; ++i) r.gyro_bias_dps[i] = o.gyro_bias_prior_sd_dps > 0.0 ? f.x_smooth[i](kBias) : 0.0;

@@ -23,6 +23,7 @@ struct StepInputs {
   std::vector<double> rotation_deg, process_var, compass_var;
   std::vector<double> dt_s;  ///< seconds since the previous step (0 without step times): the bias's lever
   std::vector<bool> compass_ok;
+  double jitter_var = 0.0;  ///< the compass's gait jitter² at the last step (estimated or the option's), deg²
   std::size_t pauses = 0, disturbed = 0;
 };
 

@@ -56,6 +56,9 @@ void add_rkhd_advanced_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(rk<&R::jitter_floor_deg>({.key = "rkhd.jitter_floor_deg", .label = "RKHD jitter floor", .unit = "deg",
                                            .help = "the estimated jitter is kept at or above this (and at most 10)",
                                            .advanced = true, .min = 0.0, .max = 10.0}));
+  rows.push_back(rk<&R::compass_place_sd_deg>({.key = "rkhd.compass_place_sd_deg", .label = "RKHD compass place sd", .unit = "deg",
+                                               .help = "the compass's error that stays for a few steps (a local field, the phone's attitude), added to the jitter (R = jitter^2 + sd^2)",
+                                               .min = 0.0, .max = 45.0, .decimals = 1}));
   rows.push_back(rk<&R::process_sd_deg>({.key = "rkhd.process_sd_deg", .label = "RKHD process sd", .unit = "deg",
                                          .help = "drift of the error model's coefficients per step (q = sd^2)",
                                          .advanced = true, .min = 0.0, .max = 10.0, .decimals = 3}));

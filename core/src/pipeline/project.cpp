@@ -82,6 +82,8 @@ void upgrade_version_1(json& j) {
     // Before legs were tested against a leg at any angle: the gate alone, and A's prior of 30°.
     if (!rk.contains("corridor_share")) rk["corridor_share"] = 1.0;
     if (!rk.contains("prior_sd_offset_deg")) rk["prior_sd_offset_deg"] = 30.0;
+    // Before the compass's error that stays for a few steps was in its variance.
+    if (!rk.contains("compass_place_sd_deg")) rk["compass_place_sd_deg"] = 0.0;
   }
   if (j.contains("pdr") && j["pdr"].is_object()) {
     json& pdr = j["pdr"];

@@ -81,6 +81,14 @@ struct RobustHeadingOptions {
                                      ///< the gyro's over the last straight steps (robust: 1.4826 · median |·| / √2)
   int jitter_window_steps = 50;      ///< the straight steps the estimate looks back on (jitter_sd_deg until 10)
   double jitter_floor_deg = 0.5;     ///< the estimate is kept in [floor, 10°]
+  /// The compass's error that is neither white nor in the model: a local magnetic field, the phone's
+  /// attitude in the hand, staying for a few steps. Added to the jitter in the compass's variance
+  /// (R = jitter² + place_sd²), so that a leg's many readings do not count as many independent ones
+  /// and the gyro carries the heading across a turn where the compass's error changes with the heading.
+  /// 10°: on the 485 MS traces the raw heading's error left by each walk's own five-term model has an sd
+  /// of 9° a step, correlated 0.58 from one step to the next; held out by floor or trial the sweep
+  /// over 0–20° chose 10° on 14 of 15 folds (docs/decisions.md).
+  double compass_place_sd_deg = 10.0;
   bool operator==(const RobustHeadingOptions&) const = default;
 };
 
