@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # headway_core: the library. C++20 + Eigen, no Qt. One folder per stage of the pipeline, in the
 # order of HEADWAY_CORE_STAGES (core/README.md): a stage includes only itself and the stages before it.
-set(HEADWAY_CORE_STAGES base io pdr heading plan mapmatching simulation metrics pipeline evaluation teaching
+set(HEADWAY_CORE_STAGES base io pdr heading plan mapmatching simulation metrics pipeline evaluation teaching live
     CACHE INTERNAL "core stages, earliest first")
 add_library(headway_core STATIC
   src/base/angles.cpp
@@ -67,6 +67,10 @@ add_library(headway_core STATIC
   src/evaluation/set_tables.cpp
   src/evaluation/set_assumptions.cpp
   src/teaching/step_explanation.cpp
+  src/live/live_samples.cpp
+  src/live/phyphox_protocol.cpp
+  src/live/phyphox_replay.cpp
+  src/live/live_recording.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})

@@ -46,6 +46,11 @@ headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/t
 target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
 target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
+# Live from a phone: phyphox's protocol, the replay of a recording, the recording written as it streams,
+# and the experiment file (read with Qt Core's XML reader).
+headway_test(headway_live_tests core/test_phyphox_protocol.cpp core/test_live_recording.cpp core/test_phyphox_replay.cpp
+             core/test_phyphox_experiment.cpp)
+target_link_libraries(headway_live_tests PRIVATE Qt6::Core)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp cli/test_cli_brought.cpp
              cli/test_cli_auto_plan.cpp cli/test_cli_mpf.cpp cli/test_cli_parameters.cpp)

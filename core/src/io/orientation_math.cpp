@@ -27,4 +27,16 @@ OrientationSample orientation_from_quaternion(double t_s, double w, double x, do
   return o;
 }
 
+std::array<double, 4> quaternion_from_orientation(const OrientationSample& o) {
+  // Half-angle quaternions of the three rotations, multiplied in the order of the matrix product.
+  const double a = deg_to_rad(-o.yaw_deg) / 2.0, p = deg_to_rad(-o.pitch_deg) / 2.0, r = deg_to_rad(o.roll_deg) / 2.0;
+  const double zw = std::cos(a), zz = std::sin(a);  // about z
+  const double xw = std::cos(p), xx = std::sin(p);  // about x
+  const double yw = std::cos(r), yy = std::sin(r);  // about y
+  // (zw + zz k)(xw + xx i) = zw xw + zw xx i + zz xw k + zz xx j
+  const double w1 = zw * xw, x1 = zw * xx, y1 = zz * xx, z1 = zz * xw;
+  // (w1 + x1 i + y1 j + z1 k)(yw + yy j)
+  return {w1 * yw - y1 * yy, x1 * yw - z1 * yy, w1 * yy + y1 * yw, z1 * yw + x1 * yy};
+}
+
 }  // namespace headway
