@@ -29,7 +29,7 @@ if(HEADWAY_BUILD_FUZZ)
   return()
 endif()
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test Concurrent)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test Concurrent Network)
 find_package(QCustomPlotQt6 REQUIRED)
 
 # Where the shared real recordings live: ../shared/data beside the checkout.

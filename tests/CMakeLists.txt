@@ -53,7 +53,7 @@ headway_test(headway_live_tests core/test_phyphox_protocol.cpp core/test_live_re
 target_link_libraries(headway_live_tests PRIVATE Qt6::Core)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp cli/test_cli_brought.cpp
-             cli/test_cli_auto_plan.cpp cli/test_cli_mpf.cpp cli/test_cli_parameters.cpp)
+             cli/test_cli_auto_plan.cpp cli/test_cli_mpf.cpp cli/test_cli_parameters.cpp cli/test_cli_live.cpp)
 target_compile_definitions(headway_cli_tests PRIVATE HEADWAY_CLI_PATH="$<TARGET_FILE:headway-cli>")
 target_link_libraries(headway_cli_tests PRIVATE Qt6::Gui headway_version)
 add_dependencies(headway_cli_tests headway-cli)

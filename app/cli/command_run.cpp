@@ -11,6 +11,17 @@
 
 namespace headway::cli {
 
+void run_on_recording(const RunRequest& req, const std::string& log, const std::string& out_dir) {
+  Recording rec = read_recording(log, req.format);
+  AnalysisOptions options = req.options;
+  std::string plan_path = req.plan_path.value_or(""), plan_source;
+  for (const auto& line : take_plan_beside(req, log, rec, options, plan_path, plan_source)) std::cerr << line << '\n';
+  const Analysis an = analyse(std::move(rec), options);
+  const auto summary = write_run_outputs(an, options, out_dir, {req.tum, plan_path, plan_source});
+  for (const auto& w : summary["warnings"]) std::cerr << w.get<std::string>() << '\n';
+  std::cerr << run_outcome_line(an, summary) << " -> " << out_dir << '\n';
+}
+
 int command_run(const std::vector<std::string>& args) {
   std::set<std::string> value_options = run_value_options();
   value_options.insert("out");
@@ -23,15 +34,7 @@ int command_run(const std::vector<std::string>& args) {
   if (a.positional().size() != 1) throw UsageError("run needs one LOG\n" + usage);
   const auto out_dir = a.get("out");
   if (!out_dir) throw UsageError("run needs --out DIR\n" + usage);
-  const RunRequest req = run_request(a);
-  Recording rec = read_recording(a.positional()[0], req.format);
-  AnalysisOptions options = req.options;
-  std::string plan_path = req.plan_path.value_or(""), plan_source;
-  for (const auto& line : take_plan_beside(req, a.positional()[0], rec, options, plan_path, plan_source)) std::cerr << line << '\n';
-  const Analysis an = analyse(std::move(rec), options);
-  const auto summary = write_run_outputs(an, options, *out_dir, {req.tum, plan_path, plan_source});
-  for (const auto& w : summary["warnings"]) std::cerr << w.get<std::string>() << '\n';
-  std::cerr << run_outcome_line(an, summary) << " -> " << *out_dir << '\n';
+  run_on_recording(run_request(a), a.positional()[0], *out_dir);
   return 0;
 }
 

@@ -16,5 +16,8 @@ int command_batch(const std::vector<std::string>& args);
 int command_new_project(const std::vector<std::string>& args);
 int command_calibrate(const std::vector<std::string>& args);
 int command_evaluate(const std::vector<std::string>& args);
+/// Need a QCoreApplication (Qt Network).
+int command_serve_phone(const std::vector<std::string>& args);
+int command_live(const std::vector<std::string>& args);
 
 }  // namespace headway::cli

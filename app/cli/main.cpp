@@ -34,6 +34,10 @@ constexpr const char* kUsage =
     "                          every method on a set of walks: tables, a paired bootstrap, cross-validated sweeps\n"
     "  calibrate LOG --out PROFILE.json\n"
     "                          fits the walker's Weinberg K and heading offset on a recording with truth\n"
+    "  serve-phone RECORDING [--port P] [--speed X] [--drop-every N] [--duplicate-every N] [--late-every N]\n"
+    "                          replays a recording over phyphox's remote-access interface on 127.0.0.1\n"
+    "  live ADDRESS --out DIR [run options]\n"
+    "                          a walk streamed from phyphox on a phone, saved as it comes, analysed when it ends\n"
     "  parameters [--format markdown|json]\n"
     "                          every parameter: its flag, its key in projects and summary.json, range, default\n"
     "  --version               the version and the git commit of this build\n";
@@ -61,6 +65,10 @@ int main(int argc, char** argv) {
     if (command == "new-project") return headway::cli::command_new_project(args);
     if (command == "calibrate") return headway::cli::command_calibrate(args);
     if (command == "parameters") return headway::cli::command_parameters(args);
+    if (command == "serve-phone" || command == "live") {
+      QCoreApplication app(argc, argv);
+      return command == "live" ? headway::cli::command_live(args) : headway::cli::command_serve_phone(args);
+    }
     if (command == "plan-image" || command == "export" || command == "evaluate") {
       // Qt draws offscreen when there is no display: no X server or Xvfb is needed.
       if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM") && !qEnvironmentVariableIsSet("DISPLAY") &&

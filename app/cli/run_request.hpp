@@ -40,4 +40,8 @@ RunRequest run_request(const Arguments& a, const std::function<void(Parameters&)
 std::vector<std::string> take_plan_beside(const RunRequest& req, const std::string& recording_path, const Recording& rec,
                                           AnalysisOptions& options, std::string& plan_path, std::string& plan_source);
 
+/// What `run` does once its options are read: reads `log`, takes a plan found beside it, analyses it
+/// and writes the outputs into `out_dir`, saying the warnings and the outcome on stderr.
+void run_on_recording(const RunRequest& req, const std::string& log, const std::string& out_dir);
+
 }  // namespace headway::cli

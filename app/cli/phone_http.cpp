@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "phone_http.hpp"
+
+#include <QEventLoop>
+#include <QNetworkAccessManager>
+#include <QNetworkReply>
+#include <QNetworkRequest>
+#include <QTimer>
+#include <QUrl>
+
+namespace headway::cli {
+
+HttpResult http_get(const QString& url, int timeout_ms) {
+  static QNetworkAccessManager* manager = new QNetworkAccessManager();
+  QNetworkRequest request{QUrl(url)};
+  request.setRawHeader("Connection", "close");
+  request.setTransferTimeout(timeout_ms);
+  QNetworkReply* reply = manager->get(request);
+  QEventLoop loop;
+  QObject::connect(reply, &QNetworkReply::finished, &loop, &QEventLoop::quit);
+  QTimer::singleShot(timeout_ms + 100, &loop, [reply] { reply->abort(); });
+  if (!reply->isFinished()) loop.exec();
+  HttpResult r;
+  const int status = reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt();
+  if (reply->error() != QNetworkReply::NoError) {
+    r.error = reply->errorString();
+  } else if (status != 200) {
+    r.error = QString("HTTP status %1").arg(status);
+  } else {
+    r.ok = true;
+    r.body = reply->readAll();
+  }
+  reply->deleteLater();
+  return r;
+}
+
+}  // namespace headway::cli
