@@ -21,6 +21,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GeographicLib REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Geometry's R-tree (map matching)
+find_package(PNG REQUIRED)  # libpng: floor images and walls masks read row by row (plan/png_rows)
 
 if(HEADWAY_BUILD_FUZZ)
   # scripts/fuzz: core instrumented for libFuzzer, one executable per parser; nothing else.

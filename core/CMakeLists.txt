@@ -36,7 +36,13 @@ add_library(headway_core STATIC
   src/plan/plan_import.cpp
   src/plan/plan_beside.cpp
   src/plan/georeference_cal.cpp
+  src/plan/png_rows.cpp
+  src/plan/wall_grid.cpp
+  src/plan/wall_extraction.cpp
+  src/plan/wall_cleaning.cpp
+  src/plan/wall_mask.cpp
   src/mapmatching/wall_index.cpp
+  src/mapmatching/grid_walls.cpp
   src/mapmatching/seeded_random.cpp
   src/mapmatching/particle_filter.cpp
   src/mapmatching/particle_filter_move.cpp
@@ -72,4 +78,4 @@ target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 target_link_libraries(headway_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json headway_warnings
-  PRIVATE ${GeographicLib_LIBRARIES})
+  PRIVATE ${GeographicLib_LIBRARIES} PNG::PNG)

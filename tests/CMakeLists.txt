@@ -36,6 +36,7 @@ headway_test(headway_numerics_tests
   core/test_walker_transfer.cpp
   core/test_map_matching.cpp
   core/test_mpf_analysis.cpp
+  core/test_wall_grid.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 # The map's drawing decimated to the screen: the decimation itself, and the curve drawn with it.

@@ -24,7 +24,7 @@ TEST(Plan, JsonRoundTrip) {
   p.name = "test floor";
   p.up_azimuth_deg = -20.736;
   p.corridors.push_back({"A", 1, 2, 3, 4, true});
-  p.image = FloorImage{"floor.png", 0.0123, 100, 200, 5};
+  p.image = FloorImage{"floor.png", 0.0123, 100, 200, 5, 640, 480, "floor.walls.png"};
   headway::test::TempDir dir;
   write_plan(dir.file("plan.json"), p);
   const Plan q = read_plan(dir.file("plan.json"));
@@ -34,6 +34,12 @@ TEST(Plan, JsonRoundTrip) {
   EXPECT_DOUBLE_EQ(q.corridors[0].y1_m, 4.0);
   ASSERT_TRUE(q.image.has_value());
   EXPECT_DOUBLE_EQ(q.image->metres_per_pixel, 0.0123);
+  EXPECT_EQ(q.image->width_px, 640);
+  EXPECT_EQ(q.image->height_px, 480);
+  EXPECT_EQ(q.image->walls_mask, "floor.walls.png");
+  p.image = FloorImage{"floor.png", 0.0123, 100, 200, 5, 0, 0, ""};  // neither recorded: neither written
+  EXPECT_EQ(plan_to_json(p).find("size_px"), std::string::npos);
+  EXPECT_EQ(plan_to_json(p).find("walls_mask"), std::string::npos);
 }
 
 TEST(Plan, BadPlansSayWhat) {

@@ -112,6 +112,8 @@ Plan cal_plan(const std::vector<CalFloor>& floors, std::optional<int> floor, con
   im.origin_x_px = 0.5 * size->first - x / f->metres_per_pixel;
   im.origin_y_px = 0.5 * size->second + y / f->metres_per_pixel;
   im.rotation_deg = 0.0;
+  im.width_px = size->first;
+  im.height_px = size->second;
   p.image = im;
   return p;
 }

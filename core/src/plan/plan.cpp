@@ -65,6 +65,8 @@ std::string plan_to_json(const Plan& p) {
                   {"metres_per_pixel", p.image->metres_per_pixel},
                   {"origin_px", {p.image->origin_x_px, p.image->origin_y_px}},
                   {"rotation_deg", p.image->rotation_deg}};
+    if (p.image->width_px > 0 && p.image->height_px > 0) j["image"]["size_px"] = {p.image->width_px, p.image->height_px};
+    if (!p.image->walls_mask.empty()) j["image"]["walls_mask"] = p.image->walls_mask;
   }
   return j.dump(2) + "\n";
 }
@@ -135,6 +137,15 @@ Plan plan_from_json(const std::string& text, const std::string& path) {
     if (f.metres_per_pixel <= 0) throw InputError(path, 0, "image.metres_per_pixel must be positive");
     std::tie(f.origin_x_px, f.origin_y_px) = point(im.value("origin_px", json::array({0, 0})), path, "image.origin_px");
     f.rotation_deg = finite_number(im.value("rotation_deg", json(0.0)), path, "image.rotation_deg");
+    if (im.contains("size_px")) {
+      const auto [w, h] = point(im["size_px"], path, "image.size_px");
+      if (!(w >= 1 && h >= 1 && w <= 1 << 20 && h <= 1 << 20 && w == std::floor(w) && h == std::floor(h))) {
+        throw InputError(path, 0, "image.size_px must be two whole numbers of pixels, 1 to 1048576");
+      }
+      f.width_px = static_cast<int>(w);
+      f.height_px = static_cast<int>(h);
+    }
+    f.walls_mask = json_string(im, "walls_mask", "", path, "image.");
     p.image = f;
   }
   if (plan_directions_deg(p).empty() && p.outlines.empty()) {

@@ -167,6 +167,8 @@ PlanBeside msilc_floor_plan(const std::string& folder, std::pair<double, double>
       FloorImage im;
       im.path = absolute_path(image);
       im.metres_per_pixel = 0.5 * (size_m->first / px->first + size_m->second / px->second);
+      im.width_px = px->first;
+      im.height_px = px->second;
       im.origin_x_px = 0.5 * px->first - (0.5 * size_m->first - origin.first) / im.metres_per_pixel;
       im.origin_y_px = 0.5 * px->second + (0.5 * size_m->second - origin.second) / im.metres_per_pixel;
       p.image = im;

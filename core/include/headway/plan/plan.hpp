@@ -23,6 +23,8 @@ struct FloorImage {
   double origin_x_px = 0.0;        ///< image pixel (x right, y down) at plan (0, 0)
   double origin_y_px = 0.0;
   double rotation_deg = 0.0;       ///< image rotation relative to the plan axes, clockwise
+  int width_px = 0, height_px = 0;  ///< the image's size when it was placed; 0: not recorded
+  std::string walls_mask;          ///< a walls mask PNG (wall_mask.hpp), relative like path; empty: none named
 };
 
 /// A polyline of a vector plan (a wall, a shop's outline), plan metres.
