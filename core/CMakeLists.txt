@@ -55,6 +55,7 @@ add_library(headway_core STATIC
   src/metrics/metrics.cpp
   src/metrics/walker_calibration.cpp
   src/pipeline/analysis.cpp
+  src/pipeline/mpf_walls.cpp
   src/pipeline/method_registry.cpp
   src/pipeline/parameter_table.cpp
   src/pipeline/parameter_rows_pdr.cpp

@@ -81,6 +81,7 @@ int command_export(const std::vector<std::string>& args) {
     format = p.format;
     options = analysis_options(p);
     plan_file = *project;  // an embedded plan's image is relative to the project
+    options.plan_file = plan_file;
   } else {
     if (a.positional().size() != 1) throw UsageError("export needs --project FILE or one LOG\n" + usage);
     req = run_request(a);

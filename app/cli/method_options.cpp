@@ -116,9 +116,21 @@ nlohmann::json describe_mpf(const Analysis& a) {
   nlohmann::json j;
   j["ran"] = a.has(Method::mpf);
   if (!a.has(Method::mpf)) {
-    j["why_not"] = !o.enabled ? "turned off (--mpf-enabled off)" : "no plan with walls (outlines, e.g. a GeoJSON floor): MPF needs them";
+    j["why_not"] = !o.enabled              ? "turned off (--mpf-enabled off)"
+                   : !a.mpf_why_not.empty() ? a.mpf_why_not
+                                            : "no plan with walls (outlines, e.g. a GeoJSON floor): MPF needs them";
   }
   if (!a.map_matching) return j;
+  j["walls_source"] = a.walls_source;
+  if (!a.walls_file.empty()) j["walls_file"] = a.walls_file;
+  if (a.wall_grid) {
+    const WallGrid& g = *a.wall_grid;
+    j["walls_grid"] = {{"width_cells", g.width},
+                       {"height_cells", g.height},
+                       {"metres_per_cell", g.metres_per_cell()},
+                       {"pixels_per_cell", g.pixels_per_cell},
+                       {"walkable_share", static_cast<double>(g.walkable_cells()) / static_cast<double>(g.blocked.size())}};
+  }
   const MapMatchingResult& r = *a.map_matching;
   std::size_t died = 0, entering = 0, resampled = 0, split = 0;
   for (const MapMatchingStepInfo& s : r.steps) {

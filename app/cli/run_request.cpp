@@ -59,6 +59,7 @@ RunRequest run_request(const Arguments& a, const std::function<void(Parameters&)
   if (auto p = a.get("plan")) {
     r.plan_path = *p;
     r.options.plan = read_plan(*p);
+    r.options.plan_file = *p;
   }
   r.auto_plan = !a.has("no-auto-plan");
   if (auto t = a.get("trajectory-format")) {

@@ -282,7 +282,8 @@ void Session::start_recompute() {
   computing_ = true;
   Q_EMIT busyChanged(true);
   const std::shared_ptr<const Recording> rec = recording_;
-  const AnalysisOptions options = analysis_options(project_);
+  AnalysisOptions options = analysis_options(project_);
+  options.plan_file = project_path_.isEmpty() ? recording_path().toStdString() : project_path_.toStdString();
   // A corridor or method edit keeps the PDR result: only the heading methods run again.
   std::shared_ptr<const Analysis> previous;
   if (analysis_ && analysis_->recording_data && same_pdr_inputs(analysis_options_, options)) previous = analysis_;

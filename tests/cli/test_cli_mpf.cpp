@@ -11,6 +11,7 @@
 using headway::test::read_file;
 using headway::test::run_cli;
 using headway::test::TempDir;
+using headway::test::write_file;
 
 namespace {
 const char* kTrace = "/msilc2020-site1-f1/5dda0214c5b77e0006b17406.txt";
@@ -99,4 +100,39 @@ TEST(CliMpf, APlanWithoutWallsSaysMpfDidNotRun) {
   EXPECT_FALSE(s["mpf"]["ran"].get<bool>());
   EXPECT_TRUE(s["methods"]["mpf"].is_null());
   EXPECT_EQ(header_of(read_file(out.file("steps.csv"))).find("mpf"), std::string::npos);
+}
+
+TEST(CliMpf, RunWithImageWallsTakesThemFromTheFloorImageAndSaysSo) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir out;
+  const auto r = run_cli("run " + data + kTrace + " --mpf-walls image --mpf-particles 400 --out " + out.str());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto s = nlohmann::json::parse(read_file(out.file("summary.json")));
+  ASSERT_TRUE(s["mpf"]["ran"].get<bool>()) << r.output;
+  EXPECT_EQ(s["parameters"]["mpf"]["walls"].get<std::string>(), "image");
+  EXPECT_EQ(s["mpf"]["walls_source"].get<std::string>(), "image");
+  EXPECT_NE(s["mpf"]["walls_file"].get<std::string>().find("floor_image.png"), std::string::npos);
+  // The floor image is 800 px wide over 240 m: one cell a pixel, 0.3 m.
+  EXPECT_EQ(s["mpf"]["walls_grid"]["width_cells"].get<int>(), 800);
+  EXPECT_EQ(s["mpf"]["walls_grid"]["pixels_per_cell"].get<int>(), 1);
+  EXPECT_NEAR(s["mpf"]["walls_grid"]["metres_per_cell"].get<double>(), 0.3, 0.001);
+  EXPECT_GT(s["mpf"]["walls"].get<int>(), 1000);
+  // The track is within a few metres of the truth, as with the outlines.
+  EXPECT_LT(s["methods"]["mpf"]["position_error_m"]["mean"].get<double>(), 3.0);
+  TempDir outlines;
+  ASSERT_EQ(run_cli("run " + data + kTrace + " --mpf-particles 400 --out " + outlines.str()).status, 0);
+  EXPECT_EQ(nlohmann::json::parse(read_file(outlines.file("summary.json")))["mpf"]["walls_source"].get<std::string>(), "outlines");
+}
+
+TEST(CliMpf, ImageWallsOnAPlanWithoutAnImageSayMpfDidNotRun) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir out;
+  write_file(out.file("plan.json"), R"({"format": "headway-plan", "version": 1, "extra_directions_deg": [11.7, 101.7]})");
+  const auto r = run_cli("run " + data + kTrace + " --plan " + out.file("plan.json") + " --mpf-walls image --out " + out.str());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("the plan has no floor image to take walls from (mpf.walls image): MPF did not run"), std::string::npos)
+      << r.output;
+  const auto s = nlohmann::json::parse(read_file(out.file("summary.json")));
+  EXPECT_FALSE(s["mpf"]["ran"].get<bool>());
+  EXPECT_NE(s["mpf"]["why_not"].get<std::string>().find("no floor image"), std::string::npos);
 }

@@ -48,7 +48,10 @@ std::optional<double> error_growth_m_per_100m(const WalkScore& s, Method m) {
 AnalysisOptions options_for_walk(const WalkEntry& walk, AnalysisOptions o) {
   if (walk.directions_deg) o.directions_deg = walk.directions_deg;
   if (walk.declination_deg) o.pdr.declination_deg = *walk.declination_deg;
-  if (walk.plan) o.plan = read_plan(*walk.plan);
+  if (walk.plan) {
+    o.plan = read_plan(*walk.plan);
+    o.plan_file = *walk.plan;
+  }
   if (walk.profile) o.pdr = apply_profile(o.pdr, read_profile(*walk.profile));
   if (walk.step_k) o.pdr.step_k = *walk.step_k;
   return o;

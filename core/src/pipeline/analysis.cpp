@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "headway/pipeline/mpf_walls.hpp"
 #include "headway/plan/plan_import.hpp"
 
 #include "headway/base/angles.hpp"
@@ -46,6 +48,18 @@ bool set_alternative(MpfOptions& o, std::string_view name) {
   const std::optional<Method> m = parse_mpf_heading_source(name);
   if (!m) return false;
   o.alternative_source = *m;
+  return true;
+}
+
+const char* to_string(WallSource s) {
+  return s == WallSource::outlines ? "outlines" : s == WallSource::image ? "image" : "auto";
+}
+
+bool parse_wall_source(std::string_view name, WallSource& s) {
+  if (name == "outlines") s = WallSource::outlines;
+  else if (name == "image") s = WallSource::image;
+  else if (name == "auto") s = WallSource::automatic;
+  else return false;
   return true;
 }
 
@@ -116,27 +130,64 @@ std::vector<double> track_heading_deg(const Track& t, double x0, double y0, cons
   return out;
 }
 
+// Where the walk starts for MPF: the PDR's start, or on walls from an image where that lies in a
+// blocked cell (a truth mark drawn on a shop's front, a mask painted over the start) the nearest
+// walkable cell within 2 m. False, with the reason in a.mpf_why_not, when there is none.
+bool mpf_start(Analysis& a, const WallGrid* grid, double& x_m, double& y_m) {
+  x_m = a.pdr().start_x_m;
+  y_m = a.pdr().start_y_m;
+  if (!grid || !grid->blocked_at_plan(x_m, y_m)) return true;
+  constexpr double kReach_m = 2.0;
+  char where[96];
+  std::snprintf(where, sizeof where, "the walk's start (%.2f, %.2f) m lies in a blocked cell of the walls", x_m, y_m);
+  const auto near = nearest_walkable(*grid, x_m, y_m, kReach_m);
+  if (!near) {
+    const std::string why = std::string(where) + " and no walkable cell is within 2 m: MPF did not run";
+    a.mpf_why_not = a.walls_file + ": " + why;
+    a.warnings.push_back({Severity::warning, a.walls_file, 0, why});
+    return false;
+  }
+  char moved[96];
+  std::snprintf(moved, sizeof moved, ": MPF starts from the nearest walkable cell, %.2f m away",
+                std::hypot(near->first - x_m, near->second - y_m));
+  a.warnings.push_back({Severity::warning, a.walls_file, 0, std::string(where) + moved});
+  x_m = near->first;
+  y_m = near->second;
+  return true;
+}
+
 // MPF: the steps walked by particles that may not cross the plan's walls, with the heading of the
-// method the options name. Runs where the plan has outlines; a plan without them gives a warning.
-// `walls`, when given, is the plan's wall index already built (another run on the same plan).
-void run_mpf(Analysis& a, const AnalysisOptions& o, std::shared_ptr<const WallIndex> walls = nullptr) {
+// method the options name. Runs where the plan has walls of the kind mpf.walls asks for; a plan
+// without them gives a warning. `walls`, when given, are the plan's walls already built (another
+// run on the same plan).
+void run_mpf(Analysis& a, const AnalysisOptions& o, std::shared_ptr<const MpfWalls> walls = nullptr) {
   validate(o.mpf);
   a.mpf_options = o.mpf;
   if (!o.mpf.enabled || !o.plan) return;
-  if (!walls) walls = std::make_shared<const WallIndex>(o.plan->outlines);
-  if (walls->empty()) {
-    a.warnings.push_back({Severity::warning, {}, 0, "the plan has no walls (outlines, e.g. from a GeoJSON floor): MPF did not run"});
+  if (!walls) {
+    walls = std::make_shared<const MpfWalls>(mpf_walls(*o.plan, o.mpf, o.plan_file));
+    a.warnings.insert(a.warnings.end(), walls->warnings.begin(), walls->warnings.end());
+  }
+  a.walls_source = walls->source;
+  a.walls_file = walls->file;
+  if (!walls->index) {
+    a.mpf_why_not = (walls->why_not_file.empty() ? "" : walls->why_not_file + ": ") + walls->why_not;
+    a.warnings.push_back({Severity::warning, walls->why_not_file, 0, walls->why_not});
     return;
   }
   const Analysis::MpfInputs in = a.mpf_inputs();
   if (in.heading_deg.empty()) return;
-  MapMatchingResult r = run_map_matching(*walls, in.length_m, in.heading_deg, in.integrated, a.pdr().start_x_m,
-                                         a.pdr().start_y_m, a.mpf_filter_options(), in.alternative_heading_deg);
+  double x0 = 0.0, y0 = 0.0;
+  if (!mpf_start(a, walls->grid.get(), x0, y0)) return;
+  MapMatchingResult r = run_map_matching(*walls->index, in.length_m, in.heading_deg, in.integrated, x0, y0,
+                                         a.mpf_filter_options(), in.alternative_heading_deg);
   a.warnings.insert(a.warnings.end(), r.warnings.begin(), r.warnings.end());
   if (r.x_m.size() != in.length_m.size()) return;  // the filter gave nothing (its warning says why)
   const Track track{r.x_m, r.y_m};
-  fill(a.mpf, track_heading_deg(track, a.pdr().start_x_m, a.pdr().start_y_m, r), a, &track);
-  a.walls = std::move(walls);
+  fill(a.mpf, track_heading_deg(track, x0, y0, r), a, &track);
+  a.walls = walls->index;
+  a.wall_grid = walls->grid;
+  a.built_walls = std::move(walls);
   a.map_matching = std::move(r);
 }
 
@@ -256,10 +307,12 @@ Analysis reanalyse(const Analysis& previous, const AnalysisOptions& o) {
 }
 
 void rerun_mpf(Analysis& a, const AnalysisOptions& o) {
-  std::shared_ptr<const WallIndex> walls = std::move(a.walls);  // the same plan: its index is kept
+  std::shared_ptr<const MpfWalls> walls = std::move(a.built_walls);  // the same plan: its walls are kept
   a.mpf = MethodResult{};
   a.map_matching.reset();
   a.walls.reset();
+  a.wall_grid.reset();
+  a.mpf_why_not.clear();
   if (a.methods) run_mpf(a, o, std::move(walls));
 }
 

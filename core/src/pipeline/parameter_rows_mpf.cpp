@@ -14,6 +14,10 @@ void set_heading_source(P& p, const ParameterValue& v) {
 }
 ParameterValue get_alternative(const P& p) { return std::string(alternative_name(p.mpf)); }
 void put_alternative(P& p, const ParameterValue& v) { set_alternative(p.mpf, std::get<std::string>(v)); }
+ParameterValue get_walls(const P& p) { return std::string(to_string(p.mpf.walls)); }
+void put_walls(P& p, const ParameterValue& v) { parse_wall_source(std::get<std::string>(v), p.mpf.walls); }
+ParameterValue get_wall_rule(const P& p) { return std::string(to_string(p.mpf.image_walls.rule)); }
+void put_wall_rule(P& p, const ParameterValue& v) { parse_wall_rule(std::get<std::string>(v), p.mpf.image_walls.rule); }
 ParameterValue get_track(const P& p) { return std::string(track_name(p.mpf.filter)); }
 void put_track(P& p, const ParameterValue& v) { set_track(p.mpf.filter, std::get<std::string>(v)); }
 
@@ -37,11 +41,70 @@ ParameterRow mpf_integer(ParameterRow row) {
   row.group = kGroupMpf;
   return integer<&P::mpf, &MpfOptions::filter, Field>(row);
 }
+template <auto Field>
+ParameterRow image_number(ParameterRow row) {
+  row.group = kGroupMpf;
+  return number<&P::mpf, &MpfOptions::image_walls, Field>(row);
+}
+template <auto Field>
+ParameterRow image_integer(ParameterRow row) {
+  row.group = kGroupMpf;
+  row.advanced = true;
+  return integer<&P::mpf, &MpfOptions::image_walls, Field>(row);
+}
+
+// The walls: where they come from, and how a floor image's are found.
+void add_wall_rows(std::vector<ParameterRow>& rows) {
+  using W = WallImageOptions;
+  rows.push_back(choice({.key = "mpf.walls", .label = "MPF walls",
+                         .help = "where the walls come from: the plan's outlines, its floor image (a walls mask beside "
+                                 "it, else found from its colours), or auto (the outlines where the plan has them)",
+                         .group = kGroupMpf, .choices = {"outlines", "image", "auto"}},
+                        get_walls, put_walls));
+  rows.push_back(choice({.key = "mpf.walls_rule", .label = "MPF walls rule",
+                         .help = "how a floor image's pixels are judged: colour (walkable near the walkable colour) or "
+                                 "darkness (wall where darker than mpf.walls_dark_below)",
+                         .group = kGroupMpf, .choices = {"colour", "darkness"}},
+                        get_wall_rule, put_wall_rule));
+  rows.push_back(image_number<&W::colour_tolerance>({.key = "mpf.walls_colour_tolerance", .label = "MPF walkable tolerance",
+                                                     .help = "largest RGB distance from the walkable colour that is still walkable",
+                                                     .min = 0.0, .max = 442.0, .decimals = 0}));
+  rows.push_back(image_number<&W::dark_below>({.key = "mpf.walls_dark_below", .label = "MPF wall darkness",
+                                               .help = "rule darkness: a pixel whose luminance (0 to 255) is below this is wall",
+                                               .min = 0.0, .max = 256.0, .decimals = 0}));
+  rows.push_back(image_number<&W::opening_m>({.key = "mpf.walls_opening_m", .label = "MPF thin walls", .unit = "m",
+                                              .help = "walls thinner than this (text strokes, hairlines) are opened; 0: none",
+                                              .min = 0.0, .max = 100.0, .decimals = 2}));
+  rows.push_back(image_number<&W::speck_area_m2>({.key = "mpf.walls_speck_area_m2", .label = "MPF wall specks", .unit = "m2",
+                                                  .help = "walls smaller than this (text on a corridor, a stray mark) are "
+                                                          "removed; 0: none",
+                                                  .min = 0.0, .max = 10000.0, .decimals = 1}));
+  rows.push_back(toggle<&P::mpf, &MpfOptions::image_walls, &W::outside_blocked>(
+      {.key = "mpf.walls_outside", .label = "MPF block outside",
+       .help = "the outside of the floor, the walkable pixels reached from the image's border (through gaps no wider "
+               "than mpf.walls_outside_gap_m), is blocked",
+       .group = kGroupMpf}));
+  rows.push_back(image_number<&W::outside_gap_m>({.key = "mpf.walls_outside_gap_m", .label = "MPF boundary gaps", .unit = "m",
+                                                  .help = "gaps in the floor's outer boundary up to this wide do not let the "
+                                                          "outside in",
+                                                  .advanced = true, .min = 0.0, .max = 1000.0, .decimals = 1}));
+  rows.push_back(image_integer<&W::walkable_red>({.key = "mpf.walls_walkable_red", .label = "MPF walkable red",
+                                                  .help = "the walkable colour's red, 0 to 255", .min = 0.0, .max = 255.0}));
+  rows.push_back(image_integer<&W::walkable_green>({.key = "mpf.walls_walkable_green", .label = "MPF walkable green",
+                                                    .help = "the walkable colour's green, 0 to 255", .min = 0.0, .max = 255.0}));
+  rows.push_back(image_integer<&W::walkable_blue>({.key = "mpf.walls_walkable_blue", .label = "MPF walkable blue",
+                                                   .help = "the walkable colour's blue, 0 to 255", .min = 0.0, .max = 255.0}));
+  rows.push_back(image_integer<&W::max_cells>({.key = "mpf.walls_max_cells", .label = "MPF walls cells",
+                                               .help = "the walls grid's largest number of cells: a larger image is "
+                                                       "downsampled (a warning says so)",
+                                               .min = 10000.0, .max = 1e9}));
+}
 }  // namespace
 
 void add_mpf_rows(std::vector<ParameterRow>& rows) {
   rows.push_back(toggle<&P::mpf, &MpfOptions::enabled>(
-      {.key = "mpf.enabled", .label = "MPF", .help = "run MPF where the plan has walls (outlines)", .group = kGroupMpf}));
+      {.key = "mpf.enabled", .label = "MPF", .help = "run MPF where the plan has walls", .group = kGroupMpf}));
+  add_wall_rows(rows);
   rows.push_back(mpf_integer<&F::particle_count>({.key = "mpf.particles", .label = "MPF particles",
                                                   .help = "how many walker hypotheses; the cost grows with it",
                                                   .min = 1.0, .max = 1e6}));

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -18,8 +19,11 @@
 #include "headway/heading/robust_heading.hpp"
 #include "headway/mapmatching/particle_filter.hpp"
 #include "headway/mapmatching/wall_index.hpp"
+#include "headway/plan/wall_extraction.hpp"
 
 namespace headway {
+
+struct MpfWalls;  // pipeline/mpf_walls.hpp
 
 /// The paper's four methods, then Headway's own: the robust heading (RKHD) and the map-matched
 /// particle filter (MPF), neither in the paper.
@@ -32,9 +36,19 @@ std::optional<Method> parse_method(std::string_view name);
 /// A method MPF can walk the heading of: any but MPF itself; nullopt otherwise.
 std::optional<Method> parse_mpf_heading_source(std::string_view name);
 
+/// Where MPF's walls come from: the plan's outlines (a GeoJSON floor's shapes), its floor image
+/// (a walls mask beside it, else the walls found from its colours), or the outlines where the plan
+/// has them and else the image.
+enum class WallSource { outlines, image, automatic };
+const char* to_string(WallSource s);  ///< "outlines", "image", "auto"
+/// From those names; false, `s` untouched, for any other.
+bool parse_wall_source(std::string_view name, WallSource& s);
+
 /// MPF's options: the particle filter's own, and which method's heading the particles walk.
 struct MpfOptions {
-  bool enabled = true;                  ///< run MPF where the plan has walls (outlines)
+  bool enabled = true;                  ///< run MPF where the plan has walls
+  WallSource walls = WallSource::outlines;
+  WallImageOptions image_walls;         ///< how walls are found in a floor image (walls image or auto)
   Method heading_source = Method::rkhd; ///< any method but MPF itself
   /// The heading filter.alternative_share of the particles walk instead: the raw compass (OHD) by
   /// default; none, or the heading source itself, gives every particle the source's heading.
@@ -62,7 +76,7 @@ struct Parameters {
   PdrOptions pdr;
   HeadingMethodOptions methods;
   RobustHeadingOptions robust;                        ///< RKHD's (Headway's own method)
-  MpfOptions mpf;                                     ///< MPF's (needs a plan with outlines)
+  MpfOptions mpf;                                     ///< MPF's (needs a plan with walls)
   bool operator==(const Parameters&) const = default;
 };
 
@@ -71,6 +85,7 @@ struct Parameters {
 struct AnalysisOptions : Parameters {
   std::optional<std::vector<double>> directions_deg;  ///< overrides the plan's
   std::optional<Plan> plan;
+  std::string plan_file;  ///< the file the plan came from: its relative image paths are resolved against its folder
   /// Without directions or a plan: take the dominant axes of the raw walk itself (for recordings
   /// with no floor plan; the axes are learned from the walk that is then scored).
   bool directions_from_walk = false;
@@ -84,7 +99,9 @@ inline bool names_corridors(const AnalysisOptions& o) { return o.plan || o.direc
 /// when it has outlines and shares the recording's own frame (its up is north, as an MS ILC
 /// floor's): the named directions override the plan's, so the other methods' results are unchanged.
 inline bool takes_walls_beside(const AnalysisOptions& o, const Plan& found) {
-  return !o.plan && o.directions_deg && o.mpf.enabled && !found.outlines.empty() && found.up_azimuth_deg == 0.0;
+  const bool outlines = !found.outlines.empty(), image = found.image.has_value();
+  const bool walls = o.mpf.walls == WallSource::outlines ? outlines : o.mpf.walls == WallSource::image ? image : outlines || image;
+  return !o.plan && o.directions_deg && o.mpf.enabled && walls && found.up_azimuth_deg == 0.0;
 }
 /// Whether a plan beside the recording is worth looking for: the options name no corridors, or
 /// name directions without a plan (its walls may serve MPF).
@@ -124,6 +141,11 @@ struct Analysis {
   std::optional<RobustHeadingResult> robust;     ///< RKHD's details, when directions were given
   MpfOptions mpf_options;
   std::shared_ptr<const WallIndex> walls;        ///< the plan's walls, when MPF ran (the teaching mode replays it)
+  std::shared_ptr<const WallGrid> wall_grid;     ///< the grid they came from, when they came from the floor image
+  std::string walls_source;                      ///< "outlines", "image" (its colours) or "mask", when MPF ran
+  std::string walls_file;                        ///< the image or mask the walls came from
+  std::string mpf_why_not;                       ///< why MPF did not run, where it was asked for and did not
+  std::shared_ptr<const MpfWalls> built_walls;   ///< the walls MPF ran in, kept for another run on the same plan
   std::optional<MapMatchingResult> map_matching; ///< MPF's details, when it ran
   MethodResult ohd, ghd, lhd, khd, rkhd;         ///< empty when no directions
   MethodResult mpf;                              ///< empty when MPF did not run (no directions, no walls, disabled)

@@ -25,6 +25,7 @@ struct FloorImage {
   double rotation_deg = 0.0;       ///< image rotation relative to the plan axes, clockwise
   int width_px = 0, height_px = 0;  ///< the image's size when it was placed; 0: not recorded
   std::string walls_mask;          ///< a walls mask PNG (wall_mask.hpp), relative like path; empty: none named
+  bool operator==(const FloorImage&) const = default;
 };
 
 /// A polyline of a vector plan (a wall, a shop's outline), plan metres.

@@ -30,7 +30,7 @@ struct WallImageOptions {
   int walkable_red = 255, walkable_green = 255, walkable_blue = 255;  ///< the walkable colour, 0–255
   double colour_tolerance = 40.0;  ///< largest RGB distance (0–442) from it that is still walkable
   double dark_below = 128.0;       ///< luminance (0–255) under which a pixel is wall, rule darkness
-  double opening_m = 0.9;          ///< walls thinner than this become walkable (opening by a square this wide); 0: none
+  double opening_m = 1.2;          ///< walls thinner than this become walkable (opening by a square this wide); 0: none
   double speck_area_m2 = 2.0;      ///< blocked regions smaller than this, not touching the border, become walkable
   bool outside_blocked = true;     ///< walkable regions reached from the image's border are outside the floor
   double outside_gap_m = 3.0;      ///< gaps in the outer boundary up to this wide do not let the outside in
