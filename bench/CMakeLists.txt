@@ -22,6 +22,9 @@ add_executable(headway_measure_mpf_msilc measure_mpf_msilc.cpp)
 target_link_libraries(headway_measure_mpf_msilc PRIVATE headway_core)
 add_executable(headway_bench_map_matching bench_map_matching.cpp)
 target_link_libraries(headway_bench_map_matching PRIVATE headway_core benchmark::benchmark)
+add_executable(headway_bench_image_walls bench_image_walls.cpp)
+target_compile_definitions(headway_bench_image_walls PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_bench_image_walls PRIVATE headway_core benchmark::benchmark)
 # `headway-cli evaluate` on the 503 walks as a user runs it (time, peak memory, report size).
 add_executable(headway_bench_evaluate_cli bench_evaluate_cli.cpp)
 target_compile_definitions(headway_bench_evaluate_cli PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}"
