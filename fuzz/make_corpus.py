@@ -74,6 +74,8 @@ def main():
         add('plan', whole(p))
     for p in files('**/geojson_map.json', shared)[:4]:
         add('geojson_floor', small_geojson(p))
+    for p in files('fuzz/seeds/walls_image/*'):
+        add('walls_image', whole(p))
     for p in files('bench/walks.csv', shared) + files('fuzz/seeds/walk_manifest/*'):
         add('walk_manifest', whole(p))
     for t in ('headway_csv', 'heading_steps_csv', 'sensor_logger_folder', 'brought_trajectory'):

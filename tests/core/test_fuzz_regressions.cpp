@@ -23,7 +23,8 @@ const std::map<std::string, std::function<void(std::string_view)>>& targets() {
       {"phyphox_folder", f::phyphox_folder}, {"sensor_logger_folder", f::sensor_logger_folder},
       {"project", f::project},             {"plan", f::plan},
       {"geojson_floor", f::geojson_floor}, {"walk_manifest", f::walk_manifest},
-      {"brought_trajectory", f::brought_trajectory}, {"format_detector", f::format_detector}};
+      {"brought_trajectory", f::brought_trajectory}, {"format_detector", f::format_detector},
+      {"walls_image", f::walls_image}};
   return t;
 }
 
