@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -301,4 +302,29 @@ TEST(CliEvaluate, FourShardsMergedGiveTheSingleRunsWalksAndFigures) {
   const auto twice = run_cli("evaluate --merge" + shards + " " + dir.file("shard1") + " --out " + dir.file("m3"));
   EXPECT_EQ(twice.status, 2);
   EXPECT_EQ(run_cli("evaluate " + set + " --out " + dir.file("o") + " --shard 5/4").status, 2);
+}
+
+TEST(CliEvaluate, ImageWallsScoreMpfFromEachFloorsImage) {
+  HEADWAY_REQUIRE_SHARED_DATA(data);
+  TempDir dir;
+  const std::string set = write_file(dir.file("walks.csv"),
+                                     "recording,dataset,group\n" + data +
+                                         "/bench/msilc2020/site1-F1/5dd9e7c29191710006b57061.txt,ms,a\n" + data +
+                                         "/bench/msilc2020/site2-B1/5dd506b6d48f840006f1481a.txt,ms,b\n");
+  const std::string image = dir.file("image"), outlines = dir.file("outlines");
+  const auto r = run_cli("evaluate " + set + " --out " + image + " --no-report --jobs 2 --methods rkhd,mpf --mpf-walls image");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(run_cli("evaluate " + set + " --out " + outlines + " --no-report --jobs 2 --methods rkhd,mpf").status, 0);
+  int scored = 0;
+  for (const std::string& row : lines_of(read_file(image + "/walks.csv"))) {
+    if (row.find(",mpf,") != std::string::npos && row.find(",ok") != std::string::npos) ++scored;
+  }
+  EXPECT_EQ(scored, 2) << read_file(image + "/walks.csv");
+  EXPECT_NE(read_file(image + "/walks.csv"), read_file(outlines + "/walks.csv"));
+  // Each walk's own summary says which walls MPF ran in.
+  for (const auto& e : std::filesystem::directory_iterator(image + "/walks")) {
+    const auto s = nlohmann::json::parse(read_file((e.path() / "summary.json").string()));
+    EXPECT_EQ(s["mpf"]["walls_source"].get<std::string>(), "image") << e.path();
+    EXPECT_EQ(s["mpf"]["walls_grid"]["width_cells"].get<int>(), 800) << e.path();
+  }
 }
