@@ -198,7 +198,10 @@ void MainWindow::load_floor_image_dialog() {
   const double mpp = QInputDialog::getDouble(this, tr("Image scale"), tr("Metres per pixel:"), 0.05, 1e-4, 10.0, 4, &ok);
   if (!ok) return;
   Plan p = session_.project().plan.value_or(Plan{});
-  p.image = FloorImage{path.toStdString(), mpp, 0.0, 0.0, 0.0};
+  FloorImage image;
+  image.path = path.toStdString();
+  image.metres_per_pixel = mpp;
+  p.image = image;
   session_.set_plan(p, tr("Load floor image"));
   log(tr("Floor image placed with its top-left corner at (0, 0); edit the plan's origin_px to move it."), false);
 }

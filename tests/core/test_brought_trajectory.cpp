@@ -52,9 +52,9 @@ TEST(BroughtTrajectory, ErrorsNameTheFileAndLine) {
 TEST(BroughtTrajectory, ScoredAtTheTruthPointsAfterTheStart) {
   TimedTrack track{{0.0, 10.0}, {0.0, 10.0}, {0.0, 0.0}};  // 1 m/s east
   std::vector<TruthPoint> truth(3);
-  truth[0] = {0.0, 0.0, 0.0};  // the start: not scored
-  truth[1] = {5.0, 5.0, 3.0};  // 3 m north of the track
-  truth[2] = {12.0, 10.0, 4.0};  // after the track's end: its last pose held
+  truth[0].t_s = 0.0;  // the start: not scored
+  truth[1].t_s = 5.0, truth[1].x_m = 5.0, truth[1].y_m = 3.0;  // 3 m north of the track
+  truth[2].t_s = 12.0, truth[2].x_m = 10.0, truth[2].y_m = 4.0;  // after the track's end: its last pose held
   const WalkMethodScore s = score_brought_track(track, truth, 0.0, "t.tum");
   ASSERT_TRUE(s.ran);
   ASSERT_EQ(s.position_errors_m.size(), 2u);
@@ -66,7 +66,11 @@ TEST(BroughtTrajectory, ScoredAtTheTruthPointsAfterTheStart) {
 
 TEST(BroughtTrajectory, AnotherClockIsRefusedByName) {
   const TimedTrack track{{1e9, 1e9 + 100.0}, {0.0, 1.0}, {0.0, 1.0}};
-  std::vector<TruthPoint> truth{{0.0, 0.0, 0.0}, {50.0, 1.0, 1.0}, {100.0, 2.0, 2.0}};
+  std::vector<TruthPoint> truth(3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    truth[k].t_s = 50.0 * static_cast<double>(k);
+    truth[k].x_m = truth[k].y_m = static_cast<double>(k);
+  }
   try {
     score_brought_track(track, truth, 0.0, "mine.tum");
     FAIL() << "scored on another clock";
