@@ -4,4 +4,5 @@
 // through them).
 #include "fuzz_images.hpp"
 #include "fuzz_json.hpp"
+#include "fuzz_live.hpp"
 #include "fuzz_readers.hpp"

@@ -78,7 +78,7 @@ def main():
         add('walls_image', whole(p))
     for p in files('bench/walks.csv', shared) + files('fuzz/seeds/walk_manifest/*'):
         add('walk_manifest', whole(p))
-    for t in ('headway_csv', 'heading_steps_csv', 'sensor_logger_folder', 'brought_trajectory'):
+    for t in ('headway_csv', 'heading_steps_csv', 'sensor_logger_folder', 'brought_trajectory', 'phyphox_reply'):
         for p in files(f'fuzz/seeds/{t}/*'):
             add(t, whole(p))
     # The detector sees a few of everything that is a file.

@@ -24,7 +24,7 @@ const std::map<std::string, std::function<void(std::string_view)>>& targets() {
       {"project", f::project},             {"plan", f::plan},
       {"geojson_floor", f::geojson_floor}, {"walk_manifest", f::walk_manifest},
       {"brought_trajectory", f::brought_trajectory}, {"format_detector", f::format_detector},
-      {"walls_image", f::walls_image}};
+      {"walls_image", f::walls_image},     {"phyphox_reply", f::phyphox_reply}};
   return t;
 }
 

@@ -123,6 +123,10 @@ TEST(PhyphoxReply, MalformedRepliesSayWhatAndWhere) {
   std::string not_object = "{\"buffer\":{\"acc_time\":[1]},\"status\":{\"measuring\":true}}";
   EXPECT_NE(error_of(not_object).find("buffer 'acc_time' is not an object"), std::string::npos);
   EXPECT_NE(error_of(r.replace(r.find("\"ab12\""), 6, "[]")).find("status \"session\" is array"), std::string::npos);
+  // A number beyond a double's range (found by fuzz_phyphox_reply): refused as the others are.
+  std::string huge = reply_with(2, 0.0);
+  huge.replace(huge.find("[1,1.5]", huge.find("\"accX\"")), 7, "[1,0.1e3080]");
+  EXPECT_NE(error_of(huge).find("the /get reply is not JSON that phyphox sends"), std::string::npos) << error_of(huge);
 }
 
 TEST(PhyphoxConfig, NamesTheRequiredBuffersTheExperimentLacks) {

@@ -17,6 +17,8 @@ json parse_json(std::string_view text, const char* what) {
     return json::parse(text);
   } catch (const json::parse_error& e) {
     throw PhyphoxReplyError(std::string(what) + " is not JSON (at byte " + std::to_string(e.byte) + ")");
+  } catch (const json::exception& e) {  // a number too large for a double (out_of_range 406), and the like
+    throw PhyphoxReplyError(std::string(what) + " is not JSON that phyphox sends: " + e.what());
   }
 }
 
