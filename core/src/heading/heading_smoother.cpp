@@ -78,8 +78,8 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
   in.rotation_deg.assign(n, 0.0);
   in.process_var.assign(n, 0.0);
   in.dt_s.assign(n, 0.0);
-  in.compass_var.assign(n, o.jitter_sd_deg * o.jitter_sd_deg + o.compass_place_sd_deg * o.compass_place_sd_deg);
-  in.jitter_var = o.jitter_sd_deg * o.jitter_sd_deg;
+  const double place_var = o.compass_place_sd_deg * o.compass_place_sd_deg;
+  in.compass_var.assign(n, o.jitter_sd_deg * o.jitter_sd_deg + place_var);
   in.compass_ok.assign(n, false);
   const auto window = static_cast<std::size_t>(std::max(1, o.consistency_window_steps));
   std::vector<double> samples, scratch;
@@ -112,8 +112,7 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
         rr = std::pow(std::clamp(1.4826 * scratch[scratch.size() / 2] / std::sqrt(2.0), o.jitter_floor_deg, 10.0), 2);
       }
     }
-    in.compass_var[i] = rr + o.compass_place_sd_deg * o.compass_place_sd_deg;
-    in.jitter_var = rr;
+    in.compass_var[i] = rr + place_var;
     bool disturbed = false;
     if (i >= window) {
       double gyro = 0.0;
@@ -123,6 +122,7 @@ StepInputs step_inputs(std::span<const double> xi, std::span<const double> sgyr,
     if (!turning[i] && disturbed) ++in.disturbed;
     in.compass_ok[i] = !turning[i] && !disturbed;
   }
+  in.jitter_var = rr;  // the jitter at the last step, as estimated (the option's where it is not)
   return in;
 }
 
