@@ -168,6 +168,7 @@ TEST(Rkhd, AGyroThatWentAstrayDuringAPauseIsCaughtByTheCompass) {
   const std::vector<double> d{0.0, 90.0, 180.0, 270.0};
   RobustHeadingOptions white;  // a compass with white jitter alone, as simulated
   white.compass_place_sd_deg = 0.0;
+  white.corridor_sd_deg = 2.0;  // and a walk exactly on the corridor's axis
   const auto r = run_robust_heading(xi, s, d, white, yaw);
   EXPECT_LT(std::abs(angle_diff(r.heading_deg[36], 90.0)), 4.0);
   for (std::size_t i = 56; i < xi.size(); ++i) EXPECT_LT(std::abs(angle_diff(r.heading_deg[i], 90.0)), 4.0) << i;

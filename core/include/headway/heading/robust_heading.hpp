@@ -61,7 +61,7 @@ struct RobustHeadingOptions {
   double process_sd_deg = 0.05;      ///< drift of the coefficients per step: q = process_sd², deg²
   double prior_sd_offset_deg = 10.0; ///< prior sd of A, the compass's constant offset
   double prior_sd_trig_deg = 5.0;    ///< prior sd of B…E
-  double corridor_sd_deg = 2.0;      ///< walkers' deviation from a matched corridor's axis, degrees
+  double corridor_sd_deg = 4.0;      ///< walkers' deviation from a matched corridor's axis a step, degrees
   /// The prior probability that a straight leg follows a corridor; the other legs cross halls and atria
   /// at any angle (on the MS floors about half of the truth's leg length lies within 10° of a listed
   /// direction, a quarter more than 20° off). A leg takes its corridor only where that explains its
