@@ -41,6 +41,7 @@ add_library(headway_core STATIC
   src/plan/wall_extraction.cpp
   src/plan/wall_cleaning.cpp
   src/plan/wall_mask.cpp
+  src/plan/wall_paint.cpp
   src/mapmatching/wall_index.cpp
   src/mapmatching/grid_walls.cpp
   src/mapmatching/seeded_random.cpp

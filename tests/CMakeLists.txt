@@ -38,6 +38,7 @@ headway_test(headway_numerics_tests
   core/test_mpf_analysis.cpp
   core/test_wall_grid.cpp
   core/test_mpf_image_walls.cpp
+  core/test_wall_paint.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 # The map's drawing decimated to the screen: the decimation itself, and the curve drawn with it.

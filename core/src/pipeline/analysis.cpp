@@ -165,7 +165,7 @@ void run_mpf(Analysis& a, const AnalysisOptions& o, std::shared_ptr<const MpfWal
   a.mpf_options = o.mpf;
   if (!o.mpf.enabled || !o.plan) return;
   if (!walls) {
-    walls = std::make_shared<const MpfWalls>(mpf_walls(*o.plan, o.mpf, o.plan_file));
+    walls = std::make_shared<const MpfWalls>(mpf_walls(*o.plan, o.mpf, o.plan_file, o.painted_walls));
     a.warnings.insert(a.warnings.end(), walls->warnings.begin(), walls->warnings.end());
   }
   a.walls_source = walls->source;

@@ -183,6 +183,7 @@ AnalysisOptions analysis_options(const Project& p) {
   o.directions_deg = p.directions_deg;
   o.directions_from_walk = p.directions_from_walk;
   o.plan = p.plan;
+  o.painted_walls = p.painted_walls;
   return o;
 }
 

@@ -20,6 +20,7 @@
 #include "headway/mapmatching/particle_filter.hpp"
 #include "headway/mapmatching/wall_index.hpp"
 #include "headway/plan/wall_extraction.hpp"
+#include "headway/plan/wall_paint.hpp"
 
 namespace headway {
 
@@ -89,6 +90,9 @@ struct AnalysisOptions : Parameters {
   /// Without directions or a plan: take the dominant axes of the raw walk itself (for recordings
   /// with no floor plan; the axes are learned from the walk that is then scored).
   bool directions_from_walk = false;
+  /// Walls painted in the editor (the GUI's walls layer) over the plan's floor image: wherever MPF's
+  /// walls come from the image they are these, instead of its mask or its colours. Null: none.
+  std::shared_ptr<const PaintedWalls> painted_walls;
 };
 
 /// True when the options name the corridors themselves (a plan, directions, or the walk's own

@@ -28,6 +28,9 @@ struct Project : Parameters {
   bool directions_from_walk = false;           ///< no plan or typed directions: the walk's own axes
   std::optional<Lesson> lesson;                ///< when the project is a guided lesson
   nlohmann::json view = nlohmann::json::object();  ///< the GUI's state, kept as it is
+  /// Walls painted in the GUI's walls layer over the plan's floor image; not in the JSON: a save
+  /// writes them as a walls mask beside the project and names it in the plan's image.walls_mask.
+  std::shared_ptr<const PaintedWalls> painted_walls;
 };
 
 /// A lesson from its JSON ({"title", "text", "methods_shown": ["ohd", ...]}); throws InputError.
