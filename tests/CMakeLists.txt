@@ -167,6 +167,15 @@ headway_gui_test_entries(headway_gui_mpf_tests "mpf." 180
   the_replay_reproduces_the_analysis_step_by_step the_view_zooms_to_the_walk_and_back_to_the_whole_plan teaching_mode_draws_the_particle_cloud_of_the_step
   playback_near_the_end_stays_smooth)
 
+# The walls layer on a real MS floor: painted with the mouse, undone, saved as a mask and reopened.
+add_executable(headway_gui_walls_tests gui/test_walls_gui.cpp)
+set_target_properties(headway_gui_walls_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_walls_tests PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_walls_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+headway_gui_test_entries(headway_gui_walls_tests "walls." 180
+  a_wall_painted_across_the_corridor_changes_mpf_and_undo_gives_the_first_track_back
+  the_painted_walls_are_saved_as_a_mask_and_reopened)
+
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering
   COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DSTAGES=${HEADWAY_CORE_STAGES}"

@@ -24,8 +24,11 @@ add_library(headway_widgets STATIC
   src/decimated_graph.cpp
   src/shaded_windows.cpp
   src/map_view.cpp
+  src/map_view_corridors.cpp
+  src/map_view_walls.cpp
   src/particle_replay.cpp
   src/particle_cloud_layer.cpp
+  src/walls_layer.cpp
   src/corridor_table.cpp
   src/parameter_panel.cpp
   src/metrics_table.cpp

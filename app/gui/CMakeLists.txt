@@ -1,12 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # headway: the desktop application.
 add_library(headway_gui STATIC
-  session.cpp session.hpp
+  session.cpp session_walls.cpp session.hpp
   settings_writer.cpp settings_writer.hpp
   data_paths.cpp data_paths.hpp
   edit_commands.cpp
   main_window.cpp main_window.hpp
-  main_window_docks.cpp main_window_menus.cpp main_window_files.cpp main_window_plan.cpp main_window_walks.cpp
+  main_window_docks.cpp main_window_menus.cpp main_window_files.cpp main_window_plan.cpp main_window_walls.cpp main_window_walks.cpp
   main_window_teaching.cpp
 )
 set_target_properties(headway_gui PROPERTIES AUTOMOC ON)

@@ -50,6 +50,7 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
     corridors_->show_plan(session_.project().plan);
     const Project& p = session_.project();
     parameters_->set_parameters(p, p.directions_deg, p.directions_from_walk);
+    refresh_walls();
   });
   connect(&session_, &Session::busyChanged, this, [this](bool busy) {
     progress_->setVisible(busy);

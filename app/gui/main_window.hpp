@@ -16,6 +16,7 @@
 
 class QAction;
 class QComboBox;
+class QDoubleSpinBox;
 class QDockWidget;
 class QLabel;
 class QTextBrowser;
@@ -65,6 +66,12 @@ class MainWindow : public QMainWindow {
   QAction* particles_action() const { return particles_; }
   QAction* zoom_walk_action() const { return zoom_walk_; }  ///< View › Zoom to the walk
   QAction* zoom_all_action() const { return zoom_all_; }    ///< View › Zoom to the whole plan
+  /// Plan › Walls: the walls layer shown over the floor image, its brush (paint, erase) and radius.
+  QAction* walls_action() const { return walls_shown_; }
+  QAction* paint_walls_action() const { return paint_walls_; }
+  QAction* erase_walls_action() const { return erase_walls_; }
+  QAction* discard_walls_action() const { return discard_walls_; }
+  QDoubleSpinBox* brush_radius() const { return brush_radius_; }
   bool method_shown(Method m) const;
 
   /// Teaching mode: the step-by-step explanation and the lesson beside the map, trails on the map.
@@ -138,6 +145,10 @@ class MainWindow : public QMainWindow {
   void load_floor_image_dialog();
   void build_plan_menu();
   void suggest_directions_dialog();
+  void build_walls_tools(QMenu* plan);  // main_window_walls.cpp
+  void add_walls_toolbar();
+  void brush_changed();
+  void refresh_walls();
   bool maybe_save();
   void share_cursor(int step);
   void build_teaching();     // main_window_teaching.cpp
@@ -170,6 +181,8 @@ class MainWindow : public QMainWindow {
   QAction* teaching_ = nullptr;
   QAction* particles_ = nullptr;
   QAction *zoom_walk_ = nullptr, *zoom_all_ = nullptr;
+  QAction *walls_shown_ = nullptr, *paint_walls_ = nullptr, *erase_walls_ = nullptr, *discard_walls_ = nullptr;
+  QDoubleSpinBox* brush_radius_ = nullptr;
   bool lesson_just_opened_ = false;
   widgets::WalkSetPanel* walk_set_ = nullptr;
   QDockWidget* walk_set_dock_ = nullptr;

@@ -144,6 +144,7 @@ void MainWindow::build_toolbar() {
   tb->addAction(delete_);
   tb->addSeparator();
   tb->addAction(teaching_);
+  add_walls_toolbar();
 }
 
 void MainWindow::add_recent(const QString& path) {

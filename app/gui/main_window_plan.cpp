@@ -58,6 +58,7 @@ void MainWindow::build_plan_menu() {
     if (ok) set_plan_north(v);
   });
   plan->addAction(tr("Suggest corridor &directions…"), this, &MainWindow::suggest_directions_dialog);
+  build_walls_tools(plan);
   connect(map_, &widgets::MapView::pointsPicked, this, [this](const QVector<QPointF>& pts) {
     if (pts.size() == 1) {
       set_plan_origin(pts.front());

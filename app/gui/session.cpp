@@ -15,6 +15,7 @@
 #include "headway/io/file_output.hpp"
 #include "headway/io/read_recording.hpp"
 #include "headway/plan/plan_beside.hpp"
+#include "headway/plan/wall_mask.hpp"
 
 namespace headway::gui {
 namespace {
@@ -98,6 +99,7 @@ bool Session::open_project(const QString& path) {
   undo_.clear();
   project_path_ = QFileInfo(path).absoluteFilePath();
   unsaved_new_ = false;
+  adopt_autosaved_walls();
   load_floor_image();
   Q_EMIT projectChanged();
   Q_EMIT message(tr("Opened project %1").arg(project_path_), false);
@@ -115,6 +117,8 @@ void Session::relocate_recording(const QString& path) {
 void Session::set_plan(const Plan& plan, const QString& label) {
   Project after = project_;
   after.plan = plan;
+  const bool same_image = plan.image && project_.plan && project_.plan->image && plan.image->path == project_.plan->image->path;
+  if (!same_image) after.painted_walls.reset();  // painted over another image
   undo_.push(new ProjectEditCommand(this, project_, after, label));
 }
 
@@ -141,6 +145,7 @@ bool Session::save(const QString& path) {
     const QString img = QString::fromStdString(resolve_project_path(base, p.plan->image->path));
     p.plan->image->path = dir.relativeFilePath(img).toStdString();
   }
+  if (!save_walls(p, path)) return false;  // the mask first: the project names it
   // Core's atomic write, not QSaveFile: Qt 6.4's QSaveFile commits a truncated file after a
   // write fails with EFBIG (a full disk or a file size limit); tests/gui/test_reliability_gui.cpp.
   try {
@@ -155,6 +160,7 @@ bool Session::save(const QString& path) {
   undo_.setClean();
   wait_for_autosave();  // one still being written would come back after the remove
   QFile::remove(autosave_path());
+  QFile::remove(autosave_path() + QStringLiteral(".walls.png"));
   Q_EMIT projectChanged();
   Q_EMIT message(tr("Saved %1").arg(project_path_), false);
   return true;
@@ -171,9 +177,14 @@ void Session::autosave() {
   QDir().mkpath(QFileInfo(autosave_path()).absolutePath());
   Project p = project_;
   p.recording_path = recording_path().toStdString();  // absolute: the autosave may live elsewhere
+  // The walls painted go beside it, named by it (absolute); reopened, they are painted walls again.
+  const std::string mask = (autosave_path() + QStringLiteral(".walls.png")).toStdString();
+  std::shared_ptr<const PaintedWalls> walls = p.plan && p.plan->image ? p.painted_walls : nullptr;
+  if (walls) p.plan->image->walls_mask = mask;
   std::string content = project_to_json(p);
-  autosave_writer_.start([this, path = autosave_path().toStdString(), content = std::move(content)] {
+  autosave_writer_.start([this, path = autosave_path().toStdString(), content = std::move(content), walls, mask] {
     try {
+      if (walls) write_wall_mask(mask, walls->grid());  // first: the project names it
       write_file_atomically(path, content);
     } catch (const std::exception& e) {  // the edit is still in memory; say why the autosave is missing
       const QString why = QString::fromStdString(e.what());
@@ -283,7 +294,7 @@ void Session::start_recompute() {
   Q_EMIT busyChanged(true);
   const std::shared_ptr<const Recording> rec = recording_;
   AnalysisOptions options = analysis_options(project_);
-  options.plan_file = project_path_.isEmpty() ? recording_path().toStdString() : project_path_.toStdString();
+  options.plan_file = plan_file().toStdString();
   // A corridor or method edit keeps the PDR result: only the heading methods run again.
   std::shared_ptr<const Analysis> previous;
   if (analysis_ && analysis_->recording_data && same_pdr_inputs(analysis_options_, options)) previous = analysis_;

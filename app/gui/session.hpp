@@ -70,6 +70,20 @@ class Session : public QObject {
   void set_parameters(const Parameters& parameters, const std::optional<std::vector<double>>& typed_directions,
                       bool directions_from_walk = false);
 
+  // The walls layer (session_walls.cpp).
+  /// The walls over the floor image: those painted, else the image's own (its walls mask, else found
+  /// from its colours with the project's extraction options). Null, `why` saying why, where the plan
+  /// has no floor image or its image gives no walls.
+  std::shared_ptr<const PaintedWalls> walls_layer(QString* why = nullptr);
+  /// The floor image's own walls (its mask, else its colours), painted or not; null as walls_layer.
+  std::shared_ptr<const PaintedWalls> image_walls(QString* why = nullptr);
+  /// One brush stroke on the walls layer: one undo step; nothing where it changes no cell.
+  void paint_walls(const WallStroke& stroke);
+  /// Back to the image's own walls: the painted walls and the plan's walls mask let go (undoable).
+  void discard_painted_walls();
+  /// Where a save to `project_file` writes the painted walls: STEM.walls.png beside it.
+  static QString walls_mask_path(const QString& project_file);
+
   // Used by the undo commands.
   Project& project_for_edit() { return project_; }
   void project_edited();
@@ -87,6 +101,12 @@ class Session : public QObject {
   void start_recompute();
   void load_floor_image();
   void apply_plan_beside(const PlanBeside& found);
+  QString plan_file() const;  ///< what the plan's relative paths are resolved against
+  /// Writes the painted walls as `project_file`'s walls mask and names it in `p` (relative to `dir`),
+  /// or moves `p`'s walls mask's name to `dir`; false, and a message, when the mask cannot be written.
+  bool save_walls(Project& p, const QString& project_file);
+  /// A project opened from its autosave: the walls painted since its last save held as painted again.
+  void adopt_autosaved_walls();
 
   Project project_;
   QString project_path_;
@@ -100,6 +120,9 @@ class Session : public QObject {
   QString plan_source_;  ///< where the plan found on open came from; empty when none was found
   bool find_plan_on_load_ = false;  ///< open_recording: look for a plan once the recording is read
   std::vector<double> proposed_directions_;
+  std::shared_ptr<const WallGrid> image_walls_grid_;   ///< the image's walls the layer showed last
+  std::shared_ptr<const PaintedWalls> image_walls_;  ///< the same, as the layer paints on them
+  bool told_walls_from_outlines_ = false;
   QTimer debounce_;
   bool loading_ = false, computing_ = false, recompute_pending_ = false;
   int load_generation_ = 0, compute_generation_ = 0;

@@ -10,6 +10,7 @@
 #include "headway/widgets/method_style.hpp"
 #include "legend_placement.hpp"
 #include "particle_cloud_layer.hpp"
+#include "walls_layer.hpp"
 
 namespace headway::widgets {
 
@@ -20,6 +21,9 @@ MapView::MapView(QWidget* parent) : TrajectoryPlot(parent) {
   addLayer(QStringLiteral("particles"), layer(QStringLiteral("main")), QCustomPlot::limAbove);
   addLayer(QStringLiteral("walkers"), layer(QStringLiteral("particles")), QCustomPlot::limAbove);
   cloud_ = new ParticleCloudLayer(this, QStringLiteral("particles"));
+  // The walls over the floor image, under the grid lines and the trajectories.
+  addLayer(QStringLiteral("walls"), layer(QStringLiteral("background")), QCustomPlot::limAbove);
+  walls_ = new WallsLayer(this, QStringLiteral("walls"));
 }
 
 QCPCurve* MapView::new_path_curve() { return new DecimatedCurve(xAxis, yAxis); }
@@ -82,43 +86,22 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
 
 void MapView::set_draw_mode(bool on) {
   draw_mode_ = on;
-  setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
-  setInteraction(QCP::iRangeDrag, !on);
+  update_cursor();
 }
 
 void MapView::pick_points(int count) {
   pick_remaining_ = count;
   picked_.clear();
-  setCursor(count > 0 ? Qt::CrossCursor : (draw_mode_ ? Qt::CrossCursor : Qt::ArrowCursor));
+  update_cursor();
 }
 
 void MapView::click_at(double x_m, double y_m) {
   if (pick_remaining_ <= 0) return;
   picked_.push_back(QPointF(x_m, y_m));
   if (--pick_remaining_ == 0) {
-    setCursor(draw_mode_ ? Qt::CrossCursor : Qt::ArrowCursor);
+    update_cursor();
     Q_EMIT pointsPicked(picked_);
   }
-}
-
-void MapView::set_selected_corridor(std::optional<int> index) {
-  selected_ = index;
-  draw_selection();
-  replot(QCustomPlot::rpQueuedReplot);
-}
-
-void MapView::draw_selection() {
-  if (selection_) {
-    removePlottable(selection_);
-    selection_ = nullptr;
-  }
-  if (!selected_ || !plan_ || *selected_ >= static_cast<int>(plan_->corridors.size())) return;
-  const Corridor& c = plan_->corridors[static_cast<std::size_t>(*selected_)];
-  selection_ = new QCPCurve(xAxis, yAxis);
-  selection_->setData(QVector<double>{0, 1}, QVector<double>{c.x0_m, c.x1_m}, QVector<double>{c.y0_m, c.y1_m});
-  selection_->setPen(QPen(QColor(255, 140, 0), 4));
-  selection_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(Qt::black), QBrush(QColor(255, 140, 0)), 9));
-  selection_->removeFromLegend();
 }
 
 void MapView::set_cursor_step(int step) { set_cursor_progress(step, 1.0); }
@@ -272,62 +255,13 @@ std::vector<MapView::WalkerMark> MapView::walker_marks() const {
   return out;
 }
 
-std::optional<std::pair<int, int>> MapView::end_near(const QPointF& px) const {
-  if (!plan_) return std::nullopt;
-  double best = 9.0;  // pixels
-  std::optional<std::pair<int, int>> hit;
-  for (std::size_t k = 0; k < plan_->corridors.size(); ++k) {
-    const Corridor& c = plan_->corridors[k];
-    for (int end = 0; end < 2; ++end) {
-      const QPointF p(xAxis->coordToPixel(end == 0 ? c.x0_m : c.x1_m), yAxis->coordToPixel(end == 0 ? c.y0_m : c.y1_m));
-      const double d = std::hypot(p.x() - px.x(), p.y() - px.y());
-      if (d < best) {
-        best = d;
-        hit = std::make_pair(static_cast<int>(k), end);
-      }
-    }
-  }
-  return hit;
-}
-
-std::optional<int> MapView::corridor_near(const QPointF& px) const {
-  if (!plan_) return std::nullopt;
-  double best = 7.0;
-  std::optional<int> hit;
-  for (std::size_t k = 0; k < plan_->corridors.size(); ++k) {
-    const Corridor& c = plan_->corridors[k];
-    const QPointF a(xAxis->coordToPixel(c.x0_m), yAxis->coordToPixel(c.y0_m));
-    const QPointF b(xAxis->coordToPixel(c.x1_m), yAxis->coordToPixel(c.y1_m));
-    const QPointF ab = b - a, ap = px - a;
-    const double len2 = QPointF::dotProduct(ab, ab);
-    const double t = len2 > 0 ? std::clamp(QPointF::dotProduct(ap, ab) / len2, 0.0, 1.0) : 0.0;
-    const QPointF q = a + t * ab;
-    const double d = std::hypot(q.x() - px.x(), q.y() - px.y());
-    if (d < best) {
-      best = d;
-      hit = static_cast<int>(k);
-    }
-  }
-  return hit;
-}
-
-void MapView::begin_end_drag(int corridor, int end) {
-  dragging_ = std::make_pair(corridor, end);
-  ++drag_id_;
-}
-
-void MapView::drag_end_to(double x_m, double y_m) {
-  if (dragging_) Q_EMIT corridorEndMoved(dragging_->first, dragging_->second, x_m, y_m, drag_id_);
-}
-
-void MapView::finish_end_drag() { dragging_.reset(); }
-
 void MapView::mousePressEvent(QMouseEvent* e) {
   const QPointF px = e->position();
   if (e->button() == Qt::LeftButton && pick_remaining_ > 0) {
     click_at(xAxis->pixelToCoord(px.x()), yAxis->pixelToCoord(px.y()));
     return;
   }
+  if (brush_mouse(e)) return;
   if (e->button() == Qt::LeftButton && draw_mode_) {
     draw_start_ = QPointF(xAxis->pixelToCoord(px.x()), yAxis->pixelToCoord(px.y()));
     rubber_ = new QCPItemLine(this);
@@ -353,6 +287,7 @@ void MapView::mousePressEvent(QMouseEvent* e) {
 
 void MapView::mouseMoveEvent(QMouseEvent* e) {
   const QPointF px = e->position();
+  if (brush_mouse(e)) return;
   if (draw_start_ && rubber_) {
     rubber_->end->setCoords(xAxis->pixelToCoord(px.x()), yAxis->pixelToCoord(px.y()));
     replot(QCustomPlot::rpQueuedReplot);
@@ -366,6 +301,7 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void MapView::mouseReleaseEvent(QMouseEvent* e) {
+  if (brush_mouse(e)) return;
   if (draw_start_) {
     const QPointF end(xAxis->pixelToCoord(e->position().x()), yAxis->pixelToCoord(e->position().y()));
     if (rubber_) removeItem(rubber_);
@@ -380,7 +316,7 @@ void MapView::mouseReleaseEvent(QMouseEvent* e) {
   }
   if (dragging_) {
     finish_end_drag();
-    setInteraction(QCP::iRangeDrag, !draw_mode_);
+    update_cursor();
     return;
   }
   TrajectoryPlot::mouseReleaseEvent(e);

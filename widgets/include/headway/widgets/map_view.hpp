@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The map: the trajectory plot made an editor of corridors. Drag a corridor's end to move it,
-// click a corridor to select it (Delete removes it), and in draw mode press-drag-release to draw
-// a new one. It reports what the user did; the owner changes the plan (through undo commands)
-// and shows it again.
+// The map: the trajectory plot made an editor of corridors and walls. Drag a corridor's end to move
+// it, click a corridor to select it (Delete removes it), and in draw mode press-drag-release to draw
+// a new one. Over the floor image, the walls layer shows the walls grid; with the brush on, a
+// press-drag-release paints (or erases) one stroke. It reports what the user did; the owner changes
+// the plan (through undo commands) and shows it again.
+#include <memory>
 #include <optional>
 
 #include "headway/widgets/analysis_plots.hpp"
@@ -13,6 +15,10 @@ namespace headway::widgets {
 
 class DecimatedCurve;
 class ParticleCloudLayer;
+class WallsLayer;
+
+/// What a press-drag-release on the map does to the walls layer.
+enum class WallBrush { off, paint, erase };
 
 class MapView : public TrajectoryPlot {
   Q_OBJECT
@@ -60,10 +66,26 @@ class MapView : public TrajectoryPlot {
   CloudShown cloud_shown() const;
   const ParticleReplay& particle_replay() const { return replay_; }
 
+  /// The walls layer: `walls` drawn over the floor image, placed as `placement`; null hides it.
+  /// With `image_walls` (the image's own walls) the cells painted or erased stand out.
+  void set_walls(std::shared_ptr<const PaintedWalls> walls, const FloorImage& placement,
+                 std::shared_ptr<const PaintedWalls> image_walls = nullptr);
+  bool walls_shown() const;
+  /// Whether the walls layer draws a cell blocked (what the user sees), for tests.
+  bool walls_drawn_blocked(int cx, int cy) const;
+  /// The brush: off, or each press-drag-release paints or erases one stroke (wallStroke).
+  void set_wall_brush(WallBrush brush);
+  WallBrush wall_brush() const { return brush_; }
+  void set_brush_radius_m(double radius_m);
+  double brush_radius_m() const { return brush_radius_m_; }
+
   // Gestures by plan coordinates, used by the mouse handlers and by tests alike.
   void begin_end_drag(int corridor, int end);
   void drag_end_to(double x_m, double y_m);
   void finish_end_drag();
+  void begin_stroke(double x_m, double y_m);
+  void extend_stroke(double x_m, double y_m);
+  void finish_stroke();
 
  Q_SIGNALS:
   void corridorDrawn(double x0_m, double y0_m, double x1_m, double y1_m);
@@ -72,6 +94,8 @@ class MapView : public TrajectoryPlot {
   void corridorDeleteRequested(int corridor);
   void corridorSelected(int corridor);  ///< −1 when none
   void pointsPicked(const QVector<QPointF>& points_m);
+  /// One brush stroke, painted or erased, finished (one undo step for the owner).
+  void wallStroke(const headway::WallStroke& stroke);
 
  protected:
   void mousePressEvent(QMouseEvent* e) override;
@@ -84,6 +108,8 @@ class MapView : public TrajectoryPlot {
   std::optional<std::pair<int, int>> end_near(const QPointF& px) const;  // corridor, end
   std::optional<int> corridor_near(const QPointF& px) const;
   void draw_selection();
+  bool brush_mouse(QMouseEvent* e);  // the brush's press, move and release; false: not the brush's
+  void update_cursor();
 
   bool draw_mode_ = false, view_set_ = false;
   int pick_remaining_ = 0;
@@ -114,6 +140,10 @@ class MapView : public TrajectoryPlot {
   ParticleCloudLayer* cloud_ = nullptr;
   bool cloud_on_ = false;
   int cloud_step_ = -1;
+  WallsLayer* walls_ = nullptr;
+  WallBrush brush_ = WallBrush::off;
+  double brush_radius_m_ = 0.5;
+  std::optional<WallStroke> stroke_;  // the stroke being painted
 };
 
 }  // namespace headway::widgets
