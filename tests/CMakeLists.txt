@@ -38,6 +38,7 @@ headway_test(headway_numerics_tests
   core/test_mpf_analysis.cpp
   core/test_wall_grid.cpp
   core/test_mpf_image_walls.cpp
+  core/test_wall_paint.cpp
 )
 headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 # The map's drawing decimated to the screen: the decimation itself, and the curve drawn with it.
@@ -165,6 +166,15 @@ headway_gui_test_entries(headway_gui_mpf_tests "mpf." 180
   the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
   the_replay_reproduces_the_analysis_step_by_step the_view_zooms_to_the_walk_and_back_to_the_whole_plan teaching_mode_draws_the_particle_cloud_of_the_step
   playback_near_the_end_stays_smooth)
+
+# The walls layer on a real MS floor: painted with the mouse, undone, saved as a mask and reopened.
+add_executable(headway_gui_walls_tests gui/test_walls_gui.cpp)
+set_target_properties(headway_gui_walls_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_walls_tests PRIVATE HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_walls_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+headway_gui_test_entries(headway_gui_walls_tests "walls." 180
+  a_wall_painted_across_the_corridor_changes_mpf_and_undo_gives_the_first_track_back
+  the_painted_walls_are_saved_as_a_mask_and_reopened)
 
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering
