@@ -24,12 +24,15 @@ add_library(headway_core STATIC
   src/pdr/heading_sources.cpp
   src/pdr/step_detection.cpp
   src/pdr/pdr.cpp
+  src/pdr/causal_strides.cpp
   src/pdr/step_length.cpp
   src/heading/heading_error_model.cpp
   src/heading/heading_kalman.cpp
   src/heading/heading_methods.cpp
   src/heading/robust_heading.cpp
   src/heading/heading_smoother.cpp
+  src/heading/rkhd_forward.cpp
+  src/heading/rkhd_realtime.cpp
   src/heading/rkhd_legs.cpp
   src/plan/plan.cpp
   src/plan/plan_frame.cpp
@@ -78,6 +81,9 @@ add_library(headway_core STATIC
   src/live/phyphox_protocol.cpp
   src/live/phyphox_replay.cpp
   src/live/live_recording.cpp
+  src/live/causal_pdr.cpp
+  src/live/live_analysis.cpp
+  src/live/live_snapshot.cpp
 )
 target_include_directories(headway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(headway_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})

@@ -51,7 +51,7 @@ headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 # Live from a phone: phyphox's protocol, the replay of a recording, the recording written as it streams,
 # and the experiment file (read with Qt Core's XML reader).
 headway_test(headway_live_tests core/test_phyphox_protocol.cpp core/test_live_recording.cpp core/test_phyphox_replay.cpp
-             core/test_phyphox_experiment.cpp)
+             core/test_phyphox_experiment.cpp core/test_live_analysis.cpp)
 target_link_libraries(headway_live_tests PRIVATE Qt6::Core)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp cli/test_cli_brought.cpp

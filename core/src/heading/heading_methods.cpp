@@ -105,6 +105,58 @@ void fit_segment(StraightSegment& seg, std::size_t index, std::span<const double
 
 }  // namespace
 
+HeadingMethodsRun::HeadingMethodsRun(std::vector<double> directions, const HeadingMethodOptions& o)
+    : directions_(std::move(directions)), o_(o) {
+  validate(o_);
+  validate_directions(directions_);
+}
+
+void HeadingMethodsRun::add_step(double xi, double sgyr) {
+  const std::size_t i = xi_.size();
+  if (!std::isfinite(xi) || !std::isfinite(sgyr)) {
+    throw std::invalid_argument("step " + std::to_string(i) + ": heading or gyro sum is not finite");
+  }
+  xi_.push_back(xi);
+  // Paper eq. 7, as turning_steps.
+  const bool turning = std::abs(sgyr) > o_.turn_threshold_deg && (i == 0 || sgyr * previous_sgyr_ > 0.0);
+  previous_sgyr_ = sgyr;
+  const double raw = wrap360(xi);
+  r_.turning.push_back(turning);
+  r_.segment.push_back(-1);
+  r_.ohd_deg.push_back(raw);
+  r_.lhd_deg.push_back(raw);
+  r_.khd_deg.push_back(raw);
+  r_.lhd_delta_deg.emplace_back();
+  r_.khd_delta_deg.emplace_back();
+  if (turning) {  // a turn ends the segment; the next straight step begins a new one
+    r_.ghd_deg.push_back(raw);
+    segment_open_ = false;
+    return;
+  }
+  r_.ghd_deg.push_back(nearest_direction_deg(directions_, raw));
+  if (!segment_open_) {
+    r_.segments.push_back({});
+    r_.segments.back().first_step = i;
+    segment_open_ = true;
+  }
+  const std::size_t index = r_.segments.size() - 1;
+  StraightSegment& seg = r_.segments.back();
+  seg.last_step = i;
+  r_.segment[i] = static_cast<int>(index);
+  if (seg.training_steps.size() < o_.train_steps) {
+    seg.training_steps.push_back(i);
+    if (seg.training_steps.size() == o_.train_steps) fit_segment(seg, index, xi_, directions_, o_, r_);
+  }
+  if (seg.fitted) {
+    const double dl = heading_correction_deg(seg.lhd, raw);
+    const double dk = heading_correction_deg(seg.khd, raw);
+    r_.lhd_delta_deg[i] = dl;
+    r_.khd_delta_deg[i] = dk;
+    r_.lhd_deg[i] = wrap360(raw + dl);
+    r_.khd_deg[i] = wrap360(raw + dk);
+  }
+}
+
 HeadingMethodsResult run_heading_methods(std::span<const double> xi, std::span<const double> sgyr,
                                          std::span<const double> directions, const HeadingMethodOptions& o) {
   validate(o);
@@ -115,52 +167,9 @@ HeadingMethodsResult run_heading_methods(std::span<const double> xi, std::span<c
       throw std::invalid_argument("step " + std::to_string(i) + ": heading or gyro sum is not finite");
     }
   }
-  const std::size_t n = xi.size();
-  HeadingMethodsResult r;
-  r.turning = turning_steps(sgyr, o.turn_threshold_deg);
-  r.segment.assign(n, -1);
-  r.ohd_deg.resize(n);
-  r.ghd_deg.resize(n);
-  r.lhd_deg.resize(n);
-  r.khd_deg.resize(n);
-  r.lhd_delta_deg.assign(n, std::nullopt);
-  r.khd_delta_deg.assign(n, std::nullopt);
-
-  bool segment_open = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double raw = wrap360(xi[i]);
-    r.ohd_deg[i] = raw;
-    r.lhd_deg[i] = raw;
-    r.khd_deg[i] = raw;
-    if (r.turning[i]) {  // a turn ends the segment; the next straight step begins a new one
-      r.ghd_deg[i] = raw;
-      segment_open = false;
-      continue;
-    }
-    r.ghd_deg[i] = nearest_direction_deg(directions, raw);
-    if (!segment_open) {
-      r.segments.push_back({});
-      r.segments.back().first_step = i;
-      segment_open = true;
-    }
-    const std::size_t index = r.segments.size() - 1;
-    StraightSegment& seg = r.segments.back();
-    seg.last_step = i;
-    r.segment[i] = static_cast<int>(index);
-    if (seg.training_steps.size() < o.train_steps) {
-      seg.training_steps.push_back(i);
-      if (seg.training_steps.size() == o.train_steps) fit_segment(seg, index, xi, directions, o, r);
-    }
-    if (seg.fitted) {
-      const double dl = heading_correction_deg(seg.lhd, raw);
-      const double dk = heading_correction_deg(seg.khd, raw);
-      r.lhd_delta_deg[i] = dl;
-      r.khd_delta_deg[i] = dk;
-      r.lhd_deg[i] = wrap360(raw + dl);
-      r.khd_deg[i] = wrap360(raw + dk);
-    }
-  }
-  return r;
+  HeadingMethodsRun run(std::vector<double>(directions.begin(), directions.end()), o);
+  for (std::size_t i = 0; i < xi.size(); ++i) run.add_step(xi[i], sgyr[i]);
+  return run.take();
 }
 
 }  // namespace headway

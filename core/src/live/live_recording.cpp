@@ -147,13 +147,18 @@ void LiveRecording::append_row(LiveSensor sensor, const LiveSample& s, std::stri
   out += '\n';
 }
 
-std::size_t LiveRecording::add(const SampleChunk& chunk, double received_s) {
+std::size_t LiveRecording::add(const SampleChunk& chunk, double received_s, SampleChunk* accepted) {
   if (!file_) throw std::runtime_error(path_ + ": the live recording is closed");
   std::string rows;
   std::size_t written = 0;
+  if (accepted) {
+    accepted->sensor = chunk.sensor;
+    accepted->samples.clear();
+  }
   for (const LiveSample& s : chunk.samples) {
     if (!accept(chunk.sensor, s)) continue;
     append_row(chunk.sensor, s, rows);
+    if (accepted) accepted->samples.push_back(s);
     ++written;
   }
   if (std::fwrite(rows.data(), 1, rows.size(), file_) != rows.size() || std::fflush(file_) != 0) {

@@ -38,7 +38,8 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
                                      std::span<const double> heading_deg, std::vector<bool> integrated,
                                      double start_x_m, double start_y_m, const MapMatchingOptions& options,
                                      std::span<const double> alternative_heading_deg)
-    : walls_(walls), length_m_(length_m), heading_deg_(heading_deg), alternative_deg_(alternative_heading_deg),
+    : walls_(walls), length_m_(length_m.begin(), length_m.end()), heading_deg_(heading_deg.begin(), heading_deg.end()),
+      alternative_deg_(alternative_heading_deg.begin(), alternative_heading_deg.end()),
       integrated_(std::move(integrated)), start_x_(start_x_m), start_y_(start_y_m), o_(options), rng_(options.seed) {
   if (length_m_.size() != heading_deg_.size() || integrated_.size() != length_m_.size()) {
     throw std::invalid_argument("map matching: step lengths, headings and flags differ in number");
@@ -46,10 +47,32 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
   if (!alternative_deg_.empty() && alternative_deg_.size() != heading_deg_.size()) {
     throw std::invalid_argument("map matching: the alternative heading and the steps differ in number");
   }
+  with_alternative_ = !alternative_deg_.empty();
+  start();
+}
+
+MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, double start_x_m, double start_y_m,
+                                     const MapMatchingOptions& options, bool with_alternative)
+    : walls_(walls), start_x_(start_x_m), start_y_(start_y_m), o_(options), rng_(options.seed),
+      with_alternative_(with_alternative) {
+  start();
+}
+
+void MapMatchingFilter::add_step(double length_m, double heading_deg, bool integrated, double alternative_heading_deg) {
+  length_m_.push_back(length_m);
+  heading_deg_.push_back(heading_deg);
+  integrated_.push_back(integrated);
+  if (with_alternative_) alternative_deg_.push_back(alternative_heading_deg);
+}
+
+void MapMatchingFilter::start() {
   if (!(o_.alternative_share >= 0.0 && o_.alternative_share <= 1.0)) {
     throw std::invalid_argument("map matching: the alternative heading's share must be between 0 and 1");
   }
-  if (!(o_.alternative_share > 0.0)) alternative_deg_ = {};
+  if (!(o_.alternative_share > 0.0)) {
+    alternative_deg_.clear();
+    with_alternative_ = false;
+  }
   if (o_.particle_count == 0) throw std::invalid_argument("map matching: the particle count must be at least 1");
   if (!(o_.cluster_cell_m > 0.0)) throw std::invalid_argument("map matching: the cluster cell must be positive");
   // The scale's prior is a normal truncated at ±scale_limit_sd sd (within [0.3, 2]): a walker whose
@@ -76,7 +99,7 @@ MapMatchingFilter::MapMatchingFilter(const WallIndex& walls, std::span<const dou
     p.scale = std::clamp(o_.length_scale_mean + o_.length_scale_sd * rng_.normal(), min_scale_, max_scale_);
     p.weight = w;
     // Without an alternative no number is drawn: the run is the same as before the option.
-    if (!alternative_deg_.empty()) p.source = rng_.uniform() < o_.alternative_share ? 1 : 0;
+    if (with_alternative_) p.source = rng_.uniform() < o_.alternative_share ? 1 : 0;
   }
   est_x_ = start_x_;
   est_y_ = start_y_;

@@ -23,19 +23,26 @@ std::optional<HeadingSource> parse_heading_source(const std::string& name) {
   return std::nullopt;
 }
 
+double compass_heading_at(double mx, double my, double mz, double ux, double uy, double uz) {
+  // east = m × up
+  const double ex = my * uz - mz * uy, ey = mz * ux - mx * uz, ez = mx * uy - my * ux;
+  // north = up × east
+  const double ny = uz * ex - ux * ez;
+  return wrap360(rad_to_deg(std::atan2(ey, ny)));
+}
+
 std::vector<double> compass_heading_deg(const ImuGrid& grid, const Attitude& att) {
   const std::size_t n = grid.t_s.size();
   std::vector<double> h(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const double mx = grid.mag.x[i], my = grid.mag.y[i], mz = grid.mag.z[i];
-    const double ux = att.up.x[i], uy = att.up.y[i], uz = att.up.z[i];
-    // east = m × up
-    const double ex = my * uz - mz * uy, ey = mz * ux - mx * uz, ez = mx * uy - my * ux;
-    // north = up × east
-    const double ny = uz * ex - ux * ez;
-    h[i] = wrap360(rad_to_deg(std::atan2(ey, ny)));
+    h[i] = compass_heading_at(grid.mag.x[i], grid.mag.y[i], grid.mag.z[i], att.up.x[i], att.up.y[i], att.up.z[i]);
   }
   return h;
+}
+
+double fused_heading_step(double previous_deg, double compass_deg, double yaw_rate_cw_dps, double dt_s, double weight) {
+  const double predicted = previous_deg + yaw_rate_cw_dps * dt_s;
+  return wrap360(predicted + weight * angle_diff(compass_deg, predicted));
 }
 
 std::vector<double> fused_heading_deg(const std::vector<double>& compass_deg, const std::vector<double>& yaw_rate_cw_dps,
@@ -44,10 +51,7 @@ std::vector<double> fused_heading_deg(const std::vector<double>& compass_deg, co
   if (h.empty()) return h;
   const double dt = 1.0 / rate_hz;
   h[0] = compass_deg[0];
-  for (std::size_t k = 1; k < h.size(); ++k) {
-    const double predicted = h[k - 1] + yaw_rate_cw_dps[k] * dt;
-    h[k] = wrap360(predicted + weight * angle_diff(compass_deg[k], predicted));
-  }
+  for (std::size_t k = 1; k < h.size(); ++k) h[k] = fused_heading_step(h[k - 1], compass_deg[k], yaw_rate_cw_dps[k], dt, weight);
   return h;
 }
 

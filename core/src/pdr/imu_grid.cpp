@@ -102,7 +102,11 @@ TimeSpan stretch_to_analyse(const Recording& rec, TimeSpan whole, double rate_hz
 
 ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& options, DiagnosticSink& sink) {
   ImuGrid g;
-  const double dt = median_interval_s(rec.accel);
+  // In real time the rate is known from the first samples, before the walk is (PdrOptions::real_time).
+  const std::span<const Vec3Sample> rate_samples =
+      options.real_time ? std::span<const Vec3Sample>(rec.accel).first(std::min(rec.accel.size(), kRealTimeRateSamples))
+                        : std::span<const Vec3Sample>(rec.accel);
+  const double dt = median_interval_s(rate_samples);
   if (!(dt > 0.0)) throw InputError(rec.source_path, 0, "accelerometer has fewer than two distinct timestamps");
   g.rate_hz = std::round(1.0 / dt);
   if (g.rate_hz < 10.0) {
@@ -130,9 +134,26 @@ ImuGrid make_imu_grid(const Recording& rec, const PdrOptions& options, Diagnosti
   return g;
 }
 
+AttitudeSample attitude_sample(double ax, double ay, double az, double gx, double gy, double gz, double wx, double wy,
+                               double wz) {
+  AttitudeSample a;
+  const double gn = std::sqrt(gx * gx + gy * gy + gz * gz);
+  a.up_x = gn > 0 ? gx / gn : 0.0;
+  a.up_y = gn > 0 ? gy / gn : 0.0;
+  a.up_z = gn > 0 ? gz / gn : 1.0;
+  a.acc_dynamic_mps2 = std::sqrt(ax * ax + ay * ay + az * az) - gn;
+  const double w_up = wx * a.up_x + wy * a.up_y + wz * a.up_z;
+  a.yaw_rate_cw_dps = -rad_to_deg(w_up);
+  return a;
+}
+
+std::size_t gravity_window_samples(double gravity_window_s, double rate_hz) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(gravity_window_s * rate_hz))) | 1u;
+}
+
 Attitude estimate_attitude(const ImuGrid& grid, double gravity_window_s) {
   const std::size_t n = grid.t_s.size();
-  const auto window = static_cast<std::size_t>(std::max(1.0, std::round(gravity_window_s * grid.rate_hz))) | 1u;
+  const std::size_t window = gravity_window_samples(gravity_window_s, grid.rate_hz);
   const auto gx = moving_average(grid.acc.x, window);
   const auto gy = moving_average(grid.acc.y, window);
   const auto gz = moving_average(grid.acc.z, window);
@@ -143,15 +164,13 @@ Attitude estimate_attitude(const ImuGrid& grid, double gravity_window_s) {
   a.acc_dynamic_mps2.resize(n);
   a.yaw_rate_cw_dps.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const double gn = std::sqrt(gx[i] * gx[i] + gy[i] * gy[i] + gz[i] * gz[i]);
-    const double ux = gn > 0 ? gx[i] / gn : 0.0, uy = gn > 0 ? gy[i] / gn : 0.0, uz = gn > 0 ? gz[i] / gn : 1.0;
-    a.up.x[i] = ux;
-    a.up.y[i] = uy;
-    a.up.z[i] = uz;
-    const double ax = grid.acc.x[i], ay = grid.acc.y[i], az = grid.acc.z[i];
-    a.acc_dynamic_mps2[i] = std::sqrt(ax * ax + ay * ay + az * az) - gn;
-    const double w_up = grid.gyro.x[i] * ux + grid.gyro.y[i] * uy + grid.gyro.z[i] * uz;
-    a.yaw_rate_cw_dps[i] = -rad_to_deg(w_up);
+    const AttitudeSample s = attitude_sample(grid.acc.x[i], grid.acc.y[i], grid.acc.z[i], gx[i], gy[i], gz[i],
+                                             grid.gyro.x[i], grid.gyro.y[i], grid.gyro.z[i]);
+    a.up.x[i] = s.up_x;
+    a.up.y[i] = s.up_y;
+    a.up.z[i] = s.up_z;
+    a.acc_dynamic_mps2[i] = s.acc_dynamic_mps2;
+    a.yaw_rate_cw_dps[i] = s.yaw_rate_cw_dps;
   }
   return a;
 }

@@ -96,6 +96,24 @@ double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t wi
   return ratio * overall;
 }
 
+Step make_step(const DetectedStep& d, std::span<const double> t_s, std::span<const double> heading,
+               std::span<const double> yaw_cum, const PdrOptions& o, double start_time_s) {
+  Step s;
+  s.t_start_s = t_s[d.i_start];
+  s.t_peak_s = t_s[d.i_peak];
+  s.t_s = t_s[d.i_end];
+  s.a_max_mps2 = d.a_max_mps2;
+  s.a_min_mps2 = d.a_min_mps2;
+  s.length_m = step_length_m(o.step_length_model, d.a_max_mps2, d.a_min_mps2, s.period_s(), o.step_k);
+  const std::array<double, 3> h{heading[d.i_start], heading[d.i_peak], heading[d.i_end]};
+  s.heading_raw_deg = circular_mean(h);
+  if (std::isnan(s.heading_raw_deg)) s.heading_raw_deg = heading[d.i_peak];
+  s.gyro_z_sum_deg = yaw_cum[d.i_end] - yaw_cum[d.i_start];
+  s.gyro_yaw_deg = (yaw_cum[d.i_start] + yaw_cum[d.i_peak] + yaw_cum[d.i_end]) / 3.0;
+  s.integrated = s.t_s > start_time_s;
+  return s;
+}
+
 PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   DiagnosticSink sink;
   PdrResult r;
@@ -137,26 +155,19 @@ PdrResult run_pdr(const Recording& rec, const PdrOptions& o) {
   r.start_y_m = o.start_y_m.value_or(rec.truth.empty() ? 0.0 : rec.truth.front().y_m);
 
   r.steps.reserve(det.steps.size());
-  for (const DetectedStep& d : det.steps) {
-    Step s;
-    s.t_start_s = grid.t_s[d.i_start];
-    s.t_peak_s = grid.t_s[d.i_peak];
-    s.t_s = grid.t_s[d.i_end];
-    s.a_max_mps2 = d.a_max_mps2;
-    s.a_min_mps2 = d.a_min_mps2;
-    s.length_m = step_length_m(o.step_length_model, d.a_max_mps2, d.a_min_mps2, s.period_s(), o.step_k);
-    const std::array<double, 3> h{heading[d.i_start], heading[d.i_peak], heading[d.i_end]};
-    s.heading_raw_deg = circular_mean(h);
-    if (std::isnan(s.heading_raw_deg)) s.heading_raw_deg = heading[d.i_peak];
-    s.gyro_z_sum_deg = yaw_cum[d.i_end] - yaw_cum[d.i_start];
-    s.gyro_yaw_deg = (yaw_cum[d.i_start] + yaw_cum[d.i_peak] + yaw_cum[d.i_end]) / 3.0;
-    s.integrated = s.t_s > r.start_time_s;
-    r.steps.push_back(s);
+  for (const DetectedStep& d : det.steps) r.steps.push_back(make_step(d, grid.t_s, heading, yaw_cum, o, r.start_time_s));
+  if (o.real_time) {
+    CausalStrideRules rules(o);
+    for (std::size_t i = 0; i < r.steps.size(); ++i) rules.mark(r.steps, i);
+    r.least_stride_amplitude_mps2 = rules.least_amplitude_mps2();
+    r.stride_ramp_mps2 = rules.ramp_mps2();
+    r.least_stride_period_s = rules.least_period_s();
+  } else {
+    const StrideThreshold stride = mark_non_strides(r.steps, o.min_stride_amplitude_ratio, o.stride_ramp);
+    r.least_stride_amplitude_mps2 = stride.least_mps2;
+    r.stride_ramp_mps2 = stride.ramp_mps2;
+    r.least_stride_period_s = mark_hurried_steps(r.steps, o.min_stride_period_ratio);
   }
-  const StrideThreshold stride = mark_non_strides(r.steps, o.min_stride_amplitude_ratio, o.stride_ramp);
-  r.least_stride_amplitude_mps2 = stride.least_mps2;
-  r.stride_ramp_mps2 = stride.ramp_mps2;
-  r.least_stride_period_s = mark_hurried_steps(r.steps, o.min_stride_period_ratio);
   if (r.steps.empty()) {
     char span[32];
     std::snprintf(span, sizeof span, "%.1f", grid.t_s.empty() ? 0.0 : grid.t_s.back() - grid.t_s.front());

@@ -26,39 +26,42 @@ std::vector<double> design_lowpass_fir(double cutoff_hz, double rate_hz, std::si
   return h;
 }
 
-std::vector<double> filter_centred(std::span<const double> x, std::span<const double> taps) {
-  const std::size_t n = x.size();
-  std::vector<double> y(n, 0.0);
-  if (n == 0) return y;
+double filter_centred_at(std::span<const double> x, std::span<const double> taps, std::size_t at) {
   const auto half = static_cast<std::ptrdiff_t>(taps.size() / 2);
-  const auto last = static_cast<std::ptrdiff_t>(n) - 1;
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-    double acc = 0.0;
-    if (i - half >= 0 && i + half <= last) {
-      const double* xp = x.data() + (i - half);
-      for (std::size_t k = 0; k < taps.size(); ++k) acc += taps[k] * xp[k];
-    } else {
-      for (std::size_t k = 0; k < taps.size(); ++k) {
-        const std::ptrdiff_t j = std::clamp(i - half + static_cast<std::ptrdiff_t>(k), std::ptrdiff_t{0}, last);
-        acc += taps[k] * x[static_cast<std::size_t>(j)];
-      }
+  const auto last = static_cast<std::ptrdiff_t>(x.size()) - 1;
+  const auto i = static_cast<std::ptrdiff_t>(at);
+  double acc = 0.0;
+  if (i - half >= 0 && i + half <= last) {
+    const double* xp = x.data() + (i - half);
+    for (std::size_t k = 0; k < taps.size(); ++k) acc += taps[k] * xp[k];
+  } else {
+    for (std::size_t k = 0; k < taps.size(); ++k) {
+      const std::ptrdiff_t j = std::clamp(i - half + static_cast<std::ptrdiff_t>(k), std::ptrdiff_t{0}, last);
+      acc += taps[k] * x[static_cast<std::size_t>(j)];
     }
-    y[static_cast<std::size_t>(i)] = acc;
   }
+  return acc;
+}
+
+std::vector<double> filter_centred(std::span<const double> x, std::span<const double> taps) {
+  std::vector<double> y(x.size(), 0.0);
+  for (std::size_t i = 0; i < x.size(); ++i) y[i] = filter_centred_at(x, taps, i);
   return y;
+}
+
+double moving_average_at(std::span<const double> prefix, std::size_t n, std::size_t window, std::size_t i) {
+  const std::size_t half = window / 2;
+  const std::size_t lo = i >= half ? i - half : 0;
+  const std::size_t hi = std::min(n, i + half + 1);
+  return (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
 }
 
 std::vector<double> moving_average(std::span<const double> x, std::size_t window) {
   const std::size_t n = x.size();
   std::vector<double> prefix(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x[i];
-  const std::size_t half = window / 2;
   std::vector<double> y(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t lo = i >= half ? i - half : 0;
-    const std::size_t hi = std::min(n, i + half + 1);
-    y[i] = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
-  }
+  for (std::size_t i = 0; i < n; ++i) y[i] = moving_average_at(prefix, n, window, i);
   return y;
 }
 
@@ -86,6 +89,11 @@ double fraction_at(std::span<const Sample> s, double t, std::size_t& j) {
   return span > 0.0 ? (t - s[j].t_s) / span : 0.0;
 }
 }  // namespace
+
+double interpolation_fraction(std::span<const Vec3Sample> s, double t, std::size_t& j) { return fraction_at(s, t, j); }
+double interpolation_fraction(std::span<const OrientationSample> s, double t, std::size_t& j) {
+  return fraction_at(s, t, j);
+}
 
 Vec3Series interpolate_vec3(std::span<const Vec3Sample> s, std::span<const double> t) {
   Vec3Series out;

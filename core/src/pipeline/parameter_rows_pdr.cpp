@@ -18,6 +18,29 @@ ParameterValue get_heading_source(const P& p) {
 void set_heading_source(P& p, const ParameterValue& v) {
   p.pdr.heading_source = std::holds_alternative<std::string>(v) ? parse_heading_source(std::get<std::string>(v)) : std::nullopt;
 }
+// The step detector's rows (advanced).
+void add_detection_rows(std::vector<ParameterRow>& rows) {
+  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::lowpass_cutoff_hz>(
+      {.key = "pdr.lowpass_cutoff_hz", .label = "Low-pass cut-off", .unit = "Hz",
+       .help = "cut-off of the FIR low-pass applied to the acceleration magnitude before step detection",
+       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 50.0, .min_open = true, .decimals = 1}));
+  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::lowpass_length_s>(
+      {.key = "pdr.lowpass_length_s", .label = "Low-pass length", .unit = "s",
+       .help = "length of that FIR filter (its taps: length times the sample rate, odd)",
+       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 10.0, .min_open = true}));
+  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::min_amplitude_mps2>(
+      {.key = "pdr.min_step_amplitude_mps2", .label = "Least step amplitude", .unit = "m/s^2",
+       .help = "least peak-to-valley swing of the filtered acceleration for a step to be detected",
+       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 50.0}));
+  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::min_period_s>(
+      {.key = "pdr.min_step_period_s", .label = "Shortest step", .unit = "s",
+       .help = "least time from a step's first valley to its closing valley",
+       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 5.0, .min_open = true}));
+  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::max_period_s>(
+      {.key = "pdr.max_step_period_s", .label = "Longest step", .unit = "s",
+       .help = "most time from a step's first valley to its closing valley",
+       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 10.0, .min_open = true}));
+}
 }  // namespace
 
 void add_pdr_rows(std::vector<ParameterRow>& rows) {
@@ -45,26 +68,12 @@ void add_pdr_rows(std::vector<ParameterRow>& rows) {
        .help = "a step whose period, or the next step's, is below this fraction of the median period of the 61 "
                "strides around it is no stride (feet hurried while turning on the spot); 0: off",
        .group = kGroupPdr, .min = 0.0, .max = 1.0, .max_open = true}));
-  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::lowpass_cutoff_hz>(
-      {.key = "pdr.lowpass_cutoff_hz", .label = "Low-pass cut-off", .unit = "Hz",
-       .help = "cut-off of the FIR low-pass applied to the acceleration magnitude before step detection",
-       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 50.0, .min_open = true, .decimals = 1}));
-  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::lowpass_length_s>(
-      {.key = "pdr.lowpass_length_s", .label = "Low-pass length", .unit = "s",
-       .help = "length of that FIR filter (its taps: length times the sample rate, odd)",
-       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 10.0, .min_open = true}));
-  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::min_amplitude_mps2>(
-      {.key = "pdr.min_step_amplitude_mps2", .label = "Least step amplitude", .unit = "m/s^2",
-       .help = "least peak-to-valley swing of the filtered acceleration for a step to be detected",
-       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 50.0}));
-  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::min_period_s>(
-      {.key = "pdr.min_step_period_s", .label = "Shortest step", .unit = "s",
-       .help = "least time from a step's first valley to its closing valley",
-       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 5.0, .min_open = true}));
-  rows.push_back(number<&P::pdr, &PdrOptions::detection, &D::max_period_s>(
-      {.key = "pdr.max_step_period_s", .label = "Longest step", .unit = "s",
-       .help = "most time from a step's first valley to its closing valley",
-       .group = kGroupPdr, .advanced = true, .min = 0.0, .max = 10.0, .min_open = true}));
+  rows.push_back(toggle<&P::pdr, &PdrOptions::real_time>(
+      {.key = "pdr.real_time", .label = "Real-time strides",
+       .help = "as a live walk is analysed: each step judged a stride by the steps up to it (the medians so far, "
+               "a hurried step's neighbour the step before), the grid's rate from the first 65 accelerometer samples",
+       .group = kGroupPdr, .advanced = true}));
+  add_detection_rows(rows);
   rows.push_back(choice({.key = "pdr.heading_source", .label = "Heading source",
                          .help = "where the raw heading comes from: the phone's own orientation, the tilt-compensated "
                                  "compass, or gyro and compass fused by eq. 6; auto: device where the log has it, else fused",

@@ -78,6 +78,27 @@ struct HeadingMethodsResult {
   std::vector<KalmanTraceRow> kf_trace;
 };
 
+/// The four methods one step at a time, as a live walk brings the steps: every step depends only on
+/// the steps up to it (eq. 7's turn test looks back one step, a segment is fitted at its N-th
+/// straight step), so run_heading_methods is this run over the walk.
+class HeadingMethodsRun {
+ public:
+  /// Throws std::invalid_argument on bad options or directions.
+  HeadingMethodsRun(std::vector<double> directions_deg, const HeadingMethodOptions& options);
+  /// The next step's raw heading ξ and SGyr; throws std::invalid_argument when one is not finite.
+  void add_step(double raw_heading_deg, double gyro_z_sum_deg);
+  /// Every step so far (its kf_trace row's `step` counts from the walk's first step).
+  const HeadingMethodsResult& result() const { return r_; }
+  HeadingMethodsResult take() { return std::move(r_); }
+
+ private:
+  std::vector<double> directions_, xi_;
+  HeadingMethodOptions o_;
+  HeadingMethodsResult r_;
+  double previous_sgyr_ = 0.0;
+  bool segment_open_ = false;
+};
+
 /// Runs OHD, GHD, LHD and KHD on per-step raw headings ξ and accumulated z-gyro SGyr (degrees).
 /// Throws std::invalid_argument on bad options, directions, or inputs of different length.
 HeadingMethodsResult run_heading_methods(std::span<const double> raw_heading_deg,

@@ -31,9 +31,12 @@
 //   The assignment is then iterated (forward filter, Rauch–Tung–Striebel backward pass,
 //   re-assignment) until it no longer changes, so a corridor seen after a turn corrects the steps
 //   before it.
-//   Real time (smoother off, for teaching) a straight step is matched at once on the predicted
-//   heading, with the same gate and NIS test, and the output is the forward filter's.
+//   Real time (smoother off, for teaching and live walks) a straight step is matched at once on the
+//   predicted heading, with the same gate and NIS test, the turn test's window is the 2w + 1 steps up
+//   to the step instead of centred on it, and the output is the forward filter's: nothing depends on
+//   a later step (RobustHeadingFilter runs it step by step).
 #include <array>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -52,7 +55,7 @@ struct RobustHeadingOptions {
   double pause_sd_deg = 3.0;         ///< … adding pause_sd² per second of it to the heading's variance, deg²/s
   int association_passes = 5;        ///< at most this many re-assignments of the corridors
   double leg_bend_deg = 10.0;        ///< a leg ends where its heading has bent this far from its start
-  int turn_window_steps = 3;         ///< the gyro is summed over steps i−w … i+w
+  int turn_window_steps = 3;         ///< the gyro is summed over steps i−w … i+w (in real time i−2w … i)
   double turn_on_deg = 30.0;         ///< a turn begins when |Σ SGyr| over the window exceeds this
   double turn_off_deg = 15.0;        ///< and ends when it falls below this
   double gate_deg = 25.0;            ///< largest |corridor − heading| for a corridor to be matched
@@ -120,6 +123,37 @@ struct RobustHeadingResult {
 RobustHeadingResult run_robust_heading(std::span<const double> raw_heading_deg, std::span<const double> gyro_z_sum_deg,
                                        std::span<const double> directions_deg, const RobustHeadingOptions& options = {},
                                        std::span<const double> gyro_yaw_deg = {}, std::span<const double> step_t_s = {});
+
+/// RKHD at one step of a real-time run: what run_robust_heading gives at that step with the smoother off.
+struct RobustHeadingStep {
+  double heading_deg = 0.0;  ///< [0, 360)
+  double delta_deg = 0.0;    ///< heading − raw compass
+  bool turning = false, measured = false;
+  double predicted_sd_deg = 0.0;
+  std::array<double, 6> state_deg{}, variance_deg2{};  ///< [h, A…E] and the covariance's diagonal
+  double gyro_bias_dps = 0.0;
+  double jitter_sd_deg = 0.0;  ///< the compass's jitter estimated so far
+};
+
+/// RKHD in real time, one step at a time as a live walk brings them: the same filter as
+/// run_robust_heading with the smoother off, whose every step it gives equal.
+class RobustHeadingFilter {
+ public:
+  /// Throws std::invalid_argument for options out of range, bad directions or the smoother on.
+  RobustHeadingFilter(std::vector<double> directions_deg, const RobustHeadingOptions& options);
+  ~RobustHeadingFilter();
+  RobustHeadingFilter(const RobustHeadingFilter&) = delete;
+  RobustHeadingFilter& operator=(const RobustHeadingFilter&) = delete;
+  /// The next step: its raw heading ξ, SGyr, the gyro's integrated yaw and its time (Step's fields).
+  RobustHeadingStep add_step(double raw_heading_deg, double gyro_z_sum_deg, double gyro_yaw_deg, double t_s);
+  std::size_t steps() const;
+  /// Every step so far, as run_robust_heading gives them with the smoother off.
+  RobustHeadingResult result() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 /// RKHD's turning steps alone (the windowed turn test), for tests and plots.
 std::vector<bool> robust_turning_steps(std::span<const double> gyro_z_sum_deg, const RobustHeadingOptions& options = {});

@@ -63,8 +63,9 @@ class LiveRecording {
   LiveRecording& operator=(const LiveRecording&) = delete;
 
   /// Appends the chunk's new samples and flushes; `received_s` is when the chunk arrived, on a
-  /// steady clock in seconds. Returns how many samples were written.
-  std::size_t add(const SampleChunk& chunk, double received_s);
+  /// steady clock in seconds. Returns how many samples were written; `accepted`, when given, gets
+  /// them (what a live analysis takes: the samples the saved recording holds).
+  std::size_t add(const SampleChunk& chunk, double received_s, SampleChunk* accepted = nullptr);
 
   const LinkFigures& figures() const { return figures_; }
   /// The first kKeptGaps gaps, in the order found.

@@ -141,6 +141,12 @@ class MapMatchingFilter {
   MapMatchingFilter(const WallIndex& walls, std::span<const double> length_m, std::span<const double> heading_deg,
                     std::vector<bool> integrated, double start_x_m, double start_y_m,
                     const MapMatchingOptions& options, std::span<const double> alternative_heading_deg = {});
+  /// A filter whose steps come one at a time (a live walk): add_step() then advance(). With
+  /// `with_alternative`, every step brings the alternative heading too.
+  MapMatchingFilter(const WallIndex& walls, double start_x_m, double start_y_m, const MapMatchingOptions& options,
+                    bool with_alternative);
+  /// Appends a step's inputs (the alternative heading ignored without one).
+  void add_step(double length_m, double heading_deg, bool integrated, double alternative_heading_deg = 0.0);
   std::size_t step_index() const { return next_; }  ///< the step advance() will do next
   bool done() const { return next_ >= length_m_.size(); }
   /// One step: move, kill, recover, estimate, resample. Returns what happened.
@@ -172,11 +178,13 @@ class MapMatchingFilter {
   };
 
   const WallIndex& walls_;
-  std::span<const double> length_m_, heading_deg_, alternative_deg_;
+  void start();  ///< checks the options, draws the cloud
+  std::vector<double> length_m_, heading_deg_, alternative_deg_;
   std::vector<bool> integrated_;
   double start_x_ = 0.0, start_y_ = 0.0;
   MapMatchingOptions o_;
   SeededRandom rng_;
+  bool with_alternative_ = false;  ///< a share of the particles walks the alternative heading
   std::vector<Particle> particles_, before_, scratch_, survivors_;
   std::vector<double> step_heading_;
   std::vector<std::array<double, 4>> killed_, moves_, near_;

@@ -35,6 +35,17 @@ struct Attitude {
   std::vector<double> yaw_rate_cw_dps;   ///< rotation rate about the vertical, degrees/s, clockwise positive
 };
 
+/// One sample of the attitude: from the acceleration `a`, its average over the gravity window `g`
+/// and the rotation rate `w` (rad/s), all in the device frame.
+struct AttitudeSample {
+  double up_x = 0.0, up_y = 0.0, up_z = 1.0;
+  double acc_dynamic_mps2 = 0.0, yaw_rate_cw_dps = 0.0;
+};
+AttitudeSample attitude_sample(double ax, double ay, double az, double gx, double gy, double gz, double wx, double wy,
+                               double wz);
+/// The gravity window in grid samples (odd).
+std::size_t gravity_window_samples(double gravity_window_s, double rate_hz);
+
 /// Gravity is the accelerometer averaged over `gravity_window_s` (centred). The magnitude of the
 /// acceleration is the same in the device and the navigation frame, so |a_N| − |g| needs no
 /// heading; the yaw rate is the gyro projected on the vertical (−ω·up, so that a right turn is

@@ -5,6 +5,7 @@
 // heading per step, accumulated z-gyro per step, and positions by eq. 5.
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "headway/pdr/heading_sources.hpp"
@@ -80,6 +81,10 @@ struct PdrOptions {
   StepDetectionOptions detection;
   std::optional<double> start_x_m, start_y_m;   ///< default: the first truth point (0, 0)
   std::optional<double> start_time_s;           ///< default: the first truth point's time
+  /// Real time, as a live walk must be analysed: each step is judged as a stride by the steps up to
+  /// it (CausalStrideRules) instead of the whole walk's, and the IMU grid's rate comes from the
+  /// accelerometer's first kRealTimeRateSamples samples instead of all of them.
+  bool real_time = false;
   bool operator==(const PdrOptions&) const = default;
 };
 
@@ -122,6 +127,12 @@ struct PdrResult {
   std::vector<Diagnostic> warnings;
 };
 
+/// A detected step's fields from the grid's times, the raw heading and the cumulative clockwise yaw
+/// (degrees) at its extremes, its length by the model: what run_pdr makes of each step before the
+/// stride rules. `integrated` when it ends after `start_time_s`.
+Step make_step(const DetectedStep& d, std::span<const double> t_s, std::span<const double> heading_deg,
+               std::span<const double> yaw_cum_deg, const PdrOptions& options, double start_time_s);
+
 /// Throws InputError when the recording lacks a sensor the options need.
 PdrResult run_pdr(const Recording& rec, const PdrOptions& options = {});
 
@@ -142,6 +153,41 @@ StrideThreshold mark_non_strides(std::vector<Step>& steps, double ratio, double 
 /// stride by their amplitude do not count in the median. Returns `ratio` × the walk's median
 /// stride period, s (0 where `ratio` is 0 or there is no stride).
 double mark_hurried_steps(std::vector<Step>& steps, double ratio, std::size_t window = kHurriedStepWindowStrides);
+
+/// The stride rules in real time (PdrOptions::real_time), one step at a time in the walk's order:
+/// step i's amplitude against min_stride_amplitude_ratio × the median amplitude of the steps up to
+/// it (the integrated ones, all where none is), its period against min_stride_period_ratio × the
+/// median period of the last 2 × kHurriedStepWindowStrides + 1 strides up to it; a stride is hurried
+/// when its period, or the period of the step before it that it follows directly, is too short (the
+/// whole walk's rule looks at the step after, which a live walk does not have yet). The medians are
+/// kept incrementally: a step costs O(log n + the window).
+class CausalStrideRules {
+ public:
+  explicit CausalStrideRules(const PdrOptions& options);
+  /// Marks steps[i] (its stride weight, length, least period and hurried flag), given steps[0..i)
+  /// marked already. Steps must come in order, each once.
+  void mark(std::vector<Step>& steps, std::size_t i);
+  /// The thresholds at the last step marked (what PdrResult reports in real time).
+  double least_amplitude_mps2() const { return least_amplitude_mps2_; }
+  double ramp_mps2() const { return ramp_mps2_; }
+  double least_period_s() const { return least_period_s_; }
+
+ private:
+  struct RunningMedian {  ///< the element at index n/2 of the sorted values, as the whole walk's rule takes
+    std::vector<double> low, high;  ///< a max-heap and a min-heap; high holds as many as low or one more
+    void add(double v);
+    bool empty() const { return high.empty(); }
+    double median() const { return high.front(); }
+  };
+  double amplitude_ratio_, ramp_, period_ratio_;
+  RunningMedian integrated_amplitudes_, all_amplitudes_;
+  std::vector<double> stride_periods_s_, scratch_;  ///< the last window's strides, oldest first
+  std::size_t next_period_ = 0;
+  double least_amplitude_mps2_ = 0.0, ramp_mps2_ = 0.0, least_period_s_ = 0.0;
+};
+
+/// The grid's rate in real time comes from this many first accelerometer samples.
+inline constexpr std::size_t kRealTimeRateSamples = 65;
 
 /// Positions by eq. 5 (X += L sin α, Y += L cos α) for steps with the given headings, starting at
 /// (x0, y0); steps not `integrated` keep the start point. Returns x and y after each step.

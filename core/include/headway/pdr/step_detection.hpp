@@ -31,6 +31,28 @@ struct StepDetection {
   std::vector<DetectedStep> steps;
 };
 
+/// The FIR low-pass's taps for a signal at `rate_hz` (odd in number: a delay of half of them).
+std::vector<double> step_filter_taps(double rate_hz, const StepDetectionOptions& options);
+
+/// The detector on the filtered signal as it grows (a live walk; detect_steps runs it once on the
+/// whole): an extreme is confirmed once the signal has moved away from it by the hysteresis, a step
+/// once its closing valley is, so every step it gives is final.
+class StepFinder {
+ public:
+  StepFinder(double rate_hz, const StepDetectionOptions& options);
+  /// `filtered`: the low-passed signal so far, the samples given before unchanged. Appends the
+  /// steps its new samples confirm to `out`.
+  void update(std::span<const double> filtered, std::vector<DetectedStep>& out);
+
+ private:
+  double hysteresis_, min_amplitude_;
+  std::size_t min_gap_, max_gap_;
+  std::size_t next_ = 1, i_max_ = 0, i_min_ = 0;
+  int trend_ = 0;  ///< +1 rising (seeking a peak), -1 falling (seeking a valley), 0 not yet known
+  std::vector<std::size_t> valleys_;
+  std::size_t k_ = 0;  ///< the valley the next step may start from
+};
+
 /// `signal` is sampled uniformly at `rate_hz`.
 StepDetection detect_steps(std::span<const double> signal, double rate_hz, const StepDetectionOptions& options = {});
 
