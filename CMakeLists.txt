@@ -22,6 +22,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GeographicLib REQUIRED)
 find_package(Boost 1.71 REQUIRED)  # header-only: Boost.Geometry's R-tree (map matching)
 find_package(PNG REQUIRED)  # libpng: floor images and walls masks read row by row (plan/png_rows)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(QRENCODE REQUIRED IMPORTED_TARGET libqrencode)  # the phyphox experiment's QR code
 
 if(HEADWAY_BUILD_FUZZ)
   # scripts/fuzz: core instrumented for libFuzzer, one executable per parser; nothing else.

@@ -44,7 +44,7 @@ headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp
              widgets/test_decimated_curve.cpp widgets/test_column_envelope.cpp widgets/test_decimated_graph.cpp
              widgets/test_shaded_windows.cpp widgets/test_signals_plot_reuse.cpp
-             widgets/test_series_envelope.cpp widgets/test_walk_set_report.cpp)
+             widgets/test_series_envelope.cpp widgets/test_walk_set_report.cpp widgets/test_qr_code.cpp)
 target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
 target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
@@ -165,6 +165,15 @@ headway_gui_test_entries(headway_gui_mpf_tests "mpf." 180
   the_ms_trace_shows_mpf_on_the_map_and_in_the_metrics the_mpf_particle_count_recomputes_and_undoes
   the_replay_reproduces_the_analysis_step_by_step the_view_zooms_to_the_walk_and_back_to_the_whole_plan teaching_mode_draws_the_particle_cloud_of_the_step
   playback_near_the_end_stays_smooth)
+
+# Live from a phone in the desktop application: the replay server on 127.0.0.1, the window connected.
+add_executable(headway_gui_live_tests gui/test_live_gui.cpp)
+set_target_properties(headway_gui_live_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_live_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_live_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+headway_gui_test_entries(headway_gui_live_tests "live." 180
+  a_replayed_walk_is_drawn_live_and_its_recording_reopens_the_same the_experiment_is_served_for_the_phone_to_load)
 
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering

@@ -24,6 +24,8 @@ add_library(headway_widgets STATIC
   src/decimated_graph.cpp
   src/shaded_windows.cpp
   src/map_view.cpp
+  src/map_view_live.cpp
+  src/qr_code.cpp
   src/particle_replay.cpp
   src/particle_cloud_layer.cpp
   src/corridor_table.cpp
@@ -55,4 +57,4 @@ set_target_properties(headway_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(headway_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(headway_widgets
   PUBLIC headway_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::Svg Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6
-  PRIVATE headway_version headway_warnings)
+  PRIVATE headway_version headway_warnings PkgConfig::QRENCODE)

@@ -14,9 +14,6 @@ add_executable(headway-cli
   command_evaluate.cpp
   command_serve_phone.cpp
   command_live.cpp
-  live_session.cpp
-  phone_http.cpp
-  phone_server.cpp
   evaluate_request.cpp
   evaluate_partial.cpp
   evaluate_sweep.cpp
@@ -28,4 +25,4 @@ add_executable(headway-cli
   run_request.cpp
   run_outputs.cpp
 )
-target_link_libraries(headway-cli PRIVATE headway_core headway_widgets headway_version headway_warnings Qt6::Network)
+target_link_libraries(headway-cli PRIVATE headway_core headway_widgets headway_version headway_warnings headway_phone)

@@ -11,6 +11,7 @@
 #include "run_request.hpp"
 
 namespace headway::cli {
+using namespace headway::phone;
 namespace {
 
 constexpr const char* kUsage = "usage: headway-cli live ADDRESS --out DIR [options] [run options]\n";

@@ -12,6 +12,7 @@
 #include "phone_server.hpp"
 
 namespace headway::cli {
+using namespace headway::phone;
 namespace {
 
 constexpr const char* kUsage = "usage: headway-cli serve-phone RECORDING [options]\n";

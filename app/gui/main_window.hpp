@@ -5,6 +5,7 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "headway/evaluation/brought_trajectory.hpp"
@@ -25,6 +26,12 @@ class QPushButton;
 class QTabWidget;
 class QToolButton;
 
+namespace headway::gui {
+class LiveWalk;
+}
+namespace headway::phone {
+class ExperimentServer;
+}
 namespace headway::widgets {
 class AnalysisPlot;
 struct PlotContext;
@@ -44,6 +51,7 @@ class MainWindow : public QMainWindow {
  public:
   /// `interactive` false: no dialogs (tests, --screenshot); questions take their safe default.
   explicit MainWindow(bool interactive = true, QWidget* parent = nullptr);
+  ~MainWindow() override;
 
   Session& session() { return session_; }
   widgets::MapView* map() const { return map_; }
@@ -92,6 +100,19 @@ class MainWindow : public QMainWindow {
   /// The brought trajectories drawn over the open recording.
   const std::vector<widgets::PlotContext::BroughtTrack>& overlaid() const { return overlay_; }
   bool save_to(const QString& path);
+
+  // Live from a phone (main_window_live.cpp).
+  /// Connects to phyphox at `address` (host:port) and walks live with the project's plan and
+  /// parameters; the recording goes to a new folder under the application's data. False when a
+  /// walk is already live.
+  bool start_live(const QString& address, int poll_ms = 100);
+  /// Ends the live walk; its saved recording then opens as any recording.
+  void stop_live();
+  LiveWalk* live_walk() const { return live_.get(); }
+  /// Frames drawn during the live walk, and for each the time from the arrival of the reply that
+  /// brought its last step to the end of its drawing, ms.
+  const std::vector<double>& live_latency_ms() const { return live_latency_ms_; }
+  QAction* connect_action() const { return connect_; }
 
   // The plan tools (the menu's dialogs call these; tests too).
   bool import_geojson(const QString& path);
@@ -144,6 +165,10 @@ class MainWindow : public QMainWindow {
   void build_lessons_menu(QMenu* menu);
   void show_lesson();
   widgets::PlotContext plot_context() const;
+  void build_live_menu(QMenu* file);
+  void connect_dialog();
+  void draw_live_frame();
+  void live_ended(const QString& recording_path, const QString& why, bool ok);
 
   bool interactive_;
   Session session_;
@@ -177,6 +202,10 @@ class MainWindow : public QMainWindow {
   std::vector<BroughtTrajectory> brought_;  ///< bring_trajectory's, for the sets opened
   std::vector<widgets::PlotContext::BroughtTrack> overlay_;  ///< drawn while overlay_for_ is the recording open
   QString overlay_for_;
+  std::unique_ptr<LiveWalk> live_;
+  std::unique_ptr<phone::ExperimentServer> experiment_server_;  ///< the experiment for the phone, once asked for
+  QAction *connect_ = nullptr, *stop_live_ = nullptr;
+  std::vector<double> live_latency_ms_;
 };
 
 }  // namespace headway::gui

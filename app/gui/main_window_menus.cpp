@@ -49,6 +49,7 @@ void MainWindow::build_file_menu() {
   rebuild_recent_menu();
   file->addAction(tr("Open &plan…"), this, &MainWindow::open_plan);
   build_walk_set(file);
+  build_live_menu(file);
   file->addSeparator();
   file->addAction(tr("&Save project"), QKeySequence::Save, this, [this] {
     if (session_.project_path().isEmpty()) {

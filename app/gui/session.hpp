@@ -61,6 +61,14 @@ class Session : public QObject {
   /// Abandons the load or computation under way (its result is dropped).
   void cancel();
 
+  /// The options a live walk is analysed with: the project's (its plan, corridors and parameters).
+  AnalysisOptions live_options() const;
+  /// A live walk's analysis so far, drawn as any analysis (no recording is loaded meanwhile).
+  void show_live(std::shared_ptr<const Analysis> analysis);
+  /// The saved recording of a live walk, opened as any recording but keeping the project's plan,
+  /// corridors and parameters (the walk was made on them).
+  void open_live_recording(const QString& path);
+
   // Edits, each an undo command.
   void add_corridor(const Corridor& c);
   void delete_corridor(int index);

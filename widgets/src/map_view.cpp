@@ -71,8 +71,10 @@ void MapView::show_analysis(const Analysis& a, const PlotContext& ctx) {
     replay_.reset(a);
     replayed_walls_ = a.walls;
   }
-  cloud_step_ = -1;
-  cloud_->clear_cloud();
+  if (!live_cloud_) {
+    cloud_step_ = -1;
+    cloud_->clear_cloud();
+  }
   if (first_view && cloud_on_ && !replay_.empty()) frame_walk();
   if (cursor_step() >= 0) set_cursor_step(std::min(cursor_step(), static_cast<int>(a.pdr().steps.size()) - 1));
   if (selected_ && (!plan_ || *selected_ >= static_cast<int>(plan_->corridors.size()))) selected_.reset();
@@ -201,6 +203,7 @@ void MapView::frame_walk() {
 }
 
 void MapView::update_cloud(int step) {
+  if (live_cloud_) return;  // a live walk's cloud is drawn as it comes
   if (!cloud_on_ || replay_.empty() || step < 0 || step >= static_cast<int>(replay_.step_count())) {
     cloud_->clear_cloud();
     cloud_step_ = -1;

@@ -51,6 +51,14 @@ class MapView : public TrajectoryPlot {
   void set_particle_cloud(bool on);
   /// Zooms to the walkers' trajectories (metres square, a margin).
   void frame_walk();
+  /// A live walk: MPF's cloud as its filter is now, after `step`, drawn as it is (no replay) until
+  /// clear_live_cloud().
+  void set_live_cloud(int step, const std::vector<Particle>& cloud, const std::vector<std::array<double, 4>>& killed,
+                      const MapMatchingStepInfo& info);
+  void clear_live_cloud();
+  /// The map following a live walker: the view keeps its scale and moves when (x, y) leaves its
+  /// middle half, to put it in the middle.
+  void follow(double x_m, double y_m);
   bool particle_cloud() const { return cloud_on_; }
   /// What the cloud shows, for tests: its step (−1: none), live points and killed moves, and caption.
   struct CloudShown {
@@ -113,6 +121,7 @@ class MapView : public TrajectoryPlot {
   std::shared_ptr<const WallIndex> replayed_walls_;  // the analysis the replay is of (a new one has new walls)
   ParticleCloudLayer* cloud_ = nullptr;
   bool cloud_on_ = false;
+  bool live_cloud_ = false;  ///< set_live_cloud's: no replay
   int cloud_step_ = -1;
 };
 

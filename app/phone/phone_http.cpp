@@ -8,10 +8,12 @@
 #include <QTimer>
 #include <QUrl>
 
-namespace headway::cli {
+namespace headway::phone {
 
 HttpResult http_get(const QString& url, int timeout_ms) {
-  static QNetworkAccessManager* manager = new QNetworkAccessManager();
+  // One manager a thread (a manager serves the thread it was made in): the CLI's main thread, the
+  // window's link thread. Kept to the thread's end, as its connections are.
+  thread_local QNetworkAccessManager* manager = new QNetworkAccessManager();
   QNetworkRequest request{QUrl(url)};
   request.setRawHeader("Connection", "close");
   request.setTransferTimeout(timeout_ms);
@@ -34,4 +36,4 @@ HttpResult http_get(const QString& url, int timeout_ms) {
   return r;
 }
 
-}  // namespace headway::cli
+}  // namespace headway::phone

@@ -5,7 +5,7 @@
 #include <QByteArray>
 #include <QString>
 
-namespace headway::cli {
+namespace headway::phone {
 
 struct HttpResult {
   bool ok = false;
@@ -16,4 +16,4 @@ struct HttpResult {
 /// GET `url`; gives up after `timeout_ms`. Needs a QCoreApplication.
 HttpResult http_get(const QString& url, int timeout_ms);
 
-}  // namespace headway::cli
+}  // namespace headway::phone

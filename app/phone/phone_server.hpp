@@ -13,7 +13,7 @@
 
 class QTcpSocket;
 
-namespace headway::cli {
+namespace headway::phone {
 
 struct PhoneServerOptions {
   double speed = 1.0;              ///< experiment seconds per wall second
@@ -50,4 +50,4 @@ class PhoneServer {
   std::size_t requests_ = 0;
 };
 
-}  // namespace headway::cli
+}  // namespace headway::phone

@@ -12,12 +12,19 @@
 #include "headway/live/phyphox_protocol.hpp"
 #include "phone_http.hpp"
 
-namespace headway::cli {
+namespace headway::phone {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
+
+// The hooks' say, or stderr.
+void say(const LiveSessionHooks& h, const std::string& line) {
+  if (h.say) h.say(line);
+  else std::cerr << line << '\n';
+}
+bool stopped(const LiveSessionHooks& h) { return h.stop ? h.stop->load() : g_interrupted.load(); }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -44,7 +51,7 @@ double total_gap_s(const LinkFigures& f) {
 }
 
 // /config until it answers (a phone may take a moment), then the buffers it lacks are an error.
-void check_experiment(const LiveSessionOptions& o) {
+void check_experiment(const LiveSessionOptions& o, const LiveSessionHooks& h) {
   const auto t0 = Clock::now();
   for (;;) {
     const HttpResult r = http_get(base_url(o.address) + "/config", o.timeout_ms);
@@ -56,7 +63,7 @@ void check_experiment(const LiveSessionOptions& o) {
       throw std::runtime_error(o.address + ": the phone's experiment has no buffer " + list +
                                " (load resources/phyphox/headway.phyphox in phyphox)");
     }
-    if (seconds_since(t0) > o.idle_s || g_interrupted) {
+    if (seconds_since(t0) > o.idle_s || stopped(h)) {
       throw std::runtime_error(o.address + ": no answer from phyphox (" + r.error.toStdString() +
                                "); is remote access on, and the phone on this network?");
     }
@@ -72,24 +79,23 @@ struct LinkState {
   nlohmann::json losses = nlohmann::json::array();
 };
 
-void link_lost(LinkState& link, const LiveRecording& rec, double now_s, const QString& why) {
+void link_lost(LinkState& link, const LiveRecording& rec, double now_s, const QString& why, const LiveSessionHooks& h) {
   if (!link.up) return;
   link.up = false;
   link.down_since_s = now_s;
   link.gaps_before = total_gaps(rec.figures());
   link.gap_s_before = total_gap_s(rec.figures());
-  std::cerr << "live: link lost at " << fixed(now_s, 1) << " s (" << why.toStdString() << "); retrying\n";
+  say(h, "live: link lost at " + fixed(now_s, 1) + " s (" + why.toStdString() + "); retrying");
 }
 
-void link_back(LinkState& link, const LiveRecording& rec, double now_s) {
+void link_back(LinkState& link, const LiveRecording& rec, double now_s, const LiveSessionHooks& h) {
   if (link.up) return;
   link.up = true;
   const std::size_t gaps = total_gaps(rec.figures()) - link.gaps_before;
   const double missed_s = total_gap_s(rec.figures()) - link.gap_s_before;
-  std::cerr << "live: link back after " << fixed(now_s - link.down_since_s, 1) << " s; "
-            << (gaps == 0 ? std::string("nothing missed (the phone kept the samples)")
-                          : "missed " + fixed(missed_s, 2) + " s of samples (" + std::to_string(gaps) + " gaps)")
-            << '\n';
+  say(h, "live: link back after " + fixed(now_s - link.down_since_s, 1) + " s; " +
+             (gaps == 0 ? std::string("nothing missed (the phone kept the samples)")
+                        : "missed " + fixed(missed_s, 2) + " s of samples (" + std::to_string(gaps) + " gaps)"));
   link.losses.push_back({{"at_s", link.down_since_s}, {"down_s", now_s - link.down_since_s}, {"gaps", gaps}, {"missed_s", missed_s}});
 }
 
@@ -110,10 +116,10 @@ std::string link_figures_line(const LinkFigures& f) {
          std::to_string(duplicates);
 }
 
-nlohmann::json run_live_session(const LiveSessionOptions& o, LiveRecording& rec) {
+nlohmann::json run_live_session(const LiveSessionOptions& o, LiveRecording& rec, const LiveSessionHooks& h) {
   g_interrupted = false;
-  std::signal(SIGINT, on_sigint);
-  check_experiment(o);
+  if (!h.stop) std::signal(SIGINT, on_sigint);
+  check_experiment(o, h);
   if (o.start && !http_get(base_url(o.address) + "/control?cmd=start", o.timeout_ms).ok) {
     throw std::runtime_error(o.address + ": /control?cmd=start was not accepted");
   }
@@ -133,18 +139,22 @@ nlohmann::json run_live_session(const LiveSessionOptions& o, LiveRecording& rec)
     bool measuring = true;
     if (!r.ok) {
       ++failures;
-      link_lost(link, rec, now_s, r.error);
+      link_lost(link, rec, now_s, r.error, h);
     } else {
       try {
         const PhyphoxReply reply = parse_phyphox_get_reply(r.body.toStdString(), headway_phyphox_buffers());
-        for (const auto& c : reply.chunks) written += rec.add(c, seconds_since(t0));
+        SampleChunk accepted;
+        for (const auto& c : reply.chunks) {
+          written += rec.add(c, seconds_since(t0), &accepted);
+          if (h.samples && !accepted.samples.empty()) h.samples(accepted);
+        }
         measuring = reply.status.measuring;
         if (!session.empty() && reply.status.session != session) ended = "the phone's measurement was restarted (its session changed)";
         session = reply.status.session;
-        link_back(link, rec, now_s);
+        link_back(link, rec, now_s, h);
       } catch (const PhyphoxReplyError& e) {
         ++bad_replies;
-        std::cerr << "live: a reply was not phyphox's: " << e.what() << '\n';
+        say(h, std::string("live: a reply was not phyphox's: ") + e.what());
       }
     }
     if (written > 0) {
@@ -156,18 +166,21 @@ nlohmann::json run_live_session(const LiveSessionOptions& o, LiveRecording& rec)
       ended = any ? "no new samples for " + fixed(o.idle_s, 1) + " s" : "";
       if (!any) throw std::runtime_error(o.address + ": no samples in " + fixed(o.idle_s, 1) + " s (is the measurement running?)");
     }
-    if (g_interrupted) ended = "interrupted";
+    if (h.after_poll) h.after_poll(seconds_since(t0));
+    if (stopped(h)) ended = h.stop ? "stopped" : "interrupted";
     if (o.max_seconds > 0.0 && seconds_since(t0) >= o.max_seconds) ended = "--max-seconds reached";
     if (seconds_since(t0) - last_print_s >= 1.0) {
-      std::cerr << link_figures_line(rec.figures()) << '\n';
+      say(h, link_figures_line(rec.figures()));
       last_print_s = seconds_since(t0);
     }
     std::this_thread::sleep_until(poll_start + std::chrono::milliseconds(o.poll_ms));
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::cerr << link_figures_line(rec.figures()) << "\nlive: the walk ended: " << ended << '\n';
+  if (!h.stop) std::signal(SIGINT, SIG_DFL);
+  if (h.stop && h.stop->load() && o.start) http_get(base_url(o.address) + "/control?cmd=stop", o.timeout_ms);
+  say(h, link_figures_line(rec.figures()));
+  say(h, "live: the walk ended: " + ended);
   return {{"address", o.address}, {"ended", ended}, {"requests", requests}, {"failed_requests", failures},
           {"bad_replies", bad_replies}, {"link_losses", link.losses}, {"seconds", seconds_since(t0)}};
 }
 
-}  // namespace headway::cli
+}  // namespace headway::phone

@@ -8,7 +8,7 @@
 #include <QUrlQuery>
 #include <algorithm>
 
-namespace headway::cli {
+namespace headway::phone {
 namespace {
 
 constexpr qsizetype kLargestRequest = 64 * 1024;
@@ -106,4 +106,4 @@ void PhoneServer::answer(QTcpSocket* socket, const QByteArray& target) {
   }
 }
 
-}  // namespace headway::cli
+}  // namespace headway::phone
