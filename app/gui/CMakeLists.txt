@@ -8,7 +8,7 @@ add_library(headway_gui STATIC
   main_window.cpp main_window.hpp
   main_window_docks.cpp main_window_menus.cpp main_window_files.cpp main_window_plan.cpp main_window_walks.cpp
   main_window_teaching.cpp main_window_live.cpp
-  live_walk.cpp live_walk.hpp
+  live_walk.cpp live_walk.hpp connect_dialog.cpp connect_dialog.hpp
 )
 set_target_properties(headway_gui PROPERTIES AUTOMOC ON)
 target_include_directories(headway_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -19,6 +19,8 @@
 #include "headway/widgets/parameter_panel.hpp"
 #include "headway/widgets/pipeline_panel.hpp"
 #include "headway/widgets/playback_bar.hpp"
+#include "experiment_server.hpp"  // complete types for the members the constructor may destroy
+#include "live_walk.hpp"
 
 namespace headway::gui {
 

@@ -2,22 +2,15 @@
 // File › Connect to a phone: the live walk's wiring (the link and its analysis are LiveWalk's).
 #include <QAction>
 #include <QDateTime>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDir>
-#include <QFormLayout>
-#include <QLabel>
-#include <QLineEdit>
 #include <QMenu>
-#include <QPixmap>
-#include <QPushButton>
 #include <QStandardPaths>
 #include <chrono>
 
 #include "headway/widgets/map_view.hpp"
 #include "headway/widgets/playback_bar.hpp"
+#include "connect_dialog.hpp"
 #include "experiment_server.hpp"
-#include "headway/widgets/qr_code.hpp"
 #include "live_walk.hpp"
 #include "main_window.hpp"
 
@@ -41,37 +34,17 @@ void MainWindow::build_live_menu(QMenu* file) {
 }
 
 void MainWindow::connect_dialog() {
-  QDialog d(this);
-  d.setWindowTitle(tr("Connect to a phone"));
-  auto* form = new QFormLayout(&d);
-  auto* address = new QLineEdit(settings_.value(QStringLiteral("live/address"), QStringLiteral("192.168.1.10:8080")).toString());
-  form->addRow(tr("phyphox address"), address);
-  // The experiment for the phone to load: served from this computer, its address as a QR code.
+  // The experiment for the phone to load, served from this computer once asked for.
   if (!experiment_server_) {
     experiment_server_ = std::make_unique<phone::ExperimentServer>(phone::headway_phyphox_experiment());
     const QHostAddress here = phone::local_network_address();
     if (here.isNull() || !experiment_server_->listen(here)) experiment_server_.reset();
   }
-  auto* qr = new QLabel;
-  qr->setObjectName(QStringLiteral("experimentQr"));
-  if (experiment_server_) {
-    qr->setPixmap(QPixmap::fromImage(widgets::qr_code_image(experiment_server_->url(), 5)));
-    qr->setToolTip(experiment_server_->url());
-    form->addRow(tr("1. Scan in phyphox (+ › QR code)"), qr);
-    form->addRow(QString(), new QLabel(experiment_server_->url()));
-  } else {
-    form->addRow(tr("1. Load the experiment"),
-                 new QLabel(tr("no network to serve it on: load resources/phyphox/headway.phyphox on the phone")));
-  }
-  form->addRow(new QLabel(tr("2. In phyphox, ⋮ › Allow remote access: the address it shows goes above.")));
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-  buttons->button(QDialogButtonBox::Ok)->setText(tr("Connect"));
-  form->addRow(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-  if (d.exec() != QDialog::Accepted || address->text().trimmed().isEmpty()) return;
-  settings_.set(QStringLiteral("live/address"), address->text().trimmed());
-  start_live(address->text().trimmed());
+  ConnectDialog d(settings_.value(QStringLiteral("live/address"), QStringLiteral("192.168.1.10:8080")).toString(),
+                  experiment_server_.get(), this);
+  if (d.exec() != QDialog::Accepted || d.address().isEmpty()) return;
+  settings_.set(QStringLiteral("live/address"), d.address());
+  start_live(d.address());
 }
 
 bool MainWindow::start_live(const QString& address, int poll_ms) {
@@ -109,7 +82,7 @@ void MainWindow::draw_live_frame() {
     if (!walker.x_m.empty()) map_->follow(walker.x_m.back(), walker.y_m.back());
   }
   status_->setText(tr("Live: %1 steps | %2").arg(last + 1).arg(f->link));
-  map_->repaint();
+  map_->replot(QCustomPlot::rpImmediateRefresh);  // drawn now, so that the latency is to the drawn step
   live_latency_ms_.push_back(1000.0 * (steady_s() - f->arrived_s));
 }
 

@@ -57,8 +57,9 @@ void LiveGuiTest::a_replayed_walk_is_drawn_live_and_its_recording_reopens_the_sa
   w.open_path(kTrace);  // its floor, found beside it, is the plan the live walk is analysed on
   QTRY_VERIFY_WITH_TIMEOUT(w.session().analysis() != nullptr && !w.session().busy(), 60000);
   QVERIFY(w.session().project().plan);
+  const auto before_live = w.session().analysis();  // drawn until the first live frame
 
-  headway::PhyphoxReplay replay(headway::read_recording(kTrace.toStdString()), {.drop_every = 150}, "s1");
+  headway::PhyphoxReplay replay(headway::read_recording(kTrace.toStdString()), {.drop_every = 30}, "s1");
   headway::phone::PhoneServer server(replay, {.speed = 20.0, .max_requests = 20000});
   QVERIFY2(server.listen(0), qPrintable(server.error()));
   QVERIFY(w.start_live(QStringLiteral("127.0.0.1:%1").arg(server.port()), 50));
@@ -71,7 +72,7 @@ void LiveGuiTest::a_replayed_walk_is_drawn_live_and_its_recording_reopens_the_sa
   while (ended.isEmpty()) {
     QVERIFY2(ended.wait(100) || true, "");
     const auto a = w.session().analysis();
-    if (!ended.isEmpty() || !a || a->pdr().steps.size() <= last_steps) continue;
+    if (!ended.isEmpty() || !a || a == before_live || a->pdr().steps.size() <= last_steps) continue;
     last_steps = a->pdr().steps.size();
     ++growths;
     QVERIFY(a->has(Method::rkhd) && a->has(Method::mpf));
@@ -91,7 +92,10 @@ void LiveGuiTest::a_replayed_walk_is_drawn_live_and_its_recording_reopens_the_sa
   // A dropped reply is a lost link: it is retried, and the log says what the walk missed.
   const QString log = w.log_panel()->toPlainText();
   QVERIFY2(log.contains(QStringLiteral("link lost")) && log.contains(QStringLiteral("link back")), qPrintable(log));
-  const auto live_last = w.session().analysis();
+  // The last frame, made when the walk ended (the window has already gone on to the saved recording).
+  const auto last_frame = w.live_walk()->take_frame();
+  QVERIFY(last_frame && last_frame->analysis);
+  const auto live_last = last_frame->analysis;
   const QString saved = ended.first().at(0).toString();
 
   // After the walk: the saved recording, opened with the walk's plan and parameters.

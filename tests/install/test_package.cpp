@@ -51,7 +51,7 @@ TEST(Package, DependsOnTheDebianPackagesItLinks) {
   EXPECT_NE(r.output.find("Package: headway\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(std::string("Version: ") + headway::kVersion + "\n"), std::string::npos) << r.output;
   for (const char* lib : {"libc6 (>=", "libstdc++6 (>=", "libqt6core6", "libqt6gui6", "libqt6widgets6", "libqt6svg6",
-                          "libqcustomplot", "libgeographiclib"}) {
+                          "libqcustomplot", "libgeographiclib", "libpng16", "libqrencode4"}) {
     EXPECT_NE(r.output.find(lib), std::string::npos) << lib << " missing from\n" << r.output;
   }
 }
