@@ -31,3 +31,6 @@ target_compile_definitions(headway_bench_evaluate_cli PRIVATE HEADWAY_SHARED_DAT
                            HEADWAY_CLI="$<TARGET_FILE:headway-cli>")
 target_link_libraries(headway_bench_evaluate_cli PRIVATE benchmark::benchmark)
 add_dependencies(headway_bench_evaluate_cli headway-cli)
+# A measuring program (not a benchmark): the window's live mode on a replayed walk (scripts/measure-live).
+add_executable(headway_measure_live_gui measure_live_gui.cpp)
+target_link_libraries(headway_measure_live_gui PRIVATE headway_gui headway_warnings)

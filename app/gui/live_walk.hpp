@@ -38,6 +38,7 @@ class LiveWalk : public QObject {
   /// Ends the walk: the link stops the phone's measurement, the last samples are analysed.
   void stop() { stop_ = true; }
   bool running() const { return thread_ && thread_->isRunning(); }
+  const QString& address() const { return address_; }
   QString recording_path() const { return folder_ + QStringLiteral("/recording.csv"); }
   /// The newest frame (the window takes it when told; frames in between are skipped).
   std::shared_ptr<const LiveFrame> take_frame();

@@ -104,7 +104,9 @@ MainWindow::MainWindow(bool interactive, QWidget* parent) : QMainWindow(parent),
 
 widgets::PlotContext MainWindow::plot_context() const {
   widgets::PlotContext ctx;
-  ctx.title = QFileInfo(session_.recording_path()).fileName();
+  const bool live = live_ && live_->running();  // the walk drawn is the phone's, not the recording's
+  ctx.title = live ? tr("live from %1").arg(live_->address()) : QFileInfo(session_.recording_path()).fileName();
+  ctx.live = live;
   ctx.plan = session_.project().plan;
   ctx.floor_image = session_.floor_image();
   for (std::size_t k = 0; k < kMethodCount; ++k) ctx.visible[k] = method_visible_[k] ? method_visible_[k]->isChecked() : true;

@@ -79,7 +79,12 @@ void MainWindow::draw_live_frame() {
     playback_to_step(last);
     if (a.has(Method::mpf)) map_->set_live_cloud(last, f->cloud, f->killed, f->cloud_info);
     const Track& walker = a.has(Method::mpf) ? a.mpf.track : a.methods ? a.rkhd.track : a.raw_track;
-    if (!walker.x_m.empty()) map_->follow(walker.x_m.back(), walker.y_m.back());
+    // The first frame zooms to the walker: a classroom sees the corridor, not the whole floor.
+    constexpr double kLiveViewHeight_m = 40.0;
+    if (!walker.x_m.empty()) {
+      map_->follow(walker.x_m.back(), walker.y_m.back(),
+                   live_latency_ms_.empty() ? std::optional(kLiveViewHeight_m) : std::nullopt);
+    }
   }
   status_->setText(tr("Live: %1 steps | %2").arg(last + 1).arg(f->link));
   map_->replot(QCustomPlot::rpImmediateRefresh);  // drawn now, so that the latency is to the drawn step

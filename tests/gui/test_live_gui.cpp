@@ -82,6 +82,10 @@ void LiveGuiTest::a_replayed_walk_is_drawn_live_and_its_recording_reopens_the_sa
     variance_now = a->robust->variance_deg2.back()[0];
     if (variance_first < 0.0) variance_first = variance_now;
     if (w.map()->cloud_shown().live_points > 0) ++clouds;
+    // The map, zoomed to 40 m at the first step, keeps the walker in view.
+    const QCPRange xr = w.map()->xAxis->range(), yr = w.map()->yAxis->range();
+    QVERIFY2(std::abs(yr.size() - 40.0) < 1e-6, qPrintable(QString::number(yr.size())));
+    QVERIFY(xr.contains(a->mpf.track.x_m.back()) && yr.contains(a->mpf.track.y_m.back()));
     QVERIFY(growths < 100000);
   }
   QVERIFY2(ended.first().at(2).toBool(), qPrintable(ended.first().at(1).toString()));

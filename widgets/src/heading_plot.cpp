@@ -113,7 +113,7 @@ void HeadingPlot::show_analysis(const Analysis& a, const PlotContext& ctx) {
   QSharedPointer<AzimuthTicker> ticker(new AzimuthTicker);
   ticker->setTickStep(hi - lo > 600.0 ? 90.0 : 45.0);
   yAxis->setTicker(ticker);
-  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | (ctx.live ? Qt::AlignLeft : Qt::AlignRight));
 }
 
 }  // namespace headway::widgets

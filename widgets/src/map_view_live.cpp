@@ -21,7 +21,14 @@ void MapView::clear_live_cloud() {
   replot(QCustomPlot::rpQueuedReplot);
 }
 
-void MapView::follow(double x_m, double y_m) {
+void MapView::follow(double x_m, double y_m, std::optional<double> zoom_to_m) {
+  const QRect r = axisRect()->rect();
+  if (zoom_to_m && r.height() > 0) {  // metres square, `zoom_to_m` high, the walker in the middle
+    yAxis->setRange(y_m, *zoom_to_m, Qt::AlignCenter);
+    xAxis->setRange(x_m, *zoom_to_m * r.width() / r.height(), Qt::AlignCenter);
+    replot(QCustomPlot::rpQueuedReplot);
+    return;
+  }
   const QCPRange x = xAxis->range(), y = yAxis->range();
   const bool inside = x_m > x.lower + 0.25 * x.size() && x_m < x.upper - 0.25 * x.size() &&
                       y_m > y.lower + 0.25 * y.size() && y_m < y.upper - 0.25 * y.size();

@@ -29,6 +29,7 @@ struct PlotContext {
     TimedTrack track;
   };
   std::vector<BroughtTrack> brought;
+  bool live = false;  ///< a live walk: its newest step at the right edge, which legends leave free
 };
 
 class AnalysisPlot : public QCustomPlot {

@@ -57,8 +57,9 @@ class MapView : public TrajectoryPlot {
                       const MapMatchingStepInfo& info);
   void clear_live_cloud();
   /// The map following a live walker: the view keeps its scale and moves when (x, y) leaves its
-  /// middle half, to put it in the middle.
-  void follow(double x_m, double y_m);
+  /// middle half, to put it in the middle; with `zoom_to_m` (the walk's first step) it is first
+  /// made that many metres high, metres square, around (x, y).
+  void follow(double x_m, double y_m, std::optional<double> zoom_to_m = std::nullopt);
   bool particle_cloud() const { return cloud_on_; }
   /// What the cloud shows, for tests: its step (−1: none), live points and killed moves, and caption.
   struct CloudShown {
