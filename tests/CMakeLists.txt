@@ -45,14 +45,14 @@ headway_test(headway_reader_tests core/test_readers.cpp core/test_bad_input.cpp)
 headway_test(headway_widgets_tests widgets/test_polyline_decimator.cpp widgets/test_distinct_marks.cpp
              widgets/test_decimated_curve.cpp widgets/test_column_envelope.cpp widgets/test_decimated_graph.cpp
              widgets/test_shaded_windows.cpp widgets/test_signals_plot_reuse.cpp
-             widgets/test_series_envelope.cpp widgets/test_walk_set_report.cpp)
+             widgets/test_series_envelope.cpp widgets/test_walk_set_report.cpp widgets/test_qr_code.cpp)
 target_link_libraries(headway_widgets_tests PRIVATE headway_widgets)
 target_include_directories(headway_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR}/widgets/src)
 headway_test(headway_real_data_tests core/test_real_recordings.cpp)
 # Live from a phone: phyphox's protocol, the replay of a recording, the recording written as it streams,
 # and the experiment file (read with Qt Core's XML reader).
 headway_test(headway_live_tests core/test_phyphox_protocol.cpp core/test_live_recording.cpp core/test_phyphox_replay.cpp
-             core/test_phyphox_experiment.cpp)
+             core/test_phyphox_experiment.cpp core/test_live_analysis.cpp)
 target_link_libraries(headway_live_tests PRIVATE Qt6::Core)
 
 headway_test(headway_cli_tests cli/test_cli_run.cpp cli/test_cli_angles.cpp cli/test_sample_data.cpp cli/test_cli_export.cpp cli/test_cli_evaluate.cpp cli/test_cli_brought.cpp
@@ -175,6 +175,15 @@ target_link_libraries(headway_gui_walls_tests PRIVATE headway_gui Qt6::Test head
 headway_gui_test_entries(headway_gui_walls_tests "walls." 180
   a_wall_painted_across_the_corridor_changes_mpf_and_undo_gives_the_first_track_back
   the_painted_walls_are_saved_as_a_mask_and_reopened)
+
+# Live from a phone in the desktop application: the replay server on 127.0.0.1, the window connected.
+add_executable(headway_gui_live_tests gui/test_live_gui.cpp)
+set_target_properties(headway_gui_live_tests PROPERTIES AUTOMOC ON)
+target_compile_definitions(headway_gui_live_tests PRIVATE HEADWAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HEADWAY_SHARED_DATA_DIR="${HEADWAY_SHARED_DATA_DIR}")
+target_link_libraries(headway_gui_live_tests PRIVATE headway_gui Qt6::Test headway_warnings)
+headway_gui_test_entries(headway_gui_live_tests "live." 180
+  a_replayed_walk_is_drawn_live_and_its_recording_reopens_the_same the_experiment_is_served_for_the_phone_to_load)
 
 # core's stages include only themselves and the stages before them (core/README.md).
 add_test(NAME core.layering
