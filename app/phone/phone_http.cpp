@@ -5,6 +5,7 @@
 #include <QNetworkAccessManager>
 #include <QNetworkReply>
 #include <QNetworkRequest>
+#include <QThread>
 #include <QTimer>
 #include <QUrl>
 
@@ -12,8 +13,13 @@ namespace headway::phone {
 
 HttpResult http_get(const QString& url, int timeout_ms) {
   // One manager a thread (a manager serves the thread it was made in): the CLI's main thread, the
-  // window's link thread. Kept to the thread's end, as its connections are.
-  thread_local QNetworkAccessManager* manager = new QNetworkAccessManager();
+  // window's link thread. Kept to the thread's end, as its connections are, and deleted there (a
+  // link thread ends with each live walk; without this each walk's manager leaked).
+  thread_local QNetworkAccessManager* manager = [] {
+    auto* m = new QNetworkAccessManager();
+    QObject::connect(QThread::currentThread(), &QThread::finished, m, &QObject::deleteLater, Qt::DirectConnection);
+    return m;
+  }();
   QNetworkRequest request{QUrl(url)};
   request.setRawHeader("Connection", "close");
   request.setTransferTimeout(timeout_ms);
